@@ -1,0 +1,421 @@
+//! Generalized inverses: the weighted generalized inverse `A#` (eq. 1.79–1.81, 4.4–4.8),
+//! the Moore–Penrose `A†` where its type rule holds, the metric-weighted SVD, and the
+//! unit-consistent inverse of Uhlmann (SIAM J. Matrix Anal. Appl. 39(2), 2018).
+//!
+//! # How `A#` is computed, and the rank tolerance
+//!
+//! With Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the metric-normalised matrix
+//! `B = L_uᵀ A L_x⁻ᵀ` is the same for every choice of units and frames (once the metrics
+//! are transformed with them), and `A# = L_x⁻ᵀ B† L_uᵀ`.
+//!
+//! * Fast path (no allocation): `B† = Bᵀ (B Bᵀ)⁻¹` when `A` is wide or square, which is
+//!   eq. 4.7, or `(BᵀB)⁻¹ Bᵀ` when tall, which is eq. 4.8; taken when the Gram matrix `H` is
+//!   well conditioned, `‖H‖_F ‖H⁻¹‖_F ≤` [`FAST_PATH_CONDITION`].
+//! * Otherwise the rank is decided on the singular values of `B`: `r = #{σᵢ > τ σ_max}` with
+//!   the relative tolerance `τ` ([`RANK_TOLERANCE`] = 1e-10 unless given), and `A#` is the
+//!   full-rank-factorisation form (1.80) with `F = L_u⁻ᵀ U_r Σ_r`, `C = V_rᵀ L_xᵀ`, which
+//!   reduces to `A# = L_x⁻ᵀ V_r Σ_r⁻¹ U_rᵀ L_uᵀ`. This path allocates.
+//!
+//! The rank decision depends on `B` only, so it too is invariant under changes of units.
+
+use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
+use crate::error::LinalgError;
+use crate::matrix::{Matrix, MatrixSi};
+use crate::metric::Metric;
+use crate::space::{Shape, Uniform};
+use crate::typelevel::gates::MetricOn;
+use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
+use crate::vector::VectorSi;
+
+/// Default relative tolerance on singular values for rank decisions: `1e-10`.
+pub const RANK_TOLERANCE: f64 = 1e-10;
+
+/// Largest Frobenius condition number of the Gram matrix for which the Cholesky fast path
+/// is used: `1e8` (so `B` has condition ≲ 1e4 and the normal equations lose ≲ 8 digits).
+pub const FAST_PATH_CONDITION: f64 = 1e8;
+
+/// The dimension of the squared singular values of `A` weighted by metrics of scales `Ku`
+/// (rows) and `Kx` (columns): `Ku k² / Kx`.
+pub type WeightedSingularSquared<K, Ku, Kx> = Quot<Prod<Ku, Prod<K, K>>, Kx>;
+
+/// The singular values of `A` measured by metrics on both of its spaces.
+#[derive(Clone)]
+pub struct WeightedSvd<D> {
+    /// `σᵢ²` in decreasing order, of dimension `Ku k² / Kx`.
+    pub singular_values_squared: Vec<Quantity<D>>,
+}
+
+impl<D: Dimension> core::fmt::Debug for WeightedSvd<D> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("WeightedSvd")
+            .field("singular_values_squared", &self.singular_values_squared)
+            .finish()
+    }
+}
+
+impl<D: Dimension> WeightedSvd<D> {
+    /// `σᵢ`, where the dimension has a square root (as when both metrics have the same scale).
+    pub fn singular_values(&self) -> Vec<Quantity<Sqrt<D>>>
+    where
+        D: SquareRoot,
+    {
+        self.singular_values_squared
+            .iter()
+            .map(|s| Quantity::from_si(s.si().sqrt()))
+            .collect()
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// The weighted generalized inverse `A#` (eq. 1.79–1.81): `x = A# u` is the least
+    /// `M_u`-squares solution of `u = A x` of least `M_x`-norm. Always physically
+    /// consistent, of type `(C, R, 1/k)`; any rank (see the [module docs](crate::inverse)
+    /// for the method and the rank tolerance).
+    ///
+    /// ```
+    /// use kinestat::{Matrix, Metric, Vector, shape, Dual};
+    /// use kinestat::dimension::{Dimensionless, Length, Mass, InverseLength, Time, Inv};
+    /// use kinestat::units::{m, s, kg, rad};
+    /// type Rp = shape![Dimensionless, Length];                 // joint rates: rad/s, m/s
+    /// type Planar = shape![Dimensionless, InverseLength];      // a 1-D twist (v, ω)
+    /// // v = 0.5 m · θ̇ + ḋ, ω = θ̇: a Jacobian of scale m.
+    /// let j = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.0]]);
+    /// let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.1]).unwrap();
+    /// let mq = Metric::<Prod<Mass, Prod<Length, Length>>, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
+    /// # use kinestat::dimension::Prod;
+    /// let jinv = j.weighted_inverse(&mv, &mq).unwrap();
+    /// let twist = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    /// let rates = jinv * twist;
+    /// assert!((rates.get::<0>().value_in(rad / s) - 1.0).abs() < 1e-12);
+    /// assert!((rates.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);
+    /// ```
+    pub fn weighted_inverse<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+    ) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        self.weighted_inverse_with_tolerance(mu, mx, RANK_TOLERANCE)
+    }
+
+    /// [`Matrix::weighted_inverse`] with a chosen relative rank tolerance `τ`.
+    pub fn weighted_inverse_with_tolerance<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+        tolerance: f64,
+    ) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        self.check_finite()?;
+        let lu: MatrixSi<R, R> = *mu.cholesky_si();
+        let lx: MatrixSi<C, C> = *mx.cholesky_si();
+        generalized_inverse::<R, C>(&self.si_ref(), &lu, &lx, tolerance).map(Matrix::from_si)
+    }
+
+    /// The weighted right inverse `A# = M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹` (eq. 4.7) of a matrix of
+    /// full row rank: the least-`M_x`-norm exact solution, independent of any metric on the
+    /// row space (the case of a redundant manipulator). An error if the rank is deficient.
+    pub fn weighted_right_inverse<Kx: Dimension, Cx>(
+        &self,
+        mx: &Metric<Kx, Cx>,
+    ) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        Cx: MetricOn<C>,
+    {
+        self.check_finite()?;
+        let lx: MatrixSi<C, C> = *mx.cholesky_si();
+        // Bᵀ = L_x⁻¹ Aᵀ (C×R); H = B Bᵀ.
+        let bt = C::Len::solve_lower::<R::Len>(&lx, &self.si_ref().transpose());
+        let h = bt.transpose().mul_matrix::<R::Len>(&bt);
+        let h_inv = gram_inverse::<R>(&h).ok_or_else(|| rank_error::<C, R>(&bt, R::LEN))?;
+        let x = bt.mul_matrix::<R::Len>(&h_inv);
+        Ok(Matrix::from_si(C::Len::solve_lower_transpose::<R::Len>(&lx, &x)))
+    }
+
+    /// The weighted left inverse `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u` (eq. 4.8) of a matrix of full
+    /// column rank: the least-`M_u`-squares solution, independent of any metric on the
+    /// column space. An error if the rank is deficient.
+    pub fn weighted_left_inverse<Ku: Dimension, Ru>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+    ) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+    {
+        self.check_finite()?;
+        let lu: MatrixSi<R, R> = *mu.cholesky_si();
+        // B = L_uᵀ A (R×C); H = BᵀB; A# = H⁻¹ Bᵀ L_uᵀ.
+        let b = lu.transpose().mul_matrix::<C::Len>(&self.si_ref());
+        let h = b.transpose().mul_matrix::<C::Len>(&b);
+        let h_inv = gram_inverse::<C>(&h).ok_or_else(|| rank_error::<R, C>(&b, C::LEN))?;
+        let x = h_inv.mul_matrix::<R::Len>(&b.transpose());
+        Ok(Matrix::from_si(x.mul_matrix::<R::Len>(&lu.transpose())))
+    }
+
+    /// The Moore–Penrose pseudo-inverse `A†` of a matrix of any rank; only where both
+    /// spaces are uniform (DESIGN.md: "general: both").
+    pub fn pseudo_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        R: Uniform,
+        C: Uniform,
+    {
+        self.check_finite()?;
+        generalized_inverse::<R, C>(
+            &self.si_ref(),
+            &R::Len::identity(),
+            &C::Len::identity(),
+            RANK_TOLERANCE,
+        )
+        .map(Matrix::from_si)
+    }
+
+    /// `A† = Aᵀ (A Aᵀ)⁻¹` (eq. 1.73) for full row rank; only where the column units are
+    /// uniform (Theorem 6). For a Jacobian of twists this is the form that type-checks when
+    /// all joints are commensurate; otherwise use [`Matrix::weighted_right_inverse`].
+    pub fn pseudo_inverse_right(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        C: Uniform,
+    {
+        self.weighted_right_inverse(&Metric::<crate::dimension::Dimensionless, C>::identity())
+    }
+
+    /// `A† = (AᵀA)⁻¹ Aᵀ` (eq. 1.74) for full column rank; only where the row units are
+    /// uniform (Theorem 5).
+    pub fn pseudo_inverse_left(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        R: Uniform,
+    {
+        self.weighted_left_inverse(&Metric::<crate::dimension::Dimensionless, R>::identity())
+    }
+
+    /// The singular values of `A` measured by metrics on both spaces: those of
+    /// `Q_u A Q_x⁻¹` with `M = QᵀQ`. Consistent for any units; unchanged by a change of
+    /// units or frame with the metrics transformed.
+    pub fn weighted_svd<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+    ) -> Result<WeightedSvd<WeightedSingularSquared<K, Ku, Kx>>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        self.check_finite()?;
+        let lu: MatrixSi<R, R> = *mu.cholesky_si();
+        let lx: MatrixSi<C, C> = *mx.cholesky_si();
+        let b = normalised::<R, C>(&self.si_ref(), &lu, &lx);
+        let mut svd = nalgebra::SVD::try_new(b.to_dmatrix(), false, false, f64::EPSILON, 0)
+            .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
+        svd.sort_by_singular_values();
+        Ok(WeightedSvd {
+            singular_values_squared: svd
+                .singular_values
+                .iter()
+                .map(|s| Quantity::from_si(s * s))
+                .collect(),
+        })
+    }
+
+    /// The unit-consistent generalized inverse `A⁻ᵁ` of Uhlmann (2018): `A⁻ᵁ = E (D A E)† D`
+    /// where the positive diagonal `D`, `E` balance `A` so that the product of the nonzero
+    /// magnitudes in every row and column is 1. It needs no metric and satisfies
+    /// `(D' A E')⁻ᵁ = E'⁻¹ A⁻ᵁ D'⁻¹` for any nonsingular diagonal `D'`, `E'`, so it is
+    /// invariant under every change of units. Any rank.
+    pub fn unit_consistent_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError> {
+        self.check_finite()?;
+        let (d, e) = balance::<R, C>(&self.si_ref())?;
+        let b = self.si_ref().scale_rows_columns(&d, &e);
+        let b_pinv = generalized_inverse::<R, C>(
+            &b,
+            &R::Len::identity(),
+            &C::Len::identity(),
+            RANK_TOLERANCE,
+        )?;
+        Ok(Matrix::from_si(b_pinv.scale_rows_columns(&e, &d)))
+    }
+
+    #[inline(always)]
+    fn si_ref(&self) -> MatrixSi<R, C> {
+        *self.as_si()
+    }
+}
+
+/// `B = L_uᵀ A L_x⁻ᵀ`.
+fn normalised<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    lu: &MatrixSi<R, R>,
+    lx: &MatrixSi<C, C>,
+) -> MatrixSi<R, C> {
+    let t = lu.transpose().mul_matrix::<C::Len>(a);
+    // B = T L_x⁻ᵀ  ⇔  Bᵀ = L_x⁻¹ Tᵀ.
+    C::Len::solve_lower::<R::Len>(lx, &t.transpose()).transpose()
+}
+
+/// `A# = L_x⁻ᵀ B† L_uᵀ` with `B = L_uᵀ A L_x⁻ᵀ`.
+pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    lu: &MatrixSi<R, R>,
+    lx: &MatrixSi<C, C>,
+    tolerance: f64,
+) -> Result<MatrixSi<C, R>, LinalgError> {
+    let b = normalised::<R, C>(a, lu, lx);
+    let bt = b.transpose();
+    let fast = if R::LEN <= C::LEN {
+        let h = b.mul_matrix::<R::Len>(&bt);
+        gram_inverse_fast::<R>(&h).map(|h_inv| bt.mul_matrix::<R::Len>(&h_inv))
+    } else {
+        let h = bt.mul_matrix::<C::Len>(&b);
+        gram_inverse_fast::<C>(&h).map(|h_inv| h_inv.mul_matrix::<R::Len>(&bt))
+    };
+    let b_pinv = match fast {
+        Some(p) => p,
+        None => svd_pinv::<R, C>(&b, tolerance)?,
+    };
+    let x = C::Len::solve_lower_transpose::<R::Len>(lx, &b_pinv);
+    Ok(x.mul_matrix::<R::Len>(&lu.transpose()))
+}
+
+/// `H⁻¹` of a Gram matrix by Cholesky, if `H` is well conditioned enough for the fast path.
+fn gram_inverse_fast<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
+    let h_inv = cholesky_inverse::<U>(h)?;
+    let cond = frobenius(h.as_slice()) * frobenius(h_inv.as_slice());
+    (cond <= FAST_PATH_CONDITION).then_some(h_inv)
+}
+
+/// `H⁻¹` of a Gram matrix that must be of full rank (eq. 4.7, 4.8): judged after scaling
+/// `H` to unit diagonal, which removes any choice of units, against `1/τ²`.
+fn gram_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
+    let n = U::LEN;
+    let mut d: VectorSi<U> = VectorStorage::zeros();
+    for (i, di) in d.as_mut_slice().iter_mut().enumerate() {
+        let hii = h.get(i, i).unwrap_or(0.0);
+        if !(hii > 0.0) {
+            return None;
+        }
+        *di = 1.0 / hii.sqrt();
+    }
+    let scaled = h.scale_rows_columns(&d, &d);
+    let inv = cholesky_inverse::<U>(&scaled)?;
+    let cond = frobenius(scaled.as_slice()) * frobenius(inv.as_slice());
+    if !(cond * RANK_TOLERANCE * RANK_TOLERANCE <= (n as f64)) {
+        return None;
+    }
+    Some(inv.scale_rows_columns(&d, &d))
+}
+
+fn rank_error<R: Shape, C: Shape>(b: &MatrixSi<R, C>, required: usize) -> LinalgError {
+    let rank = nalgebra::SVD::try_new(b.to_dmatrix(), false, false, f64::EPSILON, 0)
+        .map(|svd| numerical_rank(svd.singular_values.as_slice(), RANK_TOLERANCE))
+        .unwrap_or(0);
+    LinalgError::RankDeficient {
+        rank: rank.min(required.saturating_sub(1)),
+        required,
+    }
+}
+
+fn numerical_rank(sigma: &[f64], tolerance: f64) -> usize {
+    let max = sigma.iter().copied().fold(0.0, f64::max);
+    sigma.iter().filter(|&&s| s > tolerance * max).count()
+}
+
+fn cholesky_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
+    let l = U::Len::cholesky(h)?;
+    let y = U::Len::solve_lower::<U::Len>(&l, &U::Len::identity());
+    let inv = U::Len::solve_lower_transpose::<U::Len>(&l, &y);
+    inv.as_slice().iter().all(|v| v.is_finite()).then_some(inv)
+}
+
+fn frobenius(a: &[f64]) -> f64 {
+    a.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// `B†` by SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.
+fn svd_pinv<R: Shape, C: Shape>(
+    b: &MatrixSi<R, C>,
+    tolerance: f64,
+) -> Result<MatrixSi<C, R>, LinalgError> {
+    let svd = nalgebra::SVD::try_new(b.to_dmatrix(), true, true, f64::EPSILON, 0)
+        .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
+    let max = svd.singular_values.iter().copied().fold(0.0, f64::max);
+    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+        return Err(LinalgError::NoConvergence { algorithm: "SVD" });
+    };
+    let (m, n) = (R::LEN, C::LEN);
+    let mut out = nalgebra::DMatrix::<f64>::zeros(n, m);
+    for (k, &s) in svd.singular_values.iter().enumerate() {
+        if s > tolerance * max {
+            out += (v_t.row(k).transpose() / s) * u.column(k).transpose();
+        }
+    }
+    Ok(MatrixStorage::from_column_slice(out.as_slice()))
+}
+
+/// Uhlmann's unit-consistent scaling: positive `d`, `e` such that the product of the nonzero
+/// magnitudes of every row and column of `diag(d) A diag(e)` is 1 (computed in logarithms
+/// by alternating exact row and column updates, which converge for any pattern of zeros).
+/// Rows or columns that are entirely zero keep the factor 1.
+pub(crate) fn balance<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+) -> Result<(VectorSi<R>, VectorSi<C>), LinalgError> {
+    let (m, n) = (R::LEN, C::LEN);
+    let log = |i: usize, j: usize| -> Option<f64> {
+        let v = a.get(i, j)?.abs();
+        (v > 0.0).then(|| v.ln())
+    };
+    let mut u: VectorSi<R> = VectorStorage::zeros();
+    let mut v: VectorSi<C> = VectorStorage::zeros();
+    const SWEEPS: usize = 500;
+    for sweep in 0..SWEEPS {
+        let mut change: f64 = 0.0;
+        for i in 0..m {
+            let (mut sum, mut count) = (0.0, 0usize);
+            for j in 0..n {
+                if let Some(l) = log(i, j) {
+                    sum += l + v.as_slice().get(j).copied().unwrap_or(0.0);
+                    count += 1;
+                }
+            }
+            if count > 0 {
+                let new = -sum / count as f64;
+                if let Some(ui) = u.as_mut_slice().get_mut(i) {
+                    change = change.max((new - *ui).abs());
+                    *ui = new;
+                }
+            }
+        }
+        for j in 0..n {
+            let (mut sum, mut count) = (0.0, 0usize);
+            for i in 0..m {
+                if let Some(l) = log(i, j) {
+                    sum += l + u.as_slice().get(i).copied().unwrap_or(0.0);
+                    count += 1;
+                }
+            }
+            if count > 0 {
+                let new = -sum / count as f64;
+                if let Some(vj) = v.as_mut_slice().get_mut(j) {
+                    change = change.max((new - *vj).abs());
+                    *vj = new;
+                }
+            }
+        }
+        if change < 1e-13 && sweep > 0 {
+            for x in u.as_mut_slice() {
+                *x = x.exp();
+            }
+            for x in v.as_mut_slice() {
+                *x = x.exp();
+            }
+            return Ok((u, v));
+        }
+    }
+    Err(LinalgError::NoConvergence {
+        algorithm: "unit-consistent scaling",
+    })
+}

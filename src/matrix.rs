@@ -1,0 +1,641 @@
+//! Typed matrices: Hart's multipliable matrices, `a_ij = k · r_i / c_j` (eq. 2.6–2.8).
+//!
+//! A [`Matrix<K, R, C>`] maps vectors of shape `C` and any scale `s` to vectors of shape `R`
+//! and scale `K · s`. Every operation of DESIGN.md's type-rules table is here, with exactly
+//! those rules; the ones that are not physically consistent have no impl and fail to
+//! compile with a message that says why.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+
+
+use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
+use crate::error::LinalgError;
+use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
+use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace};
+use crate::typelevel::list::Component;
+use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
+use crate::units::UnitSystem;
+use crate::vector::{add_exponents, Vector, VectorSi};
+
+/// The storage of a matrix with rows `R` and columns `C`: `SMatrix<f64, M, N>`.
+pub type MatrixSi<R, C> = <<R as Shape>::Len as Length>::Matrix<<C as Shape>::Len>;
+/// `[[f64; N]; M]`, the SI entries of a matrix row by row.
+pub type RowsSi<R, C> =
+    <<R as Shape>::Len as Length>::Array<<<C as Shape>::Len as Length>::Array<f64>>;
+/// The dimension of `det A` for a square `Matrix<K, R, C>`: `kⁿ Π rᵢ / Π cᵢ`.
+pub type Det<K, R, C> = Quot<
+    Prod<<K as Dimension>::Pow<<R as Shape>::Count>, <R as Shape>::Product>,
+    <C as Shape>::Product,
+>;
+
+/// A physically consistent matrix: entry `(i, j)` has units `K · Rᵢ / Cⱼ`.
+///
+/// ```
+/// use kinestat::{Matrix, Vector, UniformShape, shape};
+/// use kinestat::dimension::{Dimensionless, Time};
+/// use kinestat::units::{m, s};
+/// // Polynomial fit y(t) = x₀ + x₁ t + x₂ t² at t = 0, 1, 2 s: F has units 1, s, s².
+/// type Coefficients = shape![Dimensionless, kinestat::dimension::AngularVelocity,
+///                           kinestat::dimension::AngularAcceleration];
+/// let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows(
+///     [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0, 2.0, 4.0]]);
+/// let y = Vector::new((3.0 * m, 4.0 * m, 5.0 * m));
+/// let x = f.try_inverse().unwrap() * y;
+/// assert!((x.get::<1>().value_in(m / s) - 1.0).abs() < 1e-12);
+/// ```
+#[repr(transparent)]
+pub struct Matrix<K, R: Shape, C: Shape> {
+    si: MatrixSi<R, C>,
+    units: PhantomData<fn() -> K>,
+}
+
+impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// From SI entries held in an nalgebra matrix.
+    #[inline(always)]
+    pub const fn from_si(si: MatrixSi<R, C>) -> Self {
+        Matrix {
+            si,
+            units: PhantomData,
+        }
+    }
+
+    /// From SI entries given row by row.
+    #[inline]
+    pub fn from_si_rows(rows: RowsSi<R, C>) -> Self {
+        let rows = rows.as_ref();
+        Self::from_si(MatrixStorage::from_fn(|i, j| {
+            rows.get(i)
+                .and_then(|r| r.as_ref().get(j))
+                .copied()
+                .unwrap_or(f64::NAN)
+        }))
+    }
+
+    /// The zero matrix.
+    #[inline(always)]
+    pub fn zeros() -> Self {
+        Self::from_si(MatrixStorage::zeros())
+    }
+
+    /// The SI entries as nalgebra's matrix: the explicit way out of the typed world.
+    #[inline(always)]
+    pub const fn as_si(&self) -> &MatrixSi<R, C> {
+        &self.si
+    }
+
+    /// The SI entries, by value.
+    #[inline(always)]
+    pub fn into_si(self) -> MatrixSi<R, C> {
+        self.si
+    }
+
+    /// Entry `(i, j)` in SI, if in range.
+    #[inline(always)]
+    pub fn get_si(&self, i: usize, j: usize) -> Option<f64> {
+        self.si.get(i, j)
+    }
+
+    /// Number of rows.
+    pub const ROWS: usize = R::LEN;
+    /// Number of columns.
+    pub const COLUMNS: usize = C::LEN;
+
+    /// The first non-finite entry, as an error.
+    pub fn check_finite(&self) -> Result<(), LinalgError> {
+        let rows = R::LEN;
+        match self.si.as_slice().iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(LinalgError::NotFinite {
+                row: k % rows,
+                column: k / rows,
+                value: self.si.as_slice().get(k).copied().unwrap_or(f64::NAN),
+            }),
+        }
+    }
+
+    /// `Aᵀ`, mapping the dual of `R` to the dual of `C` with the same scale: so `Jᵀ` maps
+    /// wrenches to joint forces (eq. 1.14).
+    #[inline(always)]
+    pub fn transpose(&self) -> Matrix<K, Dual<C>, Dual<R>> {
+        Matrix::from_si(self.si.transpose())
+    }
+}
+
+impl<U: Shape> Matrix<Dimensionless, U, U> {
+    /// The identity of a units space (consistent for any shape: its diagonal is
+    /// dimensionless and its off-diagonal entries are zero).
+    #[inline(always)]
+    pub fn identity() -> Self {
+        Self::from_si(U::Len::identity())
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// Entry `(I, J)` as a quantity of its own dimension `K · Rᵢ / Cⱼ`.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    pub fn get<const I: usize, const J: usize>(
+        &self,
+    ) -> Quantity<Quot<Prod<K, <R as Component<I>>::Dim>, <C as Component<J>>::Dim>>
+    where
+        R: Component<I>,
+        C: Component<J>,
+    {
+        Quantity::from_si(self.si.get(I, J).unwrap_or(f64::NAN))
+    }
+
+    /// Column `J` as a vector of shape `R` (scale `K / Cⱼ`): for a Jacobian, joint `J`'s twist.
+    #[inline(always)]
+    pub fn column<const J: usize>(&self) -> Vector<Quot<K, <C as Component<J>>::Dim>, R>
+    where
+        C: Component<J>,
+    {
+        Vector::from_si(self.si.column(J))
+    }
+
+    /// The exponents of entry `(i, j)`'s dimension.
+    pub fn entry_exponents(i: usize, j: usize) -> Option<[i8; 7]> {
+        let r = R::exponents(i)?;
+        let c = C::exponents(j)?;
+        let mut e = add_exponents(K::EXPONENTS, r);
+        for (x, y) in e.iter_mut().zip(c) {
+            *x = x.saturating_sub(y);
+        }
+        Some(e)
+    }
+
+    /// The entries as numbers in a coherent unit system (e.g. with lengths in millimetres):
+    /// the change of units of eq. 4.26–4.31.
+    pub fn values_in(&self, units: &UnitSystem) -> MatrixSi<R, C> {
+        let mut out = self.si;
+        let rows = R::LEN;
+        for (k, v) in out.as_mut_slice().iter_mut().enumerate() {
+            if let Some(e) = Self::entry_exponents(k % rows, k / rows) {
+                *v /= units.factor(e);
+            }
+        }
+        out
+    }
+
+    /// From numbers given in a coherent unit system, row by row.
+    pub fn from_values_in(units: &UnitSystem, rows: RowsSi<R, C>) -> Self {
+        let mut m = Self::from_si_rows(rows);
+        let n = R::LEN;
+        for (k, v) in m.si.as_mut_slice().iter_mut().enumerate() {
+            if let Some(e) = Self::entry_exponents(k % n, k / n) {
+                *v *= units.factor(e);
+            }
+        }
+        m
+    }
+
+    /// `Aᵀ A`; consistent only when the rows are uniform (Theorem 5), and then
+    /// dimensionally symmetric.
+    #[inline]
+    pub fn transpose_mul_self(&self) -> Matrix<Prod<K, K>, Dual<C>, C>
+    where
+        R: Uniform,
+    {
+        Matrix::from_si(self.si.transpose().mul_matrix::<C::Len>(&self.si))
+    }
+
+    /// `A Aᵀ`; consistent only when the columns are uniform (Theorem 6), and then
+    /// dimensionally symmetric.
+    #[inline]
+    pub fn mul_self_transpose(&self) -> Matrix<Prod<K, K>, R, Dual<R>>
+    where
+        C: Uniform,
+    {
+        Matrix::from_si(self.si.mul_matrix::<R::Len>(&self.si.transpose()))
+    }
+}
+
+/// Square matrices: inverse and determinant need only equal lengths.
+impl<K: Dimension, R: Shape, C: Shape<Len = R::Len>> Matrix<K, R, C> {
+    /// `A⁻¹`, of type `(C, R, 1/k)`, with a run-time rank check.
+    ///
+    /// The check is unit-invariant: the matrix is first balanced by the diagonal scaling of
+    /// [`Matrix::unit_consistent_inverse`] (which removes any choice of units), and the
+    /// 1-norm reciprocal condition number of the balanced matrix must exceed
+    /// [`INVERSE_TOLERANCE`]. Otherwise the error says how close to singular it was.
+    pub fn try_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError> {
+        self.check_finite()?;
+        let (d, e) = crate::inverse::balance::<R, C>(&self.si)?;
+        let b = self.si.scale_rows_columns(&d, &e);
+        let singular = |rcond| LinalgError::Singular {
+            rcond,
+            tolerance: INVERSE_TOLERANCE,
+        };
+        let b_inv = R::Len::try_inverse(&b).ok_or(singular(0.0))?;
+        let rcond = 1.0 / (norm1(b.as_slice(), R::LEN) * norm1(b_inv.as_slice(), R::LEN));
+        if !(rcond >= INVERSE_TOLERANCE) {
+            return Err(singular(if rcond.is_nan() { 0.0 } else { rcond }));
+        }
+        // A = D⁻¹ B E⁻¹  ⇒  A⁻¹ = E B⁻¹ D.
+        Ok(Matrix::from_si(b_inv.scale_rows_columns(&e, &d)))
+    }
+
+    /// `det A`, of dimension `kⁿ Π rᵢ / Π cᵢ`.
+    ///
+    /// ```
+    /// use kinestat::{Matrix, shape};
+    /// use kinestat::dimension::{Dimensionless, Length, Quot, Time, Velocity};
+    /// // [[1, 0], [0, 2 m]] scaled by 1/s: det = 2 m/s².
+    /// type Shp = shape![Dimensionless, Length];
+    /// let a = Matrix::<Quot<Dimensionless, Time>, Shp, kinestat::UniformShape<2>>::from_si_rows(
+    ///     [[1.0, 0.0], [0.0, 2.0]]);
+    /// let det: kinestat::Quantity<kinestat::dimension::Quot<Length, kinestat::dimension::Prod<Time, Time>>> = a.determinant();
+    /// assert_eq!(det.to_string(), "2 m/s²");
+    /// ```
+    #[inline]
+    pub fn determinant(&self) -> Quantity<Det<K, R, C>> {
+        Quantity::from_si(R::Len::determinant(&self.si))
+    }
+}
+
+/// The 1-norm of a column-major `n × n` matrix.
+fn norm1(a: &[f64], n: usize) -> f64 {
+    a.chunks(n.max(1))
+        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// Smallest reciprocal condition number (after balancing) that [`Matrix::try_inverse`]
+/// accepts: `1e-14`, about fifty times machine epsilon.
+pub const INVERSE_TOLERANCE: f64 = 1e-14;
+
+/// A real eigenvalue pair `re ± i·im` of a squarable matrix, in the matrix's scale.
+#[derive(Clone, Copy, PartialEq)]
+pub struct Eigenvalue<K> {
+    /// Real part.
+    pub re: Quantity<K>,
+    /// Imaginary part.
+    pub im: Quantity<K>,
+}
+
+impl<K: Dimension> fmt::Debug for Eigenvalue<K> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} + {}·i", self.re, self.im)
+    }
+}
+
+/// The eigen-decomposition of a symmetric squarable matrix `A = V Λ V⁻¹`.
+pub struct SymmetricEigen<K, U: Shape> {
+    /// The eigenvalues, each of the matrix's scale `K`, in nalgebra's order.
+    pub values: Vector<K, <U as Shape>::Ones>,
+    /// The eigenvectors as columns (each a vector of shape `U`, normalised in SI).
+    pub vectors: Matrix<Dimensionless, U, <U as Shape>::Ones>,
+}
+
+/// Squarable matrices (`R = C`, Theorem 3): trace and eigen-decompositions.
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// `tr A`, of the matrix's scale; only for squarable matrices.
+    #[inline]
+    pub fn trace(&self) -> Quantity<K>
+    where
+        R: Squarable<C>,
+    {
+        Quantity::from_si(R::Len::trace(&self.si))
+    }
+
+    /// Eigenvalues and eigenvectors of a squarable matrix that is symmetric in SI.
+    ///
+    /// The eigenvalues (of dimension `K`) and the eigenvector *directions* are physically
+    /// consistent for any squarable matrix; the eigenvectors' unit length is Euclidean in SI
+    /// and so only meaningful when `R` is uniform.
+    pub fn symmetric_eigen(&self) -> Result<SymmetricEigen<K, R>, LinalgError>
+    where
+        R: Squarable<C>,
+    {
+        self.check_finite()?;
+        check_symmetric(self.si.as_slice(), R::LEN)?;
+        let eig = nalgebra::SymmetricEigen::try_new(self.si.to_dmatrix(), f64::EPSILON, 0)
+            .ok_or(LinalgError::NoConvergence {
+                algorithm: "symmetric eigen-decomposition",
+            })?;
+        Ok(SymmetricEigen {
+            values: Vector::from_si(VectorStorage::from_slice(eig.eigenvalues.as_slice())),
+            vectors: Matrix::from_si(MatrixStorage::from_column_slice(
+                eig.eigenvectors.as_slice(),
+            )),
+        })
+    }
+
+    /// All eigenvalues of a squarable matrix, complex ones as `re ± i·im` pairs.
+    pub fn eigenvalues(&self) -> Result<Vec<Eigenvalue<K>>, LinalgError>
+    where
+        R: Squarable<C>,
+    {
+        self.check_finite()?;
+        let values = self.si.to_dmatrix().complex_eigenvalues();
+        Ok(values
+            .iter()
+            .map(|z| Eigenvalue {
+                re: Quantity::from_si(z.re),
+                im: Quantity::from_si(z.im),
+            })
+            .collect())
+    }
+}
+
+/// Symmetry within a relative tolerance (unit-invariant for dimensionally symmetric or
+/// squarable-symmetric matrices: `a_ij` and `a_ji` have the same units).
+pub(crate) fn check_symmetric(a: &[f64], n: usize) -> Result<(), LinalgError> {
+    for j in 0..n {
+        for i in j + 1..n {
+            let (upper, lower) = (a[j * n + i], a[i * n + j]);
+            let scale = upper.abs().max(lower.abs());
+            if (upper - lower).abs() > SYMMETRY_TOLERANCE * scale {
+                return Err(LinalgError::NotSymmetric {
+                    row: i,
+                    column: j,
+                    upper,
+                    lower,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Relative tolerance of the symmetry checks: `1e-10`.
+pub const SYMMETRY_TOLERANCE: f64 = 1e-10;
+
+/// The singular value decomposition of a uniform matrix.
+pub struct Svd<K> {
+    /// Singular values in decreasing order, of the matrix's scale.
+    pub singular_values: Vec<Quantity<K>>,
+    /// Left singular vectors (dimensionless, as columns).
+    pub u: nalgebra::DMatrix<f64>,
+    /// Right singular vectors, transposed (dimensionless, as rows).
+    pub v_t: nalgebra::DMatrix<f64>,
+}
+
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// The SVD, only for uniform rows and columns (Theorem 4: a noncommensurate system never
+    /// has a physically consistent SVD). For any units use [`Matrix::weighted_svd`].
+    pub fn svd(&self) -> Result<Svd<K>, LinalgError>
+    where
+        R: Uniform,
+        C: Uniform,
+    {
+        self.check_finite()?;
+        let svd = nalgebra::SVD::try_new(self.si.to_dmatrix(), true, true, f64::EPSILON, 0)
+            .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
+        let mut svd = svd;
+        svd.sort_by_singular_values();
+        Ok(Svd {
+            singular_values: svd
+                .singular_values
+                .iter()
+                .map(|s| Quantity::from_si(*s))
+                .collect(),
+            u: svd.u.unwrap_or_default(),
+            v_t: svd.v_t.unwrap_or_default(),
+        })
+    }
+}
+
+/// The Cholesky factorisation `M = L Lᵀ` of a dimensionally symmetric positive-definite
+/// matrix `M` with column shape `U`. `L` itself has half-integer units in general (√kg for
+/// a kinetic-energy metric), so it stays inside; what comes out is typed.
+pub struct Cholesky<K, U: Shape> {
+    l: MatrixSi<U, U>,
+    units: PhantomData<fn() -> K>,
+}
+
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    /// Cholesky factorisation; only for dimensionally symmetric matrices (`R = C*`), and an
+    /// error unless symmetric positive definite.
+    pub fn cholesky(&self) -> Result<Cholesky<K, C>, LinalgError>
+    where
+        R: DimensionallySymmetric<Dual<C>>,
+    {
+        self.check_finite()?;
+        check_symmetric(self.si.as_slice(), C::LEN)?;
+        let l = C::Len::cholesky(&self.si).ok_or(LinalgError::NotPositiveDefinite {
+            pivot: first_bad_pivot(self.si.as_slice(), C::LEN),
+        })?;
+        Ok(Cholesky {
+            l,
+            units: PhantomData,
+        })
+    }
+}
+
+/// Index of the first pivot at which an unpivoted Cholesky factorisation fails.
+pub(crate) fn first_bad_pivot(a: &[f64], n: usize) -> usize {
+    let mut l = vec![0.0; n * n];
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for k in 0..j {
+            d -= l[k * n + j] * l[k * n + j];
+        }
+        if !(d > 0.0) {
+            return j;
+        }
+        let d = d.sqrt();
+        l[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = a[j * n + i];
+            for k in 0..j {
+                s -= l[k * n + i] * l[k * n + j];
+            }
+            l[j * n + i] = s / d;
+        }
+    }
+    n
+}
+
+impl<K: Dimension, U: Shape> Cholesky<K, U> {
+    /// `M⁻¹ b` for `b` in the dual space: of shape `U` and scale `s / K`.
+    #[inline]
+    pub fn solve<S: Dimension, V>(&self, b: &Vector<S, V>) -> Vector<Quot<S, K>, U>
+    where
+        V: ActsOn<Dual<U>>,
+    {
+        let si: &VectorSi<V> = b.as_si();
+        let y = U::Len::solve_lower_vector(&self.l, si);
+        Vector::from_si(U::Len::solve_lower_transpose_vector(&self.l, &y))
+    }
+
+    /// `M⁻¹`.
+    pub fn inverse(&self) -> Matrix<Inv<K>, U, Dual<U>> {
+        let id = U::Len::identity();
+        let y = U::Len::solve_lower::<U::Len>(&self.l, &id);
+        Matrix::from_si(U::Len::solve_lower_transpose::<U::Len>(&self.l, &y))
+    }
+
+    /// `det M = Π Lᵢᵢ²`.
+    pub fn determinant(&self) -> Quantity<Det<K, Dual<U>, U>> {
+        let n = U::LEN;
+        let d: f64 = (0..n).map(|i| self.l.get(i, i).unwrap_or(f64::NAN)).product();
+        Quantity::from_si(d * d)
+    }
+
+    /// The lower-triangular factor in SI (its entries have half-integer units in general).
+    pub fn l_si(&self) -> &MatrixSi<U, U> {
+        &self.l
+    }
+}
+
+// ---- operators --------------------------------------------------------------------------
+
+impl<K, R: Shape, C: Shape> Clone for Matrix<K, R, C> {
+    #[inline(always)]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<K, R: Shape, C: Shape> Copy for Matrix<K, R, C> {}
+
+impl<K, R: Shape, C: Shape> PartialEq for Matrix<K, R, C> {
+    fn eq(&self, other: &Self) -> bool {
+        self.si == other.si
+    }
+}
+
+impl<K, R: Shape, C: Shape, M: SameMatrixSpace<Matrix<K, R, C>>> Add<M> for Matrix<K, R, C> {
+    type Output = Matrix<K, R, C>;
+    #[inline(always)]
+    fn add(self, rhs: M) -> Self::Output {
+        Matrix::from_si(self.si + rhs.cast().si)
+    }
+}
+
+impl<K, R: Shape, C: Shape, M: SameMatrixSpace<Matrix<K, R, C>>> Sub<M> for Matrix<K, R, C> {
+    type Output = Matrix<K, R, C>;
+    #[inline(always)]
+    fn sub(self, rhs: M) -> Self::Output {
+        Matrix::from_si(self.si - rhs.cast().si)
+    }
+}
+
+impl<K, R: Shape, C: Shape> Neg for Matrix<K, R, C> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Matrix::from_si(-self.si)
+    }
+}
+
+impl<K, R: Shape, C: Shape> Mul<f64> for Matrix<K, R, C> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, k: f64) -> Self {
+        Matrix::from_si(self.si * k)
+    }
+}
+
+impl<K, R: Shape, C: Shape> Div<f64> for Matrix<K, R, C> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, k: f64) -> Self {
+        Matrix::from_si(self.si * (1.0 / k))
+    }
+}
+
+impl<K, R: Shape, C: Shape> Mul<Matrix<K, R, C>> for f64 {
+    type Output = Matrix<K, R, C>;
+    #[inline(always)]
+    fn mul(self, a: Matrix<K, R, C>) -> Matrix<K, R, C> {
+        Matrix::from_si(a.si * self)
+    }
+}
+
+impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Mul<Quantity<D>> for Matrix<K, R, C> {
+    type Output = Matrix<Prod<K, D>, R, C>;
+    #[inline(always)]
+    fn mul(self, q: Quantity<D>) -> Self::Output {
+        Matrix::from_si(self.si * q.si())
+    }
+}
+
+impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Div<Quantity<D>> for Matrix<K, R, C> {
+    type Output = Matrix<Quot<K, D>, R, C>;
+    #[inline(always)]
+    fn div(self, q: Quantity<D>) -> Self::Output {
+        Matrix::from_si(self.si * (1.0 / q.si()))
+    }
+}
+
+impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Mul<Matrix<K, R, C>> for Quantity<D> {
+    type Output = Matrix<Prod<D, K>, R, C>;
+    #[inline(always)]
+    fn mul(self, a: Matrix<K, R, C>) -> Self::Output {
+        Matrix::from_si(a.si * self.si())
+    }
+}
+
+/// `A x`: needs `C(A) = shape(x)`; maps scale `s` to `K·s`.
+impl<K: Dimension, S: Dimension, R: Shape, C: Shape, V: ActsOn<C>> Mul<Vector<S, V>>
+    for Matrix<K, R, C>
+{
+    type Output = Vector<Prod<K, S>, R>;
+    #[inline(always)]
+    fn mul(self, x: Vector<S, V>) -> Self::Output {
+        Vector::from_si(self.si.mul_vector(x.as_si()))
+    }
+}
+
+/// `A x` by reference.
+impl<K: Dimension, S: Dimension, R: Shape, C: Shape, V: ActsOn<C>> Mul<&Vector<S, V>>
+    for &Matrix<K, R, C>
+{
+    type Output = Vector<Prod<K, S>, R>;
+    #[inline(always)]
+    fn mul(self, x: &Vector<S, V>) -> Self::Output {
+        Vector::from_si(self.si.mul_vector(x.as_si()))
+    }
+}
+
+/// `A B`: needs `C(A) = R(B)`; scales multiply.
+impl<K: Dimension, K2: Dimension, R: Shape, C: Shape, R2: Composable<C>, C2: Shape>
+    Mul<Matrix<K2, R2, C2>> for Matrix<K, R, C>
+{
+    type Output = Matrix<Prod<K, K2>, R, C2>;
+    #[inline(always)]
+    fn mul(self, b: Matrix<K2, R2, C2>) -> Self::Output {
+        Matrix::from_si(self.si.mul_matrix::<C2::Len>(&b.si))
+    }
+}
+
+/// `A B` by reference.
+impl<K: Dimension, K2: Dimension, R: Shape, C: Shape, R2: Composable<C>, C2: Shape>
+    Mul<&Matrix<K2, R2, C2>> for &Matrix<K, R, C>
+{
+    type Output = Matrix<Prod<K, K2>, R, C2>;
+    #[inline(always)]
+    fn mul(self, b: &Matrix<K2, R2, C2>) -> Self::Output {
+        Matrix::from_si(self.si.mul_matrix::<C2::Len>(&b.si))
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> fmt::Display for Matrix<K, R, C> {
+    /// One row per line, each entry with its units.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for i in 0..R::LEN {
+            write!(f, "[")?;
+            for j in 0..C::LEN {
+                if j > 0 {
+                    write!(f, ", ")?;
+                }
+                let v = self.si.get(i, j).unwrap_or(f64::NAN);
+                crate::units::write_value(f, v, Self::entry_exponents(i, j).unwrap_or([0; 7]))?;
+            }
+            writeln!(f, "]")?;
+        }
+        Ok(())
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> fmt::Debug for Matrix<K, R, C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "Matrix")?;
+        fmt::Display::fmt(self, f)
+    }
+}
+

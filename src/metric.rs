@@ -1,0 +1,189 @@
+//! Metrics: symmetric positive-definite, dimensionally symmetric matrices that measure
+//! vectors of one units space (eq. 1.83) and move by congruence (eq. 1.84).
+
+use core::fmt;
+
+use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
+use crate::error::LinalgError;
+use crate::matrix::{check_symmetric, first_bad_pivot, Matrix, MatrixSi};
+use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
+use crate::typelevel::gates::MetricOn;
+use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
+use crate::vector::{ArraySi, Vector};
+
+/// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
+///
+/// Its matrix has type `Matrix<K, Dual<U>, U>` (dimensionally symmetric), so for a vector
+/// of scale `S` the squared norm has dimension `K · S²`: with the kinetic-energy metric of
+/// a rigid body (`K` = kg) on twists (`S` = m/s) it is an energy, in joules.
+///
+/// A metric is checked when built: finite, symmetric (relative tolerance
+/// [`crate::matrix::SYMMETRY_TOLERANCE`]) and positive definite (Cholesky). Its Cholesky
+/// factor is kept, so norms and generalized inverses reuse it.
+///
+/// ```
+/// use kinestat::{Metric, Vector, Matrix, shape, Dual};
+/// use kinestat::dimension::{Dimensionless, InverseLength, Mass};
+/// use kinestat::units::{kg, m, s, rad, J};
+/// // A point mass of 2 kg with 0.5 kg·m² of rotational inertia about one axis:
+/// // twists (v, ω) in m/s and rad/s have shape (1, 1/m).
+/// type PlanarTwist = shape![Dimensionless, InverseLength];
+/// let mass = Matrix::<Mass, Dual<PlanarTwist>, PlanarTwist>::from_si_rows([[2.0, 0.0], [0.0, 0.5]]);
+/// let metric = Metric::new(mass).unwrap();
+/// let twist = Vector::new((1.0 * m / s, 2.0 * rad / s));
+/// // 2 × kinetic energy = 2·1² + 0.5·2² = 4 J.
+/// assert!((metric.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
+/// ```
+pub struct Metric<K, U: Shape> {
+    matrix: Matrix<K, Dual<U>, U>,
+    /// Lower Cholesky factor of the SI matrix.
+    l: MatrixSi<U, U>,
+}
+
+impl<K: Dimension, U: Shape> Metric<K, U> {
+    /// A metric from a dimensionally symmetric matrix; an error unless it is finite,
+    /// symmetric and positive definite.
+    pub fn new<R>(matrix: Matrix<K, R, U>) -> Result<Self, LinalgError>
+    where
+        R: DimensionallySymmetric<Dual<U>>,
+    {
+        let matrix: Matrix<K, Dual<U>, U> = Matrix::from_si(matrix.into_si());
+        matrix.check_finite()?;
+        check_symmetric(matrix.as_si().as_slice(), U::LEN)?;
+        let l = U::Len::cholesky(matrix.as_si()).ok_or(LinalgError::NotPositiveDefinite {
+            pivot: first_bad_pivot(matrix.as_si().as_slice(), U::LEN),
+        })?;
+        Ok(Metric { matrix, l })
+    }
+
+    /// A diagonal metric from SI values (each must be positive and finite). Diagonal
+    /// metrics are consistent for any shape: entry `i` has units `K / Uᵢ²`.
+    pub fn from_diagonal_si(values: ArraySi<U>) -> Result<Self, LinalgError> {
+        let d: <U::Len as Length>::Vector = VectorStorage::from_array(values);
+        Self::new(Matrix::<K, Dual<U>, U>::from_si(U::Len::from_diagonal(&d)))
+    }
+
+    /// The identity metric of a uniform space (the Euclidean one, scaled by one unit of `K`).
+    pub fn identity() -> Self
+    where
+        U: Uniform,
+    {
+        Metric {
+            matrix: Matrix::from_si(U::Len::identity()),
+            l: U::Len::identity(),
+        }
+    }
+
+    /// The metric's matrix.
+    #[inline(always)]
+    pub fn matrix(&self) -> &Matrix<K, Dual<U>, U> {
+        &self.matrix
+    }
+
+    /// The lower Cholesky factor `L` of the SI matrix, `M = L Lᵀ` (entries of half-integer
+    /// units in general, hence untyped).
+    #[inline(always)]
+    pub fn cholesky_si(&self) -> &MatrixSi<U, U> {
+        &self.l
+    }
+
+    /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
+    #[inline]
+    pub fn norm_squared<S: Dimension, V>(&self, x: &Vector<S, V>) -> Quantity<Prod<K, Prod<S, S>>>
+    where
+        V: MetricOn<U>,
+    {
+        // |x|² = |Lᵀ x|²; cheaper than forming M x and exact for the stored factor.
+        let mut sum = 0.0;
+        let n = U::LEN;
+        let xs = x.as_si().as_slice();
+        for j in 0..n {
+            let mut t = 0.0;
+            for (i, xi) in xs.iter().enumerate().skip(j) {
+                t += self.l.get(i, j).unwrap_or(0.0) * xi;
+            }
+            sum += t * t;
+        }
+        Quantity::from_si(sum)
+    }
+
+    /// `|x|_M`, where `K · S²` has a square root. A kinetic-energy metric gives joules,
+    /// which have none (√kg is no dimension): use [`Metric::norm_squared`] there.
+    #[inline]
+    pub fn norm<S: Dimension, V>(&self, x: &Vector<S, V>) -> Quantity<Sqrt<Prod<K, Prod<S, S>>>>
+    where
+        V: MetricOn<U>,
+        Prod<K, Prod<S, S>>: SquareRoot,
+    {
+        Quantity::from_si(self.norm_squared(x).si().sqrt())
+    }
+
+    /// The inner product `xᵀ M y`.
+    #[inline]
+    pub fn inner<S: Dimension, S2: Dimension, V, V2>(
+        &self,
+        x: &Vector<S, V>,
+        y: &Vector<S2, V2>,
+    ) -> Quantity<Prod<K, Prod<S, S2>>>
+    where
+        V: MetricOn<U>,
+        V2: MetricOn<U>,
+    {
+        let my = self.matrix.as_si().mul_vector(y.as_si());
+        Quantity::from_si(x.as_si().dot(&my))
+    }
+
+    /// The congruence `M' = Gᵀ M G` (eq. 1.84): the metric of the space `x'` with `x = G x'`,
+    /// so that `|x'|_{M'} = |x|_M`. An error if `G` is singular (then `M'` is not definite).
+    pub fn congruence<Kg: Dimension, U2: Shape, V>(
+        &self,
+        g: &Matrix<Kg, V, U2>,
+    ) -> Result<Metric<Prod<Prod<K, Kg>, Kg>, U2>, LinalgError>
+    where
+        V: MetricOn<U>,
+    {
+        let gm: MatrixSi<V, U2> = *g.as_si();
+        let m2 = gm.transpose().mul_matrix::<U::Len>(self.matrix.as_si());
+        let m2 = m2.mul_matrix::<U2::Len>(&gm);
+        // Symmetrise the round-off of the product before the checks.
+        let sym = MatrixStorage::from_fn(|i, j| {
+            0.5 * (m2.get(i, j).unwrap_or(f64::NAN) + m2.get(j, i).unwrap_or(f64::NAN))
+        });
+        Metric::new(Matrix::<Prod<Prod<K, Kg>, Kg>, Dual<U2>, U2>::from_si(sym))
+    }
+
+    /// `M⁻¹`, the dual metric (on wrenches for a twist metric).
+    pub fn inverse(&self) -> Metric<Inv<K>, Dual<U>> {
+        let id = U::Len::identity();
+        let y = U::Len::solve_lower::<U::Len>(&self.l, &id);
+        let inv = U::Len::solve_lower_transpose::<U::Len>(&self.l, &y);
+        let sym = MatrixStorage::from_fn(|i, j| {
+            0.5 * (inv.get(i, j).unwrap_or(f64::NAN) + inv.get(j, i).unwrap_or(f64::NAN))
+        });
+        let l = U::Len::cholesky(&sym).unwrap_or(sym);
+        Metric {
+            matrix: Matrix::from_si(sym),
+            l,
+        }
+    }
+
+    /// The metric scaled by a positive quantity (e.g. to change its value dimension).
+    pub fn scaled<D: Dimension>(&self, k: Quantity<D>) -> Result<Metric<Prod<K, D>, U>, LinalgError> {
+        Metric::new(self.matrix * k)
+    }
+}
+
+impl<K, U: Shape> Clone for Metric<K, U> {
+    fn clone(&self) -> Self {
+        Metric {
+            matrix: self.matrix,
+            l: self.l,
+        }
+    }
+}
+
+impl<K: Dimension, U: Shape> fmt::Debug for Metric<K, U> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Metric\n{}", self.matrix)
+    }
+}

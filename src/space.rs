@@ -1,0 +1,156 @@
+//! Layer 2: units spaces in normal form.
+//!
+//! A vector whose components carry units `s·u₁, s·u₂, …, s·uₙ` lives in the units space
+//! with *scale* `s` (a [`Dimension`]) and *shape* `u = (1, u₂, …, uₙ)` (a [`Shape`]): the
+//! first entry of a shape is always dimensionless. In this normal form, proportional units
+//! are equal types, and the dual space (covectors: wrenches for twists) is the entrywise
+//! inverse shape [`Dual<U>`], again in normal form.
+//!
+//! | space | scale | shape |
+//! |---|---|---|
+//! | twist `[v; ω]` | m/s | `(1, 1, 1, 1/m, 1/m, 1/m)` |
+//! | wrench `[f; n]` | N | `(1, 1, 1, m, m, m)` = twist shape* |
+//! | joint rates of an R-R-R-P arm | rad/s | `(1, 1, 1, m)` |
+//!
+//! Shapes are written with [`shape!`](crate::shape), or [`UniformShape<N>`] for `N`
+//! components of the same units. Hart's classes of matrices are marker traits:
+//! [`Uniform`] (on a shape), [`Squarable`] (`R = C`) and [`DimensionallySymmetric`]
+//! (`R = C*`).
+//!
+//! ```
+//! use kinestat::{shape, Shape, Dual};
+//! use kinestat::dimension::{Dimensionless, InverseLength, Length};
+//! type Twist = shape![Dimensionless, Dimensionless, Dimensionless, InverseLength, InverseLength, InverseLength];
+//! type Wrench = shape![Dimensionless, Dimensionless, Dimensionless, Length, Length, Length];
+//! fn same<T>(_: core::marker::PhantomData<T>, _: core::marker::PhantomData<T>) {}
+//! same(core::marker::PhantomData::<Dual<Twist>>, core::marker::PhantomData::<Wrench>);
+//! assert_eq!(<Twist as Shape>::LEN, 6);
+//! ```
+
+use nalgebra::Const;
+
+pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
+use crate::typelevel::exponent::{Exponent, Sealed};
+use crate::typelevel::list::{AllDimensionless, Cons, List, Nil};
+use crate::typelevel::storage::{Length, Next};
+pub use crate::typelevel::Dimension;
+use crate::dimension::Dimensionless;
+
+/// A units space's shape in normal form: a list of dimensions whose first entry is
+/// dimensionless.
+///
+/// This (with [`Dimension`] for scales) is the only bound generic code needs.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is not a units-space shape in normal form",
+    note = "a shape is a list of dimensions whose first entry is dimensionless, written with `shape![…]` or `UniformShape<N>`"
+)]
+pub trait Shape: 'static + Sealed {
+    /// The number of components, as a type.
+    type Len: Length;
+    /// The number of components, as an exponent (for `kⁿ` in determinants).
+    type Count: Exponent;
+    /// The dual shape `u* = (1, 1/u₂, …, 1/uₙ)`.
+    type Dual: Shape<Len = Self::Len, Count = Self::Count, Dual = Self>;
+    /// The uniform shape of the same length.
+    type Ones: Uniform + Shape<Len = Self::Len, Count = Self::Count>;
+    /// `Π uᵢ`.
+    type Product: Dimension;
+    /// The number of components.
+    const LEN: usize = <Self::Len as Length>::N;
+    /// Exponents of the shape's entry `i`, if there is one.
+    fn exponents(i: usize) -> Option<[i8; 7]>;
+}
+
+impl<T: List> Shape for Cons<Dimensionless, T>
+where
+    T::Len: Next,
+{
+    type Len = <T::Len as Next>::Next;
+    type Count = <T::Count as Exponent>::Succ;
+    type Dual = Cons<Dimensionless, T::Inv>;
+    type Ones = Cons<Dimensionless, T::Ones>;
+    type Product = T::Product;
+    fn exponents(i: usize) -> Option<[i8; 7]> {
+        <Self as List>::exponents(i)
+    }
+}
+
+/// Hart's *uniform* class: every component in the same units (shape `(1, 1, …, 1)`), so
+/// Euclidean norms, dot products and the SVD are physically consistent.
+#[diagnostic::on_unimplemented(
+    message = "the units of this vector or matrix are not uniform, so the Euclidean (commensurate) operation is not physically consistent",
+    label = "units not all the same",
+    note = "Euclidean norms, dot products and SVDs need every component in the same units (Theorems 4–6); use a `Metric` (|x|_M, eq. 1.83) or the weighted generalized inverse instead"
+)]
+pub trait Uniform: Shape<Dual = Self> {}
+
+impl<T: AllDimensionless> Uniform for Cons<Dimensionless, T>
+where
+    T::Len: Next,
+{
+}
+
+/// The dual shape `u*` of `U` (wrenches for twists, joint forces for joint rates).
+pub type Dual<U> = <U as Shape>::Dual;
+
+/// `N` components in the same units.
+pub type UniformShape<const N: usize> = <Const<N> as UniformOf>::Shape;
+
+/// The uniform shape of each length from 1 to 16.
+pub trait UniformOf {
+    /// `(1, 1, …, 1)`.
+    type Shape: Uniform;
+}
+
+/// The uniform list of each length.
+pub trait OnesOf {
+    /// `(1, …, 1)` as a list.
+    type List: List + AllDimensionless;
+}
+impl OnesOf for Const<0> {
+    type List = Nil;
+}
+
+macro_rules! uniform {
+    ($($n:literal => $p:literal),*) => {
+        $(
+        impl OnesOf for Const<$n> {
+            type List = Cons<Dimensionless, <Const<$p> as OnesOf>::List>;
+        }
+        impl UniformOf for Const<$n> {
+            type Shape = <Const<$n> as OnesOf>::List;
+        }
+        )*
+    };
+}
+uniform!(1 => 0, 2 => 1, 3 => 2, 4 => 3, 5 => 4, 6 => 5, 7 => 6, 8 => 7, 9 => 8, 10 => 9,
+         11 => 10, 12 => 11, 13 => 12, 14 => 13, 15 => 14, 16 => 15);
+
+/// A list of component dimensions split into normal form: `(d₁, …, dₙ) = d₁ · (1, d₂/d₁, …)`.
+pub trait Normalize {
+    /// `d₁`.
+    type Scale: Dimension;
+    /// `(1, d₂/d₁, …, dₙ/d₁)`.
+    type Shape: Shape;
+}
+
+impl<D: Dimension, T: List> Normalize for Cons<D, T>
+where
+    T::Len: Next,
+    Cons<Dimensionless, T::Scaled<D::Inv>>: Shape,
+{
+    type Scale = D;
+    type Shape = Cons<Dimensionless, T::Scaled<D::Inv>>;
+}
+
+/// A shape from its entries: `shape![Dimensionless, Dimensionless, InverseLength]`.
+///
+/// The first entry must be `Dimensionless` (normal form); to describe a space by the
+/// dimensions of its components instead, use [`Normalize`] through [`crate::Vector::new`].
+#[macro_export]
+macro_rules! shape {
+    () => { $crate::typelevel::Nil };
+    ($head:ty $(, $tail:ty)* $(,)?) => {
+        $crate::typelevel::Cons<$head, $crate::shape!($($tail),*)>
+    };
+}

@@ -1,0 +1,110 @@
+//! Gating traits: each is implemented only when an operation is physically consistent, and
+//! its `#[diagnostic::on_unimplemented]` message is the compile error a user sees otherwise.
+//!
+//! Most are *reflexive* (`impl<T> Gate<T> for T`) and are asked of computed types
+//! (`U2: Pairing<Dual<U>>`). A reflexive impl never half-matches, so rustc reports the gate
+//! itself, with its message, instead of a type mismatch deep inside the type-level lists.
+//! Operators are generic over their right operand for the same reason: with one concrete
+//! impl, rustc would infer the operand type and report a bare `E0308`.
+
+use crate::space::Shape;
+
+/// Quantities of the same dimension, for `+`, `-` and comparisons.
+#[diagnostic::on_unimplemented(
+    message = "cannot combine quantities of different dimensions",
+    label = "this quantity has another dimension",
+    note = "`+`, `-` and comparisons need equal dimensions; `*` and `/` combine any two"
+)]
+pub trait SameDimension<D> {}
+impl<D> SameDimension<D> for D {}
+
+/// Vectors of the same units space, for `+` and `-`.
+#[diagnostic::on_unimplemented(
+    message = "cannot add or subtract vectors of different units spaces",
+    label = "this vector has other units",
+    note = "`x + y` needs both vectors in the same units space (same scale and shape, DESIGN.md type rules)"
+)]
+pub trait SameSpace<V> {
+    /// The identity, seen at the type the compiler knows.
+    fn cast(self) -> V;
+}
+impl<V> SameSpace<V> for V {
+    #[inline(always)]
+    fn cast(self) -> V {
+        self
+    }
+}
+
+/// Matrices of the same type, for `+` and `-`.
+#[diagnostic::on_unimplemented(
+    message = "cannot add or subtract matrices with different units",
+    label = "this matrix has other units",
+    note = "`A + B` needs equal scale, row units and column units"
+)]
+pub trait SameMatrixSpace<M> {
+    /// The identity, seen at the type the compiler knows.
+    fn cast(self) -> M;
+}
+impl<M> SameMatrixSpace<M> for M {
+    #[inline(always)]
+    fn cast(self) -> M {
+        self
+    }
+}
+
+/// The second operand of a pairing `⟨x, y⟩ = xᵀy` is in the dual space of the first.
+#[diagnostic::on_unimplemented(
+    message = "these vectors cannot be paired: the second is not in the dual space of the first",
+    label = "not the dual of the first vector's space",
+    note = "`⟨x, y⟩` needs shape(y) = shape(x)* (a twist pairs with a wrench to give power, eq. 1.35)"
+)]
+pub trait Pairing<T: Shape>: Shape<Len = T::Len> {}
+impl<T: Shape> Pairing<T> for T {}
+
+/// A vector in the column space of a matrix, for `A x`.
+#[diagnostic::on_unimplemented(
+    message = "this `Matrix` cannot act on this `Vector`: the vector's units are not the matrix's column units",
+    label = "vector of the wrong units space",
+    note = "`A x` needs the column units of `A` to be the shape of `x` (eq. 2.6–2.8)"
+)]
+pub trait ActsOn<C: Shape>: Shape<Len = C::Len> {}
+impl<C: Shape> ActsOn<C> for C {}
+
+/// Matrices whose inner units agree, for `A B`.
+#[diagnostic::on_unimplemented(
+    message = "cannot multiply these matrices: the row units of the right factor are not the column units of the left",
+    label = "inner units do not match",
+    note = "`A B` needs C(A) = R(B)"
+)]
+pub trait Composable<C: Shape>: Shape<Len = C::Len> {}
+impl<C: Shape> Composable<C> for C {}
+
+/// Hart's *squarable* class: row units equal column units (`R = C`), so `A x = λ x` is
+/// physically consistent (Theorem 3, eq. 2.15). Asked as `R: Squarable<C>`.
+#[diagnostic::on_unimplemented(
+    message = "this `Matrix` is not squarable: its row units differ from its column units, so it has no physically consistent eigenvalues or trace",
+    label = "row units ≠ column units",
+    note = "eigenvalues, eigenvectors and the trace need R = C (Theorem 3, eq. 2.15); for a manipulability measure use a metric (`Metric`, `weighted_svd`)"
+)]
+pub trait Squarable<C: Shape>: Shape<Len = C::Len> {}
+impl<C: Shape> Squarable<C> for C {}
+
+/// Hart's *dimensionally symmetric* class: row units are the dual of the column units
+/// (`R = C*`), as for a metric or a Cholesky factorisation. Asked as
+/// `R: DimensionallySymmetric<Dual<C>>`.
+#[diagnostic::on_unimplemented(
+    message = "this `Matrix` is not dimensionally symmetric: its row units are not the dual of its column units",
+    label = "R ≠ C*",
+    note = "metrics and Cholesky factorisations need R = C*, so that xᵀ M x is one quantity (eq. 1.83)"
+)]
+pub trait DimensionallySymmetric<T: Shape>: Shape<Len = T::Len> {}
+impl<T: Shape> DimensionallySymmetric<T> for T {}
+
+/// A vector in the space a metric is defined on.
+#[diagnostic::on_unimplemented(
+    message = "this `Metric` is defined on another units space than this vector's",
+    label = "metric of another space",
+    note = "a metric measures vectors of its own space only; move it by congruence (M' = GᵀMG, eq. 1.84) first"
+)]
+pub trait MetricOn<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> MetricOn<U> for U {}

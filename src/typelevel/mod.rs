@@ -1,0 +1,17 @@
+//! The type-level machinery: exponents, dimensions, lists, storage and the gating traits
+//! whose missing impls are the compile errors of kinestat.
+//!
+//! Nothing here needs to appear in user code. Users name dimensions by the aliases of
+//! [`crate::dimension`], units spaces by [`crate::space`]'s aliases and the [`shape!`](crate::shape)
+//! macro, and write generic code with the bounds [`Dimension`] and [`Shape`](crate::Shape).
+
+pub mod dim;
+pub mod exponent;
+pub mod gates;
+pub mod list;
+pub mod storage;
+
+pub use dim::{Dim, Dimension, SquareRoot};
+pub use exponent::{Even, Exponent, Overflow};
+pub use list::{AllDimensionless, Component, Cons, List, Nil};
+pub use storage::{Length, MatrixStorage, Next, VectorStorage};

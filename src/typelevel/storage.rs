@@ -1,0 +1,371 @@
+//! Fixed-size nalgebra storage chosen by a type-level length.
+//!
+//! A units space knows its length only as a type (`Const<6>`), never as a `const N: usize`
+//! that could be written into `SMatrix<f64, M, N>` (stable Rust cannot compute const
+//! arguments from associated items). So the storage of a vector or matrix is an associated
+//! type of its length, and each storage operation is a trait method. All of it is
+//! implemented once, generically, for every `Const<N>`: after inlining, the typed
+//! operations are exactly nalgebra's.
+
+use nalgebra::{Const, DMatrix, SMatrix, SVector};
+
+/// A length of a units space, `Const<N>` for some `N`; carries the fixed-size storage.
+pub trait Length: Copy + 'static + Send + Sync {
+    /// The number of components.
+    const N: usize;
+    /// `[T; N]`.
+    type Array<T: Copy>: Copy + AsRef<[T]>;
+    /// `SVector<f64, N>`.
+    type Vector: VectorStorage<Self>;
+    /// `SMatrix<f64, N, C::N>`, the storage of a matrix with `N` rows and `C` columns.
+    type Matrix<C: Length>: MatrixStorage<Self, C>;
+    /// `SMatrix<f64, M, N>`: the storage of a matrix with this many *columns*.
+    #[doc(hidden)]
+    type Rows<const M: usize>: MatrixStorage<Const<M>, Self>;
+
+    /// `a · b` where `b` has this many columns.
+    #[doc(hidden)]
+    fn premul<const M: usize, const K: usize>(
+        a: &SMatrix<f64, M, K>,
+        b: &<Const<K> as Length>::Matrix<Self>,
+    ) -> <Const<M> as Length>::Matrix<Self>;
+
+    /// Inverse by LU decomposition; `None` if exactly singular.
+    fn try_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
+    /// Determinant by LU decomposition.
+    fn determinant(m: &Self::Matrix<Self>) -> f64;
+    /// Trace.
+    fn trace(m: &Self::Matrix<Self>) -> f64;
+    /// Lower Cholesky factor `L` with `m = L Lᵀ`; `None` if not positive definite.
+    fn cholesky(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
+    /// `L⁻¹ b` for lower-triangular `L`, for each column of `b`.
+    fn solve_lower<C: Length>(l: &Self::Matrix<Self>, b: &Self::Matrix<C>) -> Self::Matrix<C>;
+    /// `L⁻ᵀ b` for lower-triangular `L`, for each column of `b`.
+    fn solve_lower_transpose<C: Length>(
+        l: &Self::Matrix<Self>,
+        b: &Self::Matrix<C>,
+    ) -> Self::Matrix<C>;
+    /// `L⁻¹ b` for one vector.
+    fn solve_lower_vector(l: &Self::Matrix<Self>, b: &Self::Vector) -> Self::Vector;
+    /// `L⁻ᵀ b` for one vector.
+    fn solve_lower_transpose_vector(l: &Self::Matrix<Self>, b: &Self::Vector) -> Self::Vector;
+    /// The identity.
+    fn identity() -> Self::Matrix<Self>;
+    /// A diagonal matrix.
+    fn from_diagonal(d: &Self::Vector) -> Self::Matrix<Self>;
+}
+
+/// Storage of a vector: `SVector<f64, N>`.
+pub trait VectorStorage<L: Length>:
+    Copy
+    + PartialEq
+    + core::fmt::Debug
+    + Send
+    + Sync
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Neg<Output = Self>
+    + core::ops::Mul<f64, Output = Self>
+    + core::ops::AddAssign
+    + core::ops::SubAssign
+{
+    /// All zeros.
+    fn zeros() -> Self;
+    /// From an array.
+    fn from_array(a: L::Array<f64>) -> Self;
+    /// To an array.
+    fn to_array(&self) -> L::Array<f64>;
+    /// From a slice; missing entries are NaN.
+    fn from_slice(s: &[f64]) -> Self;
+    /// The components.
+    fn as_slice(&self) -> &[f64];
+    /// The components, mutably.
+    fn as_mut_slice(&mut self) -> &mut [f64];
+    /// `Σ aᵢ bᵢ`.
+    fn dot(&self, b: &Self) -> f64;
+    /// Componentwise product.
+    fn component_mul(&self, b: &Self) -> Self;
+    /// A dynamic copy.
+    fn to_dvector(&self) -> nalgebra::DVector<f64>;
+}
+
+/// Storage of a matrix: `SMatrix<f64, R::N, C::N>`.
+pub trait MatrixStorage<R: Length, C: Length>:
+    Copy
+    + PartialEq
+    + core::fmt::Debug
+    + Send
+    + Sync
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Neg<Output = Self>
+    + core::ops::Mul<f64, Output = Self>
+    + core::ops::AddAssign
+    + core::ops::SubAssign
+{
+    /// All zeros.
+    fn zeros() -> Self;
+    /// Entry `(i, j)` from a function.
+    fn from_fn(f: impl FnMut(usize, usize) -> f64) -> Self;
+    /// Entry `(i, j)`, if in range.
+    fn get(&self, i: usize, j: usize) -> Option<f64>;
+    /// The entries in column-major order.
+    fn as_slice(&self) -> &[f64];
+    /// The entries in column-major order, mutably.
+    fn as_mut_slice(&mut self) -> &mut [f64];
+    /// `A x`.
+    fn mul_vector(&self, x: &C::Vector) -> R::Vector;
+    /// `A B`.
+    fn mul_matrix<P: Length>(&self, b: &C::Matrix<P>) -> R::Matrix<P>;
+    /// `Aᵀ`.
+    fn transpose(&self) -> C::Matrix<R>;
+    /// `Aᵀ x`.
+    fn tr_mul_vector(&self, x: &R::Vector) -> C::Vector;
+    /// Column `j`.
+    fn column(&self, j: usize) -> R::Vector;
+    /// A dynamic copy.
+    fn to_dmatrix(&self) -> DMatrix<f64>;
+    /// From a dynamic matrix of the same size, column-major.
+    fn from_column_slice(s: &[f64]) -> Self;
+    /// Multiplies row `i` by `d[i]` and column `j` by `e[j]`.
+    fn scale_rows_columns(&self, d: &R::Vector, e: &C::Vector) -> Self;
+}
+
+impl<const N: usize> Length for Const<N> {
+    const N: usize = N;
+    type Array<T: Copy> = [T; N];
+    type Vector = SVector<f64, N>;
+    type Matrix<C: Length> = C::Rows<N>;
+    type Rows<const M: usize> = SMatrix<f64, M, N>;
+
+    #[inline(always)]
+    fn premul<const M: usize, const K: usize>(
+        a: &SMatrix<f64, M, K>,
+        b: &SMatrix<f64, K, N>,
+    ) -> SMatrix<f64, M, N> {
+        a * b
+    }
+    #[inline]
+    fn try_inverse(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
+        m.try_inverse()
+    }
+    #[inline]
+    fn determinant(m: &SMatrix<f64, N, N>) -> f64 {
+        // Gaussian elimination with partial pivoting (nalgebra's `determinant` needs
+        // `DimMin` bounds that a generic `Const<N>` cannot satisfy).
+        let mut a = *m;
+        let mut det = 1.0;
+        for k in 0..N {
+            let (mut p, mut best) = (k, a[(k, k)].abs());
+            for i in k + 1..N {
+                if a[(i, k)].abs() > best {
+                    (p, best) = (i, a[(i, k)].abs());
+                }
+            }
+            if best == 0.0 {
+                return 0.0;
+            }
+            if p != k {
+                a.swap_rows(p, k);
+                det = -det;
+            }
+            let pivot = a[(k, k)];
+            det *= pivot;
+            for i in k + 1..N {
+                let f = a[(i, k)] / pivot;
+                for j in k + 1..N {
+                    a[(i, j)] -= f * a[(k, j)];
+                }
+            }
+        }
+        det
+    }
+    #[inline]
+    fn trace(m: &SMatrix<f64, N, N>) -> f64 {
+        m.trace()
+    }
+    #[inline]
+    fn cholesky(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
+        nalgebra::Cholesky::new(*m).map(|c| c.unpack())
+    }
+    #[inline]
+    fn solve_lower<C: Length>(
+        l: &SMatrix<f64, N, N>,
+        b: &<Const<N> as Length>::Matrix<C>,
+    ) -> <Const<N> as Length>::Matrix<C> {
+        let mut out = *b;
+        let (rows, cols) = (N, C::N);
+        // Forward substitution in place, column by column; `out` is column-major N×C.
+        let data = out.as_mut_slice();
+        for j in 0..cols {
+            let col = &mut data[j * rows..(j + 1) * rows];
+            forward(l, col);
+        }
+        out
+    }
+    #[inline]
+    fn solve_lower_transpose<C: Length>(
+        l: &SMatrix<f64, N, N>,
+        b: &<Const<N> as Length>::Matrix<C>,
+    ) -> <Const<N> as Length>::Matrix<C> {
+        let mut out = *b;
+        let (rows, cols) = (N, C::N);
+        let data = out.as_mut_slice();
+        for j in 0..cols {
+            let col = &mut data[j * rows..(j + 1) * rows];
+            backward_transpose(l, col);
+        }
+        out
+    }
+    #[inline]
+    fn solve_lower_vector(l: &SMatrix<f64, N, N>, b: &SVector<f64, N>) -> SVector<f64, N> {
+        let mut out = *b;
+        forward(l, out.as_mut_slice());
+        out
+    }
+    #[inline]
+    fn solve_lower_transpose_vector(
+        l: &SMatrix<f64, N, N>,
+        b: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        let mut out = *b;
+        backward_transpose(l, out.as_mut_slice());
+        out
+    }
+    #[inline]
+    fn identity() -> SMatrix<f64, N, N> {
+        SMatrix::identity()
+    }
+    #[inline]
+    fn from_diagonal(d: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        SMatrix::from_diagonal(d)
+    }
+}
+
+/// Solves `L y = b` in place (forward substitution).
+#[inline(always)]
+fn forward<const N: usize>(l: &SMatrix<f64, N, N>, b: &mut [f64]) {
+    for i in 0..N {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[(i, k)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+/// Solves `Lᵀ y = b` in place (backward substitution).
+#[inline(always)]
+fn backward_transpose<const N: usize>(l: &SMatrix<f64, N, N>, b: &mut [f64]) {
+    for i in (0..N).rev() {
+        let mut s = b[i];
+        for k in i + 1..N {
+            s -= l[(k, i)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+impl<const N: usize> VectorStorage<Const<N>> for SVector<f64, N> {
+    #[inline(always)]
+    fn zeros() -> Self {
+        SVector::zeros()
+    }
+    #[inline(always)]
+    fn from_array(a: [f64; N]) -> Self {
+        SVector::from(a)
+    }
+    #[inline(always)]
+    fn to_array(&self) -> [f64; N] {
+        self.data.0[0]
+    }
+    fn from_slice(s: &[f64]) -> Self {
+        SVector::from_fn(|i, _| s.get(i).copied().unwrap_or(f64::NAN))
+    }
+    #[inline(always)]
+    fn as_slice(&self) -> &[f64] {
+        nalgebra::Matrix::as_slice(self)
+    }
+    #[inline(always)]
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        nalgebra::Matrix::as_mut_slice(self)
+    }
+    #[inline(always)]
+    fn dot(&self, b: &Self) -> f64 {
+        nalgebra::Matrix::dot(self, b)
+    }
+    #[inline(always)]
+    fn component_mul(&self, b: &Self) -> Self {
+        nalgebra::Matrix::component_mul(self, b)
+    }
+    fn to_dvector(&self) -> nalgebra::DVector<f64> {
+        nalgebra::DVector::from_column_slice(nalgebra::Matrix::as_slice(self))
+    }
+}
+
+impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatrix<f64, M, N> {
+    #[inline(always)]
+    fn zeros() -> Self {
+        SMatrix::zeros()
+    }
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize, usize) -> f64) -> Self {
+        SMatrix::from_fn(f)
+    }
+    #[inline(always)]
+    fn get(&self, i: usize, j: usize) -> Option<f64> {
+        nalgebra::Matrix::get(self, (i, j)).copied()
+    }
+    #[inline(always)]
+    fn as_slice(&self) -> &[f64] {
+        nalgebra::Matrix::as_slice(self)
+    }
+    #[inline(always)]
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        nalgebra::Matrix::as_mut_slice(self)
+    }
+    #[inline(always)]
+    fn mul_vector(&self, x: &SVector<f64, N>) -> SVector<f64, M> {
+        self * x
+    }
+    #[inline(always)]
+    fn mul_matrix<P: Length>(&self, b: &P::Rows<N>) -> P::Rows<M> {
+        P::premul::<M, N>(self, b)
+    }
+    #[inline(always)]
+    fn transpose(&self) -> SMatrix<f64, N, M> {
+        nalgebra::Matrix::transpose(self)
+    }
+    #[inline(always)]
+    fn tr_mul_vector(&self, x: &SVector<f64, M>) -> SVector<f64, N> {
+        self.tr_mul(x)
+    }
+    #[inline(always)]
+    fn column(&self, j: usize) -> SVector<f64, M> {
+        nalgebra::Matrix::column(self, j).into_owned()
+    }
+    fn to_dmatrix(&self) -> DMatrix<f64> {
+        DMatrix::from_column_slice(M, N, nalgebra::Matrix::as_slice(self))
+    }
+    fn from_column_slice(s: &[f64]) -> Self {
+        SMatrix::from_column_slice(s)
+    }
+    #[inline(always)]
+    fn scale_rows_columns(&self, d: &SVector<f64, M>, e: &SVector<f64, N>) -> Self {
+        SMatrix::from_fn(|i, j| d[i] * self[(i, j)] * e[j])
+    }
+}
+
+/// `Const<N>` → `Const<N + 1>`, for the lengths a units space may have (1 to 16).
+pub trait Next {
+    /// `Const<N + 1>`.
+    type Next: Length;
+}
+
+macro_rules! next {
+    ($($n:literal => $m:literal),*) => {
+        $(impl Next for Const<$n> { type Next = Const<$m>; })*
+    };
+}
+next!(0 => 1, 1 => 2, 2 => 3, 3 => 4, 4 => 5, 5 => 6, 6 => 7, 7 => 8, 8 => 9, 9 => 10,
+      10 => 11, 11 => 12, 12 => 13, 13 => 14, 14 => 15, 15 => 16);
