@@ -38,7 +38,7 @@ pub type Quot<A, B> = <A as Dimension>::Div<B>;
 /// The dimension `1 / A`.
 pub type Inv<A> = <A as Dimension>::Inv;
 /// The dimension `√A`.
-pub type Sqrt<A> = <A as SquareRoot>::Root;
+pub type Sqrt<A> = <A as Dimension>::Root;
 
 /// A pure number; also plane angle (rad) and other ratios.
 pub type Dimensionless = Dim<Z0, Z0, Z0, Z0, Z0, Z0, Z0>;

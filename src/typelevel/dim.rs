@@ -41,6 +41,8 @@ pub trait Dimension: 'static + Sealed {
     type Inv: Dimension<Inv = Self>;
     /// `Self^E` for an integer exponent `E`.
     type Pow<E: Exponent>: Dimension;
+    /// `√Self`; meaningful only where [`SquareRoot`] holds (every exponent even).
+    type Root: Dimension;
 
     /// The seven exponents in the order L, M, T, I, Θ, N, J.
     const EXPONENTS: [i8; 7];
@@ -87,6 +89,8 @@ where
         J::Times<E>,
     >;
 
+    type Root = Dim<L::Half, M::Half, T::Half, I::Half, Th::Half, N::Half, J::Half>;
+
     const EXPONENTS: [i8; 7] = [
         L::VALUE,
         M::VALUE,
@@ -104,10 +108,7 @@ where
     label = "no square root of this dimension",
     note = "the square root of an odd power of a unit (e.g. √m) is not a physical dimension"
 )]
-pub trait SquareRoot: Dimension {
-    /// The dimension whose square is `Self`.
-    type Root: Dimension;
-}
+pub trait SquareRoot: Dimension {}
 
 impl<L, M, T, I, Th, N, J> SquareRoot for Dim<L, M, T, I, Th, N, J>
 where
@@ -119,5 +120,4 @@ where
     N: Even,
     J: Even,
 {
-    type Root = Dim<L::Half, M::Half, T::Half, I::Half, Th::Half, N::Half, J::Half>;
 }

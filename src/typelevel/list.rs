@@ -66,9 +66,9 @@ where
 
 /// A list whose entries are all dimensionless.
 #[diagnostic::on_unimplemented(
-    message = "the units of this vector or matrix are not uniform, so the Euclidean (commensurate) operation is not physically consistent",
+    message = "this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not physically consistent",
     label = "units not all the same",
-    note = "Euclidean norms, dot products and SVDs need every component in the same units (Theorems 4–6); use a `Metric` (|x|_M, eq. 1.83) or the weighted generalized inverse instead"
+    note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units (Theorems 4–6, eq. 3.19); use a `Metric` (|x|_M, eq. 1.83), `weighted_svd` or the weighted generalized inverse `weighted_inverse` instead"
 )]
 pub trait AllDimensionless: List<Inv = Self> {}
 impl AllDimensionless for Nil {}

@@ -1,0 +1,9 @@
+// The Euclidean dot product of two mixed-unit vectors is not physically consistent.
+use kinestat::units::{m, rad, s};
+use kinestat::Vector;
+
+fn main() {
+    let a = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    let b = Vector::new((2.0 * m / s, 2.0 * rad / s));
+    let _ = a.dot(&b);
+}

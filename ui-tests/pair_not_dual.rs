@@ -1,0 +1,9 @@
+// A twist pairs with a wrench, not with another twist.
+use kinestat::units::{m, rad, s};
+use kinestat::Vector;
+
+fn main() {
+    let a = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    let b = Vector::new((2.0 * m / s, 2.0 * rad / s));
+    let _ = a.pair(&b);
+}
