@@ -14,7 +14,8 @@
 //! * Otherwise the rank is decided on the singular values of `B`: `r = #{σᵢ > τ σ_max}` with
 //!   the relative tolerance `τ` ([`RANK_TOLERANCE`] = 1e-10 unless given), and `A#` is the
 //!   full-rank-factorisation form (1.80) with `F = L_u⁻ᵀ U_r Σ_r`, `C = V_rᵀ L_xᵀ`, which
-//!   reduces to `A# = L_x⁻ᵀ V_r Σ_r⁻¹ U_rᵀ L_uᵀ`. This path allocates.
+//!   reduces to `A# = L_x⁻ᵀ V_r Σ_r⁻¹ U_rᵀ L_uᵀ`. The SVD is a one-sided Jacobi SVD on the
+//!   fixed-size storage (nalgebra's SVD is avoided: see its issue #1172); no allocation.
 //!
 //! The rank decision depends on `B` only, so it too is invariant under changes of units.
 
@@ -26,6 +27,9 @@ use crate::space::{Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
 use crate::vector::VectorSi;
+
+/// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
+pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
 
 /// Default relative tolerance on singular values for rank decisions: `1e-10`.
 pub const RANK_TOLERANCE: f64 = 1e-10;
@@ -210,12 +214,10 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         let lu: MatrixSi<R, R> = *mu.cholesky_si();
         let lx: MatrixSi<C, C> = *mx.cholesky_si();
         let b = normalised::<R, C>(&self.si_ref(), &lu, &lx);
-        let mut svd = nalgebra::SVD::try_new(b.to_dmatrix(), false, false, f64::EPSILON, 0)
-            .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
-        svd.sort_by_singular_values();
+        let sigma = singular_values::<R, C>(&b)?;
         Ok(WeightedSvd {
-            singular_values_squared: svd
-                .singular_values
+            singular_values_squared: sigma
+                .sorted()
                 .iter()
                 .map(|s| Quantity::from_si(s * s))
                 .collect(),
@@ -310,8 +312,8 @@ fn gram_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
 }
 
 fn rank_error<R: Shape, C: Shape>(b: &MatrixSi<R, C>, required: usize) -> LinalgError {
-    let rank = nalgebra::SVD::try_new(b.to_dmatrix(), false, false, f64::EPSILON, 0)
-        .map(|svd| numerical_rank(svd.singular_values.as_slice(), RANK_TOLERANCE))
+    let rank = singular_values::<R, C>(b)
+        .map(|s| numerical_rank(s.values(), RANK_TOLERANCE))
         .unwrap_or(0);
     LinalgError::RankDeficient {
         rank: rank.min(required.saturating_sub(1)),
@@ -335,25 +337,153 @@ fn frobenius(a: &[f64]) -> f64 {
     a.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
-/// `B†` by SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.
+/// `B†` by a one-sided Jacobi SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.
 fn svd_pinv<R: Shape, C: Shape>(
     b: &MatrixSi<R, C>,
     tolerance: f64,
 ) -> Result<MatrixSi<C, R>, LinalgError> {
-    let svd = nalgebra::SVD::try_new(b.to_dmatrix(), true, true, f64::EPSILON, 0)
-        .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
-    let max = svd.singular_values.iter().copied().fold(0.0, f64::max);
-    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
-        return Err(LinalgError::NoConvergence { algorithm: "SVD" });
-    };
     let (m, n) = (R::LEN, C::LEN);
-    let mut out = nalgebra::DMatrix::<f64>::zeros(n, m);
-    for (k, &s) in svd.singular_values.iter().enumerate() {
-        if s > tolerance * max {
-            out += (v_t.row(k).transpose() / s) * u.column(k).transpose();
+    let mut out: MatrixSi<C, R> = MatrixStorage::zeros();
+    if m >= n {
+        // B V = W  ⇒  B† = V diag(1/σ²) Wᵀ.
+        let mut w = *b;
+        let mut v: MatrixSi<C, C> = C::Len::identity();
+        let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
+        accumulate_pinv(out.as_mut_slice(), v.as_slice(), w.as_slice(), &sigma, n, m, tolerance);
+    } else {
+        // Bᵀ V = W  ⇒  B = V Wᵀ  ⇒  B† = W diag(1/σ²) Vᵀ.
+        let mut w = b.transpose();
+        let mut v: MatrixSi<R, R> = R::Len::identity();
+        let sigma = jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())?;
+        accumulate_pinv(out.as_mut_slice(), w.as_slice(), v.as_slice(), &sigma, n, m, tolerance);
+    }
+    Ok(out)
+}
+
+/// `out (rows × cols) = Σⱼ xⱼ yⱼᵀ / σⱼ²` over the columns `j` with `σⱼ > τ σ_max`, where
+/// `x` has `rows` rows and `y` has `cols` rows (both column-major).
+fn accumulate_pinv(
+    out: &mut [f64],
+    x: &[f64],
+    y: &[f64],
+    sigma: &SingularValues,
+    rows: usize,
+    cols: usize,
+    tolerance: f64,
+) {
+    let max = sigma.max();
+    for (j, &s) in sigma.values().iter().enumerate() {
+        if !(s > tolerance * max) {
+            continue;
+        }
+        let inv = 1.0 / (s * s);
+        let xj = x.get(j * rows..(j + 1) * rows).unwrap_or(&[]);
+        let yj = y.get(j * cols..(j + 1) * cols).unwrap_or(&[]);
+        for (c, yc) in yj.iter().enumerate() {
+            for (r, xr) in xj.iter().enumerate() {
+                if let Some(o) = out.get_mut(c * rows + r) {
+                    *o += xr * yc * inv;
+                }
+            }
         }
     }
-    Ok(MatrixStorage::from_column_slice(out.as_slice()))
+}
+
+/// Singular values of a matrix with at most 16 columns, unsorted.
+pub(crate) struct SingularValues {
+    values: [f64; 16],
+    len: usize,
+}
+
+impl SingularValues {
+    pub(crate) fn values(&self) -> &[f64] {
+        self.values.get(..self.len).unwrap_or(&[])
+    }
+    pub(crate) fn max(&self) -> f64 {
+        self.values().iter().copied().fold(0.0, f64::max)
+    }
+    /// The values in decreasing order.
+    pub(crate) fn sorted(&self) -> Vec<f64> {
+        let mut v = self.values().to_vec();
+        v.sort_by(|a, b| b.total_cmp(a));
+        v
+    }
+}
+
+/// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`
+/// matrix `w` until they are mutually orthogonal, accumulating the rotations in the `n × n`
+/// matrix `v` (which must start as the identity), so that `B V = W` and `σⱼ = |wⱼ|`.
+///
+/// Written here because nalgebra 0.35's SVD can return wrong singular values when singular
+/// vectors are requested (nalgebra issue #1172, reproduced on rank-deficient 3×4 matrices
+/// in this crate's property tests). Jacobi is accurate to high relative precision and, on
+/// matrices of at most 16 columns, converges in a handful of sweeps without allocating.
+pub(crate) fn jacobi_svd(
+    w: &mut [f64],
+    m: usize,
+    n: usize,
+    v: &mut [f64],
+) -> Result<SingularValues, LinalgError> {
+    const SWEEPS: usize = 60;
+    let col = |j: usize| j * m..(j + 1) * m;
+    for _ in 0..SWEEPS {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
+                for (a, b) in w[col(p)].iter().zip(&w[col(q)]) {
+                    alpha += a * a;
+                    beta += b * b;
+                    gamma += a * b;
+                }
+                if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                rotate(w, m, p, q, c, s);
+                rotate(v, n, p, q, c, s);
+            }
+        }
+        if !rotated {
+            let mut values = [0.0; 16];
+            for (j, out) in values.iter_mut().enumerate().take(n) {
+                *out = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
+            }
+            return Ok(SingularValues { values, len: n.min(16) });
+        }
+    }
+    Err(LinalgError::NoConvergence {
+        algorithm: "Jacobi SVD",
+    })
+}
+
+/// Columns `p`, `q` of a column-major matrix with `rows` rows: `(a, b) ← (c a − s b, s a + c b)`.
+fn rotate(a: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
+    for i in 0..rows {
+        let (x, y) = (a[p * rows + i], a[q * rows + i]);
+        a[p * rows + i] = c * x - s * y;
+        a[q * rows + i] = s * x + c * y;
+    }
+}
+
+/// Singular values of a storage matrix, by Jacobi.
+pub(crate) fn singular_values<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+) -> Result<SingularValues, LinalgError> {
+    let (m, n) = (R::LEN, C::LEN);
+    if m >= n {
+        let mut w = *a;
+        let mut v: MatrixSi<C, C> = C::Len::identity();
+        jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())
+    } else {
+        let mut w = a.transpose();
+        let mut v: MatrixSi<R, R> = R::Len::identity();
+        jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())
+    }
 }
 
 /// Uhlmann's unit-consistent scaling: positive `d`, `e` such that the product of the nonzero

@@ -312,7 +312,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
-        let eig = nalgebra::SymmetricEigen::try_new(self.si.to_dmatrix(), f64::EPSILON, 0)
+        let eig = nalgebra::SymmetricEigen::try_new(self.si.to_dmatrix(), crate::inverse::EIGEN_EPSILON, 0)
             .ok_or(LinalgError::NoConvergence {
                 algorithm: "symmetric eigen-decomposition",
             })?;
@@ -383,18 +383,40 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         C: Uniform,
     {
         self.check_finite()?;
-        let svd = nalgebra::SVD::try_new(self.si.to_dmatrix(), true, true, f64::EPSILON, 0)
-            .ok_or(LinalgError::NoConvergence { algorithm: "SVD" })?;
-        let mut svd = svd;
-        svd.sort_by_singular_values();
+        let (m, n) = (R::LEN, C::LEN);
+        // One-sided Jacobi on A (tall) or Aᵀ (wide): X V = W, σⱼ = |wⱼ|.
+        let tall = m >= n;
+        let (rows, cols) = if tall { (m, n) } else { (n, m) };
+        let mut w = if tall {
+            self.si.to_dmatrix()
+        } else {
+            self.si.to_dmatrix().transpose()
+        };
+        let mut v = nalgebra::DMatrix::<f64>::identity(cols, cols);
+        let sigma = crate::inverse::jacobi_svd(w.as_mut_slice(), rows, cols, v.as_mut_slice())?;
+        let mut order: Vec<usize> = (0..cols).collect();
+        order.sort_by(|&a, &b| sigma.values()[b].total_cmp(&sigma.values()[a]));
+        let k = m.min(n);
+        let mut left = nalgebra::DMatrix::<f64>::zeros(rows, k);
+        let mut right = nalgebra::DMatrix::<f64>::zeros(cols, k);
+        let mut values = Vec::with_capacity(k);
+        for (out, &j) in order.iter().take(k).enumerate() {
+            let s = sigma.values()[j];
+            values.push(Quantity::from_si(s));
+            let wj = w.column(j) / if s > 0.0 { s } else { 1.0 };
+            left.set_column(out, &wj);
+            right.set_column(out, &v.column(j));
+        }
+        // For A: A V = W ⇒ U = W Σ⁻¹, V = V. For Aᵀ: Aᵀ V = W ⇒ A = V Σ Uᵀ with U = W Σ⁻¹.
+        let (u, v_t) = if tall {
+            (left, right.transpose())
+        } else {
+            (right, left.transpose())
+        };
         Ok(Svd {
-            singular_values: svd
-                .singular_values
-                .iter()
-                .map(|s| Quantity::from_si(*s))
-                .collect(),
-            u: svd.u.unwrap_or_default(),
-            v_t: svd.v_t.unwrap_or_default(),
+            singular_values: values,
+            u,
+            v_t,
         })
     }
 }

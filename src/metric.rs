@@ -56,6 +56,11 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         Ok(Metric { matrix, l })
     }
 
+    /// A metric from its SI matrix; checked as [`Metric::new`].
+    pub fn from_si(matrix: MatrixSi<U, U>) -> Result<Self, LinalgError> {
+        Self::new(Matrix::<K, Dual<U>, U>::from_si(matrix))
+    }
+
     /// A diagonal metric from SI values (each must be positive and finite). Diagonal
     /// metrics are consistent for any shape: entry `i` has units `K / Uᵢ²`.
     pub fn from_diagonal_si(values: ArraySi<U>) -> Result<Self, LinalgError> {

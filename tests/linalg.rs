@@ -1,0 +1,180 @@
+//! Behaviour of the typed algebra on concrete values: displays, units, decompositions and
+//! the errors it returns instead of panicking.
+
+use kinestat::dimension::{
+    Dimensionless, Energy, InverseLength, Length, Mass, MomentOfInertia, Velocity,
+};
+use kinestat::units::{deg, ft, inch, kg, lbf, m, mm, rad, rpm, s, N, J, W};
+use kinestat::{shape, Dual, LinalgError, Matrix, Metric, Quantity, UniformShape, Vector};
+
+type Planar = shape![Dimensionless, InverseLength];
+type Rp = shape![Dimensionless, Length];
+
+#[test]
+fn quantities_print_in_si_with_readable_symbols() {
+    assert_eq!((1.5 * m / s).to_string(), "1.5 m/s");
+    assert_eq!((2.0 * N * m).to_string(), "2 N·m");
+    assert_eq!((3.0 * rad / s).to_string(), "3 rad/s");
+    assert_eq!((4.0 * kg * m * m).to_string(), "4 kg·m²");
+    assert_eq!((5.0 * W).to_string(), "5 W");
+    assert_eq!(format!("{:.2}", 1.0 / (3.0 * m)), "0.33 1/m");
+    assert_eq!((2.0 * kinestat::units::Ohm).to_string(), "2 Ω");
+    assert_eq!((2.0 * kinestat::units::S).to_string(), "2 S");
+    assert_eq!((2.0 * kinestat::units::V).to_string(), "2 V");
+    assert_eq!((2.0 * m * m * m / s / s / s).to_string(), "2 m³/s³");
+}
+
+#[test]
+fn named_units_convert_by_their_definitions() {
+    // NIST SP 811: 1 in = 25.4 mm, 1 ft = 0.3048 m, 1 lbf = 4.448 221 615 260 5 N.
+    assert!(((1.0 * inch).value_in(mm) - 25.4).abs() < 1e-12);
+    assert!(((1.0 * ft).value_in(inch) - 12.0).abs() < 1e-12);
+    assert!(((1.0 * lbf * ft).value_in(N * m) - 1.355_817_948_331_400_4).abs() < 1e-12);
+    assert!(((180.0 * deg).value_in(rad) - core::f64::consts::PI).abs() < 1e-15);
+    assert!(((1.0 * rpm).value_in(deg / s) - 6.0).abs() < 1e-12);
+    let work: Quantity<Energy> = (2.0 * N) * (3.0 * m);
+    assert_eq!(work.value_in(J), 6.0);
+    assert!((1.0 * m) > 999.0 * mm && (1.0 * m).abs() == (-1.0 * m).abs());
+    assert_eq!((1.0 * m).min(2.0 * ft), 2.0 * ft);
+}
+
+#[test]
+fn vector_display_and_component_access_carry_units() {
+    let twist = Vector::new((1.0 * m / s, 0.5 * rad / s));
+    assert_eq!(twist.to_string(), "[1 m/s, 0.5 rad/s]");
+    let v: Quantity<Velocity> = twist.get::<0>();
+    assert_eq!(v.value_in(mm / s), 1000.0);
+    let mut t2 = twist;
+    t2.set::<1>(90.0 * deg / s);
+    assert!((t2.get::<1>().value_in(rad / s) - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
+}
+
+#[test]
+fn matrix_display_shows_each_entry_with_its_units() {
+    let j = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.0]]);
+    assert_eq!(j.to_string(), "[0.5 m, 1]\n[1, 0 1/m]\n");
+    assert_eq!(j.transpose().get::<1, 0>().value(), 1.0);
+}
+
+#[test]
+fn svd_of_all_ones_matrix_has_sqrt_15() {
+    // nalgebra issue #1172: the 3×5 all-ones matrix has the single singular value √15.
+    let a = Matrix::<Length, UniformShape<3>, UniformShape<5>>::from_si_rows([[1.0; 5]; 3]);
+    let svd = a.svd().unwrap();
+    assert!((svd.singular_values[0].value_in(m) - 15f64.sqrt()).abs() < 1e-12);
+    assert!(svd.singular_values[1].si().abs() < 1e-12);
+    let sigma = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        3,
+        svd.singular_values.iter().map(|q| q.si()),
+    ));
+    let back = &svd.u * sigma * &svd.v_t;
+    for v in back.iter() {
+        assert!((v - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn svd_of_full_rank_integer_matrix_from_nalgebra_1172() {
+    // Σσ² = ‖A‖²_F = 21 for [[1,2,2],[2,−1,−1],[2,1,−1]] (the report's full-rank case).
+    let a = Matrix::<Length, UniformShape<3>, UniformShape<3>>::from_si_rows([
+        [1.0, 2.0, 2.0],
+        [2.0, -1.0, -1.0],
+        [2.0, 1.0, -1.0],
+    ]);
+    let sum: f64 = a.svd().unwrap().singular_values.iter().map(|x: &Quantity<Length>| x.si().powi(2)).sum();
+    assert!((sum - 21.0).abs() < 1e-12);
+    // And |det| = Πσ.
+    let prod: f64 = a.svd().unwrap().singular_values.iter().map(|x: &Quantity<Length>| x.si()).product();
+    assert!((prod - a.determinant().si().abs()).abs() < 1e-12);
+}
+
+#[test]
+fn metric_rejects_bad_matrices_with_the_reason() {
+    type M = Matrix<Mass, Dual<Planar>, Planar>;
+    let indefinite = M::from_si_rows([[1.0, 2.0], [2.0, 1.0]]);
+    assert_eq!(
+        Metric::new(indefinite).unwrap_err(),
+        LinalgError::NotPositiveDefinite { pivot: 1 }
+    );
+    let asymmetric = M::from_si_rows([[1.0, 0.5], [0.0, 1.0]]);
+    assert!(matches!(
+        Metric::new(asymmetric).unwrap_err(),
+        LinalgError::NotSymmetric { row: 1, column: 0, .. }
+    ));
+    let nan = M::from_si_rows([[1.0, 0.0], [0.0, f64::NAN]]);
+    assert!(matches!(
+        Metric::new(nan).unwrap_err(),
+        LinalgError::NotFinite { row: 1, column: 1, .. }
+    ));
+    assert!(Metric::<Mass, Planar>::from_diagonal_si([1.0, -1.0]).is_err());
+    let msg = LinalgError::NotPositiveDefinite { pivot: 1 }.to_string();
+    assert!(msg.contains("not positive definite"), "{msg}");
+}
+
+#[test]
+fn inverse_rank_checks_are_errors() {
+    let singular = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, 2.0], [2.0, 4.0]]);
+    assert!(matches!(singular.try_inverse(), Err(LinalgError::Singular { .. })));
+    // Nearly singular in any units: the balanced condition number is what counts.
+    let near = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, 2.0], [2.0, 4.0 + 1e-15]]);
+    assert!(near.try_inverse().is_err());
+    let mq = Metric::<MomentOfInertia, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
+    assert_eq!(
+        singular.weighted_right_inverse(&mq).unwrap_err(),
+        LinalgError::RankDeficient { rank: 1, required: 2 }
+    );
+    let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 1.0]).unwrap();
+    assert!(matches!(
+        singular.weighted_left_inverse(&mv),
+        Err(LinalgError::RankDeficient { .. })
+    ));
+    // The general weighted inverse handles rank 1 and satisfies A A# A = A.
+    let x = singular.weighted_inverse(&mv, &mq).unwrap();
+    let back = singular * x * singular;
+    assert!((back.as_si() - singular.as_si()).norm() < 1e-12);
+    let bad = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, f64::INFINITY], [0.0, 1.0]]);
+    assert!(matches!(bad.weighted_inverse(&mv, &mq), Err(LinalgError::NotFinite { row: 0, column: 1, .. })));
+}
+
+#[test]
+fn badly_scaled_but_regular_matrices_invert() {
+    // Entries spanning 24 orders of magnitude, as a Jacobian in µm next to one in km would:
+    // balancing removes the units before the rank check.
+    let a = Matrix::<Length, Planar, Rp>::from_si_rows([[1e-12, 3.0], [2.0, 1e12]]);
+    let inv = a.try_inverse().unwrap();
+    let id = a * inv;
+    assert!((id.as_si() - nalgebra::Matrix2::identity()).norm() < 1e-9);
+}
+
+#[test]
+fn cholesky_solves_and_inverts() {
+    let a = Matrix::<Mass, Dual<Rp>, Rp>::from_si_rows([[4.0, 2.0], [2.0, 3.0]]);
+    let c = a.cholesky().unwrap();
+    let b = Vector::new((8.0 * N * m, 7.0 * N));
+    // M x = b with x of scale N·m/kg = m²/s², shape (1, 1/m) ... solved and checked by M x.
+    let x = c.solve(&b);
+    let back = a * x;
+    assert!((back.as_si() - b.as_si()).norm() < 1e-12);
+    let id = a * c.inverse();
+    assert!((id.as_si() - nalgebra::Matrix2::identity()).norm() < 1e-12);
+    assert!((c.determinant().si() - 8.0).abs() < 1e-12);
+}
+
+#[test]
+fn unit_consistent_inverse_equals_inverse_for_regular_matrices() {
+    let a = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.25]]);
+    let uc = a.unit_consistent_inverse().unwrap();
+    let inv = a.try_inverse().unwrap();
+    assert!((uc.as_si() - inv.as_si()).norm() < 1e-12);
+}
+
+#[test]
+fn metric_inverse_is_the_dual_metric() {
+    let mv = Metric::<Mass, Planar>::from_diagonal_si([2.0, 0.5]).unwrap();
+    let dual = mv.inverse();
+    let wrench = Vector::new((2.0 * N, 1.0 * N * m));
+    // |w|²_{M⁻¹} = 2²/2 + 1²/0.5 = 4 N²/kg.
+    assert!((dual.norm_squared(&wrench).si() - 4.0).abs() < 1e-12);
+    let twist = Vector::new((1.0 * m / s, 2.0 * rad / s));
+    assert!((mv.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
+}
