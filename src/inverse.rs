@@ -116,10 +116,8 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Ru: MetricOn<R>,
         Cx: MetricOn<C>,
     {
-        self.check_finite()?;
-        let lu: MatrixSi<R, R> = *mu.cholesky_si();
-        let lx: MatrixSi<C, C> = *mx.cholesky_si();
-        generalized_inverse::<R, C>(&self.si_ref(), &lu, &lx, tolerance).map(Matrix::from_si)
+        generalized_inverse::<R, C>(self.as_si(), mu.cholesky_si(), mx.cholesky_si(), tolerance)
+            .map(Matrix::from_si)
     }
 
     /// The weighted right inverse `A# = M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹` (eq. 4.7) of a matrix of
@@ -139,7 +137,9 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         let h = bt.transpose().mul_matrix::<R::Len>(&bt);
         let h_inv = gram_inverse::<R>(&h).ok_or_else(|| rank_error::<C, R>(&bt, R::LEN))?;
         let x = bt.mul_matrix::<R::Len>(&h_inv);
-        Ok(Matrix::from_si(C::Len::solve_lower_transpose::<R::Len>(&lx, &x)))
+        Ok(Matrix::from_si(C::Len::solve_lower_transpose::<R::Len>(
+            &lx, &x,
+        )))
     }
 
     /// The weighted left inverse `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u` (eq. 4.8) of a matrix of full
@@ -169,9 +169,8 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         R: Uniform,
         C: Uniform,
     {
-        self.check_finite()?;
         generalized_inverse::<R, C>(
-            &self.si_ref(),
+            self.as_si(),
             &R::Len::identity(),
             &C::Len::identity(),
             RANK_TOLERANCE,
@@ -260,32 +259,56 @@ fn normalised<R: Shape, C: Shape>(
 }
 
 /// `A# = L_x⁻ᵀ B† L_uᵀ` with `B = L_uᵀ A L_x⁻ᵀ`.
+///
+/// Non-finite input makes the fast path's Cholesky fail, so it is reported (as
+/// [`LinalgError::NotFinite`]) on the slow path only, at no cost to well-posed calls.
+#[inline]
 pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
     lu: &MatrixSi<R, R>,
     lx: &MatrixSi<C, C>,
     tolerance: f64,
 ) -> Result<MatrixSi<C, R>, LinalgError> {
-    let b = normalised::<R, C>(a, lu, lx);
-    let bt = b.transpose();
+    // Bᵀ = L_x⁻¹ (L_uᵀ A)ᵀ = L_x⁻¹ Aᵀ L_u.
+    let bt = C::Len::solve_lower::<R::Len>(lx, &a.tr_mul_matrix::<R::Len>(lu));
     let fast = if R::LEN <= C::LEN {
-        let h = b.mul_matrix::<R::Len>(&bt);
+        // B† = Bᵀ (B Bᵀ)⁻¹ (eq. 4.7 in normalised form).
+        let h = bt.tr_mul_matrix::<R::Len>(&bt);
         gram_inverse_fast::<R>(&h).map(|h_inv| bt.mul_matrix::<R::Len>(&h_inv))
     } else {
-        let h = bt.mul_matrix::<C::Len>(&b);
+        // B† = (BᵀB)⁻¹ Bᵀ (eq. 4.8 in normalised form).
+        let b = bt.transpose();
+        let h = b.tr_mul_matrix::<C::Len>(&b);
         gram_inverse_fast::<C>(&h).map(|h_inv| h_inv.mul_matrix::<R::Len>(&bt))
     };
     let b_pinv = match fast {
         Some(p) => p,
-        None => svd_pinv::<R, C>(&b, tolerance)?,
+        None => {
+            check_finite_si(a.as_slice(), R::LEN)?;
+            svd_pinv::<R, C>(&bt.transpose(), tolerance)?
+        }
     };
     let x = C::Len::solve_lower_transpose::<R::Len>(lx, &b_pinv);
     Ok(x.mul_matrix::<R::Len>(&lu.transpose()))
 }
 
+/// The first non-finite entry of a column-major matrix with `rows` rows, as an error.
+fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
+    match a.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(LinalgError::NotFinite {
+            row: k % rows.max(1),
+            column: k / rows.max(1),
+            value: a.get(k).copied().unwrap_or(f64::NAN),
+        }),
+    }
+}
+
 /// `H⁻¹` of a Gram matrix by Cholesky, if `H` is well conditioned enough for the fast path.
+#[inline(always)]
 fn gram_inverse_fast<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
-    let h_inv = cholesky_inverse::<U>(h)?;
+    // A NaN or overflowed inverse gives a NaN or infinite condition and is refused.
+    let h_inv = U::Len::cholesky_inverse(h)?;
     let cond = frobenius(h.as_slice()) * frobenius(h_inv.as_slice());
     (cond <= FAST_PATH_CONDITION).then_some(h_inv)
 }
@@ -327,9 +350,7 @@ fn numerical_rank(sigma: &[f64], tolerance: f64) -> usize {
 }
 
 fn cholesky_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
-    let l = U::Len::cholesky(h)?;
-    let y = U::Len::solve_lower::<U::Len>(&l, &U::Len::identity());
-    let inv = U::Len::solve_lower_transpose::<U::Len>(&l, &y);
+    let inv = U::Len::cholesky_inverse(h)?;
     inv.as_slice().iter().all(|v| v.is_finite()).then_some(inv)
 }
 
@@ -349,13 +370,29 @@ fn svd_pinv<R: Shape, C: Shape>(
         let mut w = *b;
         let mut v: MatrixSi<C, C> = C::Len::identity();
         let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
-        accumulate_pinv(out.as_mut_slice(), v.as_slice(), w.as_slice(), &sigma, n, m, tolerance);
+        accumulate_pinv(
+            out.as_mut_slice(),
+            v.as_slice(),
+            w.as_slice(),
+            &sigma,
+            n,
+            m,
+            tolerance,
+        );
     } else {
         // Bᵀ V = W  ⇒  B = V Wᵀ  ⇒  B† = W diag(1/σ²) Vᵀ.
         let mut w = b.transpose();
         let mut v: MatrixSi<R, R> = R::Len::identity();
         let sigma = jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())?;
-        accumulate_pinv(out.as_mut_slice(), w.as_slice(), v.as_slice(), &sigma, n, m, tolerance);
+        accumulate_pinv(
+            out.as_mut_slice(),
+            w.as_slice(),
+            v.as_slice(),
+            &sigma,
+            n,
+            m,
+            tolerance,
+        );
     }
     Ok(out)
 }
@@ -425,6 +462,7 @@ pub(crate) fn jacobi_svd(
     v: &mut [f64],
 ) -> Result<SingularValues, LinalgError> {
     const SWEEPS: usize = 60;
+    let tolerance = f64::EPSILON * m.max(1) as f64;
     let col = |j: usize| j * m..(j + 1) * m;
     for _ in 0..SWEEPS {
         let mut rotated = false;
@@ -436,14 +474,18 @@ pub(crate) fn jacobi_svd(
                     beta += b * b;
                     gamma += a * b;
                 }
-                if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+                // Columns orthogonal to working precision (relative to their lengths).
+                if !(gamma.abs() > tolerance * (alpha * beta).sqrt()) {
                     continue;
                 }
-                rotated = true;
                 let zeta = (beta - alpha) / (2.0 * gamma);
                 let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = c * t;
+                if s == 0.0 {
+                    continue; // the rotation underflows to the identity
+                }
+                rotated = true;
                 rotate(w, m, p, q, c, s);
                 rotate(v, n, p, q, c, s);
             }
@@ -453,7 +495,10 @@ pub(crate) fn jacobi_svd(
             for (j, out) in values.iter_mut().enumerate().take(n) {
                 *out = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
             }
-            return Ok(SingularValues { values, len: n.min(16) });
+            return Ok(SingularValues {
+                values,
+                len: n.min(16),
+            });
         }
     }
     Err(LinalgError::NoConvergence {

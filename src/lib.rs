@@ -1,20 +1,92 @@
-//! kinestat: physically consistent robot kinematics and statics.
+//! # kinestat
+//!
+//! Physically consistent robot kinematics and statics: the units of every component of a
+//! twist, a wrench or a vector of joint rates live in the type, so that Euclidean norms of
+//! mixed-unit vectors, SVDs and eigen-decompositions of mixed-unit matrices, inconsistent
+//! pseudo-inverses and `twist + wrench` fail to compile — and the consistent replacements
+//! (pairings, metric norms, the weighted generalized inverse) cost nothing at run time.
+//!
+//! The theory is E. M. Schwartz, *Algebraic properties of noncommensurate systems and their
+//! applications in robotics* (1995); equation numbers in these docs are that text's.
+//!
+//! ## A guided tour
+//!
+//! **Units.** A [`Quantity`] is an SI value with its dimension in the type. Units are
+//! quantities too ([`units`]):
+//!
+//! ```
+//! use kinestat::units::{deg, mm, s, rad};
+//! let omega = 90.0 * deg / s;
+//! assert!((omega.value_in(rad / s) - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
+//! let v = 250.0 * mm / s;
+//! assert_eq!(v.to_string(), "0.25 m/s");
+//! ```
+//!
+//! **Units spaces.** A [`Vector`] lives in a units space: a scale dimension and a [`Shape`]
+//! in normal form (first entry dimensionless). The space of a vector built from quantities
+//! is inferred:
+//!
+//! ```
+//! use kinestat::Vector;
+//! use kinestat::units::{m, rad, s};
+//! let rates = Vector::new((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
+//! assert_eq!(rates.to_string(), "[1 rad/s, 0.5 m/s]");
+//! ```
+//!
+//! **Matrices.** A [`Matrix<K, R, C>`] has entries of units `K · Rᵢ / Cⱼ` (eq. 2.6–2.8). It
+//! acts on vectors of shape `C`, composes when inner units agree, and its transpose maps the
+//! dual spaces (so `Jᵀ` takes wrenches to joint forces).
+//!
+//! **Metrics and `A#`.** A [`Metric`] is checked positive definite and dimensionally
+//! symmetric; with one on each space, [`Matrix::weighted_inverse`] gives the weighted
+//! generalized inverse (eq. 1.79–1.81), which is invariant under changes of units and frames.
+//!
+//! ## What is rejected at compile time
+//!
+//! Each line is a compile-fail test in `ui-tests/` whose first error line is quoted.
+//!
+//! | you write | the compiler says | write instead |
+//! |---|---|---|
+//! | `1.0 * m + 1.0 * s` | cannot combine quantities of different dimensions | |
+//! | `(2.0 * m).sqrt()` | `sqrt` needs a quantity whose dimension has only even exponents… | |
+//! | `rp_rates + pr_rates` | cannot add or subtract vectors of different units spaces | |
+//! | `rates.norm()`, `a.dot(&b)`, `j.svd()`, `j.transpose_mul_self()`, `j.pseudo_inverse_right()` on mixed units | this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not physically consistent | `metric.norm_squared(&x)`, `x.pair(&w)`, `j.weighted_svd(..)`, `j.weighted_inverse(..)` |
+//! | `twist.pair(&twist)` | these vectors cannot be paired: the second is not in the dual space of the first | pair a twist with a wrench |
+//! | `j * wrong_rates` | this `Matrix` cannot act on this `Vector`: the vector's units are not the matrix's column units | |
+//! | `j * j` | cannot multiply these matrices: the row units of the right factor are not the column units of the left | |
+//! | `j.trace()`, `j.eigenvalues()` | this `Matrix` is not squarable… | eigenvalues of squarable matrices only |
+//! | `a.cholesky()`, `Metric::new(a)` with `R ≠ C*` | this `Matrix` is not dimensionally symmetric… | |
+//! | `twist_metric.norm_squared(&rates)` | this `Metric` is defined on another units space… | `twist_metric.congruence(&j)` first |
+//!
+//! ## Where a guarantee stops
+//!
+//! The types decide what is consistent *for all values*. Value-dependent facts — a matrix
+//! being singular, a pseudo-inverse happening to be consistent at a decouple point — are
+//! decided at run time and return [`LinalgError`]s or typed results. Values are stored in
+//! SI; [`Vector::as_si`] and [`Matrix::as_si`] are the explicit way out to nalgebra, where
+//! nothing is checked any more.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod dimension;
-pub mod space;
-pub mod typelevel;
-pub mod units;
-
-pub use dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt};
-pub use space::{Dual, Shape, Uniform, UniformShape};
-pub mod vector;
-pub use vector::Vector;
 pub mod error;
 pub mod inverse;
 pub mod matrix;
 pub mod metric;
+pub mod space;
+pub mod typelevel;
+pub mod units;
+pub mod vector;
+
+pub use dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt};
 pub use error::LinalgError;
 pub use matrix::Matrix;
 pub use metric::Metric;
+pub use space::{Dual, Shape, Uniform, UniformShape};
+pub use vector::Vector;
+
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

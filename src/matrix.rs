@@ -9,8 +9,6 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-
-
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
@@ -312,10 +310,14 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
-        let eig = nalgebra::SymmetricEigen::try_new(self.si.to_dmatrix(), crate::inverse::EIGEN_EPSILON, 0)
-            .ok_or(LinalgError::NoConvergence {
-                algorithm: "symmetric eigen-decomposition",
-            })?;
+        let eig = nalgebra::SymmetricEigen::try_new(
+            self.si.to_dmatrix(),
+            crate::inverse::EIGEN_EPSILON,
+            0,
+        )
+        .ok_or(LinalgError::NoConvergence {
+            algorithm: "symmetric eigen-decomposition",
+        })?;
         Ok(SymmetricEigen {
             values: Vector::from_si(VectorStorage::from_slice(eig.eigenvalues.as_slice())),
             vectors: Matrix::from_si(MatrixStorage::from_column_slice(
@@ -494,7 +496,9 @@ impl<K: Dimension, U: Shape> Cholesky<K, U> {
     /// `det M = Π Lᵢᵢ²`.
     pub fn determinant(&self) -> Quantity<Det<K, Dual<U>, U>> {
         let n = U::LEN;
-        let d: f64 = (0..n).map(|i| self.l.get(i, i).unwrap_or(f64::NAN)).product();
+        let d: f64 = (0..n)
+            .map(|i| self.l.get(i, i).unwrap_or(f64::NAN))
+            .product();
         Quantity::from_si(d * d)
     }
 
@@ -660,4 +664,3 @@ impl<K: Dimension, R: Shape, C: Shape> fmt::Debug for Matrix<K, R, C> {
         fmt::Display::fmt(self, f)
     }
 }
-

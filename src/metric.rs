@@ -11,6 +11,9 @@ use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
 use crate::vector::{ArraySi, Vector};
 
+/// The scale `K · Kg²` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`.
+pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
+
 /// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
 ///
 /// Its matrix has type `Matrix<K, Dual<U>, U>` (dimensionally symmetric), so for a vector
@@ -143,7 +146,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     pub fn congruence<Kg: Dimension, U2: Shape, V>(
         &self,
         g: &Matrix<Kg, V, U2>,
-    ) -> Result<Metric<Prod<Prod<K, Kg>, Kg>, U2>, LinalgError>
+    ) -> Result<Metric<Congruent<K, Kg>, U2>, LinalgError>
     where
         V: MetricOn<U>,
     {
@@ -154,7 +157,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         let sym = MatrixStorage::from_fn(|i, j| {
             0.5 * (m2.get(i, j).unwrap_or(f64::NAN) + m2.get(j, i).unwrap_or(f64::NAN))
         });
-        Metric::new(Matrix::<Prod<Prod<K, Kg>, Kg>, Dual<U2>, U2>::from_si(sym))
+        Metric::new(Matrix::<Congruent<K, Kg>, Dual<U2>, U2>::from_si(sym))
     }
 
     /// `M⁻¹`, the dual metric (on wrenches for a twist metric).
@@ -173,7 +176,10 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     }
 
     /// The metric scaled by a positive quantity (e.g. to change its value dimension).
-    pub fn scaled<D: Dimension>(&self, k: Quantity<D>) -> Result<Metric<Prod<K, D>, U>, LinalgError> {
+    pub fn scaled<D: Dimension>(
+        &self,
+        k: Quantity<D>,
+    ) -> Result<Metric<Prod<K, D>, U>, LinalgError> {
         Metric::new(self.matrix * k)
     }
 }

@@ -29,12 +29,12 @@
 
 use nalgebra::Const;
 
-pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
+use crate::dimension::Dimensionless;
 use crate::typelevel::exponent::{Exponent, Sealed};
+pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
 use crate::typelevel::list::{AllDimensionless, Cons, List, Nil};
 use crate::typelevel::storage::{Length, Next};
 pub use crate::typelevel::Dimension;
-use crate::dimension::Dimensionless;
 
 /// A units space's shape in normal form: a list of dimensions whose first entry is
 /// dimensionless.
@@ -84,11 +84,7 @@ where
 )]
 pub trait Uniform: Shape<Dual = Self> {}
 
-impl<T: AllDimensionless> Uniform for Cons<Dimensionless, T>
-where
-    T::Len: Next,
-{
-}
+impl<T: AllDimensionless> Uniform for Cons<Dimensionless, T> where T::Len: Next {}
 
 /// The dual shape `u*` of `U` (wrenches for twists, joint forces for joint rates).
 pub type Dual<U> = <U as Shape>::Dual;

@@ -229,7 +229,11 @@ pub fn symbol(exponents: [i8; 7]) -> String {
 }
 
 /// Writes `value` and the symbol of its dimension, honouring the formatter's precision.
-pub(crate) fn write_value(f: &mut fmt::Formatter<'_>, value: f64, exponents: [i8; 7]) -> fmt::Result {
+pub(crate) fn write_value(
+    f: &mut fmt::Formatter<'_>,
+    value: f64,
+    exponents: [i8; 7],
+) -> fmt::Result {
     match f.precision() {
         Some(p) => write!(f, "{value:.p$}")?,
         None => write!(f, "{value}")?,

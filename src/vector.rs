@@ -196,7 +196,14 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     where
         U2: Pairing<Dual<U>>,
     {
-        Quantity::from_si(self.si.as_slice().iter().zip(y.si.as_slice()).map(|(a, b)| a * b).sum())
+        Quantity::from_si(
+            self.si
+                .as_slice()
+                .iter()
+                .zip(y.si.as_slice())
+                .map(|(a, b)| a * b)
+                .sum(),
+        )
     }
 
     /// Euclidean dot product; only for uniform units (Theorem 5, 6).
@@ -206,7 +213,14 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         U: Uniform,
         U2: Uniform + Shape<Len = U::Len>,
     {
-        Quantity::from_si(self.si.as_slice().iter().zip(y.si.as_slice()).map(|(a, b)| a * b).sum())
+        Quantity::from_si(
+            self.si
+                .as_slice()
+                .iter()
+                .zip(y.si.as_slice())
+                .map(|(a, b)| a * b)
+                .sum(),
+        )
     }
 
     /// Squared Euclidean norm; only for uniform units.

@@ -2,11 +2,12 @@
 //! short set of bounds the README lists (`Dimension` for scales, `Shape` for shapes).
 
 use kinestat::dimension::{
-    AngularAcceleration, AngularVelocity, Conductance, Dimensionless, Mass, MomentOfInertia, Resistance,
+    AngularAcceleration, AngularVelocity, Conductance, Dimensionless, Mass, MomentOfInertia,
+    Resistance,
 };
-use kinestat::units::{m, mA, s, V, A};
-use kinestat::{shape, Inv, LinalgError, Matrix, Metric, Prod, Shape, UniformShape, Vector};
+use kinestat::units::{m, mA, s, A, V};
 use kinestat::Dimension;
+use kinestat::{shape, Inv, LinalgError, Matrix, Metric, Prod, Shape, UniformShape, Vector};
 
 /// `x = A# u`, the least-`M_u`-squares, least-`M_x`-norm solution of `u = A x`, for any
 /// units spaces.

@@ -4,7 +4,7 @@
 use kinestat::dimension::{
     Dimensionless, Energy, InverseLength, Length, Mass, MomentOfInertia, Velocity,
 };
-use kinestat::units::{deg, ft, inch, kg, lbf, m, mm, rad, rpm, s, N, J, W};
+use kinestat::units::{deg, ft, inch, kg, lbf, m, mm, rad, rpm, s, J, N, W};
 use kinestat::{shape, Dual, LinalgError, Matrix, Metric, Quantity, UniformShape, Vector};
 
 type Planar = shape![Dimensionless, InverseLength];
@@ -81,10 +81,22 @@ fn svd_of_full_rank_integer_matrix_from_nalgebra_1172() {
         [2.0, -1.0, -1.0],
         [2.0, 1.0, -1.0],
     ]);
-    let sum: f64 = a.svd().unwrap().singular_values.iter().map(|x: &Quantity<Length>| x.si().powi(2)).sum();
+    let sum: f64 = a
+        .svd()
+        .unwrap()
+        .singular_values
+        .iter()
+        .map(|x: &Quantity<Length>| x.si().powi(2))
+        .sum();
     assert!((sum - 21.0).abs() < 1e-12);
     // And |det| = Πσ.
-    let prod: f64 = a.svd().unwrap().singular_values.iter().map(|x: &Quantity<Length>| x.si()).product();
+    let prod: f64 = a
+        .svd()
+        .unwrap()
+        .singular_values
+        .iter()
+        .map(|x: &Quantity<Length>| x.si())
+        .product();
     assert!((prod - a.determinant().si().abs()).abs() < 1e-12);
 }
 
@@ -99,12 +111,20 @@ fn metric_rejects_bad_matrices_with_the_reason() {
     let asymmetric = M::from_si_rows([[1.0, 0.5], [0.0, 1.0]]);
     assert!(matches!(
         Metric::new(asymmetric).unwrap_err(),
-        LinalgError::NotSymmetric { row: 1, column: 0, .. }
+        LinalgError::NotSymmetric {
+            row: 1,
+            column: 0,
+            ..
+        }
     ));
     let nan = M::from_si_rows([[1.0, 0.0], [0.0, f64::NAN]]);
     assert!(matches!(
         Metric::new(nan).unwrap_err(),
-        LinalgError::NotFinite { row: 1, column: 1, .. }
+        LinalgError::NotFinite {
+            row: 1,
+            column: 1,
+            ..
+        }
     ));
     assert!(Metric::<Mass, Planar>::from_diagonal_si([1.0, -1.0]).is_err());
     let msg = LinalgError::NotPositiveDefinite { pivot: 1 }.to_string();
@@ -114,14 +134,20 @@ fn metric_rejects_bad_matrices_with_the_reason() {
 #[test]
 fn inverse_rank_checks_are_errors() {
     let singular = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, 2.0], [2.0, 4.0]]);
-    assert!(matches!(singular.try_inverse(), Err(LinalgError::Singular { .. })));
+    assert!(matches!(
+        singular.try_inverse(),
+        Err(LinalgError::Singular { .. })
+    ));
     // Nearly singular in any units: the balanced condition number is what counts.
     let near = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, 2.0], [2.0, 4.0 + 1e-15]]);
     assert!(near.try_inverse().is_err());
     let mq = Metric::<MomentOfInertia, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
     assert_eq!(
         singular.weighted_right_inverse(&mq).unwrap_err(),
-        LinalgError::RankDeficient { rank: 1, required: 2 }
+        LinalgError::RankDeficient {
+            rank: 1,
+            required: 2
+        }
     );
     let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 1.0]).unwrap();
     assert!(matches!(
@@ -133,7 +159,14 @@ fn inverse_rank_checks_are_errors() {
     let back = singular * x * singular;
     assert!((back.as_si() - singular.as_si()).norm() < 1e-12);
     let bad = Matrix::<Length, Planar, Rp>::from_si_rows([[1.0, f64::INFINITY], [0.0, 1.0]]);
-    assert!(matches!(bad.weighted_inverse(&mv, &mq), Err(LinalgError::NotFinite { row: 0, column: 1, .. })));
+    assert!(matches!(
+        bad.weighted_inverse(&mv, &mq),
+        Err(LinalgError::NotFinite {
+            row: 0,
+            column: 1,
+            ..
+        })
+    ));
 }
 
 #[test]

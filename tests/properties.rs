@@ -1,6 +1,8 @@
 //! Algebraic laws of the typed linear algebra, by proptest (1000 cases each).
 
-use kinestat::dimension::{AngularVelocity, Dimensionless, InverseLength, Length, Mass, MomentOfInertia};
+use kinestat::dimension::{
+    AngularVelocity, Dimensionless, InverseLength, Length, Mass, MomentOfInertia,
+};
 use kinestat::units::UnitSystem;
 use kinestat::{shape, Matrix, Metric, Vector};
 use nalgebra::{DMatrix, SMatrix};
@@ -32,17 +34,34 @@ fn spd<const N: usize>() -> impl Strategy<Value = SMatrix<f64, N, N>> {
 /// A coherent unit system with random units of length, mass and time.
 fn unit_system() -> impl Strategy<Value = UnitSystem> {
     (-3.0f64..3.0, -2.0f64..2.0, -2.0f64..2.0).prop_map(|(l, mass, t)| {
-        UnitSystem::from_base_factors([10f64.powf(l), 10f64.powf(mass), 10f64.powf(t), 1.0, 1.0, 1.0, 1.0])
+        UnitSystem::from_base_factors([
+            10f64.powf(l),
+            10f64.powf(mass),
+            10f64.powf(t),
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+        ])
     })
 }
 
 fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let diff: f64 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt();
+    let diff: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt();
     let scale: f64 = a.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300);
     diff / scale
 }
 
-fn well_conditioned(a: &Jac, mu: &Metric<Mass, Rows>, mx: &Metric<MomentOfInertia, Joints>) -> bool {
+fn well_conditioned(
+    a: &Jac,
+    mu: &Metric<Mass, Rows>,
+    mx: &Metric<MomentOfInertia, Joints>,
+) -> bool {
     let s = a.weighted_svd(mu, mx).unwrap().singular_values_squared;
     let (max, min) = (s[0].si(), s[s.len() - 1].si());
     min > 1e-6 * max
@@ -119,7 +138,18 @@ proptest! {
         let mx2 = mx.congruence(&g).unwrap();        // M_x' = Gᵀ M_x G
         let x2 = a2.weighted_inverse(&mu2, &mx2).unwrap() * (t_inv * u);
         let x_back = g * x2;
-        prop_assert!(rel(x.as_si().as_slice(), x_back.as_si().as_slice()) < 1e-7);
+        // Forward error of the normal-equation fast path, scaled by the conditioning of the
+        // problem (κ(B)², invariant) and of the change of basis (κ(G)², κ(T)² through the
+        // congruences of the metrics).
+        let s = a.weighted_svd(&mu, &mx).unwrap().singular_values_squared;
+        let kappa_b2 = s[0].si() / s[s.len() - 1].si();
+        let kappa = |m: &[f64]| m[0] / m[m.len() - 1];
+        let kg = kappa(g.as_si().singular_values().as_slice());
+        let kt = kappa(t.as_si().singular_values().as_slice());
+        let tolerance = 1e-14 * kappa_b2 * kg * kg * kt * kt;
+        prop_assume!(tolerance < 1e-6);
+        let err = rel(x.as_si().as_slice(), x_back.as_si().as_slice());
+        prop_assert!(err < tolerance, "error {err:e} above {tolerance:e}");
     }
 
     /// The Moore–Penrose pseudo-inverse of a mixed-unit matrix is *not* invariant under a
@@ -219,14 +249,26 @@ fn penrose(
     mx: &Metric<MomentOfInertia, Joints>,
 ) -> Result<(), TestCaseError> {
     let axa = *a * *x * *a;
-    prop_assert!(rel(a.as_si().as_slice(), axa.as_si().as_slice()) < 1e-7, "A A# A = A");
+    prop_assert!(
+        rel(a.as_si().as_slice(), axa.as_si().as_slice()) < 1e-7,
+        "A A# A = A"
+    );
     let xax = *x * *a * *x;
-    prop_assert!(rel(x.as_si().as_slice(), xax.as_si().as_slice()) < 1e-7, "A# A A# = A#");
+    prop_assert!(
+        rel(x.as_si().as_slice(), xax.as_si().as_slice()) < 1e-7,
+        "A# A A# = A#"
+    );
     let mu_a_x = *mu.matrix() * *a * *x;
     let s = mu_a_x.as_si();
-    prop_assert!(rel(s.as_slice(), s.transpose().as_slice()) < 1e-7, "(M_u A A#)ᵀ = M_u A A#");
+    prop_assert!(
+        rel(s.as_slice(), s.transpose().as_slice()) < 1e-7,
+        "(M_u A A#)ᵀ = M_u A A#"
+    );
     let mx_x_a = *mx.matrix() * *x * *a;
     let s = mx_x_a.as_si();
-    prop_assert!(rel(s.as_slice(), s.transpose().as_slice()) < 1e-7, "(M_x A# A)ᵀ = M_x A# A");
+    prop_assert!(
+        rel(s.as_slice(), s.transpose().as_slice()) < 1e-7,
+        "(M_x A# A)ᵀ = M_x A# A"
+    );
     Ok(())
 }

@@ -1,9 +1,7 @@
 //! Worked examples of the foundations issue, solved with the typed algebra.
 
-use kinestat::dimension::{
-    AngularAcceleration, AngularVelocity, Dimensionless, Resistance, Time,
-};
-use kinestat::units::{m, min, mm, s, kOhm, mA, Ohm, UnitSystem, S, V, A};
+use kinestat::dimension::{AngularAcceleration, AngularVelocity, Dimensionless, Resistance, Time};
+use kinestat::units::{kOhm, m, mA, min, mm, s, Ohm, UnitSystem, A, S, V};
 use kinestat::{shape, Matrix, Quantity, UniformShape, Vector};
 
 /// Polynomial coefficients `(x₀, x₁, x₂)` in m, m/s, m/s²: scale m, shape (1, 1/s, 1/s²).
@@ -37,7 +35,11 @@ fn polynomial_fit_in_minutes_and_millimetres_gives_the_same_physical_answer() {
     let t1 = (1.0 * s).value_in(min);
     let f = Vandermonde::from_values_in(
         &sys,
-        [[1.0, 0.0, 0.0], [1.0, t1, t1 * t1], [1.0, 2.0 * t1, 4.0 * t1 * t1]],
+        [
+            [1.0, 0.0, 0.0],
+            [1.0, t1, t1 * t1],
+            [1.0, 2.0 * t1, 4.0 * t1 * t1],
+        ],
     );
     assert!((f.get_si(2, 2).unwrap() - 4.0).abs() < 1e-9);
     let y = Vector::<_, UniformShape<3>>::from_values_in(&sys, [3000.0, 4000.0, 5000.0]);
@@ -54,7 +56,10 @@ fn singular_vandermonde_is_an_error_not_a_panic() {
     // Two equal sample times: rank 2.
     let f = Vandermonde::from_si_rows([[1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 2.0, 4.0]]);
     let err = f.try_inverse().unwrap_err();
-    assert!(matches!(err, kinestat::LinalgError::Singular { .. }), "{err}");
+    assert!(
+        matches!(err, kinestat::LinalgError::Singular { .. }),
+        "{err}"
+    );
 }
 
 /// Two-port in h-parameters: `[V₁; I₂] = H [I₁; V₂]`, `H = [[h₁₁ Ω, h₁₂], [h₂₁, h₂₂ S]]`.

@@ -11,6 +11,7 @@ use super::exponent::{Even, Exponent, Sealed};
 ///
 /// Never instantiated; users name dimensions through the aliases of
 /// [`crate::dimension`] (`Length`, `Velocity`, `Torque`, …).
+#[allow(clippy::type_complexity)] // a phantom of the seven exponents
 pub struct Dim<L, M, T, I, Th, N, J>(PhantomData<fn() -> (L, M, T, I, Th, N, J)>);
 
 /// A physical dimension.

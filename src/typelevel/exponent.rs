@@ -76,6 +76,7 @@ macro_rules! exponent {
 
 macro_rules! even {
     ($e:ident) => {
+        #[diagnostic::do_not_recommend]
         impl Even for $e {}
     };
 }

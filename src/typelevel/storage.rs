@@ -30,6 +30,27 @@ pub trait Length: Copy + 'static + Send + Sync {
         b: &<Const<K> as Length>::Matrix<Self>,
     ) -> <Const<M> as Length>::Matrix<Self>;
 
+    /// `aᵀ · b` where `b` has this many columns.
+    #[doc(hidden)]
+    fn tr_premul<const K: usize, const M: usize>(
+        a: &SMatrix<f64, K, M>,
+        b: &<Const<K> as Length>::Matrix<Self>,
+    ) -> <Const<M> as Length>::Matrix<Self>;
+    /// `L⁻¹ b` where `b` has this many columns (dispatch helper for [`Length::solve_lower`]).
+    #[doc(hidden)]
+    fn solve_lower_rows<const K: usize>(
+        l: &SMatrix<f64, K, K>,
+        b: &<Const<K> as Length>::Matrix<Self>,
+    ) -> <Const<K> as Length>::Matrix<Self>;
+    /// `L⁻ᵀ b` where `b` has this many columns.
+    #[doc(hidden)]
+    fn solve_lower_transpose_rows<const K: usize>(
+        l: &SMatrix<f64, K, K>,
+        b: &<Const<K> as Length>::Matrix<Self>,
+    ) -> <Const<K> as Length>::Matrix<Self>;
+    /// `M⁻¹` by Cholesky; `None` if not positive definite.
+    fn cholesky_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
+
     /// Inverse by LU decomposition; `None` if exactly singular.
     fn try_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
     /// Determinant by LU decomposition.
@@ -121,6 +142,8 @@ pub trait MatrixStorage<R: Length, C: Length>:
     fn transpose(&self) -> C::Matrix<R>;
     /// `Aᵀ x`.
     fn tr_mul_vector(&self, x: &R::Vector) -> C::Vector;
+    /// `Aᵀ B`, without forming `Aᵀ`.
+    fn tr_mul_matrix<P: Length>(&self, b: &R::Matrix<P>) -> C::Matrix<P>;
     /// Column `j`.
     fn column(&self, j: usize) -> R::Vector;
     /// A dynamic copy.
@@ -188,49 +211,59 @@ impl<const N: usize> Length for Const<N> {
     fn cholesky(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
         nalgebra::Cholesky::new(*m).map(|c| c.unpack())
     }
+    #[inline(always)]
+    fn tr_premul<const K: usize, const M: usize>(
+        a: &SMatrix<f64, K, M>,
+        b: &SMatrix<f64, K, N>,
+    ) -> SMatrix<f64, M, N> {
+        a.tr_mul(b)
+    }
+    #[inline(always)]
+    fn solve_lower_rows<const K: usize>(
+        l: &SMatrix<f64, K, K>,
+        b: &SMatrix<f64, K, N>,
+    ) -> SMatrix<f64, K, N> {
+        l.solve_lower_triangular(b)
+            .unwrap_or_else(|| SMatrix::repeat(f64::NAN))
+    }
+    #[inline(always)]
+    fn solve_lower_transpose_rows<const K: usize>(
+        l: &SMatrix<f64, K, K>,
+        b: &SMatrix<f64, K, N>,
+    ) -> SMatrix<f64, K, N> {
+        l.tr_solve_lower_triangular(b)
+            .unwrap_or_else(|| SMatrix::repeat(f64::NAN))
+    }
     #[inline]
+    fn cholesky_inverse(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
+        nalgebra::Cholesky::new(*m).map(|c| c.inverse())
+    }
+    #[inline(always)]
     fn solve_lower<C: Length>(
         l: &SMatrix<f64, N, N>,
         b: &<Const<N> as Length>::Matrix<C>,
     ) -> <Const<N> as Length>::Matrix<C> {
-        let mut out = *b;
-        let (rows, cols) = (N, C::N);
-        // Forward substitution in place, column by column; `out` is column-major N×C.
-        let data = out.as_mut_slice();
-        for j in 0..cols {
-            let col = &mut data[j * rows..(j + 1) * rows];
-            forward(l, col);
-        }
-        out
+        C::solve_lower_rows::<N>(l, b)
     }
-    #[inline]
+    #[inline(always)]
     fn solve_lower_transpose<C: Length>(
         l: &SMatrix<f64, N, N>,
         b: &<Const<N> as Length>::Matrix<C>,
     ) -> <Const<N> as Length>::Matrix<C> {
-        let mut out = *b;
-        let (rows, cols) = (N, C::N);
-        let data = out.as_mut_slice();
-        for j in 0..cols {
-            let col = &mut data[j * rows..(j + 1) * rows];
-            backward_transpose(l, col);
-        }
-        out
+        C::solve_lower_transpose_rows::<N>(l, b)
     }
     #[inline]
     fn solve_lower_vector(l: &SMatrix<f64, N, N>, b: &SVector<f64, N>) -> SVector<f64, N> {
-        let mut out = *b;
-        forward(l, out.as_mut_slice());
-        out
+        l.solve_lower_triangular(b)
+            .unwrap_or_else(|| SVector::repeat(f64::NAN))
     }
     #[inline]
     fn solve_lower_transpose_vector(
         l: &SMatrix<f64, N, N>,
         b: &SVector<f64, N>,
     ) -> SVector<f64, N> {
-        let mut out = *b;
-        backward_transpose(l, out.as_mut_slice());
-        out
+        l.tr_solve_lower_triangular(b)
+            .unwrap_or_else(|| SVector::repeat(f64::NAN))
     }
     #[inline]
     fn identity() -> SMatrix<f64, N, N> {
@@ -239,30 +272,6 @@ impl<const N: usize> Length for Const<N> {
     #[inline]
     fn from_diagonal(d: &SVector<f64, N>) -> SMatrix<f64, N, N> {
         SMatrix::from_diagonal(d)
-    }
-}
-
-/// Solves `L y = b` in place (forward substitution).
-#[inline(always)]
-fn forward<const N: usize>(l: &SMatrix<f64, N, N>, b: &mut [f64]) {
-    for i in 0..N {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[(i, k)] * b[k];
-        }
-        b[i] = s / l[(i, i)];
-    }
-}
-
-/// Solves `Lᵀ y = b` in place (backward substitution).
-#[inline(always)]
-fn backward_transpose<const N: usize>(l: &SMatrix<f64, N, N>, b: &mut [f64]) {
-    for i in (0..N).rev() {
-        let mut s = b[i];
-        for k in i + 1..N {
-            s -= l[(k, i)] * b[k];
-        }
-        b[i] = s / l[(i, i)];
     }
 }
 
@@ -339,6 +348,10 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
     #[inline(always)]
     fn tr_mul_vector(&self, x: &SVector<f64, M>) -> SVector<f64, N> {
         self.tr_mul(x)
+    }
+    #[inline(always)]
+    fn tr_mul_matrix<P: Length>(&self, b: &P::Rows<M>) -> P::Rows<N> {
+        P::tr_premul::<M, N>(self, b)
     }
     #[inline(always)]
     fn column(&self, j: usize) -> SVector<f64, M> {
