@@ -309,7 +309,7 @@ fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
 fn gram_inverse_fast<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
     // A NaN or overflowed inverse gives a NaN or infinite condition and is refused.
     let h_inv = U::Len::cholesky_inverse(h)?;
-    let cond = frobenius(h.as_slice()) * frobenius(h_inv.as_slice());
+    let cond = h.frobenius_norm() * h_inv.frobenius_norm();
     (cond <= FAST_PATH_CONDITION).then_some(h_inv)
 }
 
@@ -327,7 +327,7 @@ fn gram_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
     }
     let scaled = h.scale_rows_columns(&d, &d);
     let inv = cholesky_inverse::<U>(&scaled)?;
-    let cond = frobenius(scaled.as_slice()) * frobenius(inv.as_slice());
+    let cond = scaled.frobenius_norm() * inv.frobenius_norm();
     if !(cond * RANK_TOLERANCE * RANK_TOLERANCE <= (n as f64)) {
         return None;
     }
@@ -352,10 +352,6 @@ fn numerical_rank(sigma: &[f64], tolerance: f64) -> usize {
 fn cholesky_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
     let inv = U::Len::cholesky_inverse(h)?;
     inv.as_slice().iter().all(|v| v.is_finite()).then_some(inv)
-}
-
-fn frobenius(a: &[f64]) -> f64 {
-    a.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 /// `B†` by a one-sided Jacobi SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.

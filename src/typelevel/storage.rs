@@ -134,6 +134,8 @@ pub trait MatrixStorage<R: Length, C: Length>:
     fn as_slice(&self) -> &[f64];
     /// The entries in column-major order, mutably.
     fn as_mut_slice(&mut self) -> &mut [f64];
+    /// The Frobenius norm.
+    fn frobenius_norm(&self) -> f64;
     /// `A x`.
     fn mul_vector(&self, x: &C::Vector) -> R::Vector;
     /// `A B`.
@@ -332,6 +334,10 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
     #[inline(always)]
     fn as_mut_slice(&mut self) -> &mut [f64] {
         nalgebra::Matrix::as_mut_slice(self)
+    }
+    #[inline(always)]
+    fn frobenius_norm(&self) -> f64 {
+        self.norm()
     }
     #[inline(always)]
     fn mul_vector(&self, x: &SVector<f64, N>) -> SVector<f64, M> {
