@@ -94,7 +94,7 @@ fn main() {
     }
 
     // A twist to realise, and metrics: a body of 2 kg with 0.05 kg·m² about z; joint inertias.
-    let twist = Vector::new((0.1 * m / s, 0.2 * m / s, 0.5 * rad / s));
+    let twist = Vector::from_components((0.1 * m / s, 0.2 * m / s, 0.5 * rad / s));
     let mv = Metric::<Mass, PlanarTwist>::from_diagonal_si([2.0, 2.0, 0.05]).unwrap();
     let mq = Metric::<MomentOfInertia, RpJoints>::from_diagonal_si([0.3, 1.5]).unwrap();
     let rates = j.weighted_inverse(&mv, &mq).unwrap() * twist;

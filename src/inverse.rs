@@ -88,7 +88,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// let mq = Metric::<Prod<Mass, Prod<Length, Length>>, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
     /// # use kinestat::dimension::Prod;
     /// let jinv = j.weighted_inverse(&mv, &mq).unwrap();
-    /// let twist = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    /// let twist = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
     /// let rates = jinv * twist;
     /// assert!((rates.get::<0>().value_in(rad / s) - 1.0).abs() < 1e-12);
     /// assert!((rates.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);

@@ -29,7 +29,7 @@
 //! ```
 //! use kinestat::Vector;
 //! use kinestat::units::{m, rad, s};
-//! let rates = Vector::new((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
+//! let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
 //! assert_eq!(rates.to_string(), "[1 rad/s, 0.5 m/s]");
 //! ```
 //!
@@ -70,11 +70,16 @@
 // `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod catalogue;
+pub mod chain;
 pub mod dimension;
 pub mod error;
+pub mod frame;
 pub mod inverse;
+pub mod joint;
 pub mod matrix;
 pub mod metric;
+pub mod screw;
 pub mod space;
 pub mod typelevel;
 pub mod units;

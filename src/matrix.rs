@@ -40,7 +40,7 @@ pub type Det<K, R, C> = Quot<
 ///                           kinestat::dimension::AngularAcceleration];
 /// let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows(
 ///     [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0, 2.0, 4.0]]);
-/// let y = Vector::new((3.0 * m, 4.0 * m, 5.0 * m));
+/// let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
 /// let x = f.try_inverse().unwrap() * y;
 /// assert!((x.get::<1>().value_in(m / s) - 1.0).abs() < 1e-12);
 /// ```

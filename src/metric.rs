@@ -33,7 +33,7 @@ pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
 /// type PlanarTwist = shape![Dimensionless, InverseLength];
 /// let mass = Matrix::<Mass, Dual<PlanarTwist>, PlanarTwist>::from_si_rows([[2.0, 0.0], [0.0, 0.5]]);
 /// let metric = Metric::new(mass).unwrap();
-/// let twist = Vector::new((1.0 * m / s, 2.0 * rad / s));
+/// let twist = Vector::from_components((1.0 * m / s, 2.0 * rad / s));
 /// // 2 × kinetic energy = 2·1² + 0.5·2² = 4 J.
 /// assert!((metric.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
 /// ```

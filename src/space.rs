@@ -32,7 +32,7 @@ use nalgebra::Const;
 use crate::dimension::Dimensionless;
 use crate::typelevel::exponent::{Exponent, Sealed};
 pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
-use crate::typelevel::list::{AllDimensionless, Cons, List, Nil};
+use crate::typelevel::list::{AllDimensionless, Cons, List, Nil, Tagged};
 use crate::typelevel::storage::{Length, Next};
 pub use crate::typelevel::Dimension;
 
@@ -74,6 +74,20 @@ where
         <Self as List>::exponents(i)
     }
 }
+
+/// A tagged space has the units of its untagged one; only its identity differs.
+impl<T: 'static, U: Shape> Shape for Tagged<T, U> {
+    type Len = U::Len;
+    type Count = U::Count;
+    type Dual = Tagged<T, U::Dual>;
+    type Ones = U::Ones;
+    type Product = U::Product;
+    fn exponents(i: usize) -> Option<[i8; 7]> {
+        U::exponents(i)
+    }
+}
+
+impl<T: 'static, U: Uniform> Uniform for Tagged<T, U> {}
 
 /// Hart's *uniform* class: every component in the same units (shape `(1, 1, …, 1)`), so
 /// Euclidean norms, dot products and the SVD are physically consistent.
@@ -142,7 +156,7 @@ where
 /// A shape from its entries: `shape![Dimensionless, Dimensionless, InverseLength]`.
 ///
 /// The first entry must be `Dimensionless` (normal form); to describe a space by the
-/// dimensions of its components instead, use [`Normalize`] through [`crate::Vector::new`].
+/// dimensions of its components instead, use [`Normalize`] through [`crate::Vector::from_components`].
 #[macro_export]
 macro_rules! shape {
     () => { $crate::typelevel::Nil };

@@ -23,7 +23,7 @@ pub type ArraySi<U> = <<U as Shape>::Len as Length>::Array<f64>;
 /// use kinestat::Vector;
 /// use kinestat::units::{m, s};
 /// // The polynomial coefficients of the fit example: m, m/s, m/s².
-/// let x = Vector::new((3.0 * m, 2.0 * m / s, -1.0 * m / s / s));
+/// let x = Vector::from_components((3.0 * m, 2.0 * m / s, -1.0 * m / s / s));
 /// assert_eq!(x.get::<1>(), 2.0 * m / s);
 /// assert_eq!(x.to_string(), "[3 m, 2 m/s, -1 m/s²]");
 /// ```
@@ -80,7 +80,7 @@ impl<S, U: Shape> Vector<S, U> {
     /// From a tuple of quantities, one per component, in any named units; the units space
     /// is inferred (or checked against an annotation).
     #[inline(always)]
-    pub fn new<T: Components<Scale = S, Shape = U>>(components: T) -> Self {
+    pub fn from_components<T: Components<Scale = S, Shape = U>>(components: T) -> Self {
         Self::from_si(components.into_si())
     }
 
@@ -187,8 +187,8 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     /// use kinestat::{shape, Vector};
     /// use kinestat::dimension::{Dimensionless, Length, InverseLength};
     /// use kinestat::units::{m, s, rad, N};
-    /// let rates = Vector::new((1.0 * rad / s, 0.5 * m / s));      // an R-P arm
-    /// let forces = Vector::new((2.0 * N * m, 4.0 * N));             // its joint forces
+    /// let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));      // an R-P arm
+    /// let forces = Vector::from_components((2.0 * N * m, 4.0 * N));             // its joint forces
     /// assert!((rates.pair(&forces).value_in(N * m / s) - 4.0).abs() < 1e-12);
     /// ```
     #[inline(always)]
@@ -238,7 +238,7 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     /// ```compile_fail
     /// use kinestat::Vector;
     /// use kinestat::units::{m, s, rad};
-    /// let rates = Vector::new((1.0 * rad / s, 0.5 * m / s));
+    /// let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));
     /// let _ = rates.norm(); // the units of this vector … are not uniform
     /// ```
     #[inline(always)]

@@ -53,7 +53,7 @@ fn generic_solve_for_the_polynomial_fit() {
         [1.0, 1.0, 1.0],
         [1.0, 2.0, 4.0],
     ]);
-    let y = Vector::new((3.0 * m, 4.0 * m, 5.0 * m));
+    let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
     let mu = Metric::<Dimensionless, UniformShape<3>>::identity();
     let mx = Metric::<Mass, Coefficients>::from_diagonal_si([1.0, 1.0, 1.0]).unwrap();
     let x = weighted_solve(&f, &y, &mu, &mx).unwrap();
@@ -66,7 +66,7 @@ fn generic_solve_for_the_two_port() {
     type Inputs = shape![Dimensionless, Resistance];
     type Outputs = shape![Dimensionless, Conductance];
     let h = Matrix::<Resistance, Outputs, Inputs>::from_si_rows([[1e3, 2.5e-4], [50.0, 25e-6]]);
-    let u = Vector::new((11.25e-3 * V, 0.625e-3 * A));
+    let u = Vector::from_components((11.25e-3 * V, 0.625e-3 * A));
     let mu = Metric::<Resistance, Outputs>::from_diagonal_si([1.0, 1e6]).unwrap();
     let mx = Metric::<MomentOfInertia, Inputs>::from_diagonal_si([1.0, 1.0]).unwrap();
     let x = weighted_solve(&h, &u, &mu, &mx).unwrap();

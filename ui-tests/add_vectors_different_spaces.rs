@@ -3,7 +3,7 @@ use kinestat::units::{m, rad, s};
 use kinestat::Vector;
 
 fn main() {
-    let rp = Vector::new((1.0 * rad / s, 1.0 * m / s));
-    let pr = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    let rp = Vector::from_components((1.0 * rad / s, 1.0 * m / s));
+    let pr = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
     let _ = rp + pr;
 }

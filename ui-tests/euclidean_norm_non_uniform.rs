@@ -3,6 +3,6 @@ use kinestat::units::{m, rad, s};
 use kinestat::Vector;
 
 fn main() {
-    let rates = Vector::new((1.0 * rad / s, 0.5 * m / s));
+    let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));
     let _ = rates.norm();
 }

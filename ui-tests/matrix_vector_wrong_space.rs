@@ -8,6 +8,6 @@ type Rp = shape![Dimensionless, Length];
 
 fn main() {
     let j = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.0]]);
-    let pr_rates = Vector::new((1.0 * m / s, 1.0 * rad / s));
+    let pr_rates = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
     let _ = j * pr_rates;
 }

@@ -7,6 +7,6 @@ type Planar = shape![Dimensionless, InverseLength];
 
 fn main() {
     let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.1]).unwrap();
-    let rates = Vector::new((1.0 * rad / s, 0.5 * m / s));
+    let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));
     let _ = mv.norm_squared(&rates);
 }

@@ -3,7 +3,7 @@ use kinestat::units::{m, rad, s};
 use kinestat::Vector;
 
 fn main() {
-    let a = Vector::new((1.0 * m / s, 1.0 * rad / s));
-    let b = Vector::new((2.0 * m / s, 2.0 * rad / s));
+    let a = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    let b = Vector::from_components((2.0 * m / s, 2.0 * rad / s));
     let _ = a.pair(&b);
 }

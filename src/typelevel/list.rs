@@ -98,5 +98,15 @@ macro_rules! component {
 component!(1 => 0, 2 => 1, 3 => 2, 4 => 3, 5 => 4, 6 => 5, 7 => 6, 8 => 7, 9 => 8, 10 => 9,
            11 => 10, 12 => 11, 13 => 12, 14 => 13, 15 => 14);
 
+/// A units space `U` tagged with `T`: a coordinate frame for twists and wrenches, a joint
+/// list for joint rates. Same units, different space: a twist in frame 2 is not added to
+/// one in frame 0.
+pub struct Tagged<T, U>(PhantomData<fn() -> (T, U)>);
+
+impl<T, U: Component<I>, const I: usize> Component<I> for Tagged<T, U> {
+    type Dim = <U as Component<I>>::Dim;
+}
+
 impl Sealed for Nil {}
 impl<D, T> Sealed for Cons<D, T> {}
+impl<T, U> Sealed for Tagged<T, U> {}

@@ -13,5 +13,5 @@ pub mod storage;
 
 pub use dim::{Dim, Dimension, SquareRoot};
 pub use exponent::{Even, Exponent, Overflow};
-pub use list::{AllDimensionless, Component, Cons, List, Nil};
+pub use list::{AllDimensionless, Component, Cons, List, Nil, Tagged};
 pub use storage::{Length, MatrixStorage, Next, VectorStorage};

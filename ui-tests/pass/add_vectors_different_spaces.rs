@@ -3,8 +3,8 @@ use kinestat::units::{deg, m, mm, rad, s};
 use kinestat::Vector;
 
 fn main() {
-    let a = Vector::new((1.0 * rad / s, 1.0 * m / s));
-    let b = Vector::new((90.0 * deg / s, 500.0 * mm / s));
+    let a = Vector::from_components((1.0 * rad / s, 1.0 * m / s));
+    let b = Vector::from_components((90.0 * deg / s, 500.0 * mm / s));
     let c = a + b;
     assert!((c.get::<1>().value_in(m / s) - 1.5).abs() < 1e-12);
 }

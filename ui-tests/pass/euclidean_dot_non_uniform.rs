@@ -6,10 +6,10 @@ use kinestat::{shape, Metric, Vector};
 type Planar = shape![Dimensionless, InverseLength];
 
 fn main() {
-    let a = Vector::new((1.0 * m / s, 1.0 * rad / s));
-    let w = Vector::new((2.0 * N, 3.0 * N * m));
+    let a = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    let w = Vector::from_components((2.0 * N, 3.0 * N * m));
     assert!((a.pair(&w).value_in(W) - 5.0).abs() < 1e-12);
     let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.25]).unwrap();
-    let b = Vector::new((2.0 * m / s, 2.0 * rad / s));
+    let b = Vector::from_components((2.0 * m / s, 2.0 * rad / s));
     let _energy = mv.inner(&a, &b);
 }

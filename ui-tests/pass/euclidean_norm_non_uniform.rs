@@ -6,12 +6,12 @@ use kinestat::{shape, Metric, Vector};
 type Rp = shape![Dimensionless, Length];
 
 fn main() {
-    let rates = Vector::new((1.0 * rad / s, 0.5 * m / s));
+    let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));
     // kg·m² for the revolute joint, kg for the prismatic one.
     let m_q = Metric::<MomentOfInertia, Rp>::from_diagonal_si([2.0, 4.0]).unwrap();
     let energy = m_q.norm_squared(&rates);
     assert!((energy.value_in(J) - 3.0).abs() < 1e-12);
     // An all-revolute arm has a Euclidean norm.
-    let rr = Vector::new((3.0 * rad / s, 4.0 * rad / s));
+    let rr = Vector::from_components((3.0 * rad / s, 4.0 * rad / s));
     assert!((rr.norm().value_in(rad / s) - 5.0).abs() < 1e-12);
 }

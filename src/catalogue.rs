@@ -1,0 +1,202 @@
+//! The manipulators of the seed's appendix A and three real arms, as typed serial chains.
+//!
+//! Link parameters are arguments (`Quantity<Length>`, so they may be given in any unit); the
+//! seed's worked examples fix some of them, and the real arms carry their published values.
+//! All seed tables use the standard Denavit–Hartenberg convention (ERRATA.md). Joint
+//! variables that a table writes as `θᵢ` or `dᵢ` are zero offsets here.
+
+use core::f64::consts::FRAC_PI_2;
+
+use crate::chain::{ChainError, Convention, DhRow, SerialChain};
+use crate::dimension::{Angle, Length, Quantity};
+use crate::joint::{Prismatic, Revolute, Rr, Rrr, Rrrp, Prp, R5, R6, R7};
+
+const ZERO: Quantity<Length> = Quantity::from_si(0.0);
+const fn angle(rad: f64) -> Quantity<Angle> {
+    Quantity::from_si(rad)
+}
+const NO_TURN: Quantity<Angle> = angle(0.0);
+
+fn r(d: Quantity<Length>, a: Quantity<Length>, alpha: f64) -> DhRow {
+    DhRow::revolute(d, a, NO_TURN, angle(alpha))
+}
+fn p(theta: f64, a: Quantity<Length>, alpha: f64) -> DhRow {
+    DhRow::prismatic(ZERO, a, angle(theta), angle(alpha))
+}
+
+/// Table A.1, the PR virtual manipulator: a prismatic joint and a revolute joint with
+/// link offset `d₂`.
+pub fn pr_virtual(d2: Quantity<Length>) -> Result<SerialChain<(Prismatic, Revolute)>, ChainError> {
+    SerialChain::new(Convention::Standard, [p(0.0, ZERO, 0.0), r(d2, ZERO, 0.0)])
+}
+
+/// Table A.2, an RR manipulator with link twist `α₁` between its intersecting axes.
+pub fn rr(alpha1: Quantity<Angle>) -> Result<SerialChain<Rr>, ChainError> {
+    SerialChain::new(Convention::Standard, [r(ZERO, ZERO, alpha1.si()), r(ZERO, ZERO, 0.0)])
+}
+
+/// The parameters of the general RRR manipulator of Table A.3 (`dᵢ`, `aᵢ`, `αᵢ`).
+#[derive(Clone, Copy, Debug)]
+pub struct GeneralRrr {
+    /// `d₁, d₂, d₃`.
+    pub d: [Quantity<Length>; 3],
+    /// `a₁, a₂, a₃`.
+    pub a: [Quantity<Length>; 3],
+    /// `α₁, α₂, α₃`.
+    pub alpha: [Quantity<Angle>; 3],
+}
+
+/// Table A.3, the general RRR manipulator.
+pub fn general_rrr(k: GeneralRrr) -> Result<SerialChain<Rrr>, ChainError> {
+    let row = |i: usize| DhRow::revolute(k.d[i], k.a[i], NO_TURN, k.alpha[i]);
+    SerialChain::new(Convention::Standard, [row(0), row(1), row(2)])
+}
+
+/// Table A.4, the planar RRR manipulator with link lengths `a₁`, `a₂`.
+pub fn planar_rrr(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrr>, ChainError> {
+    SerialChain::new(Convention::Standard, [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0)])
+}
+
+/// Table A.5, the spherical RRR manipulator (three intersecting axes).
+pub fn spherical_rrr() -> Result<SerialChain<Rrr>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, ZERO, FRAC_PI_2), r(ZERO, ZERO, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+    )
+}
+
+/// Table A.6, the non-planar RRR manipulator.
+pub fn nonplanar_rrr(
+    a1: Quantity<Length>,
+    a2: Quantity<Length>,
+    d2: Quantity<Length>,
+) -> Result<SerialChain<Rrr>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, a1, FRAC_PI_2), r(d2, a2, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+    )
+}
+
+/// Table A.7, the PPP orthogonal manipulator.
+pub fn ppp() -> Result<SerialChain<(Prismatic, Prismatic, Prismatic)>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [p(0.0, ZERO, -FRAC_PI_2), p(FRAC_PI_2, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+    )
+}
+
+/// Table A.8, the PRP Small Assembly Robot (SAR).
+pub fn sar() -> Result<SerialChain<Prp>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [p(0.0, ZERO, 0.0), r(ZERO, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+    )
+}
+
+/// Table A.9, the RPR manipulator.
+pub fn rpr() -> Result<SerialChain<(Revolute, Prismatic, Revolute)>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, ZERO, FRAC_PI_2), p(FRAC_PI_2, ZERO, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+    )
+}
+
+/// Table A.10, the RRRP-1 SCARA manipulator with link lengths `a₁`, `a₂`.
+pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0), p(0.0, ZERO, 0.0)],
+    )
+}
+
+/// Table A.11, the RRRP-2 manipulator with link lengths `a₁`, `a₂` (the worked example of
+/// eq. 4.42–4.43 uses `a₁ = 0.3 m`, `a₂ = 1 m`).
+pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, a1, FRAC_PI_2), r(ZERO, a2, 0.0), r(ZERO, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+    )
+}
+
+/// Table A.12, the RRRP-3 manipulator with link lengths `a₂`, `a₃`.
+pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, ZERO, FRAC_PI_2), r(ZERO, a2, FRAC_PI_2), r(ZERO, a3, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+    )
+}
+
+/// Tables 3.1 and A.13, the 5R GE P50, with `a₂`, `a₃` as link lengths (ERRATA.md: the
+/// printed tables put them in the `d` column).
+pub fn ge_p50(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<R5>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a2, 0.0),
+            r(ZERO, a3, 0.0),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
+/// The PUMA 560 in standard DH parameters (Corke & Armstrong-Hélouvry's values, as in the
+/// Robotics Toolbox): `a₂ = 0.4318 m`, `a₃ = 0.0203 m`, `d₃ = 0.15005 m`, `d₄ = 0.4318 m`.
+pub fn puma560() -> SerialChain<R6> {
+    let m = |v: f64| Quantity::<Length>::from_si(v);
+    let rows = [
+        r(ZERO, ZERO, FRAC_PI_2),
+        r(ZERO, m(0.4318), 0.0),
+        r(m(0.15005), m(0.0203), -FRAC_PI_2),
+        r(m(0.4318), ZERO, FRAC_PI_2),
+        r(ZERO, ZERO, -FRAC_PI_2),
+        r(ZERO, ZERO, 0.0),
+    ];
+    finite(SerialChain::new(Convention::Standard, rows))
+}
+
+/// The UR5 in standard DH parameters (the ROS-Industrial `ur_description` values):
+/// `d₁ = 0.089159`, `a₂ = −0.425`, `a₃ = −0.39225`, `d₄ = 0.10915`, `d₅ = 0.09465`,
+/// `d₆ = 0.0823` m.
+pub fn ur5() -> SerialChain<R6> {
+    let m = |v: f64| Quantity::<Length>::from_si(v);
+    let rows = [
+        r(m(0.089159), ZERO, FRAC_PI_2),
+        r(ZERO, m(-0.425), 0.0),
+        r(ZERO, m(-0.39225), 0.0),
+        r(m(0.10915), ZERO, FRAC_PI_2),
+        r(m(0.09465), ZERO, -FRAC_PI_2),
+        r(m(0.0823), ZERO, 0.0),
+    ];
+    finite(SerialChain::new(Convention::Standard, rows))
+}
+
+/// The Franka Emika Panda in modified DH parameters (the manufacturer's values): rows
+/// `(a_{i−1}, d_i, α_{i−1})` = (0, 0.333, 0), (0, 0, −π/2), (0, 0.316, π/2),
+/// (0.0825, 0, π/2), (−0.0825, 0.384, −π/2), (0, 0, π/2), (0.088, 0, π/2). The flange
+/// (`d = 0.107 m` beyond frame 7) is not a joint and is not part of the chain.
+pub fn panda() -> SerialChain<R7> {
+    let m = |v: f64| Quantity::<Length>::from_si(v);
+    let rows = [
+        r(m(0.333), ZERO, 0.0),
+        r(ZERO, ZERO, -FRAC_PI_2),
+        r(m(0.316), ZERO, FRAC_PI_2),
+        r(ZERO, m(0.0825), FRAC_PI_2),
+        r(m(0.384), m(-0.0825), -FRAC_PI_2),
+        r(ZERO, ZERO, FRAC_PI_2),
+        r(ZERO, m(0.088), FRAC_PI_2),
+    ];
+    finite(SerialChain::new(Convention::Modified, rows))
+}
+
+/// The built-in real arms have finite constant tables, so construction cannot fail; this
+/// keeps that fact in one place.
+fn finite<J: crate::joint::JointList>(chain: Result<SerialChain<J>, ChainError>) -> SerialChain<J> {
+    match chain {
+        Ok(c) => c,
+        // Unreachable: the tables above are finite constants of the declared joint kinds.
+        Err(e) => unreachable!("built-in table is invalid: {e}"),
+    }
+}
+

@@ -1,0 +1,307 @@
+//! Layer 5: serial chains from Denavit–Hartenberg tables, forward kinematics and Jacobians
+//! in any link frame.
+//!
+//! Conventions (see the seed's errata): in the **standard** (distal) convention
+//! `ⁱ⁻¹Tᵢ = Rot_z(θᵢ) Trans_z(dᵢ) Trans_x(aᵢ) Rot_x(αᵢ)` and joint `i` moves about or along
+//! `z_{i−1}` through `o_{i−1}`; in the **modified** (Craig) convention
+//! `ⁱ⁻¹Tᵢ = Rot_x(α_{i−1}) Trans_x(a_{i−1}) Rot_z(θᵢ) Trans_z(dᵢ)` and joint `i` moves about
+//! `zᵢ` through `oᵢ` (a row then holds `α_{i−1}, a_{i−1}, dᵢ, θᵢ`). The joint variable is added
+//! to the row's θ (revolute) or d (prismatic), which are therefore the joint offsets.
+//!
+//! The Jacobian `ⁱJ` ([`SerialChain::jacobian`]) is the seed's midframe Jacobian: column `j`
+//! is joint `j`'s unit screw referenced to the origin of frame `i` and expressed in frame-`i`
+//! axes — `[z × (oᵢ − o); z]` for a revolute joint, `[z; 0]` for a prismatic one.
+
+use core::fmt;
+use core::marker::PhantomData;
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+use crate::dimension::{Angle, Length, Quot, Quantity};
+use crate::frame::{Frame, Link};
+use crate::joint::{JointKind, JointList, JointPositions, Joints};
+use crate::matrix::Matrix;
+use crate::screw::TwistShape;
+use crate::space::Shape;
+use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
+
+/// The Jacobian of an arm with joint list `J`, expressed in frame `F`: it maps
+/// [`JointRates<J>`](crate::joint::JointRates) to [`Twist<F>`](crate::screw::Twist), and its
+/// transpose maps [`Wrench<F>`](crate::screw::Wrench) to
+/// [`JointForces<J>`](crate::joint::JointForces) (eq. 1.14).
+pub type Jacobian<J, F> = Matrix<Quot<Length, <J as JointList>::Scale>, TwistShape<F>, Joints<J>>;
+
+/// The Denavit–Hartenberg convention of a table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Convention {
+    /// Standard (distal) parameters, as in the seed.
+    Standard,
+    /// Modified (proximal, Craig) parameters, as in Franka Emika's documentation.
+    Modified,
+}
+
+/// One row of a Denavit–Hartenberg table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DhRow {
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Link offset `d` (for a prismatic joint: the offset added to the joint variable).
+    pub d: Quantity<Length>,
+    /// Link length `a` (`a_{i−1}` in the modified convention).
+    pub a: Quantity<Length>,
+    /// Joint angle `θ` (for a revolute joint: the offset added to the joint variable).
+    pub theta: Quantity<Angle>,
+    /// Link twist `α` (`α_{i−1}` in the modified convention).
+    pub alpha: Quantity<Angle>,
+}
+
+impl DhRow {
+    /// A revolute joint with parameters `d`, `a`, joint offset `θ₀`, and `α`.
+    pub const fn revolute(d: Quantity<Length>, a: Quantity<Length>, theta_offset: Quantity<Angle>, alpha: Quantity<Angle>) -> Self {
+        DhRow {
+            kind: JointKind::Revolute,
+            d,
+            a,
+            theta: theta_offset,
+            alpha,
+        }
+    }
+    /// A prismatic joint with joint offset `d₀`, and parameters `a`, `θ`, `α`.
+    pub const fn prismatic(d_offset: Quantity<Length>, a: Quantity<Length>, theta: Quantity<Angle>, alpha: Quantity<Angle>) -> Self {
+        DhRow {
+            kind: JointKind::Prismatic,
+            d: d_offset,
+            a,
+            theta,
+            alpha,
+        }
+    }
+
+    /// The link transform for joint value `q` (rad or m).
+    fn transform(&self, convention: Convention, q: f64) -> Isometry3<f64> {
+        let (mut theta, mut d) = (self.theta.si(), self.d.si());
+        match self.kind {
+            JointKind::Revolute => theta += q,
+            JointKind::Prismatic => d += q,
+        }
+        let rot_z = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), theta);
+        let rot_x = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), self.alpha.si());
+        let tz = Translation3::new(0.0, 0.0, d);
+        let tx = Translation3::new(self.a.si(), 0.0, 0.0);
+        match convention {
+            Convention::Standard => {
+                Isometry3::from_parts(Translation3::identity(), rot_z)
+                    * Isometry3::from_parts(tz, UnitQuaternion::identity())
+                    * Isometry3::from_parts(tx, UnitQuaternion::identity())
+                    * Isometry3::from_parts(Translation3::identity(), rot_x)
+            }
+            Convention::Modified => {
+                Isometry3::from_parts(Translation3::identity(), rot_x)
+                    * Isometry3::from_parts(tx, UnitQuaternion::identity())
+                    * Isometry3::from_parts(Translation3::identity(), rot_z)
+                    * Isometry3::from_parts(tz, UnitQuaternion::identity())
+            }
+        }
+    }
+}
+
+/// What is wrong with a chain description or a request on it.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ChainError {
+    /// Row `joint` of the table is of another kind than the joint list declares.
+    JointMismatch {
+        /// Index of the joint (0-based).
+        joint: usize,
+        /// The kind the joint list declares.
+        declared: JointKind,
+        /// The kind the table gives.
+        found: JointKind,
+    },
+    /// A parameter or joint value is NaN or infinite.
+    NotFinite {
+        /// Index of the joint (0-based).
+        joint: usize,
+        /// Which parameter.
+        parameter: &'static str,
+        /// Its value in SI.
+        value: f64,
+    },
+    /// A Jacobian was asked in link frame `frame`, but the chain has only `links` links.
+    FrameOutOfRange {
+        /// The frame asked for.
+        frame: usize,
+        /// The number of links (frames `0..=links` exist).
+        links: usize,
+    },
+}
+
+impl fmt::Display for ChainError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ChainError::JointMismatch { joint, declared, found } => write!(
+                f,
+                "joint {} is declared {declared:?} but the table gives a {found:?} joint",
+                joint + 1
+            ),
+            ChainError::NotFinite { joint, parameter, value } => {
+                write!(f, "joint {}: {parameter} is not finite ({value})", joint + 1)
+            }
+            ChainError::FrameOutOfRange { frame, links } => write!(
+                f,
+                "frame {frame} does not exist: the chain has frames 0 to {links}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ChainError {}
+
+/// The rows of a table for the joint list `J`: `[DhRow; N]`.
+pub type Rows<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<DhRow>;
+
+/// Most joints a chain may have (the length limit of units spaces).
+const MAX_JOINTS: usize = 16;
+
+/// A serial chain with joint list `J`, from a Denavit–Hartenberg table.
+pub struct SerialChain<J: JointList> {
+    convention: Convention,
+    rows: Rows<J>,
+    joints: PhantomData<fn() -> J>,
+}
+
+impl<J: JointList> Clone for SerialChain<J> {
+    fn clone(&self) -> Self {
+        SerialChain {
+            convention: self.convention,
+            rows: self.rows,
+            joints: PhantomData,
+        }
+    }
+}
+
+impl<J: JointList> fmt::Debug for SerialChain<J> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("SerialChain")
+            .field("convention", &self.convention)
+            .field("rows", &self.rows.as_ref())
+            .finish()
+    }
+}
+
+impl<J: JointList> SerialChain<J> {
+    /// A chain from its table; an error if a row's joint kind differs from the joint list's
+    /// or a parameter is not finite.
+    pub fn new(convention: Convention, rows: Rows<J>) -> Result<Self, ChainError> {
+        for (i, row) in rows.as_ref().iter().enumerate() {
+            let declared = J::KINDS.get(i).copied().unwrap_or(row.kind);
+            if declared != row.kind {
+                return Err(ChainError::JointMismatch {
+                    joint: i,
+                    declared,
+                    found: row.kind,
+                });
+            }
+            for (parameter, value) in [
+                ("d", row.d.si()),
+                ("a", row.a.si()),
+                ("theta", row.theta.si()),
+                ("alpha", row.alpha.si()),
+            ] {
+                if !value.is_finite() {
+                    return Err(ChainError::NotFinite {
+                        joint: i,
+                        parameter,
+                        value,
+                    });
+                }
+            }
+        }
+        Ok(SerialChain {
+            convention,
+            rows,
+            joints: PhantomData,
+        })
+    }
+
+    /// The number of joints.
+    pub fn joints(&self) -> usize {
+        self.rows.as_ref().len()
+    }
+
+    /// The convention of the table.
+    pub fn convention(&self) -> Convention {
+        self.convention
+    }
+
+    /// The table.
+    pub fn rows(&self) -> &[DhRow] {
+        self.rows.as_ref()
+    }
+
+    /// The poses `⁰Tₖ` of the link frames `k = 0..=n` (no allocation).
+    fn frames(&self, q: &JointPositions<J>) -> [Isometry3<f64>; MAX_JOINTS + 1] {
+        let mut frames = [Isometry3::identity(); MAX_JOINTS + 1];
+        let values = q.as_si().as_slice();
+        for (k, row) in self.rows.as_ref().iter().enumerate().take(MAX_JOINTS) {
+            let qk = values.get(k).copied().unwrap_or(0.0);
+            frames[k + 1] = frames[k] * row.transform(self.convention, qk);
+        }
+        frames
+    }
+
+    /// Forward kinematics: the pose `⁰Tᵢ` of link frame `i` in the base frame, or an error
+    /// if there is no frame `i`.
+    pub fn link_pose(&self, i: usize, q: &JointPositions<J>) -> Result<Isometry3<f64>, ChainError> {
+        let n = self.joints();
+        if i > n {
+            return Err(ChainError::FrameOutOfRange { frame: i, links: n });
+        }
+        Ok(self.frames(q)[i])
+    }
+
+    /// Forward kinematics of the last link frame, `⁰Tₙ`.
+    pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
+        self.frames(q)[self.joints().min(MAX_JOINTS)]
+    }
+
+    /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<0>` is the base, `Link<n>` the
+    /// last link), referenced to that frame's origin; an error if there is no frame `I`.
+    pub fn jacobian<const I: usize>(
+        &self,
+        q: &JointPositions<J>,
+    ) -> Result<Jacobian<J, Link<I>>, ChainError> {
+        let n = self.joints();
+        if I > n {
+            return Err(ChainError::FrameOutOfRange { frame: I, links: n });
+        }
+        Ok(self.jacobian_at_frame(I, q))
+    }
+
+    /// The Jacobian expressed and referenced at link frame `i`, for any frame type `F` that
+    /// the caller identifies with it.
+    fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<J>) -> Jacobian<J, F> {
+        let frames = self.frames(q);
+        let target = frames[i.min(MAX_JOINTS)];
+        let (r_i, o_i) = (target.rotation.inverse(), target.translation.vector);
+        let mut columns = [[0.0; 6]; MAX_JOINTS];
+        for (j, row) in self.rows.as_ref().iter().enumerate().take(MAX_JOINTS) {
+            let axis_frame = match self.convention {
+                Convention::Standard => frames[j],
+                Convention::Modified => frames[j + 1],
+            };
+            let z = axis_frame.rotation * Vector3::z();
+            let o = axis_frame.translation.vector;
+            let (v, w) = match row.kind {
+                JointKind::Revolute => (z.cross(&(o_i - o)), z),
+                JointKind::Prismatic => (z, Vector3::zeros()),
+            };
+            let (v, w) = (r_i * v, r_i * w);
+            columns[j] = [v.x, v.y, v.z, w.x, w.y, w.z];
+        }
+        Jacobian::<J, F>::from_si(MatrixStorage::from_fn(|r, c| {
+            columns.get(c).and_then(|col| col.get(r)).copied().unwrap_or(0.0)
+        }))
+    }
+}
+

@@ -1,0 +1,117 @@
+//! Joints as types, and the units spaces of joint positions, rates and forces.
+//!
+//! A joint list is a tuple of [`Revolute`] and [`Prismatic`]: the rates of an R-P arm are
+//! `(rad/s, m/s)` and its forces `(N·m, N)`, so `|q̇|` compiles for an all-revolute arm and
+//! not for an R-P arm (eq. 3.19).
+//!
+//! ```
+//! use kinestat::joint::{JointRates, Revolute, Prismatic, JointList};
+//! use kinestat::units::{rad, s, m};
+//! type Rp = (Revolute, Prismatic);
+//! let q_dot = JointRates::<Rp>::from_components((1.0 * rad / s, 0.5 * m / s));
+//! assert_eq!(q_dot.to_string(), "[1 rad/s, 0.5 m/s]");
+//! ```
+//!
+//! ```compile_fail
+//! use kinestat::joint::{JointRates, Revolute, Prismatic};
+//! use kinestat::units::{rad, s, m};
+//! let q_dot = JointRates::<(Revolute, Prismatic)>::from_components((1.0 * rad / s, 0.5 * m / s));
+//! let _ = q_dot.norm(); // rad/s and m/s do not add
+//! ```
+
+use crate::dimension::{Dimension, Dimensionless, Length, Quot, Time, Torque};
+use crate::space::{Dual, Normalize, Shape};
+use crate::typelevel::list::{Cons, Nil, Tagged};
+use crate::vector::Vector;
+
+/// The kind of a joint, at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Turns about its axis; its variable is an angle.
+    Revolute,
+    /// Slides along its axis; its variable is a length.
+    Prismatic,
+}
+
+/// A revolute joint.
+pub enum Revolute {}
+/// A prismatic joint.
+pub enum Prismatic {}
+
+/// A joint type: its kind and the dimension of its variable.
+pub trait Joint: 'static {
+    /// The kind.
+    const KIND: JointKind;
+    /// The dimension of the joint variable: an angle (1) or a length (m).
+    type Dim: Dimension;
+}
+impl Joint for Revolute {
+    const KIND: JointKind = JointKind::Revolute;
+    type Dim = Dimensionless;
+}
+impl Joint for Prismatic {
+    const KIND: JointKind = JointKind::Prismatic;
+    type Dim = Length;
+}
+
+/// A list of joints (a tuple of 1 to 12 [`Joint`]s): the identity of an arm's joint space.
+pub trait JointList: 'static {
+    /// The dimension of the first joint's variable: the scale of the joint space.
+    type Scale: Dimension;
+    /// The joint space's shape in normal form (each variable's dimension over the first's).
+    type Shape: Shape;
+    /// The kinds, in order.
+    const KINDS: &'static [JointKind];
+}
+
+/// The shape of an arm's joint space, tagged with its joint list.
+pub type Joints<J> = Tagged<J, <J as JointList>::Shape>;
+/// Joint positions: rad for revolute joints, m for prismatic ones.
+pub type JointPositions<J> = Vector<<J as JointList>::Scale, Joints<J>>;
+/// Joint rates: rad/s and m/s.
+pub type JointRates<J> = Vector<Quot<<J as JointList>::Scale, Time>, Joints<J>>;
+/// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
+/// `q̇ᵀ τ` is a power.
+pub type JointForces<J> = Vector<Quot<Torque, <J as JointList>::Scale>, Dual<Joints<J>>>;
+
+macro_rules! joint_list {
+    ($($j:ident),+) => {
+        impl<$($j: Joint),+> JointList for ($($j,)+)
+        where
+            joint_list!(@list $($j),+): Normalize,
+        {
+            type Scale = <joint_list!(@list $($j),+) as Normalize>::Scale;
+            type Shape = <joint_list!(@list $($j),+) as Normalize>::Shape;
+            const KINDS: &'static [JointKind] = &[$($j::KIND),+];
+        }
+    };
+    (@list $j:ident $(, $rest:ident)*) => { Cons<<$j as Joint>::Dim, joint_list!(@list $($rest),*)> };
+    (@list) => { Nil };
+}
+joint_list!(J1);
+joint_list!(J1, J2);
+joint_list!(J1, J2, J3);
+joint_list!(J1, J2, J3, J4);
+joint_list!(J1, J2, J3, J4, J5);
+joint_list!(J1, J2, J3, J4, J5, J6);
+joint_list!(J1, J2, J3, J4, J5, J6, J7);
+joint_list!(J1, J2, J3, J4, J5, J6, J7, J8);
+joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9);
+joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10);
+joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11);
+joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12);
+
+/// Two revolute joints.
+pub type Rr = (Revolute, Revolute);
+/// Three revolute joints.
+pub type Rrr = (Revolute, Revolute, Revolute);
+/// Three revolute joints and a prismatic one (SCARA, RRRP-2, RRRP-3).
+pub type Rrrp = (Revolute, Revolute, Revolute, Prismatic);
+/// Prismatic, revolute, prismatic (the SAR).
+pub type Prp = (Prismatic, Revolute, Prismatic);
+/// Five revolute joints (GE P50).
+pub type R5 = (Revolute, Revolute, Revolute, Revolute, Revolute);
+/// Six revolute joints (PUMA 560, UR5).
+pub type R6 = (Revolute, Revolute, Revolute, Revolute, Revolute, Revolute);
+/// Seven revolute joints (Panda, CESAR, K-1207, …).
+pub type R7 = (Revolute, Revolute, Revolute, Revolute, Revolute, Revolute, Revolute);

@@ -1,0 +1,166 @@
+//! Layer 4: screws — twists, wrenches and their reciprocal product.
+//!
+//! A [`Twist<F>`] in axis coordinates `[v; ω]` (eq. 1.3) has components in m/s and rad/s;
+//! a [`Wrench<F>`] in ray coordinates `[f; n]` has components in N and N·m. Their shapes
+//! are each other's duals, so the only product of a twist with a wrench is the pairing, the
+//! power `Vᵀ W` (eq. 1.35), and `twist + wrench` or `|twist|` do not compile. Both carry the
+//! frame `F` they are expressed in (a phantom type, [`crate::frame`]).
+//!
+//! ```
+//! use kinestat::frame::Base;
+//! use kinestat::screw::{Twist, Wrench};
+//! use kinestat::units::{deg, mm, s, N, m, W};
+//! let v = Twist::<Base>::new([100.0 * mm / s, 0.0 * mm / s, 0.0 * mm / s],
+//!                            [0.0 * deg / s, 0.0 * deg / s, 90.0 * deg / s]);
+//! let w = Wrench::<Base>::new([2.0 * N, 0.0 * N, 0.0 * N], [0.0 * N * m, 0.0 * N * m, 1.0 * N * m]);
+//! let power = v.pair(&w);                      // 0.1 m/s · 2 N + π/2 rad/s · 1 N·m
+//! assert!((power.value_in(W) - (0.2 + core::f64::consts::FRAC_PI_2)).abs() < 1e-12);
+//! ```
+//!
+//! ```compile_fail
+//! use kinestat::frame::Base;
+//! use kinestat::screw::Twist;
+//! let v = Twist::<Base>::zeros();
+//! let _ = v.norm(); // a twist has no Euclidean norm: m/s and rad/s do not add
+//! ```
+
+use nalgebra::Vector3;
+
+use crate::dimension::{
+    AngularVelocity, Dimension, Dimensionless, Force, InverseLength, Length, Prod, Quantity,
+    Torque, Velocity,
+};
+use crate::frame::Frame;
+use crate::shape;
+use crate::space::Dual;
+use crate::typelevel::list::Tagged;
+use crate::vector::Vector;
+
+/// The shape of twists in axis coordinates `[v; ω]`: `(1, 1, 1, 1/m, 1/m, 1/m)`.
+pub type AxisShape =
+    shape![Dimensionless, Dimensionless, Dimensionless, InverseLength, InverseLength, InverseLength];
+/// The shape of twists expressed in frame `F`.
+pub type TwistShape<F> = Tagged<F, AxisShape>;
+/// The shape of wrenches in ray coordinates `[f; n]`: `(1, 1, 1, m, m, m)`, the dual of
+/// [`AxisShape`].
+pub type RayShape = Dual<AxisShape>;
+/// The shape of wrenches in frame `F`: the dual of [`TwistShape<F>`].
+pub type WrenchShape<F> = Tagged<F, RayShape>;
+
+/// A twist `[v; ω]` in frame `F` (eq. 1.3): linear velocity of the point at the frame's
+/// origin in m/s, angular velocity in rad/s. A [`Vector`] of scale m/s.
+pub type Twist<F> = Vector<Velocity, TwistShape<F>>;
+/// A wrench `[f; n]` in frame `F`: force in N, moment about the frame's origin in N·m.
+/// A [`Vector`] of scale N.
+pub type Wrench<F> = Vector<Force, WrenchShape<F>>;
+/// A screw displacement or a twist of any scale `S` (e.g. a unit twist of scale 1/s).
+pub type Screw<S, F> = Vector<S, TwistShape<F>>;
+
+impl<F: Frame> Twist<F> {
+    /// A twist from its linear and angular parts, in any named units.
+    #[inline]
+    pub fn new(v: [Quantity<Velocity>; 3], omega: [Quantity<AngularVelocity>; 3]) -> Self {
+        Self::from_si_array([
+            v[0].si(),
+            v[1].si(),
+            v[2].si(),
+            omega[0].si(),
+            omega[1].si(),
+            omega[2].si(),
+        ])
+    }
+}
+
+impl<F: Frame> Wrench<F> {
+    /// A wrench from its force and moment, in any named units.
+    #[inline]
+    pub fn new(f: [Quantity<Force>; 3], n: [Quantity<Torque>; 3]) -> Self {
+        Self::from_si_array([f[0].si(), f[1].si(), f[2].si(), n[0].si(), n[1].si(), n[2].si()])
+    }
+}
+
+impl<S: Dimension, F: Frame> Screw<S, F> {
+    /// The linear part `v` (scale `S`).
+    #[inline]
+    pub fn linear(&self) -> [Quantity<S>; 3] {
+        let a = self.to_si_array();
+        [a[0], a[1], a[2]].map(Quantity::from_si)
+    }
+    /// The angular part `ω` (scale `S / m`).
+    #[inline]
+    pub fn angular(&self) -> [Quantity<Prod<S, InverseLength>>; 3] {
+        let a = self.to_si_array();
+        [a[3], a[4], a[5]].map(Quantity::from_si)
+    }
+
+    /// The reciprocal (Klein) product of two twists `V₁ ∘ V₂ = V₁ᵀ Δ V₂ = v₁·ω₂ + ω₁·v₂`
+    /// (eq. 1.33), invariant under a change of frame (Theorem 1).
+    #[inline]
+    pub fn reciprocal<S2: Dimension>(
+        &self,
+        other: &Screw<S2, F>,
+    ) -> Quantity<Prod<Prod<S, S2>, InverseLength>> {
+        let (a, b) = (self.to_si_array(), other.to_si_array());
+        Quantity::from_si(
+            a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2],
+        )
+    }
+
+    /// The pitch `h = (ω · v) / (ω · ω)` (eq. 1.26), in metres; `None` for an infinite pitch
+    /// (a pure translation, `ω = 0`).
+    pub fn pitch(&self) -> Option<Quantity<Length>> {
+        let (v, w) = self.parts_si();
+        let ww = w.norm_squared();
+        (ww > 0.0).then(|| Quantity::from_si(w.dot(&v) / ww))
+    }
+
+    /// The screw axis (eq. 1.27–1.28): the point of the axis closest to the frame's origin,
+    /// `r = ω × v / |ω|²`, and the unit direction `ω / |ω|`; `None` for an infinite pitch,
+    /// whose axis is only a direction ([`Screw::direction`]).
+    pub fn axis(&self) -> Option<([Quantity<Length>; 3], [f64; 3])> {
+        let (v, w) = self.parts_si();
+        let ww = w.norm_squared();
+        (ww > 0.0).then(|| {
+            let r = w.cross(&v) / ww;
+            let d = w / ww.sqrt();
+            ([r.x, r.y, r.z].map(Quantity::from_si), [d.x, d.y, d.z])
+        })
+    }
+
+    /// The direction of the screw: `ω / |ω|`, or `v / |v|` for an infinite pitch; `None`
+    /// for the zero screw.
+    pub fn direction(&self) -> Option<[f64; 3]> {
+        let (v, w) = self.parts_si();
+        let d = if w.norm_squared() > 0.0 { w } else { v };
+        let n = d.norm();
+        (n > 0.0).then(|| [d.x / n, d.y / n, d.z / n])
+    }
+
+    fn parts_si(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let a = self.to_si_array();
+        (Vector3::new(a[0], a[1], a[2]), Vector3::new(a[3], a[4], a[5]))
+    }
+}
+
+/// The wrench of a pure force `f` acting along a line through the point `p` (eq. 1.21–1.22:
+/// the ray coordinates of a line scaled by the force): `[f; p × f]`.
+pub fn force_along_line<F: Frame>(f: [Quantity<Force>; 3], p: [Quantity<Length>; 3]) -> Wrench<F> {
+    let fv = Vector3::new(f[0].si(), f[1].si(), f[2].si());
+    let pv = Vector3::new(p[0].si(), p[1].si(), p[2].si());
+    let n = pv.cross(&fv);
+    Wrench::<F>::from_si_array([fv.x, fv.y, fv.z, n.x, n.y, n.z])
+}
+
+/// The unit twist of a revolute joint about the unit axis `z` through the point `p`
+/// (eq. 1.42–1.45): `[p × z … ]` written as `[-z × p; z] = [p × z; z]`, of scale m (per rad).
+pub fn revolute_screw<F: Frame>(z: [f64; 3], p: [Quantity<Length>; 3]) -> Screw<Length, F> {
+    let zv = Vector3::new(z[0], z[1], z[2]);
+    let pv = Vector3::new(p[0].si(), p[1].si(), p[2].si());
+    let v = pv.cross(&zv);
+    Screw::<Length, F>::from_si_array([v.x, v.y, v.z, zv.x, zv.y, zv.z])
+}
+
+/// The unit twist of a prismatic joint along the unit axis `z` (eq. 1.47–1.48): `[z; 0]`.
+pub fn prismatic_screw<F: Frame>(z: [f64; 3]) -> Screw<Dimensionless, F> {
+    Screw::<Dimensionless, F>::from_si_array([z[0], z[1], z[2], 0.0, 0.0, 0.0])
+}

@@ -1,0 +1,379 @@
+//! The seed's printed Jacobians (appendix A), evaluated at sampled joint values and link
+//! parameters and compared with the chain's numeric Jacobians. Where the OCR dropped a row
+//! of zeros (ERRATA.md: A.8, A.20, A.25, …) the comparison restores it.
+
+use core::f64::consts::FRAC_PI_2;
+
+use kinestat::catalogue;
+use kinestat::chain::{ChainError, Convention, DhRow, SerialChain};
+use kinestat::joint::{JointList, JointPositions, Rrr};
+use kinestat::units::{m, rad};
+use kinestat::typelevel::MatrixStorage;
+use kinestat::{Quantity, Shape};
+use nalgebra::DMatrix;
+
+/// The Jacobian in frame `I` as a dynamic matrix of SI numbers.
+fn jac<J: JointList, const I: usize>(chain: &SerialChain<J>, q: &[f64]) -> DMatrix<f64> {
+    let q = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
+    let j = chain.jacobian::<I>(&q).unwrap();
+    DMatrix::from_column_slice(6, <J::Shape as Shape>::LEN, j.as_si().as_slice())
+}
+
+/// Compares with a printed matrix given row by row; a printed matrix of 5 rows is compared
+/// after removing one row of zeros from the computed one (OCR dropped it).
+fn assert_printed(computed: &DMatrix<f64>, printed: &[&[f64]], what: &str) {
+    let n = computed.ncols();
+    let close = |rows: &[usize]| {
+        rows.iter().zip(printed).all(|(&r, p)| {
+            (0..n).all(|c| (computed[(r, c)] - p[c]).abs() < 1e-12 * (1.0 + p[c].abs()))
+        })
+    };
+    let ok = if printed.len() == 6 {
+        close(&[0, 1, 2, 3, 4, 5])
+    } else {
+        (0..6).any(|dropped| {
+            computed.row(dropped).iter().all(|v| v.abs() < 1e-12)
+                && close(&(0..6).filter(|&r| r != dropped).collect::<Vec<_>>())
+        })
+    };
+    assert!(ok, "{what}: computed {computed} printed {printed:?}");
+}
+
+const Q: [f64; 5] = [0.37, -0.81, 1.23, 0.52, -0.44];
+
+#[test]
+fn planar_rrr_frame2_eq_a8() {
+    let (a1, a2) = (0.7, 0.45);
+    let chain = catalogue::planar_rrr(a1 * m, a2 * m).unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    let j = jac::<Rrr, 2>(&chain, &Q[..3]);
+    assert_printed(
+        &j,
+        &[&[a1 * s2, 0.0, 0.0], &[a2 + a1 * c2, a2, 0.0], &[0.0; 3], &[0.0; 3], &[1.0, 1.0, 1.0]],
+        "A.8 ²J",
+    );
+}
+
+#[test]
+fn scara_frame2_eq_a22() {
+    let (a1, a2) = (0.4, 0.3);
+    let chain = catalogue::scara(a1 * m, a2 * m).unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    let j = jac::<_, 2>(&chain, &Q[..4]);
+    assert_printed(
+        &j,
+        &[
+            &[a1 * s2, 0.0, 0.0, 0.0],
+            &[a2 + a1 * c2, a2, 0.0, 0.0],
+            &[0.0, 0.0, 0.0, 1.0],
+            &[0.0; 4],
+            &[0.0; 4],
+            &[1.0, 1.0, 1.0, 0.0],
+        ],
+        "A.22 ²J",
+    );
+}
+
+#[test]
+fn rrrp2_frames_0_and_2_eq_a25() {
+    let (a1, a2) = (0.3, 1.0);
+    let chain = catalogue::rrrp2(a1 * m, a2 * m).unwrap();
+    let q: [f64; 4] = [0.1, 0.2, 0.3, 4.0]; // eq. 4.42
+    let (s1, c1) = q[0].sin_cos();
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let (s23, c23) = (q[1] + q[2]).sin_cos();
+    assert_printed(
+        &jac::<_, 0>(&chain, &q),
+        &[
+            &[0.0, 0.0, a2 * c1 * s2, c1 * s23],
+            &[0.0, 0.0, a2 * s1 * s2, s1 * s23],
+            &[0.0, -a1, -a1 - a2 * c2, -c23],
+            &[0.0, s1, s1, 0.0],
+            &[0.0, -c1, -c1, 0.0],
+            &[1.0, 0.0, 0.0, 0.0],
+        ],
+        "A.25 ⁰J",
+    );
+    // The OCR of A.25 lost the fifth row of ²J, and it is not a row of zeros: eq. 4.41
+    // (²V = ²J q̇) shows it is `[c₂, 0, 0, 0]`.
+    assert_printed(
+        &jac::<_, 2>(&chain, &q),
+        &[
+            &[0.0, 0.0, 0.0, s3],
+            &[0.0, a2, 0.0, -c3],
+            &[-a1 - a2 * c2, 0.0, 0.0, 0.0],
+            &[s2, 0.0, 0.0, 0.0],
+            &[c2, 0.0, 0.0, 0.0],
+            &[0.0, 1.0, 1.0, 0.0],
+        ],
+        "A.25 ²J (row 5 from eq. 4.41)",
+    );
+}
+
+#[test]
+fn spherical_rrr_frame2_eq_a10() {
+    let chain = catalogue::spherical_rrr().unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    assert_printed(
+        &jac::<_, 2>(&chain, &Q[..3]),
+        &[&[0.0; 3], &[0.0; 3], &[0.0; 3], &[s2, 0.0, 0.0], &[0.0, 1.0, 0.0], &[-c2, 0.0, 1.0]],
+        "A.10 ²J",
+    );
+}
+
+#[test]
+fn nonplanar_rrr_frames_1_and_2_eq_a12() {
+    let (a1, a2, d2) = (0.5, 0.35, 0.2);
+    let chain = catalogue::nonplanar_rrr(a1 * m, a2 * m, d2 * m).unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    assert_printed(
+        &jac::<_, 1>(&chain, &Q[..3]),
+        &[
+            &[0.0, 0.0, c2 * d2],
+            &[0.0, 0.0, d2 * s2],
+            &[-a1, 0.0, -a2],
+            &[0.0, 0.0, s2],
+            &[1.0, 0.0, -c2],
+            &[0.0, 1.0, 0.0],
+        ],
+        "A.12 ¹J",
+    );
+    assert_printed(
+        &jac::<_, 2>(&chain, &Q[..3]),
+        &[
+            &[d2 * c2, 0.0, 0.0],
+            &[-a1 - a2 * c2, 0.0, 0.0],
+            &[d2 * s2, -a2, 0.0],
+            &[s2, 0.0, 0.0],
+            &[0.0, 1.0, 0.0],
+            &[-c2, 0.0, 1.0],
+        ],
+        "A.12 ²J",
+    );
+}
+
+#[test]
+fn sar_frames_2_and_3_eq_a18() {
+    let chain = catalogue::sar().unwrap();
+    let q = [0.6, Q[1], 0.45];
+    let d3 = q[2];
+    assert_printed(
+        &jac::<_, 2>(&chain, &q),
+        &[&[0.0; 3], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0], &[0.0; 3], &[0.0, 1.0, 0.0], &[0.0; 3]],
+        "A.18 ²J",
+    );
+    assert_printed(
+        &jac::<_, 3>(&chain, &q),
+        &[&[0.0, d3, 0.0], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0], &[0.0; 3], &[0.0, 1.0, 0.0], &[0.0; 3]],
+        "A.18 ³J",
+    );
+}
+
+#[test]
+fn rpr_frame2_eq_a20() {
+    let chain = catalogue::rpr().unwrap();
+    let q = [Q[0], 0.8, Q[2]];
+    let d2 = q[1];
+    assert_printed(
+        &jac::<_, 2>(&chain, &q),
+        &[&[0.0; 3], &[0.0, 1.0, 0.0], &[d2, 0.0, 0.0], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0]],
+        "A.20 ²J",
+    );
+}
+
+#[test]
+fn rrrp3_frames_1_and_2_eq_a28() {
+    let (a2, a3) = (0.6, 0.25);
+    let chain = catalogue::rrrp3(a2 * m, a3 * m).unwrap();
+    let q = [Q[0], Q[1], Q[2], 0.9];
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    assert_printed(
+        &jac::<_, 1>(&chain, &q),
+        &[
+            &[0.0, 0.0, 0.0, c2 * s3],
+            &[0.0, 0.0, 0.0, s2 * s3],
+            &[0.0, 0.0, -a2, -c3],
+            &[0.0, 0.0, s2, 0.0],
+            &[1.0, 0.0, -c2, 0.0],
+            &[0.0, 1.0, 0.0, 0.0],
+        ],
+        "A.28 ¹J",
+    );
+    assert_printed(
+        &jac::<_, 2>(&chain, &q),
+        &[
+            &[0.0, 0.0, 0.0, s3],
+            &[-a2 * c2, 0.0, 0.0, -c3],
+            &[0.0, -a2, 0.0, 0.0],
+            &[s2, 0.0, 0.0, 0.0],
+            &[0.0, 1.0, 0.0, 0.0],
+            &[-c2, 0.0, 1.0, 0.0],
+        ],
+        "A.28 ²J",
+    );
+}
+
+#[test]
+fn ge_p50_frames_2_and_3_eq_3_20_a31_a32() {
+    let (a2, a3) = (0.5, 0.4);
+    let chain = catalogue::ge_p50(a2 * m, a3 * m).unwrap();
+    let q = Q;
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let (s4, c4) = q[3].sin_cos();
+    let (s23, c23) = (q[1] + q[2]).sin_cos();
+    let (s34, c34) = (q[2] + q[3]).sin_cos();
+    assert_printed(
+        &jac::<_, 2>(&chain, &q),
+        &[
+            &[0.0, 0.0, 0.0, a3 * s3, 0.0],
+            &[0.0, a2, 0.0, -a3 * c3, 0.0],
+            &[-a2 * c2, 0.0, 0.0, 0.0, -a3 * c4],
+            &[s2, 0.0, 0.0, 0.0, s34],
+            &[c2, 0.0, 0.0, 0.0, -c34],
+            &[0.0, 1.0, 1.0, 1.0, 0.0],
+        ],
+        "3.20/A.31 ²J",
+    );
+    assert_printed(
+        &jac::<_, 3>(&chain, &q),
+        &[
+            &[0.0, a2 * s3, 0.0, 0.0, 0.0],
+            &[0.0, a3 + a2 * c3, a3, 0.0, 0.0],
+            &[-a2 * c2 - a3 * c23, 0.0, 0.0, 0.0, 0.0],
+            &[s23, 0.0, 0.0, 0.0, s4],
+            &[c23, 0.0, 0.0, 0.0, -c4],
+            &[0.0, 1.0, 1.0, 1.0, 0.0],
+        ],
+        "A.32 ³J",
+    );
+}
+
+#[test]
+fn pr_virtual_and_rr_eq_a1_a3() {
+    let chain = catalogue::pr_virtual(0.3 * m).unwrap();
+    assert_printed(
+        &jac::<_, 2>(&chain, &[0.7, Q[1]]),
+        &[&[0.0, 0.0], &[0.0, 0.0], &[1.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], &[0.0, 1.0]],
+        "A.1 ²J",
+    );
+    let alpha1 = 0.9;
+    let chain = catalogue::rr(alpha1 * rad).unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    let (sg, kp) = alpha1.sin_cos();
+    assert_printed(
+        &jac::<_, 2>(&chain, &Q[..2]),
+        &[&[0.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], &[sg * s2, 0.0], &[c2 * sg, 0.0], &[kp, 1.0]],
+        "A.3 ²J",
+    );
+}
+
+#[test]
+fn general_rrr_frame2_eq_a6() {
+    let (d, a, al) = ([0.1, 0.25, 0.05], [0.3, 0.45, 0.2], [0.6, 1.1, -0.4]);
+    let chain = catalogue::general_rrr(catalogue::GeneralRrr {
+        d: d.map(|v| v * m),
+        a: a.map(|v| v * m),
+        alpha: al.map(|v| v * rad),
+    })
+    .unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    let (s1a, k1) = al[0].sin_cos();
+    let (s2a, k2) = al[1].sin_cos();
+    let (a1, a2, d2) = (a[0], a[1], d[1]);
+    assert_printed(
+        &jac::<_, 2>(&chain, &Q[..3]),
+        &[
+            &[d2 * c2 * s1a + a1 * k1 * s2, 0.0, 0.0],
+            &[
+                a2 * k1 * k2 + a1 * k1 * k2 * c2 - a1 * s1a * s2a - a2 * c2 * s1a * s2a - d2 * k2 * s1a * s2,
+                a2 * k2,
+                0.0,
+            ],
+            &[
+                -a1 * k2 * s1a - a2 * k2 * c2 * s1a - a2 * k1 * s2a - a1 * k1 * c2 * s2a + d2 * s1a * s2a * s2,
+                -a2 * s2a,
+                0.0,
+            ],
+            &[s1a * s2, 0.0, 0.0],
+            &[k2 * c2 * s1a + k1 * s2a, s2a, 0.0],
+            &[k1 * k2 - c2 * s1a * s2a, k2, 1.0],
+        ],
+        "A.6 ²J",
+    );
+}
+
+/// For the real arms there is no printed Jacobian: the base-frame Jacobian must be the
+/// derivative of forward kinematics (central differences).
+fn check_against_finite_differences<J: JointList>(chain: &SerialChain<J>, q: &[f64]) {
+    let n = q.len();
+    let j0 = jac::<J, 0>(chain, q);
+    let h = 1e-6;
+    let pose = |q: &[f64]| {
+        let v = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
+        chain.forward_kinematics(&v)
+    };
+    let tool = pose(q).translation.vector;
+    for k in 0..n {
+        let (mut qp, mut qm) = (q.to_vec(), q.to_vec());
+        qp[k] += h;
+        qm[k] -= h;
+        let (tp, tm) = (pose(&qp), pose(&qm));
+        let dp = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
+        let dr = (tp.rotation * tm.rotation.inverse()).scaled_axis() / (2.0 * h);
+        // ⁰J column k references the base origin: v_origin = v_tool − ω × p_tool.
+        let v0 = dp - dr.cross(&tool);
+        for r in 0..3 {
+            assert!((j0[(r, k)] - v0[r]).abs() < 1e-6, "v, joint {k}: {} vs {}", j0[(r, k)], v0[r]);
+            assert!((j0[(r + 3, k)] - dr[r]).abs() < 1e-6, "ω, joint {k}");
+        }
+    }
+}
+
+#[test]
+fn real_arms_jacobians_are_derivatives_of_forward_kinematics() {
+    let q7 = [0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8];
+    check_against_finite_differences(&catalogue::puma560(), &q7[..6]);
+    check_against_finite_differences(&catalogue::ur5(), &q7[..6]);
+    check_against_finite_differences(&catalogue::panda(), &q7);
+    check_against_finite_differences(&catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap(), &[0.1, 0.2, 0.3, 4.0]);
+}
+
+#[test]
+fn panda_home_pose_matches_the_manufacturer_geometry() {
+    // At q = 0 the flange-less frame 7 of the Panda sits at x = 0.088 m, z = 0.333 + 0.316 + 0.384 m.
+    let q = JointPositions::<kinestat::joint::R7>::zeros();
+    let t = catalogue::panda().forward_kinematics(&q).translation.vector;
+    assert!((t.x - 0.088).abs() < 1e-12 && t.y.abs() < 1e-12 && (t.z - 1.033).abs() < 1e-12, "{t}");
+}
+
+#[test]
+fn mismatched_tables_are_typed_errors() {
+    let rows = [
+        DhRow::revolute(0.0 * m, 0.0 * m, 0.0 * rad, 0.0 * rad),
+        DhRow::prismatic(0.0 * m, 0.0 * m, 0.0 * rad, FRAC_PI_2 * rad),
+        DhRow::revolute(0.0 * m, 0.0 * m, 0.0 * rad, 0.0 * rad),
+    ];
+    let err = SerialChain::<Rrr>::new(Convention::Standard, rows).unwrap_err();
+    assert_eq!(
+        err,
+        ChainError::JointMismatch {
+            joint: 1,
+            declared: kinestat::joint::JointKind::Revolute,
+            found: kinestat::joint::JointKind::Prismatic
+        }
+    );
+    let bad = [DhRow::revolute(Quantity::from_si(f64::NAN), 0.0 * m, 0.0 * rad, 0.0 * rad); 3];
+    assert!(matches!(
+        SerialChain::<Rrr>::new(Convention::Standard, bad),
+        Err(ChainError::NotFinite { joint: 0, parameter: "d", .. })
+    ));
+    let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
+    let q = JointPositions::<Rrr>::zeros();
+    assert_eq!(
+        chain.jacobian::<4>(&q).unwrap_err(),
+        ChainError::FrameOutOfRange { frame: 4, links: 3 }
+    );
+}
