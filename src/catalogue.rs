@@ -9,7 +9,7 @@ use core::f64::consts::FRAC_PI_2;
 
 use crate::chain::{ChainError, Convention, DhRow, SerialChain};
 use crate::dimension::{Angle, Length, Quantity};
-use crate::joint::{Prismatic, Revolute, Rr, Rrr, Rrrp, Prp, R5, R6, R7};
+use crate::joint::{Prismatic, Prp, Revolute, Rr, Rrr, Rrrp, R5, R6, R7};
 
 const ZERO: Quantity<Length> = Quantity::from_si(0.0);
 const fn angle(rad: f64) -> Quantity<Angle> {
@@ -32,7 +32,10 @@ pub fn pr_virtual(d2: Quantity<Length>) -> Result<SerialChain<(Prismatic, Revolu
 
 /// Table A.2, an RR manipulator with link twist `α₁` between its intersecting axes.
 pub fn rr(alpha1: Quantity<Angle>) -> Result<SerialChain<Rr>, ChainError> {
-    SerialChain::new(Convention::Standard, [r(ZERO, ZERO, alpha1.si()), r(ZERO, ZERO, 0.0)])
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, ZERO, alpha1.si()), r(ZERO, ZERO, 0.0)],
+    )
 }
 
 /// The parameters of the general RRR manipulator of Table A.3 (`dᵢ`, `aᵢ`, `αᵢ`).
@@ -53,15 +56,25 @@ pub fn general_rrr(k: GeneralRrr) -> Result<SerialChain<Rrr>, ChainError> {
 }
 
 /// Table A.4, the planar RRR manipulator with link lengths `a₁`, `a₂`.
-pub fn planar_rrr(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrr>, ChainError> {
-    SerialChain::new(Convention::Standard, [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0)])
+pub fn planar_rrr(
+    a1: Quantity<Length>,
+    a2: Quantity<Length>,
+) -> Result<SerialChain<Rrr>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0)],
+    )
 }
 
 /// Table A.5, the spherical RRR manipulator (three intersecting axes).
 pub fn spherical_rrr() -> Result<SerialChain<Rrr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, ZERO, FRAC_PI_2), r(ZERO, ZERO, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
     )
 }
 
@@ -73,7 +86,11 @@ pub fn nonplanar_rrr(
 ) -> Result<SerialChain<Rrr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, a1, FRAC_PI_2), r(d2, a2, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+        [
+            r(ZERO, a1, FRAC_PI_2),
+            r(d2, a2, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
     )
 }
 
@@ -81,7 +98,11 @@ pub fn nonplanar_rrr(
 pub fn ppp() -> Result<SerialChain<(Prismatic, Prismatic, Prismatic)>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [p(0.0, ZERO, -FRAC_PI_2), p(FRAC_PI_2, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+        [
+            p(0.0, ZERO, -FRAC_PI_2),
+            p(FRAC_PI_2, ZERO, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+        ],
     )
 }
 
@@ -89,7 +110,11 @@ pub fn ppp() -> Result<SerialChain<(Prismatic, Prismatic, Prismatic)>, ChainErro
 pub fn sar() -> Result<SerialChain<Prp>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [p(0.0, ZERO, 0.0), r(ZERO, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+        [
+            p(0.0, ZERO, 0.0),
+            r(ZERO, ZERO, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+        ],
     )
 }
 
@@ -97,7 +122,11 @@ pub fn sar() -> Result<SerialChain<Prp>, ChainError> {
 pub fn rpr() -> Result<SerialChain<(Revolute, Prismatic, Revolute)>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, ZERO, FRAC_PI_2), p(FRAC_PI_2, ZERO, FRAC_PI_2), r(ZERO, ZERO, 0.0)],
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            p(FRAC_PI_2, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
     )
 }
 
@@ -105,7 +134,12 @@ pub fn rpr() -> Result<SerialChain<(Revolute, Prismatic, Revolute)>, ChainError>
 pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0), p(0.0, ZERO, 0.0)],
+        [
+            r(ZERO, a1, 0.0),
+            r(ZERO, a2, 0.0),
+            r(ZERO, ZERO, 0.0),
+            p(0.0, ZERO, 0.0),
+        ],
     )
 }
 
@@ -114,7 +148,12 @@ pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<R
 pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, a1, FRAC_PI_2), r(ZERO, a2, 0.0), r(ZERO, ZERO, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+        [
+            r(ZERO, a1, FRAC_PI_2),
+            r(ZERO, a2, 0.0),
+            r(ZERO, ZERO, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+        ],
     )
 }
 
@@ -122,7 +161,12 @@ pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<R
 pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
     SerialChain::new(
         Convention::Standard,
-        [r(ZERO, ZERO, FRAC_PI_2), r(ZERO, a2, FRAC_PI_2), r(ZERO, a3, FRAC_PI_2), p(0.0, ZERO, 0.0)],
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a2, FRAC_PI_2),
+            r(ZERO, a3, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+        ],
     )
 }
 
@@ -199,4 +243,3 @@ fn finite<J: crate::joint::JointList>(chain: Result<SerialChain<J>, ChainError>)
         Err(e) => unreachable!("built-in table is invalid: {e}"),
     }
 }
-

@@ -17,7 +17,7 @@ use core::marker::PhantomData;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::dimension::{Angle, Length, Quot, Quantity};
+use crate::dimension::{Angle, Length, Quantity, Quot};
 use crate::frame::{Frame, Link};
 use crate::joint::{JointKind, JointList, JointPositions, Joints};
 use crate::matrix::Matrix;
@@ -57,7 +57,12 @@ pub struct DhRow {
 
 impl DhRow {
     /// A revolute joint with parameters `d`, `a`, joint offset `θ₀`, and `α`.
-    pub const fn revolute(d: Quantity<Length>, a: Quantity<Length>, theta_offset: Quantity<Angle>, alpha: Quantity<Angle>) -> Self {
+    pub const fn revolute(
+        d: Quantity<Length>,
+        a: Quantity<Length>,
+        theta_offset: Quantity<Angle>,
+        alpha: Quantity<Angle>,
+    ) -> Self {
         DhRow {
             kind: JointKind::Revolute,
             d,
@@ -67,7 +72,12 @@ impl DhRow {
         }
     }
     /// A prismatic joint with joint offset `d₀`, and parameters `a`, `θ`, `α`.
-    pub const fn prismatic(d_offset: Quantity<Length>, a: Quantity<Length>, theta: Quantity<Angle>, alpha: Quantity<Angle>) -> Self {
+    pub const fn prismatic(
+        d_offset: Quantity<Length>,
+        a: Quantity<Length>,
+        theta: Quantity<Angle>,
+        alpha: Quantity<Angle>,
+    ) -> Self {
         DhRow {
             kind: JointKind::Prismatic,
             d: d_offset,
@@ -139,13 +149,25 @@ pub enum ChainError {
 impl fmt::Display for ChainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ChainError::JointMismatch { joint, declared, found } => write!(
+            ChainError::JointMismatch {
+                joint,
+                declared,
+                found,
+            } => write!(
                 f,
                 "joint {} is declared {declared:?} but the table gives a {found:?} joint",
                 joint + 1
             ),
-            ChainError::NotFinite { joint, parameter, value } => {
-                write!(f, "joint {}: {parameter} is not finite ({value})", joint + 1)
+            ChainError::NotFinite {
+                joint,
+                parameter,
+                value,
+            } => {
+                write!(
+                    f,
+                    "joint {}: {parameter} is not finite ({value})",
+                    joint + 1
+                )
             }
             ChainError::FrameOutOfRange { frame, links } => write!(
                 f,
@@ -300,8 +322,11 @@ impl<J: JointList> SerialChain<J> {
             columns[j] = [v.x, v.y, v.z, w.x, w.y, w.z];
         }
         Jacobian::<J, F>::from_si(MatrixStorage::from_fn(|r, c| {
-            columns.get(c).and_then(|col| col.get(r)).copied().unwrap_or(0.0)
+            columns
+                .get(c)
+                .and_then(|col| col.get(r))
+                .copied()
+                .unwrap_or(0.0)
         }))
     }
 }
-

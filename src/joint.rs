@@ -5,17 +5,19 @@
 //! not for an R-P arm (eq. 3.19).
 //!
 //! ```
-//! use kinestat::joint::{JointRates, Revolute, Prismatic, JointList};
+//! use kinestat::joint::{JointRates, Revolute, Prismatic};
 //! use kinestat::units::{rad, s, m};
+//! use kinestat::Vector;
 //! type Rp = (Revolute, Prismatic);
-//! let q_dot = JointRates::<Rp>::from_components((1.0 * rad / s, 0.5 * m / s));
+//! let q_dot: JointRates<Rp> = Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! assert_eq!(q_dot.to_string(), "[1 rad/s, 0.5 m/s]");
 //! ```
 //!
 //! ```compile_fail
 //! use kinestat::joint::{JointRates, Revolute, Prismatic};
 //! use kinestat::units::{rad, s, m};
-//! let q_dot = JointRates::<(Revolute, Prismatic)>::from_components((1.0 * rad / s, 0.5 * m / s));
+//! let q_dot: JointRates<(Revolute, Prismatic)> =
+//!     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! let _ = q_dot.norm(); // rad/s and m/s do not add
 //! ```
 
@@ -114,4 +116,12 @@ pub type R5 = (Revolute, Revolute, Revolute, Revolute, Revolute);
 /// Six revolute joints (PUMA 560, UR5).
 pub type R6 = (Revolute, Revolute, Revolute, Revolute, Revolute, Revolute);
 /// Seven revolute joints (Panda, CESAR, K-1207, …).
-pub type R7 = (Revolute, Revolute, Revolute, Revolute, Revolute, Revolute, Revolute);
+pub type R7 = (
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+);

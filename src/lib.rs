@@ -49,14 +49,14 @@
 //! |---|---|---|
 //! | `1.0 * m + 1.0 * s` | cannot combine quantities of different dimensions | |
 //! | `(2.0 * m).sqrt()` | `sqrt` needs a quantity whose dimension has only even exponents… | |
-//! | `rp_rates + pr_rates` | cannot add or subtract vectors of different units spaces | |
-//! | `rates.norm()`, `a.dot(&b)`, `j.svd()`, `j.transpose_mul_self()`, `j.pseudo_inverse_right()` on mixed units | this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not physically consistent | `metric.norm_squared(&x)`, `x.pair(&w)`, `j.weighted_svd(..)`, `j.weighted_inverse(..)` |
+//! | `rp_rates + pr_rates` | cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames or joint spaces) | change frames first: `g * v` |
+//! | `rates.norm()`, `a.dot(&b)`, `j.svd()`, `j.transpose_mul_self()`, `j.pseudo_inverse_right()` on mixed units | this `Vector` or `Matrix` has components in different units (as a `Twist`, a `Wrench` or mixed `JointRates` do), so this Euclidean operation is not physically consistent | `metric.norm_squared(&x)`, `x.pair(&w)`, `j.weighted_svd(..)`, `j.weighted_inverse(..)` |
 //! | `twist.pair(&twist)` | these vectors cannot be paired: the second is not in the dual space of the first | pair a twist with a wrench |
-//! | `j * wrong_rates` | this `Matrix` cannot act on this `Vector`: the vector's units are not the matrix's column units | |
-//! | `j * j` | cannot multiply these matrices: the row units of the right factor are not the column units of the left | |
+//! | `j * wrong_rates` | this `Matrix` cannot act on this `Vector`: the vector's units, frame or joint list are not those of the matrix's columns | |
+//! | `j * j` | cannot multiply these matrices: the rows of the right factor are not in the units (or frame) of the columns of the left | compose transforms whose frames chain |
 //! | `j.trace()`, `j.eigenvalues()` | this `Matrix` is not squarable… | eigenvalues of squarable matrices only |
 //! | `a.cholesky()`, `Metric::new(a)` with `R ≠ C*` | this `Matrix` is not dimensionally symmetric… | |
-//! | `twist_metric.norm_squared(&rates)` | this `Metric` is defined on another units space… | `twist_metric.congruence(&j)` first |
+//! | `twist_metric.norm_squared(&rates)` | this `Metric` is defined on another units space (or frame) than the one it is used on | `twist_metric.congruence(&j)` first |
 //!
 //! ## Where a guarantee stops
 //!

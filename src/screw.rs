@@ -37,8 +37,14 @@ use crate::typelevel::list::Tagged;
 use crate::vector::Vector;
 
 /// The shape of twists in axis coordinates `[v; ω]`: `(1, 1, 1, 1/m, 1/m, 1/m)`.
-pub type AxisShape =
-    shape![Dimensionless, Dimensionless, Dimensionless, InverseLength, InverseLength, InverseLength];
+pub type AxisShape = shape![
+    Dimensionless,
+    Dimensionless,
+    Dimensionless,
+    InverseLength,
+    InverseLength,
+    InverseLength
+];
 /// The shape of twists expressed in frame `F`.
 pub type TwistShape<F> = Tagged<F, AxisShape>;
 /// The shape of wrenches in ray coordinates `[f; n]`: `(1, 1, 1, m, m, m)`, the dual of
@@ -75,7 +81,14 @@ impl<F: Frame> Wrench<F> {
     /// A wrench from its force and moment, in any named units.
     #[inline]
     pub fn new(f: [Quantity<Force>; 3], n: [Quantity<Torque>; 3]) -> Self {
-        Self::from_si_array([f[0].si(), f[1].si(), f[2].si(), n[0].si(), n[1].si(), n[2].si()])
+        Self::from_si_array([
+            f[0].si(),
+            f[1].si(),
+            f[2].si(),
+            n[0].si(),
+            n[1].si(),
+            n[2].si(),
+        ])
     }
 }
 
@@ -138,7 +151,10 @@ impl<S: Dimension, F: Frame> Screw<S, F> {
 
     fn parts_si(&self) -> (Vector3<f64>, Vector3<f64>) {
         let a = self.to_si_array();
-        (Vector3::new(a[0], a[1], a[2]), Vector3::new(a[3], a[4], a[5]))
+        (
+            Vector3::new(a[0], a[1], a[2]),
+            Vector3::new(a[3], a[4], a[5]),
+        )
     }
 }
 

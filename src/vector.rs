@@ -126,9 +126,33 @@ impl<S, U: Shape> Vector<S, U> {
     /// The number of components.
     pub const LEN: usize = U::LEN;
 
+    /// The same vector in the space tagged with `T` (a frame or a joint list): how a
+    /// vector built by [`Vector::from_components`] becomes a twist in frame `F` or the joint
+    /// rates of an arm `J`.
+    ///
+    /// ```
+    /// use kinestat::joint::{JointRates, Prismatic, Revolute};
+    /// use kinestat::units::{m, rad, s};
+    /// let q_dot: JointRates<(Revolute, Prismatic)> =
+    ///     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
+    /// ```
+    #[inline(always)]
+    pub fn tagged<T: 'static>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
+        Vector::from_si(self.si)
+    }
+
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
         self.si.as_slice().iter().all(|v| v.is_finite())
+    }
+}
+
+impl<S, T: 'static, U: Shape> Vector<S, crate::typelevel::Tagged<T, U>> {
+    /// The same vector without its tag (frame or joint list): the explicit way to forget
+    /// which frame a twist is expressed in.
+    #[inline(always)]
+    pub fn untagged(self) -> Vector<S, U> {
+        Vector::from_si(self.si)
     }
 }
 

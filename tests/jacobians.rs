@@ -7,8 +7,8 @@ use core::f64::consts::FRAC_PI_2;
 use kinestat::catalogue;
 use kinestat::chain::{ChainError, Convention, DhRow, SerialChain};
 use kinestat::joint::{JointList, JointPositions, Rrr};
-use kinestat::units::{m, rad};
 use kinestat::typelevel::MatrixStorage;
+use kinestat::units::{m, rad};
 use kinestat::{Quantity, Shape};
 use nalgebra::DMatrix;
 
@@ -49,7 +49,13 @@ fn planar_rrr_frame2_eq_a8() {
     let j = jac::<Rrr, 2>(&chain, &Q[..3]);
     assert_printed(
         &j,
-        &[&[a1 * s2, 0.0, 0.0], &[a2 + a1 * c2, a2, 0.0], &[0.0; 3], &[0.0; 3], &[1.0, 1.0, 1.0]],
+        &[
+            &[a1 * s2, 0.0, 0.0],
+            &[a2 + a1 * c2, a2, 0.0],
+            &[0.0; 3],
+            &[0.0; 3],
+            &[1.0, 1.0, 1.0],
+        ],
         "A.8 ²J",
     );
 }
@@ -117,7 +123,14 @@ fn spherical_rrr_frame2_eq_a10() {
     let (s2, c2) = Q[1].sin_cos();
     assert_printed(
         &jac::<_, 2>(&chain, &Q[..3]),
-        &[&[0.0; 3], &[0.0; 3], &[0.0; 3], &[s2, 0.0, 0.0], &[0.0, 1.0, 0.0], &[-c2, 0.0, 1.0]],
+        &[
+            &[0.0; 3],
+            &[0.0; 3],
+            &[0.0; 3],
+            &[s2, 0.0, 0.0],
+            &[0.0, 1.0, 0.0],
+            &[-c2, 0.0, 1.0],
+        ],
         "A.10 ²J",
     );
 }
@@ -160,12 +173,26 @@ fn sar_frames_2_and_3_eq_a18() {
     let d3 = q[2];
     assert_printed(
         &jac::<_, 2>(&chain, &q),
-        &[&[0.0; 3], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0], &[0.0; 3], &[0.0, 1.0, 0.0], &[0.0; 3]],
+        &[
+            &[0.0; 3],
+            &[1.0, 0.0, 0.0],
+            &[0.0, 0.0, 1.0],
+            &[0.0; 3],
+            &[0.0, 1.0, 0.0],
+            &[0.0; 3],
+        ],
         "A.18 ²J",
     );
     assert_printed(
         &jac::<_, 3>(&chain, &q),
-        &[&[0.0, d3, 0.0], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0], &[0.0; 3], &[0.0, 1.0, 0.0], &[0.0; 3]],
+        &[
+            &[0.0, d3, 0.0],
+            &[1.0, 0.0, 0.0],
+            &[0.0, 0.0, 1.0],
+            &[0.0; 3],
+            &[0.0, 1.0, 0.0],
+            &[0.0; 3],
+        ],
         "A.18 ³J",
     );
 }
@@ -177,7 +204,13 @@ fn rpr_frame2_eq_a20() {
     let d2 = q[1];
     assert_printed(
         &jac::<_, 2>(&chain, &q),
-        &[&[0.0; 3], &[0.0, 1.0, 0.0], &[d2, 0.0, 0.0], &[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0]],
+        &[
+            &[0.0; 3],
+            &[0.0, 1.0, 0.0],
+            &[d2, 0.0, 0.0],
+            &[1.0, 0.0, 0.0],
+            &[0.0, 0.0, 1.0],
+        ],
         "A.20 ²J",
     );
 }
@@ -256,7 +289,14 @@ fn pr_virtual_and_rr_eq_a1_a3() {
     let chain = catalogue::pr_virtual(0.3 * m).unwrap();
     assert_printed(
         &jac::<_, 2>(&chain, &[0.7, Q[1]]),
-        &[&[0.0, 0.0], &[0.0, 0.0], &[1.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], &[0.0, 1.0]],
+        &[
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            &[1.0, 0.0],
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            &[0.0, 1.0],
+        ],
         "A.1 ²J",
     );
     let alpha1 = 0.9;
@@ -265,7 +305,14 @@ fn pr_virtual_and_rr_eq_a1_a3() {
     let (sg, kp) = alpha1.sin_cos();
     assert_printed(
         &jac::<_, 2>(&chain, &Q[..2]),
-        &[&[0.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], &[sg * s2, 0.0], &[c2 * sg, 0.0], &[kp, 1.0]],
+        &[
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            &[sg * s2, 0.0],
+            &[c2 * sg, 0.0],
+            &[kp, 1.0],
+        ],
         "A.3 ²J",
     );
 }
@@ -288,12 +335,16 @@ fn general_rrr_frame2_eq_a6() {
         &[
             &[d2 * c2 * s1a + a1 * k1 * s2, 0.0, 0.0],
             &[
-                a2 * k1 * k2 + a1 * k1 * k2 * c2 - a1 * s1a * s2a - a2 * c2 * s1a * s2a - d2 * k2 * s1a * s2,
+                a2 * k1 * k2 + a1 * k1 * k2 * c2
+                    - a1 * s1a * s2a
+                    - a2 * c2 * s1a * s2a
+                    - d2 * k2 * s1a * s2,
                 a2 * k2,
                 0.0,
             ],
             &[
-                -a1 * k2 * s1a - a2 * k2 * c2 * s1a - a2 * k1 * s2a - a1 * k1 * c2 * s2a + d2 * s1a * s2a * s2,
+                -a1 * k2 * s1a - a2 * k2 * c2 * s1a - a2 * k1 * s2a - a1 * k1 * c2 * s2a
+                    + d2 * s1a * s2a * s2,
                 -a2 * s2a,
                 0.0,
             ],
@@ -326,7 +377,12 @@ fn check_against_finite_differences<J: JointList>(chain: &SerialChain<J>, q: &[f
         // ⁰J column k references the base origin: v_origin = v_tool − ω × p_tool.
         let v0 = dp - dr.cross(&tool);
         for r in 0..3 {
-            assert!((j0[(r, k)] - v0[r]).abs() < 1e-6, "v, joint {k}: {} vs {}", j0[(r, k)], v0[r]);
+            assert!(
+                (j0[(r, k)] - v0[r]).abs() < 1e-6,
+                "v, joint {k}: {} vs {}",
+                j0[(r, k)],
+                v0[r]
+            );
             assert!((j0[(r + 3, k)] - dr[r]).abs() < 1e-6, "ω, joint {k}");
         }
     }
@@ -338,7 +394,10 @@ fn real_arms_jacobians_are_derivatives_of_forward_kinematics() {
     check_against_finite_differences(&catalogue::puma560(), &q7[..6]);
     check_against_finite_differences(&catalogue::ur5(), &q7[..6]);
     check_against_finite_differences(&catalogue::panda(), &q7);
-    check_against_finite_differences(&catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap(), &[0.1, 0.2, 0.3, 4.0]);
+    check_against_finite_differences(
+        &catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap(),
+        &[0.1, 0.2, 0.3, 4.0],
+    );
 }
 
 #[test]
@@ -346,7 +405,10 @@ fn panda_home_pose_matches_the_manufacturer_geometry() {
     // At q = 0 the flange-less frame 7 of the Panda sits at x = 0.088 m, z = 0.333 + 0.316 + 0.384 m.
     let q = JointPositions::<kinestat::joint::R7>::zeros();
     let t = catalogue::panda().forward_kinematics(&q).translation.vector;
-    assert!((t.x - 0.088).abs() < 1e-12 && t.y.abs() < 1e-12 && (t.z - 1.033).abs() < 1e-12, "{t}");
+    assert!(
+        (t.x - 0.088).abs() < 1e-12 && t.y.abs() < 1e-12 && (t.z - 1.033).abs() < 1e-12,
+        "{t}"
+    );
 }
 
 #[test]
@@ -368,7 +430,11 @@ fn mismatched_tables_are_typed_errors() {
     let bad = [DhRow::revolute(Quantity::from_si(f64::NAN), 0.0 * m, 0.0 * rad, 0.0 * rad); 3];
     assert!(matches!(
         SerialChain::<Rrr>::new(Convention::Standard, bad),
-        Err(ChainError::NotFinite { joint: 0, parameter: "d", .. })
+        Err(ChainError::NotFinite {
+            joint: 0,
+            parameter: "d",
+            ..
+        })
     ));
     let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
     let q = JointPositions::<Rrr>::zeros();

@@ -24,7 +24,9 @@ fn pinv_solve(j: &SMatrix<f64, 6, 3>, v: &SVector<f64, 6>) -> SVector<f64, 3> {
 }
 
 fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
 }
 
 #[test]
@@ -40,11 +42,17 @@ fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
     let q2 = pinv_solve(j2.as_si(), v2.as_si());
     assert!(close(q2.as_slice(), &[2.0, -1.732, 5.732], 2e-4), "{q2}");
     let v_s2 = j2.as_si() * q2;
-    assert!(close(v_s2.as_slice(), &[1.0, 2.0, 0.0, 0.0, 0.0, 6.0], 1e-9), "{v_s2}");
+    assert!(
+        close(v_s2.as_slice(), &[1.0, 2.0, 0.0, 0.0, 0.0, 6.0], 1e-9),
+        "{v_s2}"
+    );
 
     for (px, py, pz) in [(0.2, -0.4, 0.3), (-1.0, 0.5, -0.7), (0.0, 0.0, 2.0)] {
         // Eq. 4.21: ᵗJ = [[I, [p×]], [0, I]] ²J, p the position of o₂ seen from t.
-        let g = TwistTransform::<Link<2>, Translated>::new(Rotation3::identity(), Vector3::new(px, py, pz));
+        let g = TwistTransform::<Link<2>, Translated>::new(
+            Rotation3::identity(),
+            Vector3::new(px, py, pz),
+        );
         let jt = g * j2;
         let vt = g * v2;
         // Eq. 6.142, frame t: q̇ = q̇₂ + p_z (−10, 22.660, −12.660) per m.
@@ -54,7 +62,10 @@ fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
         // Eq. 6.143 (ERRATA: first entry 1 − 5 p_z): the twist it produces, back in frame 2.
         let v_st = g.inverse().as_si() * (jt.as_si() * qt);
         let expected = [1.0 - 5.0 * pz, 2.0 + 4.0 * pz, 0.0, 0.0, 0.0, 6.0];
-        assert!(close(v_st.as_slice(), &expected, 1e-9), "p_z = {pz}: {v_st}");
+        assert!(
+            close(v_st.as_slice(), &expected, 1e-9),
+            "p_z = {pz}: {v_st}"
+        );
 
         // Eq. 6.144 with ERRATA: for V' = G V the metric is M' = G⁻ᵀ M G⁻¹. Frame 2's
         // pseudo-inverse is the weighted inverse with the identity metric there (eq. 4.26).
@@ -62,7 +73,10 @@ fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
         let mvt = mv2.congruence(&g.inverse()).unwrap();
         let mq = Metric::<Dimensionless, Joints<Rrr>>::identity();
         let q_sharp = jt.weighted_inverse(&mvt, &mq).unwrap() * vt;
-        assert!(close(&q_sharp.to_si_array(), q2.as_slice(), 1e-10), "p_z = {pz}: {q_sharp}");
+        assert!(
+            close(&q_sharp.to_si_array(), q2.as_slice(), 1e-10),
+            "p_z = {pz}: {q_sharp}"
+        );
         let q_left = jt.weighted_left_inverse(&mvt).unwrap() * vt; // eq. 4.8: no M_q needed
         assert!(close(&q_left.to_si_array(), q2.as_slice(), 1e-10));
     }

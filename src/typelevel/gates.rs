@@ -20,9 +20,9 @@ impl<D> SameDimension<D> for D {}
 
 /// Vectors of the same units space, for `+` and `-`.
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract vectors of different units spaces",
+    message = "cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames or joint spaces)",
     label = "this vector has other units",
-    note = "`x + y` needs both vectors in the same units space (same scale and shape, DESIGN.md type rules)"
+    note = "`x + y` needs both vectors in the same units space and frame; change frames first (`G * v`, eq. 1.4), and pair twists with wrenches (`v.pair(&w)`, eq. 1.35)"
 )]
 pub trait SameSpace<V> {
     /// The identity, seen at the type the compiler knows.
@@ -63,7 +63,7 @@ impl<T: Shape> Pairing<T> for T {}
 
 /// A vector in the column space of a matrix, for `A x`.
 #[diagnostic::on_unimplemented(
-    message = "this `Matrix` cannot act on this `Vector`: the vector's units are not the matrix's column units",
+    message = "this `Matrix` cannot act on this `Vector`: the vector's units, frame or joint list are not those of the matrix's columns",
     label = "vector of the wrong units space",
     note = "`A x` needs the column units of `A` to be the shape of `x` (eq. 2.6–2.8)"
 )]
@@ -72,7 +72,7 @@ impl<C: Shape> ActsOn<C> for C {}
 
 /// Matrices whose inner units agree, for `A B`.
 #[diagnostic::on_unimplemented(
-    message = "cannot multiply these matrices: the row units of the right factor are not the column units of the left",
+    message = "cannot multiply these matrices: the rows of the right factor are not in the units (or frame) of the columns of the left",
     label = "inner units do not match",
     note = "`A B` needs C(A) = R(B)"
 )]
@@ -102,7 +102,7 @@ impl<T: Shape> DimensionallySymmetric<T> for T {}
 
 /// A vector in the space a metric is defined on.
 #[diagnostic::on_unimplemented(
-    message = "this `Metric` is defined on another units space than this vector's",
+    message = "this `Metric` is defined on another units space (or frame) than the one it is used on",
     label = "metric of another space",
     note = "a metric measures vectors of its own space only; move it by congruence (M' = GᵀMG, eq. 1.84) first"
 )]

@@ -66,7 +66,7 @@ where
 
 /// A list whose entries are all dimensionless.
 #[diagnostic::on_unimplemented(
-    message = "this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not physically consistent",
+    message = "this `Vector` or `Matrix` has components in different units (as a `Twist`, a `Wrench` or mixed `JointRates` do), so this Euclidean operation is not physically consistent",
     label = "units not all the same",
     note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units (Theorems 4–6, eq. 3.19); use a `Metric` (|x|_M, eq. 1.83), `weighted_svd` or the weighted generalized inverse `weighted_inverse` instead"
 )]

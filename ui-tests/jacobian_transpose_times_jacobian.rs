@@ -1,0 +1,8 @@
+// JᵀJ of a twist Jacobian adds (m/s)² to (rad/s)² (Theorem 5).
+use kinestat::catalogue;
+use kinestat::joint::{JointPositions, R6};
+
+fn main() {
+    let j = catalogue::puma560().jacobian::<0>(&JointPositions::<R6>::zeros()).unwrap();
+    let _ = j.transpose_mul_self();
+}

@@ -1,0 +1,9 @@
+// |q̇| of an R-P arm (eq. 3.19).
+use kinestat::joint::{JointRates, Prismatic, Revolute};
+use kinestat::units::{m, rad, s};
+
+fn main() {
+    let q_dot: JointRates<(Revolute, Prismatic)> =
+        kinestat::Vector::from_components((1.0 * rad / s, 0.1 * m / s)).tagged();
+    let _ = q_dot.norm();
+}

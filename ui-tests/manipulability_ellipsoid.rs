@@ -1,0 +1,9 @@
+// The eigenvectors of J Jᵀ (the manipulability ellipsoid, ch. 5): even for an all-revolute
+// arm, J Jᵀ maps wrench units to twist units, so it is not squarable (Theorem 3).
+use kinestat::catalogue;
+use kinestat::joint::{JointPositions, R6};
+
+fn main() {
+    let j = catalogue::puma560().jacobian::<0>(&JointPositions::<R6>::zeros()).unwrap();
+    let _ = j.mul_self_transpose().symmetric_eigen();
+}

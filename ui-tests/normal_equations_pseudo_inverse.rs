@@ -1,0 +1,8 @@
+// (JᵀJ)⁻¹Jᵀ: Jᵀ maps wrenches, J produces twists; Jᵀ cannot take J's output.
+use kinestat::catalogue;
+use kinestat::joint::{JointPositions, R6};
+
+fn main() {
+    let j = catalogue::puma560().jacobian::<0>(&JointPositions::<R6>::zeros()).unwrap();
+    let _ = (j.transpose() * j).try_inverse().unwrap() * j.transpose();
+}

@@ -1,0 +1,7 @@
+// A twist and a wrench live in dual spaces: they pair, they do not add.
+use kinestat::frame::Base;
+use kinestat::screw::{Twist, Wrench};
+
+fn main() {
+    let _ = Twist::<Base>::zeros() + Wrench::<Base>::zeros();
+}

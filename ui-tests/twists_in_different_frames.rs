@@ -1,0 +1,7 @@
+// A twist in frame 2 is not added to one in frame 0 without a change of frame.
+use kinestat::frame::{Base, Link};
+use kinestat::screw::Twist;
+
+fn main() {
+    let _ = Twist::<Base>::zeros() + Twist::<Link<2>>::zeros();
+}

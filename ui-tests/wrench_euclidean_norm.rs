@@ -1,0 +1,8 @@
+// |W| of a wrench adds N² to (N·m)².
+use kinestat::frame::Base;
+use kinestat::screw::Wrench;
+
+fn main() {
+    let w = Wrench::<Base>::zeros();
+    let _ = w.norm();
+}
