@@ -12,6 +12,11 @@
 //! let torque = 10.0 * lbf * (2.0 * ft);
 //! assert!((torque.value_in(N * m) - 27.1163).abs() < 1e-4);
 //! ```
+//!
+//! The constants are named by their SI symbols, so once imported they are *patterns* too:
+//! with `m` in scope, `let m = 2.0;` or a closure `|m| …` does not bind a new name but tries
+//! to match the constant. Import only the units you use, or write them qualified
+//! (`units::m`).
 #![allow(non_upper_case_globals)]
 
 use core::fmt;

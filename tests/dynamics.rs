@@ -1,0 +1,156 @@
+//! Kinetic-energy metrics: the twist inertia of a body (eq. 3.3–3.5) and `M(q)` by the
+//! composite-rigid-body algorithm, checked against the textbook planar 2R arm and against
+//! the sum `Σₖ Jₖᵀ Mₖ Jₖ` over links.
+
+use kinestat::catalogue;
+use kinestat::dimension::Dimensionless;
+use kinestat::frame::{Base, Link};
+use kinestat::inertia::RigidBody;
+use kinestat::joint::{JointPositions, JointRates, Rr, R7};
+use kinestat::screw::Twist;
+use kinestat::units::{kg, m, J};
+use kinestat::{Metric, Quantity};
+use nalgebra::{Isometry3, Vector3};
+
+#[test]
+fn twist_inertia_is_the_parallel_axis_theorem_eq_3_5() {
+    // 2 kg, principal moments (0.1, 0.2, 0.3) kg·m², centre of mass at (0.5, 0, 0) m.
+    let body = RigidBody::new(
+        2.0 * kg,
+        [0.5 * m, 0.0 * m, 0.0 * m],
+        [0.1, 0.2, 0.3].map(|i| i * kg * m * m),
+    );
+    let mv = body.twist_inertia::<Base>().unwrap();
+    let m6 = mv.matrix().as_si();
+    // Rotation about z through the origin at 1 rad/s: the centre of mass moves at 0.5 m/s,
+    // so 2 K = m v² + I_zz ω² = 2·0.25 + 0.3 = 0.8 J.
+    let spin = Twist::<Base>::from_si_array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    assert!((mv.norm_squared(&spin).value_in(J) - 0.8).abs() < 1e-12);
+    // The inertia about the frame axes: I_zz' = I_zz + m d² = 0.3 + 0.5 (eq. 3.5, parallel axes).
+    assert!((m6[(5, 5)] - 0.8).abs() < 1e-12 && (m6[(4, 4)] - 0.7).abs() < 1e-12);
+    // The momentum block: m [c×]ᵀ-type coupling of magnitude m·d = 1 kg·m.
+    assert!((m6[(1, 5)].abs() - 1.0).abs() < 1e-12);
+    // A translation of the body at 1 m/s: 2 K = m v².
+    let slide = Twist::<Base>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert!((mv.norm_squared(&slide).value_in(J) - 2.0).abs() < 1e-12);
+}
+
+/// Spong, Hutchinson & Vidyasagar, *Robot Modeling and Control*, eq. 7.87: the planar 2R arm
+/// with centres of mass at distances `l_c1`, `l_c2` along the links and moments `I₁`, `I₂`.
+#[test]
+fn crba_matches_the_planar_2r_arm_of_spong() {
+    let (l1, l2) = (1.0, 0.8);
+    let (m1, m2) = (3.0, 2.0);
+    let (i1, i2) = (0.25, 0.1);
+    // DH frame k sits at the end of link k: the centre of mass at l_c is at x = l_c − l.
+    let (lc1, lc2) = (0.6, 0.3);
+    let chain = kinestat::catalogue::planar_rrr(l1 * m, l2 * m).unwrap();
+    // Use the first two joints of the planar RRR as a 2R arm.
+    let rows = [chain.rows()[0], chain.rows()[1]];
+    let arm = kinestat::chain::SerialChain::<Rr>::new(kinestat::chain::Convention::Standard, rows)
+        .unwrap();
+    let bodies = [
+        RigidBody::new(
+            m1 * kg,
+            [(lc1 - l1) * m, 0.0 * m, 0.0 * m],
+            [0.05, 0.05, i1].map(|v| v * kg * m * m),
+        ),
+        RigidBody::new(
+            m2 * kg,
+            [(lc2 - l2) * m, 0.0 * m, 0.0 * m],
+            [0.05, 0.05, i2].map(|v| v * kg * m * m),
+        ),
+    ];
+    for q2 in [0.0, 0.4, 1.3, -2.0] {
+        let q = JointPositions::<Rr>::from_si_array([0.7, q2]);
+        let mq = arm.joint_inertia(&q, &bodies).unwrap();
+        let mm = mq.matrix().as_si();
+        let c2 = f64::cos(q2);
+        let d11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
+        let d12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + i2;
+        let d22 = m2 * lc2 * lc2 + i2;
+        assert!((mm[(0, 0)] - d11).abs() < 1e-12, "{mm}");
+        assert!((mm[(0, 1)] - d12).abs() < 1e-12 && (mm[(1, 0)] - d12).abs() < 1e-12);
+        assert!((mm[(1, 1)] - d22).abs() < 1e-12);
+    }
+}
+
+fn panda_bodies() -> [RigidBody; 7] {
+    core::array::from_fn(|k| {
+        let f = k as f64;
+        let mut b = RigidBody::new(
+            (3.0 - 0.3 * f) * kg,
+            [0.01 * f * m, -0.02 * m, 0.03 * (f - 3.0) * m],
+            [0.02 + 0.003 * f, 0.03, 0.015 + 0.002 * f].map(|v| v * kg * m * m),
+        );
+        // Principal axes turned away from the link frame.
+        b.principal_frame = Isometry3::new(
+            b.principal_frame.translation.vector,
+            Vector3::new(0.1 * f, -0.2, 0.3),
+        );
+        b
+    })
+}
+
+#[test]
+fn crba_equals_the_sum_over_links_of_jt_m_j() {
+    let chain = catalogue::panda();
+    let bodies = panda_bodies();
+    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let mq = chain.joint_inertia(&q, &bodies).unwrap();
+    // Independent path: Σₖ Jₖᵀ Mₖ Jₖ with Jₖ the Jacobian in frame k with joints > k zeroed.
+    let mut sum = nalgebra::SMatrix::<f64, 7, 7>::zeros();
+    macro_rules! link {
+        ($k:literal) => {{
+            let jk = chain.jacobian::<$k>(&q).unwrap();
+            let mut raw = *jk.as_si();
+            for c in $k..7 {
+                raw.column_mut(c).fill(0.0);
+            }
+            let jk = kinestat::chain::Jacobian::<R7, Link<$k>>::from_si(raw);
+            let mk = bodies[$k - 1].twist_inertia::<Link<$k>>().unwrap();
+            sum += mk
+                .congruence(&jk)
+                .map(|metric| *metric.matrix().as_si())
+                .unwrap_or_else(|_| {
+                    // Jₖ is rank deficient for k < 7, so its congruence is only semidefinite:
+                    // form Jₖᵀ Mₖ Jₖ directly.
+                    jk.as_si().transpose() * mk.matrix().as_si() * jk.as_si()
+                });
+        }};
+    }
+    link!(1);
+    link!(2);
+    link!(3);
+    link!(4);
+    link!(5);
+    link!(6);
+    link!(7);
+    let diff = (mq.matrix().as_si() - sum).norm();
+    assert!(diff < 1e-12 * sum.norm(), "{diff}");
+    // |q̇|²_M is twice the kinetic energy of all links (eq. 5.16).
+    let q_dot = JointRates::<R7>::from_si_array([0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7]);
+    let two_k: Quantity<_> = mq.norm_squared(&q_dot);
+    assert!(two_k.value_in(J) > 0.0);
+}
+
+#[test]
+fn weighted_right_inverse_with_m_q_is_dynamically_consistent() {
+    // Khatib's condition for J̄ = M⁻¹Jᵀ(J M⁻¹ Jᵀ)⁻¹ (eq. 4.7 with M_x = M(q)):
+    // J J̄ = I and J M⁻¹ (I − J̄ J)ᵀ = 0, so null-space motions create no task-space force.
+    let chain = catalogue::panda();
+    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let mq = chain.joint_inertia(&q, &panda_bodies()).unwrap();
+    let j = chain.jacobian::<0>(&q).unwrap();
+    let j_bar = j.weighted_right_inverse(&mq).unwrap();
+    let id = j * j_bar;
+    assert!((id.as_si() - nalgebra::Matrix6::identity()).norm() < 1e-9);
+    let n = nalgebra::SMatrix::<f64, 7, 7>::identity() - (j_bar * j).as_si();
+    let m_inv = mq.inverse();
+    let k = j.as_si() * m_inv.matrix().as_si() * n.transpose();
+    assert!(
+        k.norm() < 1e-9 * j.as_si().norm() * m_inv.matrix().as_si().norm(),
+        "{k}"
+    );
+    let _: Metric<Dimensionless, kinestat::joint::Joints<R7>> = Metric::identity();
+}
