@@ -17,7 +17,7 @@ use core::marker::PhantomData;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::dimension::{Angle, Length, Quantity, Quot};
+use crate::dimension::{Angle, Length, Quantity};
 use crate::frame::{Frame, Link};
 use crate::joint::{JointKind, JointList, JointPositions, Joints};
 use crate::matrix::Matrix;
@@ -29,7 +29,7 @@ use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
 /// [`JointRates<J>`](crate::joint::JointRates) to [`Twist<F>`](crate::screw::Twist), and its
 /// transpose maps [`Wrench<F>`](crate::screw::Wrench) to
 /// [`JointForces<J>`](crate::joint::JointForces) (eq. 1.14).
-pub type Jacobian<J, F> = Matrix<Quot<Length, <J as JointList>::Scale>, TwistShape<F>, Joints<J>>;
+pub type Jacobian<J, F> = Matrix<<J as JointList>::JacobianScale, TwistShape<F>, Joints<J>>;
 
 /// The Denavit–Hartenberg convention of a table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

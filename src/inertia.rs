@@ -6,7 +6,7 @@
 use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3};
 
 use crate::chain::SerialChain;
-use crate::dimension::{Length, Mass, MomentOfInertia, Quantity, Quot};
+use crate::dimension::{Length, Mass, MomentOfInertia, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
 use crate::joint::{JointList, JointPositions, Joints};
@@ -16,7 +16,7 @@ use crate::typelevel::storage::{Length as Len, MatrixStorage};
 
 /// The scale of the kinetic-energy joint metric of an arm `J`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
-pub type JointInertiaScale<J> = Congruent<Mass, Quot<Length, <J as JointList>::Scale>>;
+pub type JointInertiaScale<J> = Congruent<Mass, <J as JointList>::JacobianScale>;
 
 /// The kinetic-energy metric of an arm's joint space, `M(q)`.
 pub type JointInertia<J> = Metric<JointInertiaScale<J>, Joints<J>>;

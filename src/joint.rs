@@ -21,7 +21,9 @@
 //! let _ = q_dot.norm(); // rad/s and m/s do not add
 //! ```
 
-use crate::dimension::{Dimension, Dimensionless, Length, Quot, Time, Torque};
+use crate::dimension::{
+    AngularVelocity, Dimension, Dimensionless, Force, Length, Torque, Velocity,
+};
 use crate::space::{Dual, Normalize, Shape};
 use crate::typelevel::list::{Cons, Nil, Tagged};
 use crate::vector::Vector;
@@ -40,26 +42,56 @@ pub enum Revolute {}
 /// A prismatic joint.
 pub enum Prismatic {}
 
-/// A joint type: its kind and the dimension of its variable.
+/// A joint type: its kind, the dimension of its variable, and the scales that follow.
+///
+/// The bounds on [`Joint::JacobianScale`] state, once, the dimension algebra of a Jacobian
+/// column (`k · q̇ = v`, `k⁻¹ · v = q̇`, `k · f = τ`), so that generic code over any arm sees
+/// `J q̇` as a twist and `J# V` as joint rates without bounds of its own.
 pub trait Joint: 'static {
     /// The kind.
     const KIND: JointKind;
     /// The dimension of the joint variable: an angle (1) or a length (m).
     type Dim: Dimension;
+    /// The dimension of its rate: rad/s or m/s.
+    type Rate: Dimension;
+    /// The dimension of its force: N·m or N.
+    type Force: Dimension;
+    /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
+    type JacobianScale: Dimension<
+        Mul<Self::Rate> = Velocity,
+        Mul<Force> = Self::Force,
+        Inv: Dimension<Mul<Velocity> = Self::Rate>,
+    >;
 }
 impl Joint for Revolute {
     const KIND: JointKind = JointKind::Revolute;
     type Dim = Dimensionless;
+    type Rate = AngularVelocity;
+    type Force = Torque;
+    type JacobianScale = Length;
 }
 impl Joint for Prismatic {
     const KIND: JointKind = JointKind::Prismatic;
     type Dim = Length;
+    type Rate = Velocity;
+    type Force = Force;
+    type JacobianScale = Dimensionless;
 }
 
 /// A list of joints (a tuple of 1 to 12 [`Joint`]s): the identity of an arm's joint space.
 pub trait JointList: 'static {
     /// The dimension of the first joint's variable: the scale of the joint space.
     type Scale: Dimension;
+    /// The scale of joint rates (the first joint's rate).
+    type Rate: Dimension;
+    /// The scale of joint forces (the first joint's force).
+    type Force: Dimension;
+    /// The scale of the arm's Jacobians (see [`Joint::JacobianScale`]).
+    type JacobianScale: Dimension<
+        Mul<Self::Rate> = Velocity,
+        Mul<Force> = Self::Force,
+        Inv: Dimension<Mul<Velocity> = Self::Rate>,
+    >;
     /// The joint space's shape in normal form (each variable's dimension over the first's).
     type Shape: Shape;
     /// The kinds, in order.
@@ -71,20 +103,23 @@ pub type Joints<J> = Tagged<J, <J as JointList>::Shape>;
 /// Joint positions: rad for revolute joints, m for prismatic ones.
 pub type JointPositions<J> = Vector<<J as JointList>::Scale, Joints<J>>;
 /// Joint rates: rad/s and m/s.
-pub type JointRates<J> = Vector<Quot<<J as JointList>::Scale, Time>, Joints<J>>;
+pub type JointRates<J> = Vector<<J as JointList>::Rate, Joints<J>>;
 /// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
 /// `q̇ᵀ τ` is a power.
-pub type JointForces<J> = Vector<Quot<Torque, <J as JointList>::Scale>, Dual<Joints<J>>>;
+pub type JointForces<J> = Vector<<J as JointList>::Force, Dual<Joints<J>>>;
 
 macro_rules! joint_list {
-    ($($j:ident),+) => {
-        impl<$($j: Joint),+> JointList for ($($j,)+)
+    ($first:ident $(, $j:ident)*) => {
+        impl<$first: Joint $(, $j: Joint)*> JointList for ($first, $($j,)*)
         where
-            joint_list!(@list $($j),+): Normalize,
+            joint_list!(@list $first $(, $j)*): Normalize,
         {
-            type Scale = <joint_list!(@list $($j),+) as Normalize>::Scale;
-            type Shape = <joint_list!(@list $($j),+) as Normalize>::Shape;
-            const KINDS: &'static [JointKind] = &[$($j::KIND),+];
+            type Scale = $first::Dim;
+            type Rate = $first::Rate;
+            type Force = $first::Force;
+            type JacobianScale = $first::JacobianScale;
+            type Shape = <joint_list!(@list $first $(, $j)*) as Normalize>::Shape;
+            const KINDS: &'static [JointKind] = &[$first::KIND $(, $j::KIND)*];
         }
     };
     (@list $j:ident $(, $rest:ident)*) => { Cons<<$j as Joint>::Dim, joint_list!(@list $($rest),*)> };

@@ -104,9 +104,8 @@ fn crba_equals_the_sum_over_links_of_jt_m_j() {
         ($k:literal) => {{
             let jk = chain.jacobian::<$k>(&q).unwrap();
             let mut raw = *jk.as_si();
-            for c in $k..7 {
-                raw.column_mut(c).fill(0.0);
-            }
+            // Joints beyond link k do not move it.
+            raw.columns_mut($k, 7 - $k).fill(0.0);
             let jk = kinestat::chain::Jacobian::<R7, Link<$k>>::from_si(raw);
             let mk = bodies[$k - 1].twist_inertia::<Link<$k>>().unwrap();
             sum += mk

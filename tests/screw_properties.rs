@@ -3,7 +3,7 @@
 use kinestat::catalogue;
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::{Base, Link, TwistTransform, WrenchTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, R6, R7, Rrrp};
+use kinestat::joint::{JointPositions, JointRates, Joints, Rrrp, R6, R7};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::units::{mm, UnitSystem};
 use kinestat::Metric;
@@ -17,12 +17,16 @@ fn cfg() -> ProptestConfig {
 }
 
 fn transform() -> impl Strategy<Value = TwistTransform<Base, Other>> {
-    (proptest::array::uniform3(-3.0f64..3.0), proptest::array::uniform3(-2.0f64..2.0)).prop_map(|(r, b)| {
-        TwistTransform::<Base, Other>::new(
-            Rotation3::from_scaled_axis(Vector3::from(r)),
-            Vector3::from(b),
-        )
-    })
+    (
+        proptest::array::uniform3(-3.0f64..3.0),
+        proptest::array::uniform3(-2.0f64..2.0),
+    )
+        .prop_map(|(r, b)| {
+            TwistTransform::<Base, Other>::new(
+                Rotation3::from_scaled_axis(Vector3::from(r)),
+                Vector3::from(b),
+            )
+        })
 }
 
 fn six() -> impl Strategy<Value = [f64; 6]> {
@@ -189,7 +193,11 @@ proptest! {
 #[test]
 fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
     let chain = catalogue::scara(kinestat::units::m * 0.4, kinestat::units::m * 0.3).unwrap();
-    let j = chain.jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([0.3, 0.9, -0.2, 0.1])).unwrap();
+    let j = chain
+        .jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([
+            0.3, 0.9, -0.2, 0.1,
+        ]))
+        .unwrap();
     let units = UnitSystem::si().with_length(mm);
     let s = 1000.0;
     let s_v = Matrix6::from_diagonal(&nalgebra::Vector6::new(s, s, s, 1.0, 1.0, 1.0));
