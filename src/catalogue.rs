@@ -185,6 +185,129 @@ pub fn ge_p50(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<
     )
 }
 
+/// Table A.14, the 7R redundant anthropomorphic arm (three intersecting shoulder axes, an
+/// elbow, three intersecting wrist axes) with link lengths `a₃`, `a₅`.
+pub fn anthropomorphic_7r(a3: Quantity<Length>, a5: Quantity<Length>) -> Result<SerialChain<R7>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a3, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a5, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
+/// The parameters of the CESAR arm of Table A.15.
+#[derive(Clone, Copy, Debug)]
+pub struct Cesar {
+    /// `d₂`.
+    pub d2: Quantity<Length>,
+    /// `d₃` (the table's row 3 has `d = −d₃`).
+    pub d3: Quantity<Length>,
+    /// `a₃`.
+    pub a3: Quantity<Length>,
+    /// `a₄`.
+    pub a4: Quantity<Length>,
+    /// `d₇`.
+    pub d7: Quantity<Length>,
+}
+
+/// Table A.15, the 7R CESAR research manipulator.
+pub fn cesar(k: Cesar) -> Result<SerialChain<R7>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(k.d2, ZERO, -FRAC_PI_2),
+            r(-k.d3, k.a3, FRAC_PI_2),
+            r(ZERO, k.a4, 0.0),
+            r(ZERO, ZERO, -FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(k.d7, ZERO, 0.0),
+        ],
+    )
+}
+
+/// Table A.16, the 7R K-1207 robot research arm with link lengths `a₁ … a₆` and offsets
+/// `d₃`, `d₅` (alternating link twists; ERRATA.md: the printed A.42 belongs to Table A.14).
+pub fn k1207(a: [Quantity<Length>; 6], d3: Quantity<Length>, d5: Quantity<Length>) -> Result<SerialChain<R7>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, a[0], -FRAC_PI_2),
+            r(ZERO, a[1], FRAC_PI_2),
+            r(d3, a[2], -FRAC_PI_2),
+            r(ZERO, a[3], FRAC_PI_2),
+            r(d5, a[4], -FRAC_PI_2),
+            r(ZERO, a[5], FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
+/// Table A.17, the 7R PUMA-260+1 spherical-wrist manipulator with `a₂`, `d₃`, `d₄`.
+pub fn puma260_plus_1(
+    a2: Quantity<Length>,
+    d3: Quantity<Length>,
+    d4: Quantity<Length>,
+) -> Result<SerialChain<R7>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a2, 0.0),
+            r(d3, ZERO, FRAC_PI_2),
+            r(d4, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
+/// Three prismatic joints and four revolute ones (Table A.18).
+pub type P3R4 = (Prismatic, Prismatic, Prismatic, Revolute, Revolute, Revolute, Revolute);
+
+/// Table A.18, the 3P-4R redundant spherical-wrist robot.
+pub fn p3r4_spherical_wrist() -> Result<SerialChain<P3R4>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            p(0.0, ZERO, FRAC_PI_2),
+            p(FRAC_PI_2, ZERO, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
+/// Two revolute joints, a prismatic one and four revolute ones (Table A.19).
+pub type R2PR4 = (Revolute, Revolute, Prismatic, Revolute, Revolute, Revolute, Revolute);
+
+/// Table A.19, the 2R-P-4R GP66+1 manipulator with `a₂` and `d₅`.
+pub fn gp66_plus_1(a2: Quantity<Length>, d5: Quantity<Length>) -> Result<SerialChain<R2PR4>, ChainError> {
+    SerialChain::new(
+        Convention::Standard,
+        [
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, a2, FRAC_PI_2),
+            p(0.0, ZERO, 0.0),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(d5, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, FRAC_PI_2),
+            r(ZERO, ZERO, 0.0),
+        ],
+    )
+}
+
 /// The PUMA 560 in standard DH parameters (Corke & Armstrong-Hélouvry's values, as in the
 /// Robotics Toolbox): `a₂ = 0.4318 m`, `a₃ = 0.0203 m`, `d₃ = 0.15005 m`, `d₄ = 0.4318 m`.
 pub fn puma560() -> SerialChain<R6> {

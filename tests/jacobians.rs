@@ -443,3 +443,61 @@ fn mismatched_tables_are_typed_errors() {
         ChainError::FrameOutOfRange { frame: 4, links: 3 }
     );
 }
+
+/// `det(ⁱJ ⁱJᵀ)` for every link frame `i` of a 7-joint arm.
+fn det_jjt_all_frames<J: JointList>(chain: &SerialChain<J>, q: &[f64]) -> Vec<f64> {
+    macro_rules! frames {
+        ($($i:literal),*) => {
+            vec![$({
+                let j = jac::<J, $i>(chain, q);
+                (&j * j.transpose()).determinant()
+            }),*]
+        };
+    }
+    frames!(0, 1, 2, 3, 4, 5, 6, 7)
+}
+
+#[test]
+fn puma_260_plus_1_det_jjt_eq_a45_with_the_errata_wrist_factor() {
+    let (a2, d3, d4) = (0.4, 0.12, 0.35);
+    let chain = catalogue::puma260_plus_1(a2 * m, d3 * m, d4 * m).unwrap();
+    let q: [f64; 7] = [0.4, 0.9, -0.6, 1.1, 0.7, -0.3, 0.5];
+    let (s2, c2) = q[1].sin_cos();
+    let (_, c3) = q[2].sin_cos();
+    let (s5, c5) = q[4].sin_cos();
+    let (s6, c6) = q[5].sin_cos();
+    let s23 = (q[1] + q[2]).sin();
+    let wrist = (1.0 + 2.0 * s5 * s5 + 2.0 * s6 * s6 - c5 * c5 * c6 * c6 - s5 * s5 * s6 * s6
+        + s5 * s5 * c6 * c6
+        + c5 * c5 * s6 * s6)
+        / 2.0;
+    let expected = a2 * a2 * c3 * c3 * d4 * d4 * (a2 * c2 + d4 * s23).powi(2) * wrist;
+    let dets = det_jjt_all_frames(&chain, &q);
+    let matching: Vec<usize> = (0..8).filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs()).collect();
+    assert!(!matching.is_empty(), "A.45 = {expected}, frames give {dets:?}");
+}
+
+#[test]
+fn p3r4_det_jjt_eq_a47() {
+    let chain = catalogue::p3r4_spherical_wrist().unwrap();
+    let q: [f64; 7] = [0.3, -0.2, 0.5, 1.1, 0.7, -0.3, 0.5];
+    let (s5, c5) = q[4].sin_cos();
+    let (s6, c6) = q[5].sin_cos();
+    let expected = (1.0 + 2.0 * s5 * s5 + 2.0 * s6 * s6 - c5 * c5 * c6 * c6 - s5 * s5 * s6 * s6
+        + s5 * s5 * c6 * c6
+        + c5 * c5 * s6 * s6)
+        / 2.0;
+    let dets = det_jjt_all_frames(&chain, &q);
+    let matching: Vec<usize> = (0..8).filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs()).collect();
+    assert!(!matching.is_empty(), "A.47 = {expected}, frames give {dets:?}");
+}
+
+#[test]
+fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
+    let q = [0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8];
+    check_against_finite_differences(&catalogue::anthropomorphic_7r(0.4 * m, 0.3 * m).unwrap(), &q);
+    let cesar = catalogue::Cesar { d2: 0.2 * m, d3: 0.1 * m, a3: 0.5 * m, a4: 0.5 * m, d7: 0.15 * m };
+    check_against_finite_differences(&catalogue::cesar(cesar).unwrap(), &q);
+    check_against_finite_differences(&catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(), &q);
+    check_against_finite_differences(&catalogue::gp66_plus_1(0.4 * m, 0.2 * m).unwrap(), &q);
+}
