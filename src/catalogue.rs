@@ -187,7 +187,10 @@ pub fn ge_p50(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<
 
 /// Table A.14, the 7R redundant anthropomorphic arm (three intersecting shoulder axes, an
 /// elbow, three intersecting wrist axes) with link lengths `a₃`, `a₅`.
-pub fn anthropomorphic_7r(a3: Quantity<Length>, a5: Quantity<Length>) -> Result<SerialChain<R7>, ChainError> {
+pub fn anthropomorphic_7r(
+    a3: Quantity<Length>,
+    a5: Quantity<Length>,
+) -> Result<SerialChain<R7>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -235,7 +238,11 @@ pub fn cesar(k: Cesar) -> Result<SerialChain<R7>, ChainError> {
 
 /// Table A.16, the 7R K-1207 robot research arm with link lengths `a₁ … a₆` and offsets
 /// `d₃`, `d₅` (alternating link twists; ERRATA.md: the printed A.42 belongs to Table A.14).
-pub fn k1207(a: [Quantity<Length>; 6], d3: Quantity<Length>, d5: Quantity<Length>) -> Result<SerialChain<R7>, ChainError> {
+pub fn k1207(
+    a: [Quantity<Length>; 6],
+    d3: Quantity<Length>,
+    d5: Quantity<Length>,
+) -> Result<SerialChain<R7>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -271,7 +278,15 @@ pub fn puma260_plus_1(
 }
 
 /// Three prismatic joints and four revolute ones (Table A.18).
-pub type P3R4 = (Prismatic, Prismatic, Prismatic, Revolute, Revolute, Revolute, Revolute);
+pub type P3R4 = (
+    Prismatic,
+    Prismatic,
+    Prismatic,
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+);
 
 /// Table A.18, the 3P-4R redundant spherical-wrist robot.
 pub fn p3r4_spherical_wrist() -> Result<SerialChain<P3R4>, ChainError> {
@@ -290,10 +305,21 @@ pub fn p3r4_spherical_wrist() -> Result<SerialChain<P3R4>, ChainError> {
 }
 
 /// Two revolute joints, a prismatic one and four revolute ones (Table A.19).
-pub type R2PR4 = (Revolute, Revolute, Prismatic, Revolute, Revolute, Revolute, Revolute);
+pub type R2PR4 = (
+    Revolute,
+    Revolute,
+    Prismatic,
+    Revolute,
+    Revolute,
+    Revolute,
+    Revolute,
+);
 
 /// Table A.19, the 2R-P-4R GP66+1 manipulator with `a₂` and `d₅`.
-pub fn gp66_plus_1(a2: Quantity<Length>, d5: Quantity<Length>) -> Result<SerialChain<R2PR4>, ChainError> {
+pub fn gp66_plus_1(
+    a2: Quantity<Length>,
+    d5: Quantity<Length>,
+) -> Result<SerialChain<R2PR4>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [

@@ -74,6 +74,7 @@ pub mod catalogue;
 pub mod chain;
 pub mod dimension;
 pub mod error;
+pub mod filter;
 pub mod frame;
 pub mod inertia;
 pub mod inverse;

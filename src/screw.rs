@@ -180,3 +180,74 @@ pub fn revolute_screw<F: Frame>(z: [f64; 3], p: [Quantity<Length>; 3]) -> Screw<
 pub fn prismatic_screw<F: Frame>(z: [f64; 3]) -> Screw<Dimensionless, F> {
     Screw::<Dimensionless, F>::from_si_array([z[0], z[1], z[2], 0.0, 0.0, 0.0])
 }
+
+/// The shape of twists in ray coordinates `[ω; v]` (eq. 1.29) in frame `F`: rad/s and m/s,
+/// the same units pattern as a wrench — which is why ray-coordinate twists and wrenches are
+/// so easily confused.
+pub type RayTwistShape<F> = Tagged<F, RayShape>;
+
+/// The ray ↔ axis exchange `Δ = [[0, I], [I, 0]]` (eq. 1.30–1.32) from axis coordinates
+/// `[v; ω]` to ray coordinates `[ω; v]`; of scale 1/m.
+pub type Delta<F> = crate::matrix::Matrix<InverseLength, RayTwistShape<F>, TwistShape<F>>;
+
+/// `Δ`, so that `Δ V = [ω; v]` and the reciprocal product is `V₁ᵀ Δ V₂` (eq. 1.33).
+pub fn delta<F: Frame>() -> Delta<F> {
+    let mut d = nalgebra::Matrix6::zeros();
+    for i in 0..3 {
+        d[(i, i + 3)] = 1.0;
+        d[(i + 3, i)] = 1.0;
+    }
+    Delta::<F>::from_si(d)
+}
+
+/// A directed line in frame `F` (eq. 1.21–1.22): unit direction `d` and moment `m = p × d`
+/// about the frame's origin for any point `p` on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line<F> {
+    direction: Vector3<f64>,
+    moment: Vector3<f64>,
+    frame: core::marker::PhantomData<fn() -> F>,
+}
+
+impl<F: Frame> Line<F> {
+    /// The line through `p` along `direction`; `None` if `direction` is zero or not finite.
+    pub fn through(p: [Quantity<Length>; 3], direction: [f64; 3]) -> Option<Self> {
+        let d = Vector3::from(direction);
+        let n = d.norm();
+        if !(n > 0.0) || !n.is_finite() {
+            return None;
+        }
+        let d = d / n;
+        let p = Vector3::new(p[0].si(), p[1].si(), p[2].si());
+        Some(Line {
+            direction: d,
+            moment: p.cross(&d),
+            frame: core::marker::PhantomData,
+        })
+    }
+
+    /// The unit direction.
+    pub fn direction(&self) -> [f64; 3] {
+        self.direction.into()
+    }
+
+    /// The point of the line closest to the origin, `d × m` (eq. 1.22).
+    pub fn closest_point(&self) -> [Quantity<Length>; 3] {
+        let p = self.direction.cross(&self.moment);
+        [p.x, p.y, p.z].map(Quantity::from_si)
+    }
+
+    /// Ray coordinates `[d; m]` (eq. 1.21): the wrench of a unit pure force along the line,
+    /// of scale 1 (per newton).
+    pub fn ray(&self) -> Vector<Dimensionless, WrenchShape<F>> {
+        let (d, m) = (self.direction, self.moment);
+        Vector::from_si_array([d.x, d.y, d.z, m.x, m.y, m.z])
+    }
+
+    /// Axis coordinates `[m; d]`: the unit twist of a pure rotation about the line, of scale
+    /// m (per radian) — the screw of a revolute joint on this axis (eq. 1.42–1.45).
+    pub fn axis(&self) -> Screw<Length, F> {
+        let (d, m) = (self.direction, self.moment);
+        Screw::<Length, F>::from_si_array([m.x, m.y, m.z, d.x, d.y, d.z])
+    }
+}

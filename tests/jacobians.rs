@@ -473,8 +473,13 @@ fn puma_260_plus_1_det_jjt_eq_a45_with_the_errata_wrist_factor() {
         / 2.0;
     let expected = a2 * a2 * c3 * c3 * d4 * d4 * (a2 * c2 + d4 * s23).powi(2) * wrist;
     let dets = det_jjt_all_frames(&chain, &q);
-    let matching: Vec<usize> = (0..8).filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs()).collect();
-    assert!(!matching.is_empty(), "A.45 = {expected}, frames give {dets:?}");
+    let matching: Vec<usize> = (0..8)
+        .filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs())
+        .collect();
+    assert!(
+        !matching.is_empty(),
+        "A.45 = {expected}, frames give {dets:?}"
+    );
 }
 
 #[test]
@@ -488,16 +493,33 @@ fn p3r4_det_jjt_eq_a47() {
         + c5 * c5 * s6 * s6)
         / 2.0;
     let dets = det_jjt_all_frames(&chain, &q);
-    let matching: Vec<usize> = (0..8).filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs()).collect();
-    assert!(!matching.is_empty(), "A.47 = {expected}, frames give {dets:?}");
+    let matching: Vec<usize> = (0..8)
+        .filter(|&i| (dets[i] - expected).abs() < 1e-9 * expected.abs())
+        .collect();
+    assert!(
+        !matching.is_empty(),
+        "A.47 = {expected}, frames give {dets:?}"
+    );
 }
 
 #[test]
 fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
     let q = [0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8];
-    check_against_finite_differences(&catalogue::anthropomorphic_7r(0.4 * m, 0.3 * m).unwrap(), &q);
-    let cesar = catalogue::Cesar { d2: 0.2 * m, d3: 0.1 * m, a3: 0.5 * m, a4: 0.5 * m, d7: 0.15 * m };
+    check_against_finite_differences(
+        &catalogue::anthropomorphic_7r(0.4 * m, 0.3 * m).unwrap(),
+        &q,
+    );
+    let cesar = catalogue::Cesar {
+        d2: 0.2 * m,
+        d3: 0.1 * m,
+        a3: 0.5 * m,
+        a4: 0.5 * m,
+        d7: 0.15 * m,
+    };
     check_against_finite_differences(&catalogue::cesar(cesar).unwrap(), &q);
-    check_against_finite_differences(&catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(), &q);
+    check_against_finite_differences(
+        &catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(),
+        &q,
+    );
     check_against_finite_differences(&catalogue::gp66_plus_1(0.4 * m, 0.2 * m).unwrap(), &q);
 }
