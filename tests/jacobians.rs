@@ -462,7 +462,7 @@ fn puma_260_plus_1_det_jjt_eq_a45_with_the_errata_wrist_factor() {
     let (a2, d3, d4) = (0.4, 0.12, 0.35);
     let chain = catalogue::puma260_plus_1(a2 * m, d3 * m, d4 * m).unwrap();
     let q: [f64; 7] = [0.4, 0.9, -0.6, 1.1, 0.7, -0.3, 0.5];
-    let (s2, c2) = q[1].sin_cos();
+    let c2 = q[1].cos();
     let (_, c3) = q[2].sin_cos();
     let (s5, c5) = q[4].sin_cos();
     let (s6, c6) = q[5].sin_cos();
