@@ -108,6 +108,21 @@ pub type JointRates<J> = Vector<<J as JointList>::Rate, Joints<J>>;
 /// `q̇ᵀ τ` is a power.
 pub type JointForces<J> = Vector<<J as JointList>::Force, Dual<Joints<J>>>;
 
+/// The change-of-units matrix of joint rates `S_q` (eq. 4.27): `α_ω` for a revolute joint,
+/// `α_v` for a prismatic one, as the diagonal of a matrix on the joint space.
+pub fn joint_scaling<J: JointList>(
+    units: &crate::units::UnitSystem,
+) -> crate::matrix::MatrixSi<Joints<J>, Joints<J>> {
+    use crate::typelevel::storage::MatrixStorage;
+    let alpha_v = 1.0 / units.factor([1, 0, -1, 0, 0, 0, 0]);
+    let alpha_w = 1.0 / units.factor([0, 0, -1, 0, 0, 0, 0]);
+    MatrixStorage::from_fn(|i, j| match (i == j, J::KINDS.get(i)) {
+        (true, Some(JointKind::Revolute)) => alpha_w,
+        (true, Some(JointKind::Prismatic)) => alpha_v,
+        _ => 0.0,
+    })
+}
+
 macro_rules! joint_list {
     ($first:ident $(, $j:ident)*) => {
         impl<$first: Joint $(, $j: Joint)*> JointList for ($first, $($j,)*)

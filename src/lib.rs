@@ -41,6 +41,27 @@
 //! symmetric; with one on each space, [`Matrix::weighted_inverse`] gives the weighted
 //! generalized inverse (eq. 1.79–1.81), which is invariant under changes of units and frames.
 //!
+//! **Screws and arms.** A [`screw::Twist<F>`] and a [`screw::Wrench<F>`] are vectors of dual
+//! shapes tagged with a frame `F` ([`frame`](mod@frame)); they only meet in the pairing, which is power.
+//! A [`chain::SerialChain<J>`] from a Denavit–Hartenberg table gives the Jacobian `ⁱJ` in any
+//! link frame, typed [`chain::Jacobian<J, F>`]; [`catalogue`] holds the seed's manipulators.
+//!
+//! ```
+//! use kinestat::{catalogue, Metric};
+//! use kinestat::dimension::{Mass, MomentOfInertia};
+//! use kinestat::frame::Link;
+//! use kinestat::joint::{JointPositions, Joints, Rrrp};
+//! use kinestat::screw::{Twist, TwistShape};
+//! use kinestat::units::m;
+//! let arm = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
+//! let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+//! let j2 = arm.jacobian::<2>(&q).unwrap();
+//! let mv = Metric::<Mass, TwistShape<Link<2>>>::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap();
+//! let mq = Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([1.0; 4]).unwrap();
+//! let rates = j2.weighted_inverse(&mv, &mq).unwrap() * Twist::<Link<2>>::zeros();
+//! assert_eq!(rates.to_si_array(), [0.0; 4]);
+//! ```
+//!
 //! ## What is rejected at compile time
 //!
 //! Each line is a compile-fail test in `ui-tests/` whose first error line is quoted.
@@ -56,7 +77,9 @@
 //! | `j * j` | cannot multiply these matrices: the rows of the right factor are not in the units (or frame) of the columns of the left | compose transforms whose frames chain |
 //! | `j.trace()`, `j.eigenvalues()` | this `Matrix` is not squarable… | eigenvalues of squarable matrices only |
 //! | `a.cholesky()`, `Metric::new(a)` with `R ≠ C*` | this `Matrix` is not dimensionally symmetric… | |
-//! | `twist_metric.norm_squared(&rates)` | this `Metric` is defined on another units space (or frame) than the one it is used on | `twist_metric.congruence(&j)` first |
+//! | `twist_metric.norm_squared(&rates)`, a frame-0 metric with a frame-2 Jacobian | this `Metric` is defined on another units space (or frame) than the one it is used on | `twist_metric.congruence(&g)` first |
+//! | `j.mul_self_transpose().symmetric_eigen()` (the manipulability ellipsoid) | this `Matrix` is not squarable… | `j.weighted_svd(&m_v, &m_q)` |
+//! | `twist + wrench`, `twist_in_0 + twist_in_2` | cannot add or subtract vectors of different units spaces… | `g * twist_in_2` first |
 //!
 //! ## Where a guarantee stops
 //!

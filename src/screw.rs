@@ -4,7 +4,7 @@
 //! a [`Wrench<F>`] in ray coordinates `[f; n]` has components in N and N·m. Their shapes
 //! are each other's duals, so the only product of a twist with a wrench is the pairing, the
 //! power `Vᵀ W` (eq. 1.35), and `twist + wrench` or `|twist|` do not compile. Both carry the
-//! frame `F` they are expressed in (a phantom type, [`crate::frame`]).
+//! frame `F` they are expressed in (a phantom type, [`crate::frame`](mod@crate::frame)).
 //!
 //! ```
 //! use kinestat::frame::Base;
@@ -156,6 +156,16 @@ impl<S: Dimension, F: Frame> Screw<S, F> {
             Vector3::new(a[3], a[4], a[5]),
         )
     }
+}
+
+/// The change-of-units matrix of twists `S_v = diag(α_v I₃, α_ω I₃)` (eq. 4.26): SI numbers
+/// of a twist times `S_v` are its numbers in `units` (`α_v` for m/s, `α_ω` for rad/s).
+pub fn twist_scaling(units: &crate::units::UnitSystem) -> nalgebra::Matrix6<f64> {
+    let alpha_v = 1.0 / units.factor([1, 0, -1, 0, 0, 0, 0]);
+    let alpha_w = 1.0 / units.factor([0, 0, -1, 0, 0, 0, 0]);
+    nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::new(
+        alpha_v, alpha_v, alpha_v, alpha_w, alpha_w, alpha_w,
+    ))
 }
 
 /// The wrench of a pure force `f` acting along a line through the point `p` (eq. 1.21–1.22:

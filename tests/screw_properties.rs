@@ -202,6 +202,31 @@ fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
     let s = 1000.0;
     let s_v = Matrix6::from_diagonal(&nalgebra::Vector6::new(s, s, s, 1.0, 1.0, 1.0));
     let s_q = SMatrix::<f64, 4, 4>::from_diagonal(&nalgebra::Vector4::new(1.0, 1.0, 1.0, s));
+    assert_eq!(kinestat::screw::twist_scaling(&units), s_v);
+    assert_eq!(kinestat::joint::joint_scaling::<Rrrp>(&units), s_q);
     let expected = s_v * j.as_si() * s_q.try_inverse().unwrap();
     assert!((j.values_in(&units) - expected).norm() < 1e-9);
+    // With minutes as well, α_v = 60 000 mm/min per m/s and α_ω = 60 (eq. 4.26, in the text).
+    let per_minute = units.with_time(kinestat::units::min);
+    let s_v = kinestat::screw::twist_scaling(&per_minute);
+    assert!((s_v[(0, 0)] - 60_000.0).abs() < 1e-6 && (s_v[(5, 5)] - 60.0).abs() < 1e-12);
+}
+
+/// Eq. 5.6–5.7: a joint metric making `|q̇|²` an energy has entries in kg·m² (R–R), kg·m (R–P)
+/// and kg (P–P).
+#[test]
+fn joint_metric_units_eq_5_6_5_7() {
+    type M = kinestat::Matrix<MomentOfInertia, kinestat::Dual<Joints<Rrrp>>, Joints<Rrrp>>;
+    assert_eq!(
+        kinestat::units::symbol(M::entry_exponents(0, 1).unwrap()),
+        "kg·m²"
+    );
+    assert_eq!(
+        kinestat::units::symbol(M::entry_exponents(0, 3).unwrap()),
+        "kg·m"
+    );
+    assert_eq!(
+        kinestat::units::symbol(M::entry_exponents(3, 3).unwrap()),
+        "kg"
+    );
 }
