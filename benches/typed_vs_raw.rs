@@ -9,14 +9,8 @@ use nalgebra::{Cholesky, SMatrix, SVector};
 use std::hint::black_box;
 use std::time::Duration;
 
-type Twist = shape![
-    Dimensionless,
-    Dimensionless,
-    Dimensionless,
-    InverseLength,
-    InverseLength,
-    InverseLength
-];
+/// Twists as the crate defines them (no frame tag needed here).
+type Twist = kinestat::screw::AxisShape;
 type Joints7 = shape![
     Dimensionless,
     Dimensionless,

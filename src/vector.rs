@@ -220,14 +220,7 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     where
         U2: Pairing<Dual<U>>,
     {
-        Quantity::from_si(
-            self.si
-                .as_slice()
-                .iter()
-                .zip(y.si.as_slice())
-                .map(|(a, b)| a * b)
-                .sum(),
-        )
+        Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
 
     /// Euclidean dot product; only for uniform units (Theorem 5, 6).
@@ -237,14 +230,7 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         U: Uniform,
         U2: Uniform + Shape<Len = U::Len>,
     {
-        Quantity::from_si(
-            self.si
-                .as_slice()
-                .iter()
-                .zip(y.si.as_slice())
-                .map(|(a, b)| a * b)
-                .sum(),
-        )
+        Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
 
     /// Squared Euclidean norm; only for uniform units.
@@ -272,6 +258,13 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     {
         Quantity::from_si(self.si.dot(&self.si).sqrt())
     }
+}
+
+/// `Σ aᵢ bᵢ` of two SI slices: the pairing and the Euclidean dot share it; only their type
+/// rules differ.
+#[inline(always)]
+fn si_dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 pub(crate) fn add_exponents(a: [i8; 7], b: [i8; 7]) -> [i8; 7] {
