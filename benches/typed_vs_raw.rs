@@ -3,7 +3,7 @@
 //! `cargo bench --bench typed_vs_raw`; the ratios typed/raw are in `benches/README.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinestat::dimension::{Dimensionless, InverseLength, Length, Mass, MomentOfInertia, Velocity};
+use kinestat::dimension::{Dimensionless, Length, Mass, MomentOfInertia, Velocity};
 use kinestat::{shape, Matrix, Metric, Vector};
 use nalgebra::{Cholesky, SMatrix, SVector};
 use std::hint::black_box;
