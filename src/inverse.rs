@@ -531,13 +531,39 @@ pub(crate) fn singular_values<R: Shape, C: Shape>(
 /// magnitudes of every row and column of `diag(d) A diag(e)` is 1 (computed in logarithms
 /// by alternating exact row and column updates, which converge for any pattern of zeros).
 /// Rows or columns that are entirely zero keep the factor 1.
+///
+/// Entries that are round-off rather than values (a `1e-16` where the kinematics has an exact
+/// zero) would dominate the logarithmic means and distort the scaling by orders of magnitude,
+/// so they are left out: `a_ij` counts as zero when some 2×2 minor through it is dominated
+/// by its other diagonal, `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`. Both products have the same units
+/// in a consistent matrix, so this test does not depend on the units.
 pub(crate) fn balance<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
 ) -> Result<(VectorSi<R>, VectorSi<C>), LinalgError> {
     let (m, n) = (R::LEN, C::LEN);
+    let at = |i: usize, j: usize| a.get(i, j).map_or(0.0, f64::abs);
+    let significant = |i: usize, j: usize| {
+        let x = at(i, j);
+        x > 0.0
+            && !(0..m).any(|k| {
+                k != i
+                    && (0..n).any(|l| {
+                        let y = at(k, l);
+                        l != j && y > 0.0 && x * y <= 64.0 * f64::EPSILON * at(i, l) * at(k, j)
+                    })
+            })
+    };
+    balance_with::<R, C>(a, significant)
+}
+
+fn balance_with<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    keep: impl Fn(usize, usize) -> bool,
+) -> Result<(VectorSi<R>, VectorSi<C>), LinalgError> {
+    let (m, n) = (R::LEN, C::LEN);
     let log = |i: usize, j: usize| -> Option<f64> {
         let v = a.get(i, j)?.abs();
-        (v > 0.0).then(|| v.ln())
+        (v > 0.0 && keep(i, j)).then(|| v.ln())
     };
     let mut u: VectorSi<R> = VectorStorage::zeros();
     let mut v: VectorSi<C> = VectorStorage::zeros();

@@ -523,3 +523,100 @@ fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
     );
     check_against_finite_differences(&catalogue::gp66_plus_1(0.4 * m, 0.2 * m).unwrap(), &q);
 }
+
+/// Eq. 4.21: a frame `t` translated from frame `i` by `p` (the position of `oᵢ` seen from
+/// `t`) has `ᵗJ = [[I, [p×]], [0, I]] ⁱJ`; the printed `ᵗJ` of A.8 (planar RRR) and A.10
+/// (spherical RRR) follow.
+#[test]
+fn translated_frame_jacobians_eq_a8_a10() {
+    use kinestat::frame::{Link, TwistTransform};
+    kinestat::frame!(T);
+    let (px, py, pz) = (0.3, -0.45, 0.2);
+    let g = TwistTransform::<Link<2>, T>::new(
+        nalgebra::Rotation3::identity(),
+        nalgebra::Vector3::new(px, py, pz),
+    );
+    let (a1, a2) = (0.7, 0.45);
+    let chain = catalogue::planar_rrr(a1 * m, a2 * m).unwrap();
+    let q = JointPositions::<Rrr>::from_si_array([Q[0], Q[1], Q[2]]);
+    let jt = g * chain.jacobian::<2>(&q).unwrap();
+    let jt = DMatrix::from_column_slice(6, 3, jt.as_si().as_slice());
+    let (s2, c2) = Q[1].sin_cos();
+    // A.8 as printed has only v_x, v_y, ω_z non-zero for p_z = 0; with p_z the ω row adds
+    // p × ω terms: v_x gains p_y·1, v_y gains −p_x·1, and v_z is zero.
+    assert_printed(
+        &jt,
+        &[
+            &[py + a1 * s2, py, py],
+            &[a2 - px + a1 * c2, a2 - px, -px],
+            &[0.0; 3],
+            &[0.0; 3],
+            &[0.0; 3],
+            &[1.0, 1.0, 1.0],
+        ],
+        "A.8 ᵗJ",
+    );
+    let chain = catalogue::spherical_rrr().unwrap();
+    let jt = g * chain.jacobian::<2>(&q).unwrap();
+    let jt = DMatrix::from_column_slice(6, 3, jt.as_si().as_slice());
+    assert_printed(
+        &jt,
+        &[
+            &[-py * c2, -pz, py],
+            &[px * c2 + pz * s2, 0.0, -px],
+            &[-py * s2, px, 0.0],
+            &[s2, 0.0, 0.0],
+            &[0.0, 1.0, 0.0],
+            &[-c2, 0.0, 1.0],
+        ],
+        "A.10 ᵗJ",
+    );
+}
+
+/// A.13, the non-planar RRR in frame 3, with the errata's entry (3, 1) = d₂s₂ and the OCR's
+/// duplicated second row removed.
+#[test]
+fn nonplanar_rrr_frame3_eq_a13() {
+    let (a1, a2, d2) = (0.5, 0.35, 0.2);
+    let chain = catalogue::nonplanar_rrr(a1 * m, a2 * m, d2 * m).unwrap();
+    let (s2, c2) = Q[1].sin_cos();
+    let (s3, c3) = Q[2].sin_cos();
+    assert_printed(
+        &jac::<_, 3>(&chain, &Q[..3]),
+        &[
+            &[c2 * c3 * d2 - a1 * s3 - a2 * c2 * s3, 0.0, 0.0],
+            &[-a1 * c3 - a2 * c2 * c3 - c2 * d2 * s3, 0.0, 0.0],
+            &[d2 * s2, -a2, 0.0],
+            &[c3 * s2, s3, 0.0],
+            &[-s2 * s3, c3, 0.0],
+            &[-c2, 0.0, 1.0],
+        ],
+        "A.13 ³J",
+    );
+}
+
+/// At a wrist singularity of the PUMA 560 (θ₅ = 0) the Jacobian has rank 5: the weighted
+/// inverse goes through the full-rank factorisation and still satisfies A A# A = A.
+#[test]
+fn puma_wrist_singularity_uses_the_full_rank_factorisation() {
+    use kinestat::dimension::{Mass, MomentOfInertia};
+    use kinestat::joint::{Joints, R6};
+    use kinestat::screw::TwistShape;
+    let puma = catalogue::puma560();
+    let q = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let j = puma.jacobian::<0>(&q).unwrap();
+    assert_eq!(j.rank().unwrap(), 5);
+    let mv = kinestat::Metric::<Mass, TwistShape<kinestat::frame::Base>>::from_diagonal_si([
+        2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
+    ])
+    .unwrap();
+    let mq = kinestat::Metric::<MomentOfInertia, Joints<R6>>::from_diagonal_si([1.0; 6]).unwrap();
+    let x = j.weighted_inverse(&mv, &mq).unwrap();
+    let (a, xs) = (j.as_si(), x.as_si());
+    assert!((a * xs * a - a).norm() < 1e-9);
+    assert!((xs * a * xs - xs).norm() < 1e-9 * xs.norm());
+    assert!(
+        j.weighted_left_inverse(&mv).is_err(),
+        "rank 5 has no left inverse"
+    );
+}
