@@ -15,7 +15,7 @@
 use core::fmt;
 use core::marker::PhantomData;
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 use crate::dimension::{Angle, Length, Quantity};
 use crate::frame::{Frame, Link};
@@ -87,31 +87,57 @@ impl DhRow {
         }
     }
 
-    /// The link transform for joint value `q` (rad or m).
-    fn transform(&self, convention: Convention, q: f64) -> Isometry3<f64> {
+    /// The link transform for joint value `q` (rad or m), in closed form, given `sin α`
+    /// and `cos α`.
+    #[inline(always)]
+    fn transform(&self, convention: Convention, q: f64, (sa, ca): (f64, f64)) -> Pose {
         let (mut theta, mut d) = (self.theta.si(), self.d.si());
         match self.kind {
             JointKind::Revolute => theta += q,
             JointKind::Prismatic => d += q,
         }
-        let rot_z = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), theta);
-        let rot_x = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), self.alpha.si());
-        let tz = Translation3::new(0.0, 0.0, d);
-        let tx = Translation3::new(self.a.si(), 0.0, 0.0);
+        let (st, ct) = theta.sin_cos();
+        let a = self.a.si();
         match convention {
-            Convention::Standard => {
-                Isometry3::from_parts(Translation3::identity(), rot_z)
-                    * Isometry3::from_parts(tz, UnitQuaternion::identity())
-                    * Isometry3::from_parts(tx, UnitQuaternion::identity())
-                    * Isometry3::from_parts(Translation3::identity(), rot_x)
-            }
-            Convention::Modified => {
-                Isometry3::from_parts(Translation3::identity(), rot_x)
-                    * Isometry3::from_parts(tx, UnitQuaternion::identity())
-                    * Isometry3::from_parts(Translation3::identity(), rot_z)
-                    * Isometry3::from_parts(tz, UnitQuaternion::identity())
-            }
+            // Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α).
+            Convention::Standard => Pose {
+                r: Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca),
+                p: Vector3::new(a * ct, a * st, d),
+            },
+            // Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d).
+            Convention::Modified => Pose {
+                r: Matrix3::new(ct, -st, 0.0, st * ca, ct * ca, -sa, st * sa, ct * sa, ca),
+                p: Vector3::new(a, -sa * d, ca * d),
+            },
         }
+    }
+}
+
+/// A rigid transform as a rotation matrix and a translation: cheaper to compose than an
+/// isometry with a quaternion, which is what the hot paths need.
+#[derive(Clone, Copy, Debug)]
+struct Pose {
+    r: Matrix3<f64>,
+    p: Vector3<f64>,
+}
+
+impl Pose {
+    const IDENTITY: Pose = Pose {
+        r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+        p: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    #[inline(always)]
+    fn then(&self, next: &Pose) -> Pose {
+        Pose {
+            r: self.r * next.r,
+            p: self.p + self.r * next.p,
+        }
+    }
+
+    fn isometry(&self) -> Isometry3<f64> {
+        let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(self.r));
+        Isometry3::from_parts(Translation3::from(self.p), rotation)
     }
 }
 
@@ -182,21 +208,26 @@ impl std::error::Error for ChainError {}
 /// The rows of a table for the joint list `J`: `[DhRow; N]`.
 pub type Rows<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<DhRow>;
 
-/// Most joints a chain may have (the length limit of units spaces).
-const MAX_JOINTS: usize = 16;
-
 /// A serial chain with joint list `J`, from a Denavit–Hartenberg table.
 pub struct SerialChain<J: JointList> {
     convention: Convention,
     rows: Rows<J>,
+    /// `(sin α, cos α)` of each row, computed once.
+    twist_trig: Trig<J>,
     joints: PhantomData<fn() -> J>,
 }
+
+/// `[(sin α, cos α); N]`.
+type Trig<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<(f64, f64)>;
+/// The poses of link frames `1..=N`.
+type Frames<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<Pose>;
 
 impl<J: JointList> Clone for SerialChain<J> {
     fn clone(&self) -> Self {
         SerialChain {
             convention: self.convention,
             rows: self.rows,
+            twist_trig: self.twist_trig,
             joints: PhantomData,
         }
     }
@@ -239,9 +270,14 @@ impl<J: JointList> SerialChain<J> {
                 }
             }
         }
+        let table = rows.as_ref();
+        let twist_trig = <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+            table.get(k).map_or((0.0, 1.0), |row| row.alpha.si().sin_cos())
+        });
         Ok(SerialChain {
             convention,
             rows,
+            twist_trig,
             joints: PhantomData,
         })
     }
@@ -261,15 +297,28 @@ impl<J: JointList> SerialChain<J> {
         self.rows.as_ref()
     }
 
-    /// The poses `⁰Tₖ` of the link frames `k = 0..=n` (no allocation).
-    fn frames(&self, q: &JointPositions<J>) -> [Isometry3<f64>; MAX_JOINTS + 1] {
-        let mut frames = [Isometry3::identity(); MAX_JOINTS + 1];
+    /// The poses `⁰Tₖ` of the link frames `k = 1..=n` (no allocation).
+    #[inline]
+    fn frames(&self, q: &JointPositions<J>) -> Frames<J> {
         let values = q.as_si().as_slice();
-        for (k, row) in self.rows.as_ref().iter().enumerate().take(MAX_JOINTS) {
-            let qk = values.get(k).copied().unwrap_or(0.0);
-            frames[k + 1] = frames[k] * row.transform(self.convention, qk);
+        let (rows, trig) = (self.rows.as_ref(), self.twist_trig.as_ref());
+        let mut pose = Pose::IDENTITY;
+        <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+            if let (Some(row), Some(t)) = (rows.get(k), trig.get(k)) {
+                let qk = values.get(k).copied().unwrap_or(0.0);
+                pose = pose.then(&row.transform(self.convention, qk, *t));
+            }
+            pose
+        })
+    }
+
+    /// Link frame `k` (0 is the base) among the computed frames.
+    #[inline(always)]
+    fn frame(frames: &Frames<J>, k: usize) -> Pose {
+        match k.checked_sub(1) {
+            None => Pose::IDENTITY,
+            Some(i) => frames.as_ref().get(i).copied().unwrap_or(Pose::IDENTITY),
         }
-        frames
     }
 
     /// Forward kinematics: the pose `⁰Tᵢ` of link frame `i` in the base frame, or an error
@@ -279,12 +328,20 @@ impl<J: JointList> SerialChain<J> {
         if i > n {
             return Err(ChainError::FrameOutOfRange { frame: i, links: n });
         }
-        Ok(self.frames(q)[i])
+        Ok(Self::frame(&self.frames(q), i).isometry())
     }
 
     /// Forward kinematics of the last link frame, `⁰Tₙ`.
     pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
-        self.frames(q)[self.joints().min(MAX_JOINTS)]
+        Self::frame(&self.frames(q), self.joints()).isometry()
+    }
+
+    /// Forward kinematics of the last link frame as a rotation matrix and a translation
+    /// (no quaternion conversion: the fast form for control loops).
+    #[inline]
+    pub fn forward_kinematics_matrix(&self, q: &JointPositions<J>) -> (Matrix3<f64>, Vector3<f64>) {
+        let pose = Self::frame(&self.frames(q), self.joints());
+        (pose.r, pose.p)
     }
 
     /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<0>` is the base, `Link<n>` the
@@ -302,31 +359,27 @@ impl<J: JointList> SerialChain<J> {
 
     /// The Jacobian expressed and referenced at link frame `i`, for any frame type `F` that
     /// the caller identifies with it.
+    #[inline]
     fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<J>) -> Jacobian<J, F> {
         let frames = self.frames(q);
-        let target = frames[i.min(MAX_JOINTS)];
-        let (r_i, o_i) = (target.rotation.inverse(), target.translation.vector);
-        let mut columns = [[0.0; 6]; MAX_JOINTS];
-        for (j, row) in self.rows.as_ref().iter().enumerate().take(MAX_JOINTS) {
-            let axis_frame = match self.convention {
-                Convention::Standard => frames[j],
-                Convention::Modified => frames[j + 1],
+        let target = Self::frame(&frames, i);
+        let (r_t, o_i) = (target.r.transpose(), target.p);
+        let rows = self.rows.as_ref();
+        let columns = <<J::Shape as Shape>::Len as Len>::array_from_fn(|j| {
+            let axis = match self.convention {
+                Convention::Standard => Self::frame(&frames, j),
+                Convention::Modified => Self::frame(&frames, j + 1),
             };
-            let z = axis_frame.rotation * Vector3::z();
-            let o = axis_frame.translation.vector;
-            let (v, w) = match row.kind {
-                JointKind::Revolute => (z.cross(&(o_i - o)), z),
-                JointKind::Prismatic => (z, Vector3::zeros()),
+            let z = axis.r.column(2).into_owned();
+            let (v, w) = match rows.get(j).map(|row| row.kind) {
+                Some(JointKind::Revolute) => (z.cross(&(o_i - axis.p)), z),
+                _ => (z, Vector3::zeros()),
             };
-            let (v, w) = (r_i * v, r_i * w);
-            columns[j] = [v.x, v.y, v.z, w.x, w.y, w.z];
-        }
+            (r_t * v, r_t * w)
+        });
+        let columns = columns.as_ref();
         Jacobian::<J, F>::from_si(MatrixStorage::from_fn(|r, c| {
-            columns
-                .get(c)
-                .and_then(|col| col.get(r))
-                .copied()
-                .unwrap_or(0.0)
+            columns.get(c).map_or(0.0, |(v, w)| if r < 3 { v[r] } else { w[r - 3] })
         }))
     }
 }

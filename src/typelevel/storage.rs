@@ -17,6 +17,8 @@ pub trait Length: Copy + 'static + Send + Sync {
     type Array<T: Copy>: Copy + AsRef<[T]>;
     /// `SVector<f64, N>`.
     type Vector: VectorStorage<Self>;
+    /// `[f(0), f(1), …, f(N − 1)]`, calling `f` in order.
+    fn array_from_fn<T: Copy>(f: impl FnMut(usize) -> T) -> Self::Array<T>;
     /// `SMatrix<f64, N, C::N>`, the storage of a matrix with `N` rows and `C` columns.
     type Matrix<C: Length>: MatrixStorage<Self, C>;
     /// `SMatrix<f64, M, N>`: the storage of a matrix with this many *columns*.
@@ -162,6 +164,11 @@ impl<const N: usize> Length for Const<N> {
     type Vector = SVector<f64, N>;
     type Matrix<C: Length> = C::Rows<N>;
     type Rows<const M: usize> = SMatrix<f64, M, N>;
+
+    #[inline(always)]
+    fn array_from_fn<T: Copy>(f: impl FnMut(usize) -> T) -> [T; N] {
+        core::array::from_fn(f)
+    }
 
     #[inline(always)]
     fn premul<const M: usize, const K: usize>(
