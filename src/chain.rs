@@ -136,7 +136,8 @@ impl Pose {
     }
 
     fn isometry(&self) -> Isometry3<f64> {
-        let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(self.r));
+        let rotation =
+            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(self.r));
         Isometry3::from_parts(Translation3::from(self.p), rotation)
     }
 }
@@ -272,7 +273,9 @@ impl<J: JointList> SerialChain<J> {
         }
         let table = rows.as_ref();
         let twist_trig = <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
-            table.get(k).map_or((0.0, 1.0), |row| row.alpha.si().sin_cos())
+            table
+                .get(k)
+                .map_or((0.0, 1.0), |row| row.alpha.si().sin_cos())
         });
         Ok(SerialChain {
             convention,
@@ -340,7 +343,17 @@ impl<J: JointList> SerialChain<J> {
     /// (no quaternion conversion: the fast form for control loops).
     #[inline]
     pub fn forward_kinematics_matrix(&self, q: &JointPositions<J>) -> (Matrix3<f64>, Vector3<f64>) {
-        let pose = Self::frame(&self.frames(q), self.joints());
+        let values = q.as_si().as_slice();
+        let mut pose = Pose::IDENTITY;
+        for ((row, t), qk) in self
+            .rows
+            .as_ref()
+            .iter()
+            .zip(self.twist_trig.as_ref())
+            .zip(values)
+        {
+            pose = pose.then(&row.transform(self.convention, *qk, *t));
+        }
         (pose.r, pose.p)
     }
 
@@ -375,11 +388,18 @@ impl<J: JointList> SerialChain<J> {
                 Some(JointKind::Revolute) => (z.cross(&(o_i - axis.p)), z),
                 _ => (z, Vector3::zeros()),
             };
-            (r_t * v, r_t * w)
+            // The base frame needs no rotation (the common case in control loops).
+            if i == 0 {
+                (v, w)
+            } else {
+                (r_t * v, r_t * w)
+            }
         });
         let columns = columns.as_ref();
         Jacobian::<J, F>::from_si(MatrixStorage::from_fn(|r, c| {
-            columns.get(c).map_or(0.0, |(v, w)| if r < 3 { v[r] } else { w[r - 3] })
+            columns
+                .get(c)
+                .map_or(0.0, |(v, w)| if r < 3 { v[r] } else { w[r - 3] })
         }))
     }
 }

@@ -1,0 +1,80 @@
+//! The hot paths do not touch the heap: a counting global allocator proves it for forward
+//! kinematics, Jacobians, `J q̇`, `Jᵀ W`, `|V|²_M` and `J#` (fast path and rank-deficient path).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use kinestat::catalogue;
+use kinestat::dimension::{Mass, MomentOfInertia};
+use kinestat::frame::Base;
+use kinestat::joint::{JointPositions, JointRates, Joints, R6, R7};
+use kinestat::screw::{Twist, TwistShape, Wrench};
+use kinestat::Metric;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// The number of allocations `f` makes.
+fn allocations<T>(f: impl FnOnce() -> T) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let out = f();
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    std::hint::black_box(out);
+    after - before
+}
+
+#[test]
+fn hot_paths_do_not_allocate() {
+    // Everything set up first (building chains and metrics may allocate nothing either, but
+    // it is not the hot path).
+    let puma = catalogue::puma560();
+    let ur5 = catalogue::ur5();
+    let panda = catalogue::panda();
+    let q6 = JointPositions::<R6>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let q7 = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let mv =
+        Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1]).unwrap();
+    let mq6 = Metric::<MomentOfInertia, Joints<R6>>::from_diagonal_si([1.0; 6]).unwrap();
+    let mq7 = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([1.0; 7]).unwrap();
+    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let w = Wrench::<Base>::from_si_array([1.0, 0.0, 2.0, 0.1, 0.2, 0.0]);
+    let rates = JointRates::<R7>::from_si_array([0.1; 7]);
+
+    assert_eq!(allocations(|| puma.forward_kinematics(&q6)), 0);
+    assert_eq!(allocations(|| ur5.forward_kinematics_matrix(&q6)), 0);
+    assert_eq!(allocations(|| panda.forward_kinematics(&q7)), 0);
+    assert_eq!(allocations(|| puma.jacobian::<0>(&q6)), 0);
+    assert_eq!(allocations(|| ur5.jacobian::<6>(&q6)), 0);
+    assert_eq!(allocations(|| panda.jacobian::<0>(&q7)), 0);
+    assert_eq!(allocations(|| panda.jacobian::<4>(&q7)), 0);
+    let j7 = panda.jacobian::<0>(&q7).unwrap();
+    assert_eq!(allocations(|| j7 * rates), 0);
+    assert_eq!(allocations(|| j7.transpose() * w), 0);
+    assert_eq!(allocations(|| mv.norm_squared(&v)), 0);
+    assert_eq!(
+        allocations(|| j7.weighted_inverse(&mv, &mq7).map(|x| x * v)),
+        0
+    );
+    assert_eq!(allocations(|| j7.weighted_right_inverse(&mq7)), 0);
+    assert_eq!(allocations(|| j7.kinestatic_filters(&mv, &mq7)), 0);
+    // Rank-deficient: the PUMA at its wrist singularity takes the Jacobi-SVD path.
+    let singular = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let j6 = puma.jacobian::<0>(&singular).unwrap();
+    assert_eq!(allocations(|| j6.weighted_inverse(&mv, &mq6)), 0);
+}
