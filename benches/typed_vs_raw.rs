@@ -3,56 +3,44 @@
 //! `cargo bench --bench typed_vs_raw`; the ratios typed/raw are in `benches/README.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinestat::dimension::{Dimensionless, Length, Mass, MomentOfInertia, Velocity};
-use kinestat::{shape, Matrix, Metric, Vector};
-use nalgebra::{Cholesky, SMatrix, SVector};
+use kinestat::catalogue;
+use kinestat::dimension::{Mass, MomentOfInertia};
+use kinestat::frame::{Base, TwistTransform};
+use kinestat::joint::{JointPositions, JointRates, Joints, R6, R7};
+use kinestat::screw::{Twist, TwistShape, Wrench};
+use kinestat::{Matrix, Metric};
+use nalgebra::{Cholesky, Matrix6, Rotation3, SMatrix, SVector, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
 
-/// Twists as the crate defines them (no frame tag needed here).
-type Twist = kinestat::screw::AxisShape;
-type Joints7 = shape![
-    Dimensionless,
-    Dimensionless,
-    Length,
-    Dimensionless,
-    Dimensionless,
-    Dimensionless,
-    Dimensionless
-];
-type Joints6 = shape![
-    Dimensionless,
-    Dimensionless,
-    Dimensionless,
-    Dimensionless,
-    Dimensionless,
-    Length
-];
-
-fn filled<const M: usize, const N: usize>(seed: f64) -> SMatrix<f64, M, N> {
-    SMatrix::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin())
-}
+/// Five revolute joints (a 6×5 Jacobian).
+type R5 = kinestat::joint::R5;
 
 fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
-    let b = filled::<N, N>(seed);
+    let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin());
     b * b.transpose() + SMatrix::identity() * 0.5
 }
 
-/// The fast path of `weighted_inverse` (wide or square `A`), the same nalgebra calls
-/// written directly: `Bᵀ = L_x⁻¹ Aᵀ L_u`, `H = B Bᵀ`, `A# = L_x⁻ᵀ Bᵀ H⁻¹ L_uᵀ`.
-fn raw_weighted_inverse<const M: usize, const N: usize>(
+/// Eq. 4.7 on raw nalgebra, as `weighted_inverse` computes it for wide or square `A`:
+/// `W = M_x⁻¹ Aᵀ`, `G = A W`, `G` scaled to unit diagonal and inverted by Cholesky with the
+/// same condition check, `A# = W G⁻¹`.
+fn raw_right_inverse<const M: usize, const N: usize>(
     a: &SMatrix<f64, M, N>,
-    lu: &SMatrix<f64, M, M>,
-    lx: &SMatrix<f64, N, N>,
+    mx_inv: &SMatrix<f64, N, N>,
 ) -> Option<SMatrix<f64, N, M>> {
-    let bt = lx.solve_lower_triangular(&a.tr_mul(lu))?;
-    let h = bt.tr_mul(&bt);
-    let h_inv = Cholesky::new(h)?.inverse();
-    if h.norm() * h_inv.norm() > 1e8 {
+    let w = mx_inv * a.transpose();
+    let g = a * w;
+    if (0..M).any(|i| !(g[(i, i)] > 0.0)) {
         return None;
     }
-    let x = lx.tr_solve_lower_triangular(&(bt * h_inv))?;
-    Some(x * lu.transpose())
+    let d = SVector::<f64, M>::from_fn(|i, _| 1.0 / g[(i, i)].sqrt());
+    let scaled = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * g[(i, j)] * d[j]);
+    let inv = Cholesky::new(scaled)?.inverse();
+    if scaled.norm() * inv.norm() > 1e8 {
+        return None;
+    }
+    let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
+    Some(w * g_inv)
 }
 
 fn config() -> Criterion {
@@ -62,85 +50,154 @@ fn config() -> Criterion {
 }
 
 fn products(c: &mut Criterion) {
-    let a_raw = filled::<6, 7>(0.1);
-    let b_raw = filled::<7, 6>(0.2);
-    let x_raw = SVector::<f64, 7>::from_fn(|i, _| (i as f64).cos());
-    let a = Matrix::<Length, Twist, Joints7>::from_si(a_raw);
-    let b = Matrix::<kinestat::Inv<Length>, Joints7, Twist>::from_si(b_raw);
-    let x = Vector::<kinestat::dimension::AngularVelocity, Joints7>::from_si(x_raw);
+    let panda = catalogue::panda();
+    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let j = panda.jacobian::<0>(&q).unwrap();
+    let j_raw = *j.as_si();
+    let rates = JointRates::<R7>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
+    let rates_raw = *rates.as_si();
+    let w = Wrench::<Base>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
+    let w_raw = *w.as_si();
+    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let v_raw = *v.as_si();
+    kinestat::frame!(Other);
+    let g = TwistTransform::<Base, Other>::new(
+        Rotation3::from_euler_angles(0.1, 0.2, 0.3),
+        Vector3::new(0.1, -0.2, 0.3),
+    );
+    let g_raw = *g.as_si();
 
-    let mut g = c.benchmark_group("A x (6x7)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(a) * black_box(x)))
+    let mut grp = c.benchmark_group("J qdot (6x7)");
+    grp.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j) * black_box(rates)))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(black_box(a_raw) * black_box(x_raw)))
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(j_raw) * black_box(rates_raw)))
     });
-    g.finish();
+    grp.finish();
 
-    let mut g = c.benchmark_group("A B (6x7 x 7x6)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(a) * black_box(b)))
+    let mut grp = c.benchmark_group("J^T W (7x6)");
+    grp.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j).transpose() * black_box(w)))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(black_box(a_raw) * black_box(b_raw)))
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(j_raw).tr_mul(&black_box(w_raw))))
     });
-    g.finish();
+    grp.finish();
 
-    let mut g = c.benchmark_group("transpose (6x7)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(a).transpose()))
+    let mut grp = c.benchmark_group("G V (6x6)");
+    grp.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(g) * black_box(v)))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(black_box(a_raw).transpose()))
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(g_raw) * black_box(v_raw)))
     });
-    g.finish();
+    grp.finish();
+
+    let mut grp = c.benchmark_group("V . W (power)");
+    grp.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(v).pair(&black_box(w))))
+    });
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(v_raw).dot(&black_box(w_raw))))
+    });
+    grp.finish();
+
+    let mut grp = c.benchmark_group("V1 o V2 (Klein)");
+    let delta = Matrix6::from_fn(|i, k| if (i + 3) % 6 == k { 1.0 } else { 0.0 });
+    grp.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(v).reciprocal(&black_box(v))))
+    });
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(v_raw).dot(&(delta * black_box(v_raw)))))
+    });
+    grp.finish();
+
+    let mut grp = c.benchmark_group("transpose (6x7)");
+    grp.bench_function("typed", |b| b.iter(|| black_box(black_box(j).transpose())));
+    grp.bench_function("raw", |b| {
+        b.iter(|| black_box(black_box(j_raw).transpose()))
+    });
+    grp.finish();
 }
 
 fn metric_norm(c: &mut Criterion) {
     let m_raw = spd::<6>(0.3);
-    let v_raw = SVector::<f64, 6>::from_fn(|i, _| (i as f64 * 0.7).sin());
-    let metric = Metric::<Mass, Twist>::from_si(m_raw).unwrap();
-    let v = Vector::<Velocity, Twist>::from_si(v_raw);
+    let metric = Metric::<Mass, TwistShape<Base>>::from_si(m_raw).unwrap();
+    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let v_raw = *v.as_si();
+    let l_raw = *metric.cholesky_si();
     let mut g = c.benchmark_group("|V|^2_M (6)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(&metric).norm_squared(black_box(&v))))
+    g.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(&metric).norm_squared(black_box(&v))))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(black_box(v_raw).dot(&(black_box(m_raw) * black_box(v_raw)))))
+    g.bench_function("raw |L^T v|^2", |b| {
+        b.iter(|| black_box((black_box(l_raw).tr_mul(&black_box(v_raw))).norm_squared()))
+    });
+    g.bench_function("raw v^T (M v)", |b| {
+        b.iter(|| black_box(black_box(v_raw).dot(&(black_box(m_raw) * black_box(v_raw)))))
     });
     g.finish();
 }
 
 fn weighted_inverses(c: &mut Criterion) {
-    // 6×6 (non-redundant) and 6×7 (redundant) Jacobian-shaped matrices.
-    let a6_raw = filled::<6, 6>(0.4) * 0.3 + SMatrix::identity();
-    let a7_raw = filled::<6, 7>(0.5) * 0.3 + SMatrix::identity();
-    let mu = Metric::<Mass, Twist>::from_si(spd::<6>(0.6)).unwrap();
-    let mx6 = Metric::<MomentOfInertia, Joints6>::from_si(spd::<6>(0.7)).unwrap();
-    let mx7 = Metric::<MomentOfInertia, Joints7>::from_si(spd::<7>(0.8)).unwrap();
-    let a6 = Matrix::<Length, Twist, Joints6>::from_si(a6_raw);
-    let a7 = Matrix::<Length, Twist, Joints7>::from_si(a7_raw);
-    let (lu, lx6, lx7) = (*mu.cholesky_si(), *mx6.cholesky_si(), *mx7.cholesky_si());
+    let mv = Metric::<Mass, TwistShape<Base>>::from_si(spd::<6>(0.6)).unwrap();
+    let q7 = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q6 = JointPositions::<R6>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let j7 = catalogue::panda().jacobian::<0>(&q7).unwrap();
+    let j6 = catalogue::puma560().jacobian::<0>(&q6).unwrap();
+    let mq7 = Metric::<MomentOfInertia, Joints<R7>>::from_si(spd::<7>(0.8)).unwrap();
+    let mq6 = Metric::<MomentOfInertia, Joints<R6>>::from_si(spd::<6>(0.7)).unwrap();
 
-    let mut g = c.benchmark_group("J# (6x6)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(a6).weighted_inverse(&mu, &mx6)))
+    let mut g = c.benchmark_group("J# (6x6, PUMA)");
+    let (a, inv) = (*j6.as_si(), *mq6.inverse_si());
+    g.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j6).weighted_inverse(&mv, &mq6)))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(raw_weighted_inverse(&black_box(a6_raw), &lu, &lx6)))
+    g.bench_function("raw", |b| {
+        b.iter(|| black_box(raw_right_inverse(&black_box(a), &inv)))
     });
     g.finish();
 
-    let mut g = c.benchmark_group("J# (6x7)");
-    g.bench_function("typed", |bench| {
-        bench.iter(|| black_box(black_box(a7).weighted_inverse(&mu, &mx7)))
+    let mut g = c.benchmark_group("J# (6x7, Panda)");
+    let (a, inv) = (*j7.as_si(), *mq7.inverse_si());
+    g.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j7).weighted_inverse(&mv, &mq7)))
     });
-    g.bench_function("raw", |bench| {
-        bench.iter(|| black_box(raw_weighted_inverse(&black_box(a7_raw), &lu, &lx7)))
+    g.bench_function("raw", |b| {
+        b.iter(|| black_box(raw_right_inverse(&black_box(a), &inv)))
     });
-    g.bench_function("nalgebra SVD pseudo-inverse", |bench| {
-        bench.iter(|| black_box(black_box(a7_raw).pseudo_inverse(1e-12)))
+    g.bench_function("nalgebra SVD pseudo-inverse", |b| {
+        b.iter(|| black_box(black_box(a).pseudo_inverse(1e-12)))
+    });
+    g.finish();
+
+    // Rank-deficient 6×5: five columns of the PUMA at its wrist singularity (rank 4): the
+    // Jacobi-SVD path of the full-rank factorisation.
+    let singular = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let js = catalogue::puma560().jacobian::<0>(&singular).unwrap();
+    let cols = SMatrix::<f64, 6, 5>::from_fn(|i, k| js.as_si()[(i, k + 1)]);
+    let j5 = Matrix::<kinestat::dimension::Length, TwistShape<Base>, Joints<R5>>::from_si(cols);
+    let mq5 = Metric::<MomentOfInertia, Joints<R5>>::from_si(spd::<5>(0.9)).unwrap();
+    let mut g = c.benchmark_group("J# (6x5, rank-deficient)");
+    g.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j5).weighted_inverse(&mv, &mq5)))
+    });
+    g.bench_function("nalgebra SVD pseudo-inverse (unweighted)", |b| {
+        b.iter(|| black_box(black_box(cols).pseudo_inverse(1e-10)))
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("kinestatic filters (6x7)");
+    g.bench_function("typed", |b| {
+        b.iter(|| black_box(black_box(j7).kinestatic_filters(&mv, &mq7)))
+    });
+    g.bench_function("raw", |b| {
+        b.iter(|| {
+            let x = raw_right_inverse(&black_box(a), &inv).unwrap();
+            let (pv, pq) = (a * x, x * a);
+            black_box((pv, pq, pv.transpose(), pq.transpose()))
+        })
     });
     g.finish();
 }

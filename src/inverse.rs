@@ -4,20 +4,24 @@
 //!
 //! # How `A#` is computed, and the rank tolerance
 //!
-//! With Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the metric-normalised matrix
-//! `B = L_uᵀ A L_x⁻ᵀ` is the same for every choice of units and frames (once the metrics
-//! are transformed with them), and `A# = L_x⁻ᵀ B† L_uᵀ`.
-//!
-//! * Fast path (no allocation): `B† = Bᵀ (B Bᵀ)⁻¹` when `A` is wide or square, which is
-//!   eq. 4.7, or `(BᵀB)⁻¹ Bᵀ` when tall, which is eq. 4.8; taken when the Gram matrix `H` is
-//!   well conditioned, `‖H‖_F ‖H⁻¹‖_F ≤` [`FAST_PATH_CONDITION`].
-//! * Otherwise the rank is decided on the singular values of `B`: `r = #{σᵢ > τ σ_max}` with
+//! * Fast path (no allocation, no SVD): eq. 4.7, `A# = M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, when `A` is
+//!   wide or square, and eq. 4.8, `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u`, when it is tall — each needs
+//!   only one of the metrics (the metric keeps its inverse and Cholesky factor). It is taken
+//!   when the Gram matrix `H`, scaled to unit diagonal (which removes any choice of units),
+//!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`].
+//! * Otherwise, with Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the
+//!   metric-normalised matrix `B = L_uᵀ A L_x⁻ᵀ` — the same for every choice of units and
+//!   frames once the metrics are transformed with them — gives `A# = L_x⁻ᵀ B† L_uᵀ`, and the
+//!   rank is decided on the singular values of `B`: `r = #{σᵢ > τ σ_max}` with
 //!   the relative tolerance `τ` ([`RANK_TOLERANCE`] = 1e-10 unless given), and `A#` is the
 //!   full-rank-factorisation form (1.80) with `F = L_u⁻ᵀ U_r Σ_r`, `C = V_rᵀ L_xᵀ`, which
 //!   reduces to `A# = L_x⁻ᵀ V_r Σ_r⁻¹ U_rᵀ L_uᵀ`. The SVD is a one-sided Jacobi SVD on the
 //!   fixed-size storage (nalgebra's SVD is avoided: see its issue #1172); no allocation.
 //!
-//! The rank decision depends on `B` only, so it too is invariant under changes of units.
+//! The slow path's rank decision depends on `B` only, so it too is invariant under changes
+//! of units. The explicit full-rank forms ([`Matrix::weighted_right_inverse`],
+//! [`Matrix::weighted_left_inverse`]) refuse a Gram matrix whose unit-diagonal scaling has a
+//! Frobenius condition above `n / τ²`.
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
 use crate::error::LinalgError;
@@ -116,8 +120,17 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Ru: MetricOn<R>,
         Cx: MetricOn<C>,
     {
-        generalized_inverse::<R, C>(self.as_si(), mu.cholesky_si(), mx.cholesky_si(), tolerance)
-            .map(Matrix::from_si)
+        let u = Weights {
+            m: mu.matrix().as_si(),
+            l: mu.cholesky_si(),
+            inv: mu.inverse_si(),
+        };
+        let x = Weights {
+            m: mx.matrix().as_si(),
+            l: mx.cholesky_si(),
+            inv: mx.inverse_si(),
+        };
+        generalized_inverse::<R, C>(self.as_si(), u, x, tolerance).map(Matrix::from_si)
     }
 
     /// The weighted right inverse `A# = M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹` (eq. 4.7) of a matrix of
@@ -130,16 +143,9 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     where
         Cx: MetricOn<C>,
     {
-        self.check_finite()?;
-        let lx: MatrixSi<C, C> = *mx.cholesky_si();
-        // Bᵀ = L_x⁻¹ Aᵀ (C×R); H = B Bᵀ.
-        let bt = C::Len::solve_lower::<R::Len>(&lx, &self.si_ref().transpose());
-        let h = bt.transpose().mul_matrix::<R::Len>(&bt);
-        let h_inv = gram_inverse::<R>(&h).ok_or_else(|| rank_error::<C, R>(&bt, R::LEN))?;
-        let x = bt.mul_matrix::<R::Len>(&h_inv);
-        Ok(Matrix::from_si(C::Len::solve_lower_transpose::<R::Len>(
-            &lx, &x,
-        )))
+        right_inverse::<R, C>(self.as_si(), mx.inverse_si(), rank_limit(R::LEN))
+            .ok_or_else(|| self.rank_failure(R::LEN))
+            .map(Matrix::from_si)
     }
 
     /// The weighted left inverse `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u` (eq. 4.8) of a matrix of full
@@ -152,14 +158,20 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     where
         Ru: MetricOn<R>,
     {
-        self.check_finite()?;
-        let lu: MatrixSi<R, R> = *mu.cholesky_si();
-        // B = L_uᵀ A (R×C); H = BᵀB; A# = H⁻¹ Bᵀ L_uᵀ.
-        let b = lu.transpose().mul_matrix::<C::Len>(&self.si_ref());
-        let h = b.transpose().mul_matrix::<C::Len>(&b);
-        let h_inv = gram_inverse::<C>(&h).ok_or_else(|| rank_error::<R, C>(&b, C::LEN))?;
-        let x = h_inv.mul_matrix::<R::Len>(&b.transpose());
-        Ok(Matrix::from_si(x.mul_matrix::<R::Len>(&lu.transpose())))
+        left_inverse::<R, C>(self.as_si(), mu.matrix().as_si(), rank_limit(C::LEN))
+            .ok_or_else(|| self.rank_failure(C::LEN))
+            .map(Matrix::from_si)
+    }
+
+    /// Why a full-rank formula failed: a non-finite entry, or the rank it found.
+    fn rank_failure(&self, required: usize) -> LinalgError {
+        if let Err(e) = self.check_finite() {
+            return e;
+        }
+        LinalgError::RankDeficient {
+            rank: self.rank().unwrap_or(0).min(required.saturating_sub(1)),
+            required,
+        }
     }
 
     /// The Moore–Penrose pseudo-inverse `A†` of a matrix of any rank; only where both
@@ -169,13 +181,18 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         R: Uniform,
         C: Uniform,
     {
-        generalized_inverse::<R, C>(
-            self.as_si(),
-            &R::Len::identity(),
-            &C::Len::identity(),
-            RANK_TOLERANCE,
-        )
-        .map(Matrix::from_si)
+        let (iu, ix) = (R::Len::identity(), C::Len::identity());
+        let u = Weights {
+            m: &iu,
+            l: &iu,
+            inv: &iu,
+        };
+        let x = Weights {
+            m: &ix,
+            l: &ix,
+            inv: &ix,
+        };
+        generalized_inverse::<R, C>(self.as_si(), u, x, RANK_TOLERANCE).map(Matrix::from_si)
     }
 
     /// `A† = Aᵀ (A Aᵀ)⁻¹` (eq. 1.73) for full row rank; only where the column units are
@@ -232,12 +249,18 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         self.check_finite()?;
         let (d, e) = balance::<R, C>(&self.si_ref())?;
         let b = self.si_ref().scale_rows_columns(&d, &e);
-        let b_pinv = generalized_inverse::<R, C>(
-            &b,
-            &R::Len::identity(),
-            &C::Len::identity(),
-            RANK_TOLERANCE,
-        )?;
+        let (iu, ix) = (R::Len::identity(), C::Len::identity());
+        let u = Weights {
+            m: &iu,
+            l: &iu,
+            inv: &iu,
+        };
+        let x = Weights {
+            m: &ix,
+            l: &ix,
+            inv: &ix,
+        };
+        let b_pinv = generalized_inverse::<R, C>(&b, u, x, RANK_TOLERANCE)?;
         Ok(Matrix::from_si(b_pinv.scale_rows_columns(&e, &d)))
     }
 
@@ -258,38 +281,95 @@ fn normalised<R: Shape, C: Shape>(
     C::Len::solve_lower::<R::Len>(lx, &t.transpose()).transpose()
 }
 
-/// `A# = L_x⁻ᵀ B† L_uᵀ` with `B = L_uᵀ A L_x⁻ᵀ`.
+/// A metric's SI matrix, Cholesky factor and inverse.
+#[derive(Clone, Copy)]
+pub(crate) struct Weights<'a, U: Shape> {
+    pub(crate) m: &'a MatrixSi<U, U>,
+    pub(crate) l: &'a MatrixSi<U, U>,
+    pub(crate) inv: &'a MatrixSi<U, U>,
+}
+
+/// `A#` for metrics `u` (rows) and `x` (columns).
+///
+/// Fast path: eq. 4.7 (`M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`) for wide or square `A`, eq. 4.8
+/// (`(Aᵀ M_u A)⁻¹ Aᵀ M_u`) for tall `A`, when the Gram matrix is well conditioned. Otherwise
+/// `A# = L_x⁻ᵀ B† L_uᵀ` with `B = L_uᵀ A L_x⁻ᵀ` and `B†` by a Jacobi SVD with rank tolerance
+/// `τ` (the full-rank factorisation of eq. 1.80).
 ///
 /// Non-finite input makes the fast path's Cholesky fail, so it is reported (as
 /// [`LinalgError::NotFinite`]) on the slow path only, at no cost to well-posed calls.
-#[inline]
+#[inline(always)]
 pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    lu: &MatrixSi<R, R>,
-    lx: &MatrixSi<C, C>,
+    u: Weights<'_, R>,
+    x: Weights<'_, C>,
     tolerance: f64,
 ) -> Result<MatrixSi<C, R>, LinalgError> {
-    // Bᵀ = L_x⁻¹ (L_uᵀ A)ᵀ = L_x⁻¹ Aᵀ L_u.
-    let bt = C::Len::solve_lower::<R::Len>(lx, &a.tr_mul_matrix::<R::Len>(lu));
     let fast = if R::LEN <= C::LEN {
-        // B† = Bᵀ (B Bᵀ)⁻¹ (eq. 4.7 in normalised form).
-        let h = bt.tr_mul_matrix::<R::Len>(&bt);
-        gram_inverse_fast::<R>(&h).map(|h_inv| bt.mul_matrix::<R::Len>(&h_inv))
+        right_inverse::<R, C>(a, x.inv, FAST_PATH_CONDITION)
     } else {
-        // B† = (BᵀB)⁻¹ Bᵀ (eq. 4.8 in normalised form).
-        let b = bt.transpose();
-        let h = b.tr_mul_matrix::<C::Len>(&b);
-        gram_inverse_fast::<C>(&h).map(|h_inv| h_inv.mul_matrix::<R::Len>(&bt))
+        left_inverse::<R, C>(a, u.m, FAST_PATH_CONDITION)
     };
-    let b_pinv = match fast {
-        Some(p) => p,
-        None => {
-            check_finite_si(a.as_slice(), R::LEN)?;
-            svd_pinv::<R, C>(&bt.transpose(), tolerance)?
+    if let Some(p) = fast {
+        return Ok(p);
+    }
+    check_finite_si(a.as_slice(), R::LEN)?;
+    // Bᵀ = L_x⁻¹ (L_uᵀ A)ᵀ = L_x⁻¹ Aᵀ L_u.
+    let bt = C::Len::solve_lower::<R::Len>(x.l, &a.tr_mul_matrix::<R::Len>(u.l));
+    let b_pinv = svd_pinv::<R, C>(&bt.transpose(), tolerance)?;
+    let y = C::Len::solve_lower_transpose::<R::Len>(x.l, &b_pinv);
+    Ok(y.mul_matrix::<R::Len>(&u.l.transpose()))
+}
+
+/// Eq. 4.7, `M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, if the Gram matrix passes `limit`.
+#[inline(always)]
+fn right_inverse<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    mx_inv: &MatrixSi<C, C>,
+    limit: f64,
+) -> Option<MatrixSi<C, R>> {
+    let w = mx_inv.mul_matrix::<R::Len>(&a.transpose());
+    let g = a.mul_matrix::<R::Len>(&w);
+    let g_inv = equilibrated_inverse::<R>(&g, limit)?;
+    Some(w.mul_matrix::<R::Len>(&g_inv))
+}
+
+/// Eq. 4.8, `(Aᵀ M_u A)⁻¹ Aᵀ M_u`, if the Gram matrix passes `limit`.
+#[inline(always)]
+fn left_inverse<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    mu: &MatrixSi<R, R>,
+    limit: f64,
+) -> Option<MatrixSi<C, R>> {
+    let v = a.tr_mul_matrix::<R::Len>(mu);
+    let h = v.mul_matrix::<C::Len>(a);
+    let h_inv = equilibrated_inverse::<C>(&h, limit)?;
+    Some(h_inv.mul_matrix::<R::Len>(&v))
+}
+
+/// The largest Frobenius condition of an equilibrated Gram matrix that a full-rank formula
+/// accepts as of full rank: `n / τ²` (singular values above `τ σ_max`).
+fn rank_limit(n: usize) -> f64 {
+    n as f64 / (RANK_TOLERANCE * RANK_TOLERANCE)
+}
+
+/// `H⁻¹` of a Gram matrix by Cholesky, judged after scaling `H` to unit diagonal — which
+/// removes any choice of units — by its Frobenius condition `‖Ĥ‖ ‖Ĥ⁻¹‖ ≤ limit`.
+#[inline(always)]
+fn equilibrated_inverse<U: Shape>(h: &MatrixSi<U, U>, limit: f64) -> Option<MatrixSi<U, U>> {
+    let mut d: VectorSi<U> = VectorStorage::zeros();
+    for (i, di) in d.as_mut_slice().iter_mut().enumerate() {
+        let hii = h.get(i, i).unwrap_or(0.0);
+        if !(hii > 0.0) {
+            return None;
         }
-    };
-    let x = C::Len::solve_lower_transpose::<R::Len>(lx, &b_pinv);
-    Ok(x.mul_matrix::<R::Len>(&lu.transpose()))
+        *di = 1.0 / hii.sqrt();
+    }
+    let scaled = h.scale_rows_columns(&d, &d);
+    // A NaN or overflowed inverse gives a NaN or infinite condition and is refused.
+    let inv = U::Len::cholesky_inverse(&scaled)?;
+    let cond = scaled.frobenius_norm() * inv.frobenius_norm();
+    (cond <= limit).then(|| inv.scale_rows_columns(&d, &d))
 }
 
 /// The first non-finite entry of a column-major matrix with `rows` rows, as an error.
@@ -302,56 +382,6 @@ fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
             value: a.get(k).copied().unwrap_or(f64::NAN),
         }),
     }
-}
-
-/// `H⁻¹` of a Gram matrix by Cholesky, if `H` is well conditioned enough for the fast path.
-#[inline(always)]
-fn gram_inverse_fast<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
-    // A NaN or overflowed inverse gives a NaN or infinite condition and is refused.
-    let h_inv = U::Len::cholesky_inverse(h)?;
-    let cond = h.frobenius_norm() * h_inv.frobenius_norm();
-    (cond <= FAST_PATH_CONDITION).then_some(h_inv)
-}
-
-/// `H⁻¹` of a Gram matrix that must be of full rank (eq. 4.7, 4.8): judged after scaling
-/// `H` to unit diagonal, which removes any choice of units, against `1/τ²`.
-fn gram_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
-    let n = U::LEN;
-    let mut d: VectorSi<U> = VectorStorage::zeros();
-    for (i, di) in d.as_mut_slice().iter_mut().enumerate() {
-        let hii = h.get(i, i).unwrap_or(0.0);
-        if !(hii > 0.0) {
-            return None;
-        }
-        *di = 1.0 / hii.sqrt();
-    }
-    let scaled = h.scale_rows_columns(&d, &d);
-    let inv = cholesky_inverse::<U>(&scaled)?;
-    let cond = scaled.frobenius_norm() * inv.frobenius_norm();
-    if !(cond * RANK_TOLERANCE * RANK_TOLERANCE <= (n as f64)) {
-        return None;
-    }
-    Some(inv.scale_rows_columns(&d, &d))
-}
-
-fn rank_error<R: Shape, C: Shape>(b: &MatrixSi<R, C>, required: usize) -> LinalgError {
-    let rank = singular_values::<R, C>(b)
-        .map(|s| numerical_rank(s.values(), RANK_TOLERANCE))
-        .unwrap_or(0);
-    LinalgError::RankDeficient {
-        rank: rank.min(required.saturating_sub(1)),
-        required,
-    }
-}
-
-fn numerical_rank(sigma: &[f64], tolerance: f64) -> usize {
-    let max = sigma.iter().copied().fold(0.0, f64::max);
-    sigma.iter().filter(|&&s| s > tolerance * max).count()
-}
-
-fn cholesky_inverse<U: Shape>(h: &MatrixSi<U, U>) -> Option<MatrixSi<U, U>> {
-    let inv = U::Len::cholesky_inverse(h)?;
-    inv.as_slice().iter().all(|v| v.is_finite()).then_some(inv)
 }
 
 /// `B†` by a one-sided Jacobi SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.

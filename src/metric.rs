@@ -41,6 +41,8 @@ pub struct Metric<K, U: Shape> {
     matrix: Matrix<K, Dual<U>, U>,
     /// Lower Cholesky factor of the SI matrix.
     l: MatrixSi<U, U>,
+    /// The SI inverse, for the right-inverse formula of `A#` (eq. 4.7).
+    inverse: MatrixSi<U, U>,
 }
 
 impl<K: Dimension, U: Shape> Metric<K, U> {
@@ -56,7 +58,8 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         let l = U::Len::cholesky(matrix.as_si()).ok_or(LinalgError::NotPositiveDefinite {
             pivot: first_bad_pivot(matrix.as_si().as_slice(), U::LEN),
         })?;
-        Ok(Metric { matrix, l })
+        let inverse = inverse_from_factor::<U>(&l);
+        Ok(Metric { matrix, l, inverse })
     }
 
     /// A metric from its SI matrix; checked as [`Metric::new`].
@@ -79,6 +82,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         Metric {
             matrix: Matrix::from_si(U::Len::identity()),
             l: U::Len::identity(),
+            inverse: U::Len::identity(),
         }
     }
 
@@ -93,6 +97,12 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     #[inline(always)]
     pub fn cholesky_si(&self) -> &MatrixSi<U, U> {
         &self.l
+    }
+
+    /// `M⁻¹` in SI (untyped: see [`Metric::inverse`] for the typed dual metric).
+    #[inline(always)]
+    pub fn inverse_si(&self) -> &MatrixSi<U, U> {
+        &self.inverse
     }
 
     /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
@@ -162,9 +172,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// `M⁻¹`, the dual metric (on wrenches for a twist metric).
     pub fn inverse(&self) -> Metric<Inv<K>, Dual<U>> {
-        let id = U::Len::identity();
-        let y = U::Len::solve_lower::<U::Len>(&self.l, &id);
-        let inv = U::Len::solve_lower_transpose::<U::Len>(&self.l, &y);
+        let inv = self.inverse;
         let sym = MatrixStorage::from_fn(|i, j| {
             0.5 * (inv.get(i, j).unwrap_or(f64::NAN) + inv.get(j, i).unwrap_or(f64::NAN))
         });
@@ -172,6 +180,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         Metric {
             matrix: Matrix::from_si(sym),
             l,
+            inverse: *self.matrix.as_si(),
         }
     }
 
@@ -189,8 +198,18 @@ impl<K, U: Shape> Clone for Metric<K, U> {
         Metric {
             matrix: self.matrix,
             l: self.l,
+            inverse: self.inverse,
         }
     }
+}
+
+/// `M⁻¹ = L⁻ᵀ L⁻¹`, symmetrised.
+fn inverse_from_factor<U: Shape>(l: &MatrixSi<U, U>) -> MatrixSi<U, U> {
+    let y = U::Len::solve_lower::<U::Len>(l, &U::Len::identity());
+    let inv = U::Len::solve_lower_transpose::<U::Len>(l, &y);
+    MatrixStorage::from_fn(|i, j| {
+        0.5 * (inv.get(i, j).unwrap_or(f64::NAN) + inv.get(j, i).unwrap_or(f64::NAN))
+    })
 }
 
 impl<K: Dimension, U: Shape> fmt::Debug for Metric<K, U> {
