@@ -1,6 +1,8 @@
 //! Typed kinestat operations against the same arithmetic on raw nalgebra, side by side.
 //!
 //! `cargo bench --bench typed_vs_raw`; the ratios typed/raw are in `benches/README.md`.
+// `!(x > 0.0)` is deliberate: it also rejects NaN, as the library does.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use kinestat::catalogue;
