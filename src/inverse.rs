@@ -97,6 +97,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// assert!((rates.get::<0>().value_in(rad / s) - 1.0).abs() < 1e-12);
     /// assert!((rates.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);
     /// ```
+    #[inline(always)]
     pub fn weighted_inverse<Ku: Dimension, Kx: Dimension, Ru, Cx>(
         &self,
         mu: &Metric<Ku, Ru>,
@@ -110,6 +111,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     }
 
     /// [`Matrix::weighted_inverse`] with a chosen relative rank tolerance `τ`.
+    #[inline(always)]
     pub fn weighted_inverse_with_tolerance<Ku: Dimension, Kx: Dimension, Ru, Cx>(
         &self,
         mu: &Metric<Ku, Ru>,
