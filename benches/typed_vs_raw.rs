@@ -115,6 +115,21 @@ fn products(c: &mut Criterion) {
     });
     grp.finish();
 
+    // A B: the Jacobian times a 7×6 matrix from its twist space to its joint space.
+    let b_raw = SMatrix::<f64, 7, 6>::from_fn(|i, k| ((i * 5 + k) as f64 * 0.3).cos());
+    let b =
+        Matrix::<kinestat::Inv<kinestat::dimension::Length>, Joints<R7>, TwistShape<Base>>::from_si(
+            b_raw,
+        );
+    let mut grp = c.benchmark_group("A B (6x7 x 7x6)");
+    grp.bench_function("typed", |bn| {
+        bn.iter(|| black_box(black_box(j) * black_box(b)))
+    });
+    grp.bench_function("raw", |bn| {
+        bn.iter(|| black_box(black_box(j_raw) * black_box(b_raw)))
+    });
+    grp.finish();
+
     let mut grp = c.benchmark_group("transpose (6x7)");
     grp.bench_function("typed", |b| b.iter(|| black_box(black_box(j).transpose())));
     grp.bench_function("raw", |b| {
