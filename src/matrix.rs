@@ -190,6 +190,18 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         m
     }
 
+    /// `G A` for a dimensionless `G` (a change of frame, eq. 1.12): the same as `g * a`, but
+    /// typed `Matrix<K, R2, C>` even in generic code, where the compiler cannot simplify
+    /// `1 · K` to `K`.
+    #[inline(always)]
+    pub fn expressed_in<R2: Shape, G>(&self, g: &Matrix<Dimensionless, R2, G>) -> Matrix<K, R2, C>
+    where
+        R: Composable<G>,
+        G: Shape,
+    {
+        Matrix::from_si(g.si.mul_matrix::<C::Len>(&self.si))
+    }
+
     /// `Aᵀ A`; consistent only when the rows are uniform (Theorem 5), and then
     /// dimensionally symmetric.
     #[inline]

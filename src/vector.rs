@@ -204,6 +204,22 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         Self::from_si(si)
     }
 
+    /// `G x` for a dimensionless `G` (a change of frame, eq. 1.11): the same as `g * x`, but
+    /// typed `Vector<S, R2>` even in generic code.
+    #[inline(always)]
+    pub fn expressed_in<R2: Shape, G: Shape>(
+        &self,
+        g: &crate::matrix::Matrix<crate::dimension::Dimensionless, R2, G>,
+    ) -> Vector<S, R2>
+    where
+        U: crate::typelevel::gates::ActsOn<G>,
+    {
+        Vector::from_si(crate::typelevel::storage::MatrixStorage::mul_vector(
+            g.as_si(),
+            &self.si,
+        ))
+    }
+
     /// The pairing `⟨x, y⟩ = xᵀy` with a vector of the dual space: power for a twist and a
     /// wrench (eq. 1.35), work for joint rates and joint forces.
     ///

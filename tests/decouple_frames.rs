@@ -1,0 +1,84 @@
+//! Definition 1 by scaling (Fact 1, Theorem 9): `J†` is returned as a typed witness only in
+//! decouple frames, and otherwise the offending entries are named.
+
+use kinestat::analysis::{pseudo_inverse_witness, WitnessError};
+use kinestat::catalogue;
+use kinestat::frame::{Link, TwistTransform};
+use kinestat::joint::{JointPositions, Rrr, Rrrp, R5};
+use kinestat::units::m;
+use nalgebra::{Rotation3, Vector3};
+
+kinestat::frame!(T);
+
+#[test]
+fn rrrp2_decouples_in_frame_0_but_not_in_frame_2_eq_4_39_4_40() {
+    let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
+    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let j0 = chain.jacobian::<0>(&q).unwrap();
+    let witness = pseudo_inverse_witness(&j0).expect("frame 0 is a decouple frame");
+    // The witness is a left inverse of the full-column-rank Jacobian.
+    let id = witness * j0;
+    assert!((id.as_si() - nalgebra::Matrix4::identity()).norm() < 1e-10);
+    // Eq. 4.40: in frame 2 only the first row of ²J† is inconsistent.
+    match pseudo_inverse_witness(&chain.jacobian::<2>(&q).unwrap()) {
+        Err(WitnessError::Inconsistent(entries)) => {
+            assert!(!entries.is_empty());
+            assert!(entries.iter().all(|e| e.row == 0), "{entries:?}");
+        }
+        other => panic!("frame 2 should not decouple: {other:?}"),
+    }
+}
+
+#[test]
+fn planar_rrr_and_scara_decouple_in_every_frame() {
+    let planar = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
+    let q = JointPositions::<Rrr>::from_si_array([0.7, 0.5, -0.3]);
+    let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
+    let qs = JointPositions::<Rrrp>::from_si_array([0.7, 0.5, -0.3, 0.2]);
+    for p in [[0.0, 0.0, 0.0], [0.3, -0.2, 0.9], [-1.0, 2.0, -0.5]] {
+        let g = TwistTransform::<Link<2>, T>::new(
+            Rotation3::from_euler_angles(0.2, 0.4, -0.1),
+            Vector3::from(p),
+        );
+        assert!(
+            pseudo_inverse_witness(&(g * planar.jacobian::<2>(&q).unwrap())).is_ok(),
+            "planar at {p:?}"
+        );
+        assert!(
+            pseudo_inverse_witness(&(g * scara.jacobian::<2>(&qs).unwrap())).is_ok(),
+            "SCARA at {p:?}"
+        );
+    }
+}
+
+#[test]
+fn ge_p50_decouples_at_the_point_of_eq_a35() {
+    let (a2, a3) = (0.5, 0.4);
+    let chain = catalogue::ge_p50(a2 * m, a3 * m).unwrap();
+    let qv = [0.1, 0.7, -0.9, 0.5, 0.3];
+    let q = JointPositions::<R5>::from_si_array(qv);
+    let j3 = chain.jacobian::<3>(&q).unwrap();
+    assert!(matches!(
+        pseudo_inverse_witness(&j3),
+        Err(WitnessError::Inconsistent(_))
+    ));
+    // Eq. A.35: p = ((a₂c₂ + a₃c₂₊₃)s₄, −(a₂c₂ + a₃c₂₊₃)c₄, 0) / s₂₊₃₊₄, used as in eq. 4.21:
+    // ᵗJ = [[I, [p×]], [0, I]] ³J, p the position of o₃ seen from t (ERRATA.md).
+    let (c2, c23) = (qv[1].cos(), (qv[1] + qv[2]).cos());
+    let (s4, c4) = qv[3].sin_cos();
+    let s234 = (qv[1] + qv[2] + qv[3]).sin();
+    let r = a2 * c2 + a3 * c23;
+    let p = Vector3::new(r * s4 / s234, -r * c4 / s234, 0.0);
+    let g = TwistTransform::<Link<3>, T>::new(Rotation3::identity(), p);
+    let witness =
+        pseudo_inverse_witness(&(g * j3)).expect("the translated frame of eq. A.35 decouples");
+    // In that frame det(ᵗJᵀ ᵗJ) is consistent, L⁴ (Table 3.2, eq. A.37).
+    assert_eq!(
+        kinestat::analysis::LengthPowers::of_det_jtj(&(g * j3)).to_string(),
+        "L^4"
+    );
+    let _ = witness;
+    // The opposite sign is no decouple point (ERRATA.md).
+    let g = TwistTransform::<Link<3>, T>::new(Rotation3::identity(), -p);
+    assert!(pseudo_inverse_witness(&(g * j3)).is_err());
+}
