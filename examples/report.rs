@@ -1,138 +1,399 @@
-//! The kinestat report: the type rules at work on a few matrices.
+//! The kinestat report: the seed's consistency tables, computed from the catalogue.
 //!
-//! `cargo run --release --example report`
+//! `cargo run --release --example report` prints readable tables;
+//! `cargo run --release --example report -- --format tsv` prints every row as
+//! tab-separated `section, manipulator, frame, quantity, value`.
 //!
-//! For now it shows, on the Jacobian of a planar R-P arm, which operations the types accept,
-//! and why the Moore–Penrose answer changes with the units while the weighted generalized
-//! inverse does not. The analysis issue grows this into the full report of the seed's tables.
+//! Sections: `rules` (the type rules at work on a planar R-P arm), `3.2` (units of
+//! `det(JᵀJ)` per frame, Table 3.2), `3.3` (units of `det(J Jᵀ)`, Table 3.3), `decouple`
+//! (whether `J†` is consistent — a decouple frame — in each frame), `rrrp2` (the
+//! demonstration of eq. 4.42–4.54). Joint values are generic (θ = 0.37, −0.81, 1.23, …) and
+//! link lengths are the catalogue arguments below.
 
-use kinestat::dimension::{
-    AngularVelocity, Dimensionless, InverseLength, Length, Mass, MomentOfInertia, Velocity,
-};
-use kinestat::units::{m, mm, rad, s, UnitSystem};
-use kinestat::{shape, Dual, Matrix, Metric, Vector};
+use kinestat::analysis::{pseudo_inverse_witness, LengthPowers};
+use kinestat::catalogue::{self, Cesar, GeneralRrr};
+use kinestat::chain::{Jacobian, SerialChain};
+use kinestat::dimension::{Mass, MomentOfInertia};
+use kinestat::frame::{Base, Frame, Link, TwistTransform};
+use kinestat::joint::{JointList, JointPositions, JointRates, Joints, Rrrp};
+use kinestat::screw::{Twist, TwistShape};
+use kinestat::typelevel::VectorStorage;
+use kinestat::units::{cm, m, rad, UnitSystem};
+use kinestat::Metric;
+use nalgebra::{Matrix4, Rotation3, SMatrix, SVector, Vector3};
 
-/// A planar twist `(v_x, v_y, ω)`: m/s, m/s, rad/s.
-type PlanarTwist = shape![Dimensionless, Dimensionless, InverseLength];
-/// Joint rates of an R-P arm: rad/s, m/s.
-type RpJoints = shape![Dimensionless, Length];
-type Jacobian = Matrix<Length, PlanarTwist, RpJoints>;
+kinestat::frame!(
+    /// A frame in general position (translated and turned from the base).
+    General
+);
 
-fn main() {
-    println!("kinestat report — type rules on the planar R-P arm\n");
+/// One row of the report.
+struct Row {
+    section: &'static str,
+    manipulator: String,
+    frame: String,
+    quantity: String,
+    value: String,
+}
 
-    // θ = 30°, d = 0.8 m: v = ω × (d·x̂) + ḋ·x̂ in base coordinates.
-    let (theta, d) = (30f64.to_radians(), 0.8);
-    let (c, s_) = (theta.cos(), theta.sin());
-    let j = Jacobian::from_si_rows([[-d * s_, c], [d * c, s_], [1.0, 0.0]]);
-    println!("Jacobian J (rows v_x, v_y, ω; columns θ̇, ḋ), entries with their units:");
-    print!("{j:.4}");
+const CONFIG: [f64; 7] = [0.37, -0.81, 1.23, 0.52, -0.44, 0.9, 0.3];
 
-    // Each rejection is proven by the compile-fail test named in the last column.
-    println!(
-        "\n{:<18}| {:<9}| {:<48}| ui-test",
-        "operation", "compiles", "why"
+fn general_frame() -> TwistTransform<Base, General> {
+    TwistTransform::new(
+        Rotation3::from_euler_angles(0.3, -0.2, 0.5),
+        Vector3::new(0.31, -0.47, 0.23),
+    )
+}
+
+/// Units of det(JᵀJ) (or det(J Jᵀ)) and decoupling for one Jacobian.
+fn analyse<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, bool) {
+    let units = if redundant {
+        LengthPowers::of_det_jjt(j)
+    } else {
+        LengthPowers::of_det_jtj(j)
+    };
+    (units.to_string(), pseudo_inverse_witness(j).is_ok())
+}
+
+/// Table rows for one arm: frames with equal results are grouped, as the seed prints them.
+fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&CONFIG));
+    let mut results: Vec<(String, String, bool)> = Vec::new();
+    macro_rules! frames {
+        ($($i:literal),*) => {
+            $(if let Ok(j) = chain.jacobian::<$i>(&q) {
+                let (u, d) = analyse(&j, redundant);
+                results.push(($i.to_string(), u, d));
+            })*
+        };
+    }
+    frames!(0, 1, 2, 3, 4, 5, 6, 7);
+    if let Ok(j0) = chain.jacobian::<0>(&q) {
+        let (u, d) = analyse(&j0.expressed_in(&general_frame()), redundant);
+        results.push(("general".to_string(), u, d));
+    }
+    let section = if redundant { "3.3" } else { "3.2" };
+    let quantity = if redundant {
+        "units of Det[J J^T]"
+    } else {
+        "units of Det[J^T J]"
+    };
+    let mut groups: Vec<(Vec<String>, String, bool)> = Vec::new();
+    for (frame, units, decouples) in results {
+        match groups
+            .iter_mut()
+            .find(|(_, u, d)| *u == units && *d == decouples)
+        {
+            Some(g) => g.0.push(frame),
+            None => groups.push((vec![frame], units, decouples)),
+        }
+    }
+    for (frames, units, decouples) in groups {
+        let frame = frames.join(",");
+        let consistent = if units.contains('+') {
+            "inconsistent"
+        } else {
+            "consistent"
+        };
+        rows.push(Row {
+            section,
+            manipulator: name.into(),
+            frame: frame.clone(),
+            quantity: quantity.into(),
+            value: units,
+        });
+        rows.push(Row {
+            section,
+            manipulator: name.into(),
+            frame: frame.clone(),
+            quantity: "determinant".into(),
+            value: consistent.into(),
+        });
+        rows.push(Row {
+            section: "decouple",
+            manipulator: name.into(),
+            frame,
+            quantity: "J† consistent (decouple frame)".into(),
+            value: if decouples { "yes" } else { "no" }.into(),
+        });
+    }
+}
+
+/// `J† V = (JᵀJ)⁻¹JᵀV` (eq. 1.74) on bare numbers: what the typed API refuses to do.
+fn pseudo_inverse_solve(j: &SMatrix<f64, 6, 4>, v: &SVector<f64, 6>) -> Option<SVector<f64, 4>> {
+    let jtj: Matrix4<f64> = j.transpose() * j;
+    Some(jtj.try_inverse()? * j.transpose() * v)
+}
+
+/// Section `rrrp2`: eq. 4.42–4.54.
+fn rrrp2(rows: &mut Vec<Row>) -> Option<()> {
+    let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).ok()?;
+    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let (j0, j2) = (chain.jacobian::<0>(&q).ok()?, chain.jacobian::<2>(&q).ok()?);
+    let g = TwistTransform::<Base, Link<2>>::from_pose(&chain.link_pose(2, &q).ok()?.inverse());
+    let v0 = Twist::<Base>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]);
+    let v2 = g * v0;
+    let cm_units = UnitSystem::si().with_length(cm);
+    let fmt = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.4}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut push = |frame: &str, quantity: &str, value: String| {
+        rows.push(Row {
+            section: "rrrp2",
+            manipulator: "RRRP-2".into(),
+            frame: frame.into(),
+            quantity: quantity.into(),
+            value,
+        })
+    };
+    push(
+        "0",
+        "J† V (rad/s ×3, m/s), eq. 4.45",
+        fmt(pseudo_inverse_solve(j0.as_si(), v0.as_si())?.as_slice()),
     );
-    println!("{}", "-".repeat(110));
-    for (op, ok, why, test) in [
+    push(
+        "2",
+        "J† V (rad/s ×3, m/s), eq. 4.49",
+        fmt(pseudo_inverse_solve(j2.as_si(), v2.as_si())?.as_slice()),
+    );
+    let q_cm = pseudo_inverse_solve(
+        &j2.values_in(&cm_units),
+        &SVector::from(v2.values_in(&cm_units)),
+    )?;
+    push(
+        "2",
+        "J† V in cm (rad/s ×3, cm/s), eq. 4.52",
+        fmt(q_cm.as_slice()),
+    );
+    let mv0 =
+        Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1]).ok()?;
+    let mq =
+        Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0]).ok()?;
+    let q0: JointRates<Rrrp> = j0.weighted_inverse(&mv0, &mq).ok()? * v0;
+    let mv2 = mv0.congruence(&g.inverse()).ok()?;
+    let q2: JointRates<Rrrp> = j2.weighted_inverse(&mv2, &mq).ok()? * v2;
+    push("0", "J# V (rad/s ×3, m/s)", fmt(&q0.to_si_array()));
+    push("2", "J# V (rad/s ×3, m/s)", fmt(&q2.to_si_array()));
+    Some(())
+}
+
+/// Section `rules`: which operations the types accept on a planar R-P arm's Jacobian; each
+/// rejection is a compile-fail test.
+fn rules(rows: &mut Vec<Row>) {
+    for (op, verdict, test) in [
         (
             "J q̇",
-            "yes",
-            "column units of J are the joint-rate units",
-            "pass/matrix_vector_wrong_space",
+            "compiles",
+            "ui-tests/pass/matrix_vector_wrong_space.rs",
         ),
         (
             "|q̇| (Euclidean)",
-            "no",
-            "rad/s and m/s do not add (eq. 3.19)",
-            "euclidean_norm_non_uniform",
+            "rejected: rad/s and m/s do not add (eq. 3.19)",
+            "ui-tests/euclidean_norm_non_uniform.rs",
         ),
         (
             "|q̇|²_M",
-            "yes",
-            "a metric is dimensionally symmetric (eq. 1.83)",
-            "pass/euclidean_norm_non_uniform",
+            "compiles",
+            "ui-tests/pass/euclidean_norm_non_uniform.rs",
         ),
         (
             "JᵀJ",
-            "no",
-            "rows of J are not uniform (Theorem 5)",
-            "ata_non_uniform_rows",
+            "rejected: rows not uniform (Theorem 5)",
+            "ui-tests/ata_non_uniform_rows.rs",
         ),
         (
             "svd(J)",
-            "no",
-            "noncommensurate: no consistent SVD (Theorem 4)",
-            "svd_non_uniform",
+            "rejected: noncommensurate (Theorem 4)",
+            "ui-tests/svd_non_uniform.rs",
         ),
         (
-            "eig, trace of J",
-            "no",
-            "rows ≠ columns: not squarable (Theorem 3)",
-            "eigen_non_squarable",
+            "eig(J Jᵀ)",
+            "rejected: not squarable (Theorem 3)",
+            "ui-tests/manipulability_ellipsoid.rs",
         ),
         (
             "Jᵀ(J Jᵀ)⁻¹",
-            "no",
-            "needs commensurate joints (Theorem 6)",
-            "moore_penrose_rule_fails",
+            "rejected: joints not commensurate",
+            "ui-tests/moore_penrose_rule_fails.rs",
         ),
         (
-            "J# (weighted)",
-            "yes",
-            "metrics on both spaces (eq. 1.79–1.81)",
-            "pass/moore_penrose_rule_fails",
+            "J#",
+            "compiles (eq. 1.79–1.81)",
+            "ui-tests/pass/moore_penrose_rule_fails.rs",
         ),
         (
-            "J⁻ᵁ (Uhlmann)",
-            "yes",
-            "invariant under any diagonal rescaling",
-            "pass/moore_penrose_rule_fails",
+            "twist + wrench",
+            "rejected: dual spaces",
+            "ui-tests/twist_plus_wrench.rs",
         ),
     ] {
-        println!("{op:<18}| {ok:<9}| {why:<48}| ui-tests/{test}.rs");
+        rows.push(Row {
+            section: "rules",
+            manipulator: "-".into(),
+            frame: "-".into(),
+            quantity: op.into(),
+            value: format!("{verdict} [{test}]"),
+        });
     }
+}
 
-    // A twist to realise, and metrics: a body of 2 kg with 0.05 kg·m² about z; joint inertias.
-    let twist = Vector::from_components((0.1 * m / s, 0.2 * m / s, 0.5 * rad / s));
-    let mv = Metric::<Mass, PlanarTwist>::from_diagonal_si([2.0, 2.0, 0.05]).unwrap();
-    let mq = Metric::<MomentOfInertia, RpJoints>::from_diagonal_si([0.3, 1.5]).unwrap();
-    let rates = j.weighted_inverse(&mv, &mq).unwrap() * twist;
-    println!("\nJ# V with V = {twist}:");
-    println!("  q̇ = {:.6}", rates);
-
-    // The same problem with every length in millimetres.
-    let mm_units = UnitSystem::si().with_length(mm);
-    let j_mm = Jacobian::from_si(j.values_in(&mm_units));
-    let v_mm = Vector::<Velocity, PlanarTwist>::from_si_array(twist.values_in(&mm_units));
-    let mv_mm = Metric::<Mass, PlanarTwist>::new(
-        Matrix::<Mass, Dual<PlanarTwist>, PlanarTwist>::from_si(mv.matrix().values_in(&mm_units)),
-    )
-    .unwrap();
-    let mq_mm =
-        Metric::<MomentOfInertia, RpJoints>::from_si(mq.matrix().values_in(&mm_units)).unwrap();
-    let rates_mm = j_mm.weighted_inverse(&mv_mm, &mq_mm).unwrap() * v_mm;
-    let back =
-        Vector::<AngularVelocity, RpJoints>::from_values_in(&mm_units, rates_mm.to_si_array());
-    println!("  the same in millimetres, converted back: {:.6}", back);
-
-    // The pseudo-inverse on bare numbers, in metres and in millimetres.
-    let pinv = |a: nalgebra::SMatrix<f64, 3, 2>, v: [f64; 3]| {
-        let a = nalgebra::DMatrix::from_column_slice(3, 2, a.as_slice());
-        a.pseudo_inverse(1e-12).unwrap() * nalgebra::DVector::from_column_slice(&v)
+fn build() -> Vec<Row> {
+    let mut rows = Vec::new();
+    rules(&mut rows);
+    let (a1, a2) = (0.7 * m, 0.45 * m);
+    let ok = |r: Result<(), String>| {
+        if let Err(e) = r {
+            eprintln!("skipped: {e}")
+        }
     };
-    let p_m = pinv(*j.as_si(), twist.to_si_array());
-    let p_mm = pinv(*j_mm.as_si(), twist.values_in(&mm_units));
-    let p_mm = Vector::<AngularVelocity, RpJoints>::from_values_in(&mm_units, [p_mm[0], p_mm[1]]);
-    println!("\nJ† V on raw numbers (what the types refuse):");
-    println!(
-        "  in metres:                         [{:.6} rad/s, {:.6} m/s]",
-        p_m[0], p_m[1]
+    macro_rules! arm {
+        ($name:expr, $chain:expr, $redundant:expr) => {
+            ok($chain
+                .map(|c| table(&mut rows, $name, &c, $redundant))
+                .map_err(|e| e.to_string()))
+        };
+    }
+    arm!("PR Virtual", catalogue::pr_virtual(0.3 * m), false);
+    arm!("Planar RRR", catalogue::planar_rrr(a1, a2), false);
+    arm!(
+        "Non-planar RRR",
+        catalogue::nonplanar_rrr(a1, a2, 0.2 * m),
+        false
     );
-    println!("  in millimetres, converted back:    {:.6}", p_mm);
-    let drift = (p_mm.get::<0>().value_in(rad / s) - p_m[0]).abs() / p_m[0].abs();
-    println!(
-        "  the first joint rate moves by {:.1} % with the choice of length unit.",
-        100.0 * drift
+    let general = GeneralRrr {
+        d: [0.1 * m, 0.25 * m, 0.05 * m],
+        a: [0.3 * m, a2, 0.2 * m],
+        alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
+    };
+    arm!("General RRR", catalogue::general_rrr(general), false);
+    arm!("PPP Orthogonal", catalogue::ppp(), false);
+    arm!("SAR (PRP)", catalogue::sar(), false);
+    arm!("RPR", catalogue::rpr(), false);
+    arm!("SCARA (RRRP)", catalogue::scara(a1, a2), false);
+    arm!("RRRP-2", catalogue::rrrp2(a1, a2), false);
+    arm!("RRRP-3", catalogue::rrrp3(a1, a2), false);
+    arm!("P50 (5R)", catalogue::ge_p50(a1, a2), false);
+    arm!(
+        "PUMA 560 (6R)",
+        Ok::<_, kinestat::chain::ChainError>(catalogue::puma560()),
+        false
     );
+    arm!(
+        "UR5 (6R)",
+        Ok::<_, kinestat::chain::ChainError>(catalogue::ur5()),
+        false
+    );
+    arm!(
+        "Anthropomorphic Arm (7R)",
+        catalogue::anthropomorphic_7r(a1, a2),
+        true
+    );
+    arm!(
+        "Puma-260 + 1 (7R)",
+        catalogue::puma260_plus_1(a1, 0.12 * m, a2),
+        true
+    );
+    arm!(
+        "CESAR (7R)",
+        catalogue::cesar(Cesar {
+            d2: 0.2 * m,
+            d3: 0.1 * m,
+            a3: 0.5 * m,
+            a4: 0.5 * m,
+            d7: 0.15 * m
+        }),
+        true
+    );
+    arm!(
+        "K-1207 (7R)",
+        catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m),
+        true
+    );
+    arm!("3P-4R", catalogue::p3r4_spherical_wrist(), true);
+    arm!("GP66 +1 (2R-P-4R)", catalogue::gp66_plus_1(a1, a2), true);
+    arm!(
+        "Panda (7R)",
+        Ok::<_, kinestat::chain::ChainError>(catalogue::panda()),
+        true
+    );
+    if rrrp2(&mut rows).is_none() {
+        eprintln!("skipped: the RRRP-2 demonstration failed");
+    }
+    rows
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let tsv = args.windows(2).any(|w| w[0] == "--format" && w[1] == "tsv")
+        || args.iter().any(|a| a == "--format=tsv");
+    let rows = build();
+    if tsv {
+        println!("section\tmanipulator\tframe\tquantity\tvalue");
+        for r in &rows {
+            println!(
+                "{}\t{}\t{}\t{}\t{}",
+                r.section, r.manipulator, r.frame, r.quantity, r.value
+            );
+        }
+        return;
+    }
+    println!("kinestat report — physical consistency of Jacobian functions (Schwartz 1995)\n");
+    let titles = [
+        (
+            "rules",
+            "The type rules on a planar R-P arm's Jacobian (each rejection is a compile-fail test)",
+        ),
+        (
+            "3.2",
+            "Table 3.2 — units of Det[JᵀJ] for non-redundant manipulators",
+        ),
+        (
+            "3.3",
+            "Table 3.3 — units of Det[J Jᵀ] for redundant manipulators",
+        ),
+        (
+            "decouple",
+            "Decouple frames (Definition 1): is J† physically consistent in the frame?",
+        ),
+        (
+            "rrrp2",
+            "RRRP-2, eq. 4.42–4.54: J† V depends on the frame and the units; J# V does not",
+        ),
+    ];
+    for (section, title) in titles {
+        println!("{title}");
+        let selected: Vec<&Row> = rows.iter().filter(|r| r.section == section).collect();
+        let w_name = selected
+            .iter()
+            .map(|r| r.manipulator.chars().count())
+            .max()
+            .unwrap_or(0)
+            .max(11);
+        let w_frame = selected
+            .iter()
+            .map(|r| r.frame.chars().count())
+            .max()
+            .unwrap_or(0)
+            .max(5);
+        let w_quantity = selected
+            .iter()
+            .map(|r| r.quantity.chars().count())
+            .max()
+            .unwrap_or(0)
+            .max(8);
+        println!(
+            "  {:<w_name$}  {:<w_frame$}  {:<w_quantity$}  value",
+            "manipulator", "frame", "quantity"
+        );
+        for r in selected {
+            println!(
+                "  {:<w_name$}  {:<w_frame$}  {:<w_quantity$}  {}",
+                r.manipulator, r.frame, r.quantity, r.value
+            );
+        }
+        println!();
+    }
 }
