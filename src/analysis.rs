@@ -24,7 +24,7 @@ use nalgebra::{Complex, DMatrix};
 
 use crate::dimension::{Dimension, Inv};
 use crate::error::LinalgError;
-use crate::inverse::{generalized_inverse, Weights, RANK_TOLERANCE};
+use crate::inverse::{generalized_inverse, jacobi_svd, Weights, RANK_TOLERANCE};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
 use crate::typelevel::storage::{Length, MatrixStorage};
@@ -247,4 +247,244 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
 
 fn max_abs(values: &[f64]) -> f64 {
     values.iter().fold(0.0, |a, v| a.max(v.abs()))
+}
+
+/// The set of points at which frames are decouple frames (Definition 2), as geometry in the
+/// frame the Jacobian is expressed in (metres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DecoupleSet {
+    /// Every point (planar and SCARA-type arms, square arms of full rank).
+    Everywhere,
+    /// A plane through `point` with unit `normal`.
+    Plane {
+        /// A point of the plane.
+        point: [f64; 3],
+        /// Its unit normal.
+        normal: [f64; 3],
+    },
+    /// A line through `point` with unit `direction`.
+    Line {
+        /// A point of the line.
+        point: [f64; 3],
+        /// Its unit direction.
+        direction: [f64; 3],
+    },
+    /// A single point.
+    Point([f64; 3]),
+    /// No point.
+    Nowhere,
+}
+
+impl DecoupleSet {
+    /// Whether `p` (metres, in the expressing frame) belongs to the set, within `tolerance`
+    /// metres.
+    pub fn contains(&self, p: [f64; 3], tolerance: f64) -> bool {
+        let p = nalgebra::Vector3::from(p);
+        match *self {
+            DecoupleSet::Everywhere => true,
+            DecoupleSet::Nowhere => false,
+            DecoupleSet::Point(q) => (p - nalgebra::Vector3::from(q)).norm() <= tolerance,
+            DecoupleSet::Line { point, direction } => {
+                let d = p - nalgebra::Vector3::from(point);
+                d.cross(&nalgebra::Vector3::from(direction)).norm() <= tolerance
+            }
+            DecoupleSet::Plane { point, normal } => {
+                (p - nalgebra::Vector3::from(point))
+                    .dot(&nalgebra::Vector3::from(normal))
+                    .abs()
+                    <= tolerance
+            }
+        }
+    }
+
+    /// The name of the class: `every point`, `plane`, `line`, `point`, `none`.
+    pub fn class(&self) -> &'static str {
+        match self {
+            DecoupleSet::Everywhere => "every point",
+            DecoupleSet::Plane { .. } => "plane",
+            DecoupleSet::Line { .. } => "line",
+            DecoupleSet::Point(_) => "point",
+            DecoupleSet::Nowhere => "none",
+        }
+    }
+}
+
+impl fmt::Display for DecoupleSet {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = |x: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", x[0], x[1], x[2]);
+        match *self {
+            DecoupleSet::Everywhere => write!(f, "every point"),
+            DecoupleSet::Nowhere => write!(f, "none"),
+            DecoupleSet::Point(p) => write!(f, "the point {} m", v(p)),
+            DecoupleSet::Line { point, direction } => {
+                write!(f, "the line through {} m along {}", v(point), v(direction))
+            }
+            DecoupleSet::Plane { point, normal } => {
+                write!(
+                    f,
+                    "the plane through {} m with normal {}",
+                    v(point),
+                    v(normal)
+                )
+            }
+        }
+    }
+}
+
+/// The decouple set of a manipulator at a configuration, from its Jacobian in any frame `F`.
+///
+/// A frame at `t` decouples when the wrenches of constraint `W_c = Null Jᵀ` (eq. 1.19) split
+/// into pure moments and pure forces through `t` (`W_c = W_c^z`, Theorems 12–13) and the
+/// twists of freedom `V_f = Range J` (eq. 1.13) split into pure translations and pure
+/// rotations about axes through `t` (`V_f = V_f^z`, Theorems 14–15). For each space, its
+/// "free vectors" (couples, translations) do not depend on `t`, and each remaining basis
+/// screw `[d; m]` (force and moment, or angular and linear velocity at the origin) can be made
+/// pure at `t` by adding a free vector — the translation of eq. 6.99 — iff `t × d − m` is in
+/// their span. All these conditions are *linear* in `t`, so the set is an affine subspace:
+/// every point, a plane, a line, a point, or none. The answer is checked against the scaling
+/// test of `J†` in the tests, at points on and off the set.
+pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
+    j: &Matrix<K, crate::screw::TwistShape<F>, C>,
+) -> Result<DecoupleSet, LinalgError> {
+    use nalgebra::Vector3;
+    let subspaces = j.subspaces()?;
+    let freedom: Vec<[f64; 6]> = subspaces.range.iter().map(|v| v.to_si_array()).collect();
+    let constraint: Vec<[f64; 6]> = j
+        .transpose()
+        .subspaces()?
+        .null
+        .iter()
+        .map(|w| w.to_si_array())
+        .collect();
+    let mut rows: Vec<(Vector3<f64>, f64)> = Vec::new();
+    // Wrenches [f; n]: direction f (rows 0–2), moment n (rows 3–5).
+    purity_conditions(&constraint, 0, 3, &mut rows)?;
+    // Twists [v; ω]: direction ω (rows 3–5), moment v (rows 0–2).
+    purity_conditions(&freedom, 3, 0, &mut rows)?;
+    solve_affine(&rows)
+}
+
+/// Appends the linear conditions `P(t × dᵢ − mᵢ) = 0` on `t` under which every screw of the
+/// space spanned by `basis` is the sum of a free vector (zero direction part) and a screw
+/// through `t`; `P` removes the span of the free vectors' moment parts.
+fn purity_conditions(
+    basis: &[[f64; 6]],
+    direction: usize,
+    moment: usize,
+    rows: &mut Vec<(nalgebra::Vector3<f64>, f64)>,
+) -> Result<(), LinalgError> {
+    use nalgebra::{DMatrix as D, Matrix3, Vector3};
+    let k = basis.len();
+    if k == 0 {
+        return Ok(());
+    }
+    let part = |offset: usize| {
+        D::from_fn(3, k, |r, c| {
+            basis
+                .get(c)
+                .and_then(|s| s.get(offset + r))
+                .copied()
+                .unwrap_or(0.0)
+        })
+    };
+    let (dirs, moms) = (part(direction), part(moment));
+    // Jacobi SVD of the direction parts (one physical unit each: Euclidean is consistent
+    // here): columns with σ = 0 are free vectors. (nalgebra's SVD: see its issue #1172.)
+    let mut w = dirs.clone();
+    let mut v = D::<f64>::identity(k, k);
+    let sigma = jacobi_svd(w.as_mut_slice(), 3, k, v.as_mut_slice())?;
+    let tol = 1e-9 * sigma.max().max(1e-300);
+    let mut free: Vec<Vector3<f64>> = Vec::new();
+    let mut proper: Vec<(Vector3<f64>, Vector3<f64>)> = Vec::new();
+    for (i, s) in sigma.values().iter().enumerate() {
+        let c = v.column(i).into_owned();
+        let (d, m) = (&dirs * &c, &moms * &c);
+        let (d, m) = (
+            Vector3::new(d[0], d[1], d[2]),
+            Vector3::new(m[0], m[1], m[2]),
+        );
+        if *s > tol {
+            proper.push((d, m));
+        } else {
+            free.push(m);
+        }
+    }
+    // An orthonormal basis of the free vectors' moment parts (one unit: Euclidean is fine).
+    let mut q: Vec<Vector3<f64>> = Vec::new();
+    let scale = free.iter().map(|m| m.norm()).fold(0.0, f64::max);
+    for m in free {
+        let r = q.iter().fold(m, |acc, e| acc - e * e.dot(&acc));
+        if r.norm() > 1e-9 * scale.max(1e-300) {
+            q.push(r.normalize());
+        }
+    }
+    let project_out = |x: Vector3<f64>| q.iter().fold(x, |acc, e| acc - e * e.dot(&acc));
+    for (d, m) in &proper {
+        // Scaled to |d| = 1, the conditions are in metres and their sizes comparable.
+        let (d, m) = (d / d.norm(), m / d.norm());
+        // t × d = −[d×] t.
+        let a = -Matrix3::new(0.0, -d.z, d.y, d.z, 0.0, -d.x, -d.y, d.x, 0.0);
+        let rhs = project_out(m);
+        let cols = [0, 1, 2].map(|c| project_out(a.column(c).into_owned()));
+        let projected = Matrix3::from_columns(&cols);
+        for r in 0..3 {
+            rows.push((projected.row(r).transpose(), rhs[r]));
+        }
+    }
+    Ok(())
+}
+
+/// The solution set of the stacked conditions `aᵢ · t = bᵢ`.
+fn solve_affine(rows: &[(nalgebra::Vector3<f64>, f64)]) -> Result<DecoupleSet, LinalgError> {
+    use nalgebra::{DMatrix as D, DVector, Vector3};
+    if rows.is_empty() {
+        return Ok(DecoupleSet::Everywhere);
+    }
+    let a = D::from_fn(rows.len(), 3, |r, c| {
+        rows.get(r).map_or(0.0, |(row, _)| row[c])
+    });
+    let b = DVector::from_iterator(rows.len(), rows.iter().map(|(_, v)| *v));
+    // Least squares by Jacobi: A V = W, t = Σ vⱼ (wⱼᵀ b) / σⱼ² over σⱼ > tol.
+    let mut w = a.clone();
+    let mut v = D::<f64>::identity(3, 3);
+    let sigma = jacobi_svd(w.as_mut_slice(), rows.len(), 3, v.as_mut_slice())?;
+    // The rows come from unit directions, so their singular values are on the scale of 1:
+    // below 1e-9 is round-off.
+    let mut t = Vector3::zeros();
+    let mut free: Vec<Vector3<f64>> = Vec::new();
+    for (j, s) in sigma.values().iter().enumerate() {
+        let vj = Vector3::new(v[(0, j)], v[(1, j)], v[(2, j)]);
+        if *s > 1e-9 {
+            t += vj * (w.column(j).dot(&b) / (s * s));
+        } else {
+            free.push(vj);
+        }
+    }
+    let residual = (&a * DVector::from_column_slice(t.as_slice()) - &b).norm();
+    if residual > 1e-9 * (1.0 + b.norm()) {
+        return Ok(DecoupleSet::Nowhere);
+    }
+    let point = [t.x, t.y, t.z];
+    Ok(match free.len() {
+        0 => DecoupleSet::Point(point),
+        1 => {
+            let d = free.first().copied().unwrap_or_else(Vector3::z).normalize();
+            DecoupleSet::Line {
+                point,
+                direction: [d.x, d.y, d.z],
+            }
+        }
+        2 => {
+            let (u, w) = (
+                free.first().copied().unwrap_or_else(Vector3::x),
+                free.get(1).copied().unwrap_or_else(Vector3::y),
+            );
+            let n = u.cross(&w).normalize();
+            DecoupleSet::Plane {
+                point,
+                normal: [n.x, n.y, n.z],
+            }
+        }
+        _ => DecoupleSet::Everywhere,
+    })
 }

@@ -97,6 +97,7 @@ impl DhRow {
             JointKind::Prismatic => d += q,
         }
         let (st, ct) = theta.sin_cos();
+        let (st, ct) = (snap(st), snap(ct));
         let a = self.a.si();
         match convention {
             // Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α).
@@ -110,6 +111,18 @@ impl DhRow {
                 p: Vector3::new(a, -sa * d, ca * d),
             },
         }
+    }
+}
+
+/// `sin` and `cos` of design angles such as π/2 come out as 6e-17 instead of 0; such
+/// round-off would later pose as a physical entry of the Jacobian (and distort the
+/// unit-invariant balancing of [`crate::analysis`]), so it is set to zero here.
+#[inline(always)]
+fn snap(x: f64) -> f64 {
+    if x.abs() < 1e-15 {
+        0.0
+    } else {
+        x
     }
 }
 

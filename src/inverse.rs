@@ -492,6 +492,10 @@ pub(crate) fn jacobi_svd(
     const SWEEPS: usize = 60;
     let tolerance = f64::EPSILON * m.max(1) as f64;
     let col = |j: usize| j * m..(j + 1) * m;
+    // Columns this small are round-off of a zero singular value: rotating them against the
+    // others only shuffles noise and would never converge.
+    let total: f64 = w.iter().map(|x| x * x).sum();
+    let negligible = f64::EPSILON * f64::EPSILON * total * (m.max(n) as f64);
     for _ in 0..SWEEPS {
         let mut rotated = false;
         for p in 0..n {
@@ -501,6 +505,9 @@ pub(crate) fn jacobi_svd(
                     alpha += a * a;
                     beta += b * b;
                     gamma += a * b;
+                }
+                if alpha <= negligible || beta <= negligible {
+                    continue;
                 }
                 // Columns orthogonal to working precision (relative to their lengths).
                 if !(gamma.abs() > tolerance * (alpha * beta).sqrt()) {

@@ -1,11 +1,13 @@
 //! Range and null spaces of typed matrices, with unit-consistent bases: twists of freedom
 //! `Range J` (eq. 1.13) and wrenches of constraint `Null Jᵀ` (eq. 1.19).
 //!
-//! A mixed-unit subspace has no orthonormal basis (orthogonality is Euclidean), but it does
-//! have bases. Here they are computed on the matrix balanced by Uhlmann's diagonal scaling
-//! `B = D A E` (which removes any choice of units) and mapped back: `Range A = D⁻¹ Range B`,
-//! `Null A = E Null B`. The rank is decided on `B`'s singular values with the relative
-//! tolerance [`crate::inverse::RANK_TOLERANCE`], so it does not depend on the units either.
+//! A mixed-unit subspace has no physically meaningful orthonormal basis (orthogonality is
+//! Euclidean), but it does have bases. The rank is decided on the matrix balanced by
+//! Uhlmann's diagonal scaling `B = D A E` (which removes any choice of units), with the
+//! relative tolerance [`crate::inverse::RANK_TOLERANCE`]; given the rank, the bases are the
+//! leading left and trailing right singular directions of the SI numbers (an orthogonal
+//! decomposition, so no round-off is amplified). The subspaces are the same in any units;
+//! only the particular basis vectors are not.
 
 use crate::dimension::{Dimension, Dimensionless};
 use crate::error::LinalgError;
@@ -32,27 +34,39 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     pub fn subspaces(&self) -> Result<Subspaces<K, R, C>, LinalgError> {
         self.check_finite()?;
         let (m, n) = (R::LEN, C::LEN);
+        // The rank, on the balanced matrix (independent of the units).
         let (d, e) = balance::<R, C>(self.as_si())?;
-        let mut w: MatrixSi<R, C> = self.as_si().scale_rows_columns(&d, &e);
+        let mut b: MatrixSi<R, C> = self.as_si().scale_rows_columns(&d, &e);
+        let mut vb: MatrixSi<C, C> = C::Len::identity();
+        let balanced = jacobi_svd(b.as_mut_slice(), m, n, vb.as_mut_slice())?;
+        let top = balanced.max();
+        let rank = balanced
+            .values()
+            .iter()
+            .filter(|&&s| s > RANK_TOLERANCE * top)
+            .count();
+        // The bases, from an orthogonal decomposition of the SI numbers themselves: with the
+        // rank known, the r largest singular directions span the range whatever the units,
+        // and mapping back from the balanced matrix would amplify round-off by its scaling.
+        let mut w: MatrixSi<R, C> = *self.as_si();
         let mut v: MatrixSi<C, C> = C::Len::identity();
         let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
-        let max = sigma.max();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&i, &j| sigma.values()[j].total_cmp(&sigma.values()[i]));
         let mut range = Vec::new();
         let mut null = Vec::new();
-        for (j, &s) in sigma.values().iter().enumerate() {
-            if s > RANK_TOLERANCE * max {
-                // D⁻¹ wⱼ / σⱼ.
+        for (position, &j) in order.iter().enumerate() {
+            if position < rank {
+                let s = sigma.values()[j];
                 let mut u: VectorSi<R> = VectorStorage::zeros();
                 for (i, ui) in u.as_mut_slice().iter_mut().enumerate() {
-                    let wij = w.get(i, j).unwrap_or(0.0);
-                    *ui = wij / s / d.as_slice().get(i).copied().unwrap_or(1.0);
+                    *ui = w.get(i, j).unwrap_or(0.0) / s;
                 }
                 range.push(Vector::from_si(u));
             } else {
-                // E vⱼ.
                 let mut x: VectorSi<C> = VectorStorage::zeros();
                 for (i, xi) in x.as_mut_slice().iter_mut().enumerate() {
-                    *xi = v.get(i, j).unwrap_or(0.0) * e.as_slice().get(i).copied().unwrap_or(1.0);
+                    *xi = v.get(i, j).unwrap_or(0.0);
                 }
                 null.push(Vector::from_si(x));
             }
