@@ -10,7 +10,7 @@
 //! demonstration of eq. 4.42–4.54). Joint values are generic (θ = 0.37, −0.81, 1.23, …) and
 //! link lengths are the catalogue arguments below.
 
-use kinestat::analysis::{pseudo_inverse_witness, LengthPowers};
+use kinestat::analysis::{decouple_set, pseudo_inverse_witness, DecoupleSet, LengthPowers};
 use kinestat::catalogue::{self, Cesar, GeneralRrr};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
@@ -72,6 +72,7 @@ fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, 
         let (u, d) = analyse(&j0.expressed_in(&general_frame()), redundant);
         results.push(("general".to_string(), u, d));
     }
+    decouple_rows(rows, name, chain, &q, redundant);
     let section = if redundant { "3.3" } else { "3.2" };
     let quantity = if redundant {
         "units of Det[J J^T]"
@@ -115,6 +116,63 @@ fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, 
             frame,
             quantity: "J† consistent (decouple frame)".into(),
             value: if decouples { "yes" } else { "no" }.into(),
+        });
+    }
+}
+
+/// Section `decouple`: the decouple set in the base frame and, at a point of it, the
+/// manipulability measure, which is consistent there.
+fn decouple_rows<J: JointList>(
+    rows: &mut Vec<Row>,
+    name: &str,
+    chain: &SerialChain<J>,
+    q: &JointPositions<J>,
+    redundant: bool,
+) {
+    let Ok(j0) = chain.jacobian::<0>(q) else {
+        return;
+    };
+    let set = match decouple_set(&j0) {
+        Ok(set) => set,
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            return;
+        }
+    };
+    rows.push(Row {
+        section: "decouple",
+        manipulator: name.into(),
+        frame: "0".into(),
+        quantity: "decouple set".into(),
+        value: set.to_string(),
+    });
+    let point = match set {
+        DecoupleSet::Everywhere => Some([0.0; 3]),
+        DecoupleSet::Point(p)
+        | DecoupleSet::Line { point: p, .. }
+        | DecoupleSet::Plane { point: p, .. } => Some(p),
+        DecoupleSet::Nowhere => None,
+    };
+    if let Some(p) = point {
+        let g = TwistTransform::<Base, General>::new(Rotation3::identity(), -Vector3::from(p));
+        let jt = j0.expressed_in(&g);
+        let units = if redundant {
+            LengthPowers::of_det_jjt(&jt)
+        } else {
+            LengthPowers::of_det_jtj(&jt)
+        };
+        let value: f64 = units.terms.iter().map(|(_, c)| c).sum();
+        let what = if redundant {
+            "Det[J J^T] at a decouple point"
+        } else {
+            "Det[J^T J] at a decouple point"
+        };
+        rows.push(Row {
+            section: "decouple",
+            manipulator: name.into(),
+            frame: "t".into(),
+            quantity: what.into(),
+            value: format!("{value:.6e} ({units})"),
         });
     }
 }

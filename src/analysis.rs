@@ -361,7 +361,54 @@ pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
     purity_conditions(&constraint, 0, 3, &mut rows)?;
     // Twists [v; ω]: direction ω (rows 3–5), moment v (rows 0–2).
     purity_conditions(&freedom, 3, 0, &mut rows)?;
-    solve_affine(&rows)
+    let set = solve_affine(&rows)?;
+    // The joint side: with a null space of mixed joint units (a redundant arm of revolute and
+    // prismatic joints), J† can be inconsistent although the screw spaces decouple. That
+    // condition does not depend on the frame (Null J and Range Jᵀ are the same in every
+    // frame), so one scaling test of J† at a point of the set decides it for the whole set.
+    let probe = match set {
+        DecoupleSet::Nowhere => return Ok(set),
+        DecoupleSet::Everywhere => [0.0; 3],
+        DecoupleSet::Point(p)
+        | DecoupleSet::Line { point: p, .. }
+        | DecoupleSet::Plane { point: p, .. } => p,
+    };
+    let at_probe = translated(j, probe);
+    match pseudo_inverse_witness(&at_probe) {
+        Ok(_) => Ok(set),
+        Err(WitnessError::Inconsistent(_)) => Ok(DecoupleSet::Nowhere),
+        Err(WitnessError::Linalg(e)) => Err(e),
+    }
+}
+
+/// `J` referenced at the point `p` (metres), axes unchanged: `[[I, [−p×]], [0, I]] J`.
+fn translated<K: Dimension, F: 'static, C: Shape>(
+    j: &Matrix<K, crate::screw::TwistShape<F>, C>,
+    p: [f64; 3],
+) -> Matrix<K, crate::screw::TwistShape<F>, C> {
+    let mut out = *j.as_si();
+    let p = nalgebra::Vector3::from(p);
+    for c in 0..C::LEN {
+        let v = nalgebra::Vector3::new(
+            j.get_si(0, c).unwrap_or(0.0),
+            j.get_si(1, c).unwrap_or(0.0),
+            j.get_si(2, c).unwrap_or(0.0),
+        );
+        let w = nalgebra::Vector3::new(
+            j.get_si(3, c).unwrap_or(0.0),
+            j.get_si(4, c).unwrap_or(0.0),
+            j.get_si(5, c).unwrap_or(0.0),
+        );
+        // Velocity at p of the twist [v; ω] given at the origin: v + ω × p.
+        let vp = v + w.cross(&p);
+        let slice = out.as_mut_slice();
+        for (r, value) in vp.iter().enumerate() {
+            if let Some(x) = slice.get_mut(c * 6 + r) {
+                *x = *value;
+            }
+        }
+    }
+    Matrix::from_si(out)
 }
 
 /// Appends the linear conditions `P(t × dᵢ − mᵢ) = 0` on `t` under which every screw of the

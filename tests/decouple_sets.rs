@@ -12,10 +12,10 @@ use nalgebra::{Rotation3, Vector3};
 
 kinestat::frame!(T);
 
-const CONFIGS: [[f64; 5]; 3] = [
-    [0.37, -0.81, 1.23, 0.52, -0.44],
-    [1.1, 0.6, -0.35, 1.9, 0.75],
-    [-0.5, 1.7, 0.25, -0.9, 1.3],
+const CONFIGS: [[f64; 7]; 3] = [
+    [0.37, -0.81, 1.23, 0.52, -0.44, 0.9, 0.3],
+    [1.1, 0.6, -0.35, 1.9, 0.75, -1.2, 0.4],
+    [-0.5, 1.7, 0.25, -0.9, 1.3, 0.2, -0.6],
 ];
 
 /// The decouple set in the base frame, with the scaling test of `J†` agreeing on points of
@@ -132,6 +132,19 @@ fn rpr_and_nonplanar_rrr_decouple_nowhere() {
     expect(
         "non-planar RRR",
         &catalogue::nonplanar_rrr(0.7 * m, 0.45 * m, 0.2 * m).unwrap(),
+        "none",
+    );
+}
+
+#[test]
+fn redundant_arms_decouple_everywhere_unless_their_joints_are_mixed() {
+    // An all-revolute 7R arm has a consistent J† = Jᵀ(J Jᵀ)⁻¹ in every frame; the 2R-P-4R
+    // GP66+1 has a null space mixing rad/s and m/s, which no frame can fix (Table 3.3:
+    // Det[J Jᵀ] is L⁴ + L⁶).
+    expect("Panda", &catalogue::panda(), "every point");
+    expect(
+        "GP66+1",
+        &catalogue::gp66_plus_1(0.4 * m, 0.3 * m).unwrap(),
         "none",
     );
 }
