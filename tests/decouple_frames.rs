@@ -82,3 +82,25 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
     let g = TwistTransform::<Link<3>, T>::new(Rotation3::identity(), -p);
     assert!(pseudo_inverse_witness(&(g * j3)).is_err());
 }
+
+#[test]
+fn manipulability_only_where_consistent() {
+    use kinestat::analysis::manipulability;
+    let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
+    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    // Eq. A.26: Det[⁰(JᵀJ)] = a₂² s₃², in m².
+    let measure = manipulability(&chain.jacobian::<0>(&q).unwrap()).unwrap();
+    assert_eq!(measure.length_power, 2);
+    assert!((measure.value - 0.3f64.sin().powi(2)).abs() < 1e-12);
+    // Eq. A.27: frame 2 mixes L² and L⁴.
+    let mixed = manipulability(&chain.jacobian::<2>(&q).unwrap()).unwrap_err();
+    assert_eq!(mixed.powers(), vec![2, 4]);
+    // A.27 term by term: the L² part is a₂²s₃², the L⁴ part a₁²a₂²s₃² + 2a₁a₂³c₂s₃² + a₂⁴c₂²s₃².
+    let (a1, a2, c2, s3) = (0.3f64, 1.0f64, 0.2f64.cos(), 0.3f64.sin());
+    let l2 = a2 * a2 * s3 * s3;
+    let l4 = a1 * a1 * a2 * a2 * s3 * s3
+        + 2.0 * a1 * a2.powi(3) * c2 * s3 * s3
+        + a2.powi(4) * c2 * c2 * s3 * s3;
+    assert!((mixed.terms[0].1 - l2).abs() < 1e-12, "{:?}", mixed.terms);
+    assert!((mixed.terms[1].1 - l4).abs() < 1e-12, "{:?}", mixed.terms);
+}
