@@ -7,10 +7,13 @@
 //! Sections: `rules` (the type rules at work on a planar R-P arm), `3.2` (units of
 //! `det(JᵀJ)` per frame, Table 3.2), `3.3` (units of `det(J Jᵀ)`, Table 3.3), `decouple`
 //! (whether `J†` is consistent — a decouple frame — in each frame), `rrrp2` (the
-//! demonstration of eq. 4.42–4.54). Joint values are generic (θ = 0.37, −0.81, 1.23, …) and
+//! demonstration of eq. 4.42–4.54), `det-poly` (determinants of the redundant arms at
+//! θᵢ = i rad as polynomials in their link parameters, and eq. A.7). Joint values are generic (θ = 0.37, −0.81, 1.23, …) and
 //! link lengths are the catalogue arguments below.
 
-use kinestat::analysis::{decouple_set, pseudo_inverse_witness, DecoupleSet, LengthPowers};
+use kinestat::analysis::{
+    decouple_set, fit_polynomial, pseudo_inverse_witness, DecoupleSet, LengthPowers,
+};
 use kinestat::catalogue::{self, Cesar, GeneralRrr};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
@@ -175,6 +178,121 @@ fn decouple_rows<J: JointList>(
             value: format!("{value:.6e} ({units})"),
         });
     }
+}
+
+/// Section `det-poly`: a determinant as a polynomial in link parameters, found by fitting the
+/// numeric determinant over sampled parameter values (exact up to round-off).
+fn det_poly(
+    rows: &mut Vec<Row>,
+    name: &str,
+    frame: &str,
+    variables: &[&str],
+    degree: u32,
+    det: impl Fn(&[f64]) -> Option<f64>,
+) {
+    match fit_polynomial(variables, degree, |x| det(x).unwrap_or(f64::NAN)) {
+        Ok(p) => {
+            for (e, c) in &p.terms {
+                rows.push(Row {
+                    section: "det-poly",
+                    manipulator: name.into(),
+                    frame: frame.into(),
+                    quantity: p.monomial(e),
+                    value: format!("{c:.6e}"),
+                });
+            }
+        }
+        Err(e) => eprintln!("{name}: {e}"),
+    }
+}
+
+fn det_of<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
+    let p = if redundant {
+        LengthPowers::of_det_jjt(j)
+    } else {
+        LengthPowers::of_det_jtj(j)
+    };
+    p.terms.iter().map(|(_, c)| c).sum()
+}
+
+/// The redundant arms at θᵢ = i rad (and dᵢ = i m for a prismatic joint), with the seed's
+/// parameter identifications, and the general RRR's Det[²JᵀJ] of eq. A.7.
+fn det_polynomials(rows: &mut Vec<Row>) {
+    let q7 = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+    let at =
+        |q: &[f64]| JointPositions::<kinestat::joint::R7>::from_si(VectorStorage::from_slice(q));
+    det_poly(
+        rows,
+        "Anthropomorphic Arm (7R)",
+        "-",
+        &["a3", "a5"],
+        6,
+        |x| {
+            let j = catalogue::anthropomorphic_7r(x[0] * m, x[1] * m)
+                .ok()?
+                .jacobian::<0>(&at(&q7))
+                .ok()?;
+            Some(det_of(&j, true))
+        },
+    );
+    det_poly(rows, "CESAR (7R)", "-", &["beta", "gamma"], 6, |x| {
+        let k = Cesar {
+            d2: x[1] * m,
+            d3: x[1] * m,
+            a3: x[0] * m,
+            a4: x[0] * m,
+            d7: 0.15 * m,
+        };
+        let j = catalogue::cesar(k).ok()?.jacobian::<0>(&at(&q7)).ok()?;
+        Some(det_of(&j, true))
+    });
+    det_poly(rows, "K-1207 (7R)", "-", &["beta", "gamma"], 6, |x| {
+        let j = catalogue::k1207([x[0] * m; 6], x[1] * m, x[1] * m)
+            .ok()?
+            .jacobian::<0>(&at(&q7))
+            .ok()?;
+        Some(det_of(&j, true))
+    });
+    det_poly(
+        rows,
+        "Puma-260 + 1 (7R)",
+        "-",
+        &["a2", "d3", "d4"],
+        6,
+        |x| {
+            let j = catalogue::puma260_plus_1(x[0] * m, x[1] * m, x[2] * m)
+                .ok()?
+                .jacobian::<0>(&at(&q7))
+                .ok()?;
+            Some(det_of(&j, true))
+        },
+    );
+    det_poly(rows, "GP66 +1 (2R-P-4R)", "-", &["a2", "d5"], 6, |x| {
+        let chain = catalogue::gp66_plus_1(x[0] * m, x[1] * m).ok()?;
+        let q = JointPositions::<catalogue::R2PR4>::from_si(VectorStorage::from_slice(&q7));
+        Some(det_of(&chain.jacobian::<0>(&q).ok()?, true))
+    });
+    // Eq. A.7: α₁ = π/3, α₂ = π/4, θ₂ = π/5 (the print repeats α₁), in a₁, a₂, d₂.
+    det_poly(rows, "General RRR", "2", &["a1", "a2", "d2"], 4, |x| {
+        let k = GeneralRrr {
+            d: [0.0 * m, x[2] * m, 0.0 * m],
+            a: [x[0] * m, x[1] * m, 0.0 * m],
+            alpha: [
+                core::f64::consts::FRAC_PI_3 * rad,
+                core::f64::consts::FRAC_PI_4 * rad,
+                0.0 * rad,
+            ],
+        };
+        let q = JointPositions::<kinestat::joint::Rrr>::from_si_array([
+            0.0,
+            core::f64::consts::PI / 5.0,
+            0.0,
+        ]);
+        Some(det_of(
+            &catalogue::general_rrr(k).ok()?.jacobian::<2>(&q).ok()?,
+            false,
+        ))
+    });
 }
 
 /// `J† V = (JᵀJ)⁻¹JᵀV` (eq. 1.74) on bare numbers: what the typed API refuses to do.
@@ -377,6 +495,7 @@ fn build() -> Vec<Row> {
         Ok::<_, kinestat::chain::ChainError>(catalogue::panda()),
         true
     );
+    det_polynomials(&mut rows);
     if rrrp2(&mut rows).is_none() {
         eprintln!("skipped: the RRRP-2 demonstration failed");
     }
@@ -420,6 +539,7 @@ fn main() {
             "rrrp2",
             "RRRP-2, eq. 4.42–4.54: J† V depends on the frame and the units; J# V does not",
         ),
+        ("det-poly", "Determinants as polynomials in the link parameters (θᵢ = i rad; eq. A.7 for the general RRR)"),
     ];
     for (section, title) in titles {
         println!("{title}");
