@@ -184,6 +184,109 @@ impl From<LinalgError> for WitnessError {
     }
 }
 
+/// Proof that `A†` is physically consistent at these values (for a Jacobian: that its frame is
+/// a decouple frame). Only [`pseudo_inverse_witness`] makes one; what is only consistent at
+/// decouple frames — the pseudo-inverse, Mason–Raibert selection matrices, the metrics
+/// equivalent to the Euclidean one — is offered through it.
+pub struct DecoupleWitness<K: Dimension, R: Shape, C: Shape> {
+    matrix: Matrix<K, R, C>,
+    pseudo_inverse: Matrix<Inv<K>, C, R>,
+}
+
+impl<K: Dimension, R: Shape, C: Shape> Clone for DecoupleWitness<K, R, C> {
+    fn clone(&self) -> Self {
+        DecoupleWitness {
+            matrix: self.matrix,
+            pseudo_inverse: self.pseudo_inverse,
+        }
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> fmt::Debug for DecoupleWitness<K, R, C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "DecoupleWitness\n{}", self.pseudo_inverse)
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> DecoupleWitness<K, R, C> {
+    /// `A†`, physically consistent here.
+    pub fn pseudo_inverse(&self) -> &Matrix<Inv<K>, C, R> {
+        &self.pseudo_inverse
+    }
+
+    /// The matrix `A` the witness is about.
+    pub fn matrix(&self) -> &Matrix<K, R, C> {
+        &self.matrix
+    }
+
+    /// Mason–Raibert selection matrices (eq. 6.59–6.66) at this decouple frame: the twist
+    /// selection `S_v = A A†` (projection onto the twists of freedom) and the wrench selection
+    /// `S_w = I − S_vᵀ` (onto the wrenches of constraint). Elsewhere use
+    /// [`Matrix::kinestatic_filters`], the metric-based decomposition (eq. 6.11–6.14).
+    #[allow(clippy::type_complexity)]
+    pub fn selection_matrices(
+        &self,
+    ) -> (
+        Matrix<crate::dimension::Dimensionless, R, R>,
+        Matrix<crate::dimension::Dimensionless, crate::space::Dual<R>, crate::space::Dual<R>>,
+    ) {
+        let s_v = Matrix::<crate::dimension::Dimensionless, R, R>::from_si(
+            self.matrix
+                .as_si()
+                .mul_matrix::<R::Len>(self.pseudo_inverse.as_si()),
+        );
+        let identity = R::Len::identity();
+        let s_w = Matrix::from_si(identity - s_v.transpose().into_si());
+        (s_v, s_w)
+    }
+
+    /// Whether a row-space metric gives `A# = A†` (Theorem 10, eq. 4.64–4.65: `M P = P M` with
+    /// `P = A A†`), i.e. whether it is one of the metrics equivalent to the Euclidean one here.
+    pub fn is_equivalent_row_metric<Km: Dimension>(
+        &self,
+        m: &crate::metric::Metric<Km, R>,
+    ) -> bool {
+        let p = self
+            .matrix
+            .as_si()
+            .mul_matrix::<R::Len>(self.pseudo_inverse.as_si());
+        commutes::<R>(m.matrix().as_si(), &p)
+    }
+
+    /// The pattern of entries a row-space metric may have nonzero and still give `A# = A†`
+    /// (eq. 4.67 for the SAR): `M = P X P + (I − P) Y (I − P)` for symmetric `X`, `Y`, where
+    /// `P = A A†`; entry `(i, j)` is free when `P` or `I − P` couples `i` and `j`.
+    pub fn equivalent_row_metric_pattern(&self) -> Vec<Vec<bool>> {
+        let n = R::LEN;
+        let p = self
+            .matrix
+            .as_si()
+            .mul_matrix::<R::Len>(self.pseudo_inverse.as_si());
+        let at = |i: usize, j: usize| p.get(i, j).unwrap_or(0.0);
+        let q = |i: usize, j: usize| if i == j { 1.0 - at(i, j) } else { -at(i, j) };
+        let rows_p: Vec<bool> = (0..n)
+            .map(|i| (0..n).any(|k| at(i, k).abs() > 1e-9))
+            .collect();
+        let rows_q: Vec<bool> = (0..n)
+            .map(|i| (0..n).any(|k| q(i, k).abs() > 1e-9))
+            .collect();
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| (rows_p[i] && rows_p[j]) || (rows_q[i] && rows_q[j]))
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+fn commutes<U: Shape>(m: &MatrixSi<U, U>, p: &MatrixSi<U, U>) -> bool {
+    let mp = m.mul_matrix::<U::Len>(p);
+    let pm = p.mul_matrix::<U::Len>(m);
+    let scale = m.frobenius_norm().max(1e-300);
+    (mp - pm).frobenius_norm() <= 1e-9 * scale
+}
+
 /// `A†` (Moore–Penrose, computed on the SI numbers) as a typed matrix — but only if it is
 /// physically consistent at these values, i.e. if recomputing it with lengths in other units
 /// gives every entry scaled by its units (Fact 1, Theorem 9). For a Jacobian this decides
@@ -191,7 +294,7 @@ impl From<LinalgError> for WitnessError {
 /// witness. Otherwise the error names the offending entries.
 pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     a: &Matrix<K, R, C>,
-) -> Result<Matrix<Inv<K>, C, R>, WitnessError> {
+) -> Result<DecoupleWitness<K, R, C>, WitnessError> {
     a.check_finite()?;
     // The Moore–Penrose inverse of the bare numbers, whatever their units.
     let raw = |m: &MatrixSi<R, C>| -> Result<MatrixSi<C, R>, LinalgError> {
@@ -239,7 +342,10 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
         }
     }
     if offending.is_empty() {
-        Ok(Matrix::from_si(x))
+        Ok(DecoupleWitness {
+            matrix: *a,
+            pseudo_inverse: Matrix::from_si(x),
+        })
     } else {
         Err(WitnessError::Inconsistent(offending))
     }

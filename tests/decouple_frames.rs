@@ -17,7 +17,7 @@ fn rrrp2_decouples_in_frame_0_but_not_in_frame_2_eq_4_39_4_40() {
     let j0 = chain.jacobian::<0>(&q).unwrap();
     let witness = pseudo_inverse_witness(&j0).expect("frame 0 is a decouple frame");
     // The witness is a left inverse of the full-column-rank Jacobian.
-    let id = witness * j0;
+    let id = *witness.pseudo_inverse() * j0;
     assert!((id.as_si() - nalgebra::Matrix4::identity()).norm() < 1e-10);
     // Eq. 4.40: in frame 2 only the first row of ²J† is inconsistent.
     match pseudo_inverse_witness(&chain.jacobian::<2>(&q).unwrap()) {
@@ -103,4 +103,69 @@ fn manipulability_only_where_consistent() {
         + a2.powi(4) * c2 * c2 * s3 * s3;
     assert!((mixed.terms[0].1 - l2).abs() < 1e-12, "{:?}", mixed.terms);
     assert!((mixed.terms[1].1 - l4).abs() < 1e-12, "{:?}", mixed.terms);
+}
+
+/// Theorem 10 and eq. 4.66–4.67: in frame 2 of the SAR, J† = Jᵀ, and the twist metrics that
+/// give J# = J† are those with the pattern of (4.67).
+#[test]
+fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
+    use kinestat::dimension::{Mass, MomentOfInertia};
+    use kinestat::joint::{Joints, Prp};
+    use kinestat::screw::TwistShape;
+    use kinestat::Metric;
+    let sar = catalogue::sar().unwrap();
+    let q = JointPositions::<Prp>::from_si_array([0.4, 0.9, 0.3]);
+    let j2 = sar.jacobian::<2>(&q).unwrap();
+    let witness = pseudo_inverse_witness(&j2).expect("frame 2 of the SAR decouples");
+    // (4.66): ²J† = ²Jᵀ.
+    assert!((witness.pseudo_inverse().as_si() - j2.as_si().transpose()).norm() < 1e-12);
+    // (4.67): allowed entries (1-based) 11 14 16 22 23 25 33 35 44 46 55 66 and their mirrors.
+    let allowed = [
+        (1, 1),
+        (1, 4),
+        (1, 6),
+        (2, 2),
+        (2, 3),
+        (2, 5),
+        (3, 3),
+        (3, 5),
+        (4, 4),
+        (4, 6),
+        (5, 5),
+        (6, 6),
+    ];
+    let pattern = witness.equivalent_row_metric_pattern();
+    for i in 0..6 {
+        for j in 0..6 {
+            let expected = allowed.contains(&(i.min(j) + 1, i.max(j) + 1));
+            assert_eq!(pattern[i][j], expected, "entry ({}, {})", i + 1, j + 1);
+        }
+    }
+    // A positive-definite metric of that pattern gives J# = J†; one that couples (1, 2) does not.
+    let mut metric = nalgebra::Matrix6::<f64>::identity() * 3.0;
+    metric[(0, 3)] = 0.5;
+    metric[(3, 0)] = 0.5;
+    metric[(1, 4)] = -0.7;
+    metric[(4, 1)] = -0.7;
+    let good = Metric::<Mass, TwistShape<kinestat::frame::Link<2>>>::from_si(metric).unwrap();
+    assert!(witness.is_equivalent_row_metric(&good));
+    let mq = Metric::<MomentOfInertia, Joints<Prp>>::from_diagonal_si([1.0, 2.0, 3.0]).unwrap();
+    let j_sharp = j2.weighted_inverse(&good, &mq).unwrap();
+    assert!((j_sharp.as_si() - witness.pseudo_inverse().as_si()).norm() < 1e-12);
+    metric[(0, 1)] = 0.8;
+    metric[(1, 0)] = 0.8;
+    let bad = Metric::<Mass, TwistShape<kinestat::frame::Link<2>>>::from_si(metric).unwrap();
+    assert!(!witness.is_equivalent_row_metric(&bad));
+    let j_sharp = j2.weighted_inverse(&bad, &mq).unwrap();
+    assert!((j_sharp.as_si() - witness.pseudo_inverse().as_si()).norm() > 1e-3);
+    // Mason–Raibert: S_v selects the twists of freedom (v_y, v_z, ω_y), S_w the rest.
+    let (s_v, s_w) = witness.selection_matrices();
+    let diag_v: Vec<f64> = (0..6).map(|i| s_v.as_si()[(i, i)]).collect();
+    let diag_w: Vec<f64> = (0..6).map(|i| s_w.as_si()[(i, i)]).collect();
+    for (a, b) in diag_v.iter().zip(&[0.0, 1.0, 1.0, 0.0, 1.0, 0.0]) {
+        assert!((a - b).abs() < 1e-12);
+    }
+    for (a, b) in diag_w.iter().zip(&[1.0, 0.0, 0.0, 1.0, 0.0, 1.0]) {
+        assert!((a - b).abs() < 1e-12);
+    }
 }
