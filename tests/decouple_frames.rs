@@ -135,10 +135,10 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
         (6, 6),
     ];
     let pattern = witness.equivalent_row_metric_pattern();
-    for i in 0..6 {
-        for j in 0..6 {
+    for (i, row) in pattern.iter().enumerate() {
+        for (j, &free) in row.iter().enumerate() {
             let expected = allowed.contains(&(i.min(j) + 1, i.max(j) + 1));
-            assert_eq!(pattern[i][j], expected, "entry ({}, {})", i + 1, j + 1);
+            assert_eq!(free, expected, "entry ({}, {})", i + 1, j + 1);
         }
     }
     // A positive-definite metric of that pattern gives J# = J†; one that couples (1, 2) does not.
