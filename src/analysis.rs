@@ -253,6 +253,13 @@ impl<K: Dimension, R: Shape, C: Shape> DecoupleWitness<K, R, C> {
         commutes::<R>(m.matrix().as_si(), &p)
     }
 
+    /// Whether a column-space metric (a joint metric) gives `A# = A†` (Theorem 10, right
+    /// column: `M_q P_q = P_q M_q` with `P_q = A† A`).
+    pub fn is_equivalent_column_metric<Km: Dimension>(&self, m: &crate::metric::Metric<Km, C>) -> bool {
+        let p = self.pseudo_inverse.as_si().mul_matrix::<C::Len>(self.matrix.as_si());
+        commutes::<C>(m.matrix().as_si(), &p)
+    }
+
     /// The pattern of entries a row-space metric may have nonzero and still give `A# = A†`
     /// (eq. 4.67 for the SAR): `M = P X P + (I − P) Y (I − P)` for symmetric `X`, `Y`, where
     /// `P = A A†`; entry `(i, j)` is free when `P` or `I − P` couples `i` and `j`.

@@ -158,6 +158,8 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
     assert!(!witness.is_equivalent_row_metric(&bad));
     let j_sharp = j2.weighted_inverse(&bad, &mq).unwrap();
     assert!((j_sharp.as_si() - witness.pseudo_inverse().as_si()).norm() > 1e-3);
+    // Right column of Theorem 10: for full column rank P_q = I, so every joint metric works.
+    assert!(witness.is_equivalent_column_metric(&mq));
     // Mason–Raibert: S_v selects the twists of freedom (v_y, v_z, ω_y), S_w the rest.
     let (s_v, s_w) = witness.selection_matrices();
     let diag_v: Vec<f64> = (0..6).map(|i| s_v.as_si()[(i, i)]).collect();
