@@ -255,8 +255,14 @@ impl<K: Dimension, R: Shape, C: Shape> DecoupleWitness<K, R, C> {
 
     /// Whether a column-space metric (a joint metric) gives `A# = A†` (Theorem 10, right
     /// column: `M_q P_q = P_q M_q` with `P_q = A† A`).
-    pub fn is_equivalent_column_metric<Km: Dimension>(&self, m: &crate::metric::Metric<Km, C>) -> bool {
-        let p = self.pseudo_inverse.as_si().mul_matrix::<C::Len>(self.matrix.as_si());
+    pub fn is_equivalent_column_metric<Km: Dimension>(
+        &self,
+        m: &crate::metric::Metric<Km, C>,
+    ) -> bool {
+        let p = self
+            .pseudo_inverse
+            .as_si()
+            .mul_matrix::<C::Len>(self.matrix.as_si());
         commutes::<C>(m.matrix().as_si(), &p)
     }
 

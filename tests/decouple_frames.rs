@@ -171,3 +171,32 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
         assert!((a - b).abs() < 1e-12);
     }
 }
+
+#[test]
+fn redundant_arm_joint_metrics_equivalent_to_the_pseudo_inverse() {
+    use kinestat::dimension::{Mass, MomentOfInertia};
+    use kinestat::joint::{Joints, R7};
+    use kinestat::screw::TwistShape;
+    use kinestat::Metric;
+    let panda = catalogue::panda();
+    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let j = panda.jacobian::<0>(&q).unwrap();
+    let witness = pseudo_inverse_witness(&j).expect("an all-revolute 7R arm decouples everywhere");
+    let mv = Metric::<Mass, TwistShape<kinestat::frame::Base>>::from_diagonal_si([
+        2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
+    ])
+    .unwrap();
+    // M_q = 2 I commutes with P_q = J† J: J# = J†. A non-uniform diagonal does not.
+    let uniform = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([2.0; 7]).unwrap();
+    let skewed = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([
+        1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0,
+    ])
+    .unwrap();
+    assert!(witness.is_equivalent_column_metric(&uniform));
+    assert!(!witness.is_equivalent_column_metric(&skewed));
+    let pinv = *witness.pseudo_inverse().as_si();
+    let with_uniform = *j.weighted_inverse(&mv, &uniform).unwrap().as_si();
+    let with_skewed = *j.weighted_inverse(&mv, &skewed).unwrap().as_si();
+    assert!((with_uniform - pinv).norm() < 1e-10);
+    assert!((with_skewed - pinv).norm() > 1e-3);
+}
