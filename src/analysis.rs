@@ -24,7 +24,7 @@ use nalgebra::{Complex, DMatrix};
 
 use crate::dimension::{Dimension, Inv};
 use crate::error::LinalgError;
-use crate::inverse::{generalized_inverse, jacobi_svd, Weights, RANK_TOLERANCE};
+use crate::inverse::{jacobi_svd, pseudo_inverse_si};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
 use crate::typelevel::storage::{Length, MatrixStorage};
@@ -310,20 +310,7 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
 ) -> Result<DecoupleWitness<K, R, C>, WitnessError> {
     a.check_finite()?;
     // The Moore–Penrose inverse of the bare numbers, whatever their units.
-    let raw = |m: &MatrixSi<R, C>| -> Result<MatrixSi<C, R>, LinalgError> {
-        let (iu, ix) = (R::Len::identity(), C::Len::identity());
-        let u = Weights {
-            m: &iu,
-            l: &iu,
-            inv: &iu,
-        };
-        let w = Weights {
-            m: &ix,
-            l: &ix,
-            inv: &ix,
-        };
-        generalized_inverse::<R, C>(m, u, w, RANK_TOLERANCE)
-    };
+    let raw = pseudo_inverse_si::<R, C>;
     let x = raw(a.as_si())?;
     let mut offending = Vec::new();
     for scale in [10.0, 0.125] {

@@ -183,18 +183,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         R: Uniform,
         C: Uniform,
     {
-        let (iu, ix) = (R::Len::identity(), C::Len::identity());
-        let u = Weights {
-            m: &iu,
-            l: &iu,
-            inv: &iu,
-        };
-        let x = Weights {
-            m: &ix,
-            l: &ix,
-            inv: &ix,
-        };
-        generalized_inverse::<R, C>(self.as_si(), u, x, RANK_TOLERANCE).map(Matrix::from_si)
+        pseudo_inverse_si::<R, C>(self.as_si()).map(Matrix::from_si)
     }
 
     /// `A† = Aᵀ (A Aᵀ)⁻¹` (eq. 1.73) for full row rank; only where the column units are
@@ -251,18 +240,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         self.check_finite()?;
         let (d, e) = balance::<R, C>(&self.si_ref())?;
         let b = self.si_ref().scale_rows_columns(&d, &e);
-        let (iu, ix) = (R::Len::identity(), C::Len::identity());
-        let u = Weights {
-            m: &iu,
-            l: &iu,
-            inv: &iu,
-        };
-        let x = Weights {
-            m: &ix,
-            l: &ix,
-            inv: &ix,
-        };
-        let b_pinv = generalized_inverse::<R, C>(&b, u, x, RANK_TOLERANCE)?;
+        let b_pinv = pseudo_inverse_si::<R, C>(&b)?;
         Ok(Matrix::from_si(b_pinv.scale_rows_columns(&e, &d)))
     }
 
@@ -281,6 +259,24 @@ fn normalised<R: Shape, C: Shape>(
     let t = lu.transpose().mul_matrix::<C::Len>(a);
     // B = T L_x⁻ᵀ  ⇔  Bᵀ = L_x⁻¹ Tᵀ.
     C::Len::solve_lower::<R::Len>(lx, &t.transpose()).transpose()
+}
+
+/// The Moore–Penrose inverse of the SI numbers, whatever their units (identity metrics).
+pub(crate) fn pseudo_inverse_si<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+) -> Result<MatrixSi<C, R>, LinalgError> {
+    let (iu, ix) = (R::Len::identity(), C::Len::identity());
+    let u = Weights {
+        m: &iu,
+        l: &iu,
+        inv: &iu,
+    };
+    let x = Weights {
+        m: &ix,
+        l: &ix,
+        inv: &ix,
+    };
+    generalized_inverse::<R, C>(a, u, x, RANK_TOLERANCE)
 }
 
 /// A metric's SI matrix, Cholesky factor and inverse.
