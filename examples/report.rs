@@ -1,8 +1,9 @@
 //! The kinestat report: the seed's consistency tables, computed from the catalogue.
 //!
 //! `cargo run --release --example report` prints readable tables;
-//! `cargo run --release --example report -- --format tsv` prints every row as
-//! tab-separated `section, manipulator, frame, quantity, value`.
+//! `cargo run --release --example report -- --format tsv` prints every row, one per frame, as
+//! tab-separated `section, manipulator, frame, quantity, value`; `--manipulator NAME` selects
+//! arms, `--joints q1,q2,…` sets the joint values (`--help` for all).
 //!
 //! Sections: `rules` (the type rules at work on a planar R-P arm), `3.2` (units of
 //! `det(JᵀJ)` per frame, Table 3.2), `3.3` (units of `det(J Jᵀ)`, Table 3.3), `decouple`
@@ -39,7 +40,13 @@ struct Row {
     value: String,
 }
 
+/// Default joint values (rad or m), generic in the sense of the seed's tables.
 const CONFIG: [f64; 7] = [0.37, -0.81, 1.23, 0.52, -0.44, 0.9, 0.3];
+
+thread_local! {
+    /// The joint values in use (`--joints`).
+    static JOINTS: core::cell::Cell<[f64; 7]> = const { core::cell::Cell::new(CONFIG) };
+}
 
 fn general_frame() -> TwistTransform<Base, General> {
     TwistTransform::new(
@@ -60,7 +67,7 @@ fn analyse<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (Stri
 
 /// Table rows for one arm: frames with equal results are grouped, as the seed prints them.
 fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
-    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&CONFIG));
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&JOINTS.with(|j| j.get())));
     let mut results: Vec<(String, String, bool)> = Vec::new();
     macro_rules! frames {
         ($($i:literal),*) => {
@@ -502,18 +509,71 @@ fn build() -> Vec<Row> {
     rows
 }
 
+/// The value after `--name` (or in `--name=value`).
+fn option(args: &[String], name: &str) -> Option<String> {
+    let flag = format!("--{name}");
+    let prefix = format!("--{name}=");
+    args.iter().enumerate().find_map(|(i, a)| {
+        if *a == flag {
+            args.get(i + 1).cloned()
+        } else {
+            a.strip_prefix(&prefix).map(str::to_string)
+        }
+    })
+}
+
+const USAGE: &str = "usage: report [--format tsv] [--manipulator NAME] [--joints q1,q2,...]
+  --format tsv        tab-separated rows: section, manipulator, frame, quantity, value
+  --manipulator NAME  only the manipulators whose name contains NAME (case-insensitive)
+  --joints q1,...     joint values in rad (revolute) or m (prismatic) for the tables,
+                      instead of the generic defaults 0.37,-0.81,1.23,0.52,-0.44,0.9,0.3";
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let tsv = args.windows(2).any(|w| w[0] == "--format" && w[1] == "tsv")
-        || args.iter().any(|a| a == "--format=tsv");
-    let rows = build();
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        println!("{USAGE}");
+        return;
+    }
+    let tsv = option(&args, "format").is_some_and(|f| f == "tsv");
+    if let Some(list) = option(&args, "joints") {
+        let parsed: Result<Vec<f64>, _> =
+            list.split(',').map(|x| x.trim().parse::<f64>()).collect();
+        match parsed {
+            Ok(values)
+                if !values.is_empty()
+                    && values.len() <= 7
+                    && values.iter().all(|v| v.is_finite()) =>
+            {
+                let mut q = CONFIG;
+                q[..values.len()].copy_from_slice(&values);
+                JOINTS.with(|j| j.set(q));
+            }
+            _ => {
+                eprintln!(
+                    "--joints wants up to 7 comma-separated finite numbers, got {list:?}\n{USAGE}"
+                );
+                std::process::exit(2);
+            }
+        }
+    }
+    let only = option(&args, "manipulator").map(|n| n.to_lowercase());
+    let mut rows = build();
+    if let Some(name) = &only {
+        rows.retain(|r| {
+            r.manipulator == "-" || r.manipulator.to_lowercase().contains(name.as_str())
+        });
+    }
     if tsv {
+        // One row per frame (the readable tables group equal frames as the seed does);
+        // the `rules` section is for reading only.
         println!("section\tmanipulator\tframe\tquantity\tvalue");
-        for r in &rows {
-            println!(
-                "{}\t{}\t{}\t{}\t{}",
-                r.section, r.manipulator, r.frame, r.quantity, r.value
-            );
+        for r in rows.iter().filter(|r| r.section != "rules") {
+            for frame in r.frame.split(',') {
+                println!(
+                    "{}\t{}\t{}\t{}\t{}",
+                    r.section, r.manipulator, frame, r.quantity, r.value
+                );
+            }
         }
         return;
     }
