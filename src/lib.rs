@@ -105,6 +105,7 @@ pub mod inverse;
 pub mod joint;
 pub mod matrix;
 pub mod metric;
+pub mod parse;
 pub mod screw;
 pub mod space;
 pub mod subspace;

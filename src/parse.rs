@@ -1,0 +1,293 @@
+//! Quantities at the edges: reading them from text (`"12.5 mm/s"`, `"90 deg"`) and writing
+//! them in chosen units.
+//!
+//! ```
+//! use kinestat::Quantity;
+//! use kinestat::dimension::{AngularVelocity, Velocity};
+//! let v: Quantity<Velocity> = "12.5 mm/s".parse().unwrap();
+//! assert!((v.si() - 0.0125).abs() < 1e-15);
+//! let w: Quantity<AngularVelocity> = "90 deg/s".parse().unwrap();
+//! assert_eq!(w.format_in("deg/s").unwrap(), "90 deg/s");
+//! // A wrong dimension is an error that says what was expected.
+//! let err = "3 N".parse::<Quantity<Velocity>>().unwrap_err();
+//! assert_eq!(err.to_string(), "\"N\" has dimension N, expected m/s");
+//! ```
+//!
+//! Unit expressions are products and quotients of the symbols of [`crate::units`] with
+//! integer powers: `N·m`, `N*m`, `kg m^2`, `m/s²`, `1/s`, `rad/s`, `lbf·ft`.
+
+use core::fmt;
+use core::str::FromStr;
+
+use crate::dimension::{Dimension, Quantity};
+use crate::units::symbol;
+
+/// Why a quantity or a unit could not be read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ParseError {
+    /// Nothing to read.
+    Empty,
+    /// The number part is not a finite number.
+    Number(String),
+    /// An unknown unit symbol.
+    UnknownUnit(String),
+    /// A malformed unit expression (a dangling operator, a bad exponent).
+    Syntax(String),
+    /// The unit is of another dimension than the quantity asked for.
+    Dimension {
+        /// The unit as written.
+        unit: String,
+        /// Its dimension.
+        found: String,
+        /// The dimension asked for.
+        expected: String,
+    },
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParseError::Empty => write!(f, "empty input"),
+            ParseError::Number(n) => write!(f, "{n:?} is not a finite number"),
+            ParseError::UnknownUnit(u) => write!(f, "unknown unit {u:?}"),
+            ParseError::Syntax(s) => write!(f, "malformed unit expression {s:?}"),
+            ParseError::Dimension {
+                unit,
+                found,
+                expected,
+            } => {
+                let name = |s: &str| {
+                    if s.is_empty() {
+                        "1 (a pure number)".to_string()
+                    } else {
+                        s.to_string()
+                    }
+                };
+                write!(
+                    f,
+                    "{unit:?} has dimension {}, expected {}",
+                    name(found),
+                    name(expected)
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+/// Unit symbols: name, size in SI, exponents (L, M, T, I, Θ, N, J).
+const SYMBOLS: &[(&str, f64, [i8; 7])] = &[
+    ("m", 1.0, [1, 0, 0, 0, 0, 0, 0]),
+    ("km", 1e3, [1, 0, 0, 0, 0, 0, 0]),
+    ("cm", 1e-2, [1, 0, 0, 0, 0, 0, 0]),
+    ("mm", 1e-3, [1, 0, 0, 0, 0, 0, 0]),
+    ("um", 1e-6, [1, 0, 0, 0, 0, 0, 0]),
+    ("µm", 1e-6, [1, 0, 0, 0, 0, 0, 0]),
+    ("in", 0.0254, [1, 0, 0, 0, 0, 0, 0]),
+    ("ft", 0.3048, [1, 0, 0, 0, 0, 0, 0]),
+    ("s", 1.0, [0, 0, 1, 0, 0, 0, 0]),
+    ("ms", 1e-3, [0, 0, 1, 0, 0, 0, 0]),
+    ("min", 60.0, [0, 0, 1, 0, 0, 0, 0]),
+    ("h", 3600.0, [0, 0, 1, 0, 0, 0, 0]),
+    ("kg", 1.0, [0, 1, 0, 0, 0, 0, 0]),
+    ("g", 1e-3, [0, 1, 0, 0, 0, 0, 0]),
+    ("rad", 1.0, [0; 7]),
+    ("deg", core::f64::consts::PI / 180.0, [0; 7]),
+    ("°", core::f64::consts::PI / 180.0, [0; 7]),
+    ("rev", core::f64::consts::TAU, [0; 7]),
+    ("rpm", core::f64::consts::TAU / 60.0, [0, 0, -1, 0, 0, 0, 0]),
+    ("N", 1.0, [1, 1, -2, 0, 0, 0, 0]),
+    ("kN", 1e3, [1, 1, -2, 0, 0, 0, 0]),
+    ("lbf", 4.448_221_615_260_5, [1, 1, -2, 0, 0, 0, 0]),
+    ("J", 1.0, [2, 1, -2, 0, 0, 0, 0]),
+    ("W", 1.0, [2, 1, -3, 0, 0, 0, 0]),
+    ("kW", 1e3, [2, 1, -3, 0, 0, 0, 0]),
+    ("Pa", 1.0, [-1, 1, -2, 0, 0, 0, 0]),
+    ("A", 1.0, [0, 0, 0, 1, 0, 0, 0]),
+    ("mA", 1e-3, [0, 0, 0, 1, 0, 0, 0]),
+    ("V", 1.0, [2, 1, -3, -1, 0, 0, 0]),
+    ("Ohm", 1.0, [2, 1, -3, -2, 0, 0, 0]),
+    ("Ω", 1.0, [2, 1, -3, -2, 0, 0, 0]),
+    ("kOhm", 1e3, [2, 1, -3, -2, 0, 0, 0]),
+    ("S", 1.0, [-2, -1, 3, 2, 0, 0, 0]),
+    ("mS", 1e-3, [-2, -1, 3, 2, 0, 0, 0]),
+    ("C", 1.0, [0, 0, 1, 1, 0, 0, 0]),
+    ("K", 1.0, [0, 0, 0, 0, 1, 0, 0]),
+    ("mol", 1.0, [0, 0, 0, 0, 0, 1, 0]),
+    ("cd", 1.0, [0, 0, 0, 0, 0, 0, 1]),
+];
+
+/// A unit expression's size in SI and its dimension's exponents.
+pub fn parse_unit(expression: &str) -> Result<(f64, [i8; 7]), ParseError> {
+    let text = expression.trim();
+    if text.is_empty() {
+        return Ok((1.0, [0; 7]));
+    }
+    let mut factor = 1.0;
+    let mut exponents = [0i32; 7];
+    let mut sign = 1;
+    let mut expect_term = true;
+    let mut chars = text.chars().peekable();
+    while let Some(&c) = chars.peek() {
+        match c {
+            '*' | '·' | '⋅' | ' ' => {
+                chars.next();
+                if c != ' ' && expect_term {
+                    return Err(ParseError::Syntax(text.into()));
+                }
+                if c != ' ' {
+                    expect_term = true;
+                }
+            }
+            '/' => {
+                chars.next();
+                if expect_term && sign == -1 {
+                    return Err(ParseError::Syntax(text.into()));
+                }
+                sign = -1;
+                expect_term = true;
+            }
+            _ => {
+                let mut name = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_alphabetic()
+                        || d == '°'
+                        || d == 'µ'
+                        || (d.is_ascii_digit() && name.is_empty() && d == '1')
+                    {
+                        name.push(d);
+                        chars.next();
+                        if name == "1" {
+                            break;
+                        }
+                    } else {
+                        break;
+                    }
+                }
+                if name.is_empty() {
+                    return Err(ParseError::Syntax(text.into()));
+                }
+                let mut power: i32 = 1;
+                if chars.peek() == Some(&'^') {
+                    chars.next();
+                    let mut digits = String::new();
+                    while let Some(&d) = chars.peek() {
+                        if d.is_ascii_digit() || (d == '-' && digits.is_empty()) {
+                            digits.push(d);
+                            chars.next();
+                        } else {
+                            break;
+                        }
+                    }
+                    power = digits
+                        .parse()
+                        .map_err(|_| ParseError::Syntax(text.into()))?;
+                } else {
+                    let mut digits = String::new();
+                    while let Some(&d) = chars.peek() {
+                        match "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|s| s == d) {
+                            Some(k) => {
+                                digits.push(char::from(b'0' + k as u8));
+                                chars.next();
+                            }
+                            None => break,
+                        }
+                    }
+                    if !digits.is_empty() {
+                        power = digits
+                            .parse()
+                            .map_err(|_| ParseError::Syntax(text.into()))?;
+                    }
+                }
+                let (size, dims) = if name == "1" {
+                    (1.0, [0i8; 7])
+                } else {
+                    SYMBOLS
+                        .iter()
+                        .find(|(s, _, _)| *s == name)
+                        .map(|(_, f, d)| (*f, *d))
+                        .ok_or(ParseError::UnknownUnit(name.clone()))?
+                };
+                let p = sign * power;
+                factor *= size.powi(p);
+                for (e, d) in exponents.iter_mut().zip(dims) {
+                    *e += p * i32::from(d);
+                }
+                expect_term = false;
+            }
+        }
+    }
+    if expect_term {
+        return Err(ParseError::Syntax(text.into()));
+    }
+    let mut out = [0i8; 7];
+    for (o, e) in out.iter_mut().zip(exponents) {
+        *o = i8::try_from(e).map_err(|_| ParseError::Syntax(text.into()))?;
+    }
+    Ok((factor, out))
+}
+
+/// Splits `"12.5 mm/s"` into the number and the unit expression.
+fn split_number(text: &str) -> Result<(f64, &str), ParseError> {
+    let text = text.trim();
+    if text.is_empty() {
+        return Err(ParseError::Empty);
+    }
+    let end = text
+        .char_indices()
+        .find(|&(i, c)| {
+            !(c.is_ascii_digit()
+                || c == '.'
+                || c == '+'
+                || c == '-'
+                || ((c == 'e' || c == 'E')
+                    && i > 0
+                    && text[i + c.len_utf8()..]
+                        .starts_with(|d: char| d.is_ascii_digit() || d == '-' || d == '+')))
+        })
+        .map_or(text.len(), |(i, _)| i);
+    let (number, unit) = text.split_at(end);
+    let value: f64 = number
+        .parse()
+        .map_err(|_| ParseError::Number(number.into()))?;
+    if !value.is_finite() {
+        return Err(ParseError::Number(number.into()));
+    }
+    Ok((value, unit))
+}
+
+impl<D: Dimension> FromStr for Quantity<D> {
+    type Err = ParseError;
+
+    /// A number followed by a unit expression of dimension `D`.
+    fn from_str(text: &str) -> Result<Self, ParseError> {
+        let (value, unit) = split_number(text)?;
+        let (factor, exponents) = parse_unit(unit)?;
+        if exponents != D::EXPONENTS {
+            return Err(ParseError::Dimension {
+                unit: unit.trim().into(),
+                found: symbol(exponents),
+                expected: symbol(D::EXPONENTS),
+            });
+        }
+        Ok(Quantity::from_si(value * factor))
+    }
+}
+
+impl<D: Dimension> Quantity<D> {
+    /// The quantity written in the unit expression `unit` (`"mm/s"`, `"deg"`), which must
+    /// be of dimension `D`.
+    pub fn format_in(&self, unit: &str) -> Result<String, ParseError> {
+        let (factor, exponents) = parse_unit(unit)?;
+        if exponents != D::EXPONENTS {
+            return Err(ParseError::Dimension {
+                unit: unit.trim().into(),
+                found: symbol(exponents),
+                expected: symbol(D::EXPONENTS),
+            });
+        }
+        Ok(format!("{} {}", self.si() / factor, unit.trim()))
+    }
+}
