@@ -107,6 +107,8 @@ pub mod matrix;
 pub mod metric;
 pub mod parse;
 pub mod screw;
+#[cfg(feature = "serde")]
+pub mod serialize;
 pub mod space;
 pub mod subspace;
 pub mod typelevel;
