@@ -101,6 +101,8 @@ pub mod error;
 pub mod filter;
 pub mod frame;
 pub mod inertia;
+#[cfg(feature = "uom")]
+pub mod interop_uom;
 pub mod inverse;
 pub mod joint;
 pub mod matrix;

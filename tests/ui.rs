@@ -5,6 +5,10 @@
 //! Regenerate the snapshots after a deliberate change of message with
 //! `TRYBUILD=overwrite cargo test --test ui`, and read the diff.
 
+/// The snapshots are taken without optional features: with a feature on, rustc shortens
+/// the typenum paths it prints, so the messages differ only in spelling. The default test
+/// run checks them.
+#[cfg(not(any(feature = "serde", feature = "uom")))]
 #[test]
 fn inconsistent_operations_do_not_compile() {
     let t = trybuild::TestCases::new();
@@ -15,4 +19,14 @@ fn inconsistent_operations_do_not_compile() {
 fn consistent_replacements_compile_and_run() {
     let t = trybuild::TestCases::new();
     t.pass("ui-tests/pass/*.rs");
+}
+
+/// The uom conversions are checked by dimension (feature `uom`). Its snapshot is taken with
+/// every feature on, as `.ci/run` tests it: `TRYBUILD=overwrite cargo test --all-features
+/// --test ui`.
+#[cfg(feature = "uom")]
+#[test]
+fn uom_conversions_of_another_dimension_do_not_compile() {
+    let t = trybuild::TestCases::new();
+    t.compile_fail("ui-tests/uom/*.rs");
 }
