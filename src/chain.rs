@@ -33,6 +33,8 @@ pub type Jacobian<J, F> = Matrix<<J as JointList>::JacobianScale, TwistShape<F>,
 
 /// The Denavit–Hartenberg convention of a table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Convention {
     /// Standard (distal) parameters, as in the seed.
     Standard,
@@ -42,6 +44,7 @@ pub enum Convention {
 
 /// One row of a Denavit–Hartenberg table.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DhRow {
     /// Revolute or prismatic.
     pub kind: JointKind,

@@ -30,6 +30,8 @@ use crate::vector::Vector;
 
 /// The kind of a joint, at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum JointKind {
     /// Turns about its axis; its variable is an angle.
     Revolute,

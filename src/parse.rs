@@ -258,21 +258,26 @@ fn split_number(text: &str) -> Result<(f64, &str), ParseError> {
     Ok((value, unit))
 }
 
+/// The SI value of one `unit`, which must be of dimension `D`.
+fn factor_of<D: Dimension>(unit: &str) -> Result<f64, ParseError> {
+    let (factor, exponents) = parse_unit(unit)?;
+    if exponents != D::EXPONENTS {
+        return Err(ParseError::Dimension {
+            unit: unit.trim().into(),
+            found: symbol(exponents),
+            expected: symbol(D::EXPONENTS),
+        });
+    }
+    Ok(factor)
+}
+
 impl<D: Dimension> FromStr for Quantity<D> {
     type Err = ParseError;
 
     /// A number followed by a unit expression of dimension `D`.
     fn from_str(text: &str) -> Result<Self, ParseError> {
         let (value, unit) = split_number(text)?;
-        let (factor, exponents) = parse_unit(unit)?;
-        if exponents != D::EXPONENTS {
-            return Err(ParseError::Dimension {
-                unit: unit.trim().into(),
-                found: symbol(exponents),
-                expected: symbol(D::EXPONENTS),
-            });
-        }
-        Ok(Quantity::from_si(value * factor))
+        Ok(Quantity::from_si(value * factor_of::<D>(unit)?))
     }
 }
 
@@ -280,14 +285,7 @@ impl<D: Dimension> Quantity<D> {
     /// The quantity written in the unit expression `unit` (`"mm/s"`, `"deg"`), which must
     /// be of dimension `D`.
     pub fn format_in(&self, unit: &str) -> Result<String, ParseError> {
-        let (factor, exponents) = parse_unit(unit)?;
-        if exponents != D::EXPONENTS {
-            return Err(ParseError::Dimension {
-                unit: unit.trim().into(),
-                found: symbol(exponents),
-                expected: symbol(D::EXPONENTS),
-            });
-        }
+        let factor = factor_of::<D>(unit)?;
         Ok(format!("{} {}", self.si() / factor, unit.trim()))
     }
 }
