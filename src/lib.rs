@@ -62,6 +62,31 @@
 //! assert_eq!(rates.to_si_array(), [0.0; 4]);
 //! ```
 //!
+//! **Decouple points.** What depends on values is decided at run time and handed back
+//! typed. The RRRP-2's Jacobian in frame 0 is a decouple frame (eq. 4.39), so its
+//! pseudo-inverse is consistent there and [`analysis::pseudo_inverse_witness`] returns it;
+//! in frame 2 it is not (eq. 4.40), and the error names the entries that break it.
+//! [`analysis::decouple_set`] finds every such point at once:
+//!
+//! ```
+//! use kinestat::analysis::{decouple_set, pseudo_inverse_witness};
+//! use kinestat::catalogue;
+//! use kinestat::joint::{JointPositions, Rrrp};
+//! use kinestat::units::m;
+//! let arm = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
+//! let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.52]);
+//! assert!(pseudo_inverse_witness(&arm.jacobian::<0>(&q).unwrap()).is_ok());
+//! assert!(pseudo_inverse_witness(&arm.jacobian::<2>(&q).unwrap()).is_err());
+//! let set = decouple_set(&arm.jacobian::<0>(&q).unwrap()).unwrap();
+//! assert_eq!(set.class(), "plane");
+//! assert!(set.contains([0.0; 3], 1e-9)); // frame 0's origin
+//! ```
+//!
+//! **At the edges.** Quantities parse from text (`"12.5 mm/s".parse()`, [`parse`]) and print
+//! in chosen units ([`Quantity::format_in`]); with the `serde` feature, quantities, vectors,
+//! matrices, metrics and DH tables are written with their units and checked on reading; with
+//! the `uom` feature they convert to and from `uom` quantities of the same dimension.
+//!
 //! ## What is rejected at compile time
 //!
 //! Each line is a compile-fail test in `ui-tests/` whose first error line is quoted.
