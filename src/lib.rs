@@ -85,7 +85,8 @@
 //! **At the edges.** Quantities parse from text (`"12.5 mm/s".parse()`, [`parse`]) and print
 //! in chosen units ([`Quantity::format_in`]); with the `serde` feature, quantities, vectors,
 //! matrices, metrics and DH tables are written with their units and checked on reading; with
-//! the `uom` feature they convert to and from `uom` quantities of the same dimension.
+//! the `uom` feature they convert to and from `uom` quantities of the same dimension; with
+//! the `urdf` feature, serial chains load from URDF.
 //!
 //! ## What is rejected at compile time
 //!
@@ -140,6 +141,8 @@ pub mod space;
 pub mod subspace;
 pub mod typelevel;
 pub mod units;
+#[cfg(feature = "urdf")]
+pub mod urdf;
 pub mod vector;
 
 pub use dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt};

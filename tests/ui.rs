@@ -8,7 +8,7 @@
 /// The snapshots are taken without optional features: with a feature on, rustc shortens
 /// the typenum paths it prints, so the messages differ only in spelling. The default test
 /// run checks them.
-#[cfg(not(any(feature = "serde", feature = "uom")))]
+#[cfg(not(any(feature = "serde", feature = "uom", feature = "urdf")))]
 #[test]
 fn inconsistent_operations_do_not_compile() {
     let t = trybuild::TestCases::new();

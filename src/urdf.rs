@@ -1,0 +1,321 @@
+//! Serial chains from URDF (feature `urdf`, parsed by the `urdf-rs` crate), between two
+//! named links, into a typed chain whose joint list the caller declares.
+//!
+//! The chain is the product of exponentials: each movable joint is a screw `Sᵢ` in the base
+//! link's frame at the zero configuration, the tip's pose is `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`, and
+//! column `i` of the Jacobian is `Sᵢ` moved by `e^[S₁]q₁ ⋯ e^[Sᵢ₋₁]qᵢ₋₁` — the twist of joint
+//! `i`'s current axis in axis coordinates `[v; ω]` at the base origin (eq. 1.42–1.48), the
+//! same reference as [`SerialChain::jacobian::<0>`](crate::chain::SerialChain::jacobian).
+//!
+//! Fixed joints between the two links carry no variable and are folded into the screws. A
+//! continuous, floating, planar or spherical joint, a joint count or kind other than the
+//! declared list's, and a missing link are typed [`UrdfError`]s naming the joint or link.
+//!
+//! ```
+//! use kinestat::joint::{JointPositions, Revolute};
+//! use kinestat::urdf::UrdfChain;
+//! let text = r#"<robot name="one">
+//!   <link name="base"/><link name="arm"/>
+//!   <joint name="shoulder" type="revolute">
+//!     <parent link="base"/><child link="arm"/>
+//!     <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
+//!     <limit lower="-3" upper="3" effort="10" velocity="1"/>
+//!   </joint></robot>"#;
+//! let chain = UrdfChain::<(Revolute,)>::from_urdf_str(text, "base", "arm").unwrap();
+//! let j = chain.jacobian(&JointPositions::from_si_array([0.3]));
+//! assert_eq!(j.as_si().column(0).as_slice(), &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+//! ```
+
+use core::fmt;
+use core::marker::PhantomData;
+
+use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use crate::chain::Jacobian;
+use crate::frame::Base;
+use crate::joint::{JointKind, JointList, JointPositions};
+use crate::space::Shape;
+use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
+
+/// What is wrong with a URDF description or its match with the declared joint list.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum UrdfError {
+    /// The text is not a URDF document.
+    Parse(String),
+    /// No link of this name.
+    NoLink(String),
+    /// `tip` does not descend from `base`.
+    NoPath {
+        /// The base link.
+        base: String,
+        /// The tip link.
+        tip: String,
+    },
+    /// The path has another number of movable joints than the joint list.
+    JointCount {
+        /// Joints in the declared list.
+        declared: usize,
+        /// Movable joints between the two links.
+        found: usize,
+    },
+    /// A joint of another kind than the joint list declares at its place.
+    JointMismatch {
+        /// The URDF joint's name.
+        joint: String,
+        /// The kind the joint list declares.
+        declared: JointKind,
+        /// The kind the file gives.
+        found: JointKind,
+    },
+    /// A joint type that is not a revolute, prismatic or fixed joint.
+    Unsupported {
+        /// The URDF joint's name.
+        joint: String,
+        /// Its type (`continuous`, `floating`, `planar`, `spherical`).
+        kind: &'static str,
+    },
+    /// A joint's axis is zero or its origin is not finite.
+    BadGeometry {
+        /// The URDF joint's name.
+        joint: String,
+    },
+}
+
+impl fmt::Display for UrdfError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            UrdfError::Parse(e) => write!(f, "not a URDF document: {e}"),
+            UrdfError::NoLink(link) => write!(f, "no link named {link:?}"),
+            UrdfError::NoPath { base, tip } => {
+                write!(f, "link {tip:?} does not descend from link {base:?}")
+            }
+            UrdfError::JointCount { declared, found } => write!(
+                f,
+                "the joint list declares {declared} joints, the path has {found} movable joints"
+            ),
+            UrdfError::JointMismatch {
+                joint,
+                declared,
+                found,
+            } => write!(
+                f,
+                "joint {joint:?} is {found:?} but the joint list declares {declared:?} there"
+            ),
+            UrdfError::Unsupported { joint, kind } => write!(
+                f,
+                "joint {joint:?} is {kind}: only revolute, prismatic and fixed joints form a typed chain"
+            ),
+            UrdfError::BadGeometry { joint } => {
+                write!(f, "joint {joint:?} has a zero axis or a non-finite origin")
+            }
+        }
+    }
+}
+
+impl std::error::Error for UrdfError {}
+
+/// A joint's screw at the zero configuration, in the base link's frame.
+#[derive(Clone, Copy, Debug)]
+struct Screw {
+    kind: JointKind,
+    /// Unit axis direction.
+    axis: Vector3<f64>,
+    /// A point of the axis (revolute joints).
+    point: Vector3<f64>,
+}
+
+impl Screw {
+    /// `e^[S]q`.
+    fn exp(&self, q: f64) -> Isometry3<f64> {
+        match self.kind {
+            JointKind::Revolute => {
+                let r = UnitQuaternion::from_axis_angle(&Unit::new_unchecked(self.axis), q);
+                // Rotation about the axis through `point`: p + R (x − p).
+                Isometry3::from_parts(Translation3::from(self.point - r * self.point), r)
+            }
+            JointKind::Prismatic => Isometry3::from_parts(
+                Translation3::from(self.axis * q),
+                UnitQuaternion::identity(),
+            ),
+        }
+    }
+}
+
+/// A serial chain read from URDF, with joint list `J`, as a product of exponentials.
+pub struct UrdfChain<J: JointList> {
+    names: Vec<String>,
+    screws: Vec<Screw>,
+    /// The tip link's pose at the zero configuration.
+    home: Isometry3<f64>,
+    joints: PhantomData<fn() -> J>,
+}
+
+impl<J: JointList> Clone for UrdfChain<J> {
+    fn clone(&self) -> Self {
+        UrdfChain {
+            names: self.names.clone(),
+            screws: self.screws.clone(),
+            home: self.home,
+            joints: PhantomData,
+        }
+    }
+}
+
+impl<J: JointList> fmt::Debug for UrdfChain<J> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("UrdfChain")
+            .field("joints", &self.names)
+            .field("screws", &self.screws)
+            .field("home", &self.home)
+            .finish()
+    }
+}
+
+impl<J: JointList> UrdfChain<J> {
+    /// The chain from URDF text, from link `base` to link `tip`.
+    pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse(e.to_string()))?;
+        Self::from_robot(&robot, base, tip)
+    }
+
+    /// The chain from a parsed [`urdf_rs::Robot`], from link `base` to link `tip`.
+    pub fn from_robot(robot: &urdf_rs::Robot, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        for link in [base, tip] {
+            if !robot.links.iter().any(|l| l.name == link) {
+                return Err(UrdfError::NoLink(link.into()));
+            }
+        }
+        // Walk from the tip up to the base through each link's parent joint.
+        let mut path = Vec::new();
+        let mut link = tip;
+        while link != base {
+            let joint = robot
+                .joints
+                .iter()
+                .find(|j| j.child.link == link)
+                .ok_or_else(|| UrdfError::NoPath {
+                    base: base.into(),
+                    tip: tip.into(),
+                })?;
+            path.push(joint);
+            link = &joint.parent.link;
+        }
+        path.reverse();
+
+        let mut names = Vec::new();
+        let mut screws = Vec::new();
+        let mut pose = Isometry3::identity();
+        for joint in path {
+            let bad = || UrdfError::BadGeometry {
+                joint: joint.name.clone(),
+            };
+            let (xyz, rpy) = (*joint.origin.xyz, *joint.origin.rpy);
+            if xyz.iter().chain(&rpy).any(|v| !v.is_finite()) {
+                return Err(bad());
+            }
+            // URDF's rpy: fixed-axis roll, pitch, yaw, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
+            let origin = Isometry3::from_parts(
+                Translation3::from(Vector3::from(xyz)),
+                UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+            );
+            pose *= origin;
+            let kind = match joint.joint_type {
+                urdf_rs::JointType::Fixed => continue,
+                urdf_rs::JointType::Revolute => JointKind::Revolute,
+                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+                urdf_rs::JointType::Continuous => return Err(unsupported(joint, "continuous")),
+                urdf_rs::JointType::Floating => return Err(unsupported(joint, "floating")),
+                urdf_rs::JointType::Planar => return Err(unsupported(joint, "planar")),
+                urdf_rs::JointType::Spherical => return Err(unsupported(joint, "spherical")),
+            };
+            let index = screws.len();
+            if let Some(&declared) = J::KINDS.get(index) {
+                if declared != kind {
+                    return Err(UrdfError::JointMismatch {
+                        joint: joint.name.clone(),
+                        declared,
+                        found: kind,
+                    });
+                }
+            }
+            let local = Vector3::from(*joint.axis.xyz);
+            let axis = (pose.rotation * local)
+                .try_normalize(1e-12)
+                .filter(|a| a.iter().all(|v| v.is_finite()))
+                .ok_or_else(bad)?;
+            screws.push(Screw {
+                kind,
+                axis,
+                point: pose.translation.vector,
+            });
+            names.push(joint.name.clone());
+        }
+        if screws.len() != J::KINDS.len() {
+            return Err(UrdfError::JointCount {
+                declared: J::KINDS.len(),
+                found: screws.len(),
+            });
+        }
+        Ok(UrdfChain {
+            names,
+            screws,
+            home: pose,
+            joints: PhantomData,
+        })
+    }
+
+    /// The names of the movable joints, base to tip.
+    pub fn joint_names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The tip link's pose in the base link's frame: `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`.
+    pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
+        let q = q.as_si().as_slice();
+        let motion = self
+            .screws
+            .iter()
+            .zip(q)
+            .fold(Isometry3::identity(), |t, (s, &qi)| t * s.exp(qi));
+        motion * self.home
+    }
+
+    /// The Jacobian in the base link's frame, referenced to its origin (the space Jacobian of
+    /// the product of exponentials, in axis coordinates `[v; ω]`).
+    pub fn jacobian(&self, q: &JointPositions<J>) -> Jacobian<J, Base> {
+        let q = q.as_si().as_slice();
+        let mut motion = Isometry3::identity();
+        let columns = <<J::Shape as Shape>::Len as Len>::array_from_fn(|i| {
+            let (Some(screw), Some(&qi)) = (self.screws.get(i), q.get(i)) else {
+                return [0.0; 6];
+            };
+            let axis = motion.rotation * screw.axis;
+            let (v, w) = match screw.kind {
+                // The velocity of the point at the base origin: ω × (0 − p).
+                JointKind::Revolute => (
+                    axis.cross(&-(motion * nalgebra::Point3::from(screw.point)).coords),
+                    axis,
+                ),
+                JointKind::Prismatic => (axis, Vector3::zeros()),
+            };
+            motion *= screw.exp(qi);
+            [v.x, v.y, v.z, w.x, w.y, w.z]
+        });
+        let columns = columns.as_ref();
+        Jacobian::<J, Base>::from_si(MatrixStorage::from_fn(|r, c| {
+            columns
+                .get(c)
+                .and_then(|col| col.get(r))
+                .copied()
+                .unwrap_or(0.0)
+        }))
+    }
+}
+
+fn unsupported(joint: &urdf_rs::Joint, kind: &'static str) -> UrdfError {
+    UrdfError::Unsupported {
+        joint: joint.name.clone(),
+        kind,
+    }
+}

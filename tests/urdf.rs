@@ -1,0 +1,131 @@
+//! URDF chains (feature `urdf`): the product-of-exponentials Jacobian equals the
+//! Denavit–Hartenberg one of the same arm, and every mismatch is a typed error.
+#![cfg(feature = "urdf")]
+
+use kinestat::catalogue;
+use kinestat::joint::{JointKind, JointPositions, Prismatic, Revolute, R5, R6};
+use kinestat::urdf::{UrdfChain, UrdfError};
+
+const UR5: &str = include_str!("data/ur5.urdf");
+
+#[test]
+fn ur5_urdf_jacobian_equals_its_dh_jacobian() {
+    let urdf = UrdfChain::<R6>::from_urdf_str(UR5, "base_link", "tool0").unwrap();
+    assert_eq!(urdf.joint_names()[0], "shoulder_pan_joint");
+    let dh = catalogue::ur5();
+    for q in [
+        [0.0; 6],
+        [0.37, -0.81, 1.23, 0.52, -0.44, 0.9],
+        [-2.1, 0.4, -1.7, 2.9, 1.1, -0.6],
+    ] {
+        let q = JointPositions::<R6>::from_si_array(q);
+        let (a, b) = (urdf.jacobian(&q), dh.jacobian::<0>(&q).unwrap());
+        let diff = (a.as_si() - b.as_si()).abs().max();
+        assert!(diff < 1e-12, "{diff}\n{a}\n{b}");
+        let (ta, tb) = (urdf.forward_kinematics(&q), dh.forward_kinematics(&q));
+        assert!((ta.translation.vector - tb.translation.vector).norm() < 1e-12);
+        assert!(ta.rotation.angle_to(&tb.rotation) < 1e-12);
+    }
+    // From the world link, through a fixed joint, is the same chain.
+    let from_world = UrdfChain::<R6>::from_urdf_str(UR5, "world", "tool0").unwrap();
+    let q = JointPositions::<R6>::from_si_array([0.3; 6]);
+    assert_eq!(from_world.jacobian(&q), urdf.jacobian(&q));
+}
+
+/// An R-P arm: the Jacobian against finite differences of the forward kinematics (the base
+/// twist's linear part is the velocity of the point at the base origin, ṗ − ω × p).
+#[test]
+fn prismatic_columns_match_finite_differences() {
+    let text = r#"<robot name="rp">
+      <link name="a"/><link name="b"/><link name="c"/>
+      <joint name="turn" type="revolute"><parent link="a"/><child link="b"/>
+        <origin xyz="0.1 0 0.2" rpy="0.3 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="slide" type="prismatic"><parent link="b"/><child link="c"/>
+        <origin xyz="0.4 0.1 0" rpy="0 0.5 0.2"/><axis xyz="1 0 0"/>
+        <limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    type Rp = (Revolute, Prismatic);
+    let chain = UrdfChain::<Rp>::from_urdf_str(text, "a", "c").unwrap();
+    let q0 = [0.7, 0.25];
+    let j = chain.jacobian(&JointPositions::<Rp>::from_si_array(q0));
+    let h = 1e-6;
+    for k in 0..2 {
+        let (mut plus, mut minus) = (q0, q0);
+        plus[k] += h;
+        minus[k] -= h;
+        let tp = chain.forward_kinematics(&JointPositions::<Rp>::from_si_array(plus));
+        let tm = chain.forward_kinematics(&JointPositions::<Rp>::from_si_array(minus));
+        let p_dot = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
+        let omega = (tp.rotation * tm.rotation.inverse()).scaled_axis() / (2.0 * h);
+        let p = chain
+            .forward_kinematics(&JointPositions::<Rp>::from_si_array(q0))
+            .translation
+            .vector;
+        let v = p_dot - omega.cross(&p);
+        let column = j.as_si().column(k);
+        for r in 0..3 {
+            assert!((column[r] - v[r]).abs() < 1e-8, "joint {k} row {r}");
+            assert!(
+                (column[r + 3] - omega[r]).abs() < 1e-8,
+                "joint {k} row {}",
+                r + 3
+            );
+        }
+    }
+}
+
+#[test]
+fn mismatches_are_typed_errors_naming_the_joint() {
+    let five = UrdfChain::<R5>::from_urdf_str(UR5, "base_link", "tool0").unwrap_err();
+    assert_eq!(
+        five,
+        UrdfError::JointCount {
+            declared: 5,
+            found: 6
+        }
+    );
+    type Rprrrr = (Revolute, Prismatic, Revolute, Revolute, Revolute, Revolute);
+    let kind = UrdfChain::<Rprrrr>::from_urdf_str(UR5, "base_link", "tool0").unwrap_err();
+    assert_eq!(
+        kind,
+        UrdfError::JointMismatch {
+            joint: "shoulder_lift_joint".into(),
+            declared: JointKind::Prismatic,
+            found: JointKind::Revolute,
+        }
+    );
+    let continuous = UR5.replacen(
+        r#"name="elbow_joint" type="revolute""#,
+        r#"name="elbow_joint" type="continuous""#,
+        1,
+    );
+    let err = UrdfChain::<R6>::from_urdf_str(&continuous, "base_link", "tool0").unwrap_err();
+    assert_eq!(
+        err,
+        UrdfError::Unsupported {
+            joint: "elbow_joint".into(),
+            kind: "continuous"
+        }
+    );
+    assert!(err.to_string().contains("elbow_joint"), "{err}");
+    assert_eq!(
+        UrdfChain::<R6>::from_urdf_str(UR5, "base_link", "tool9").unwrap_err(),
+        UrdfError::NoLink("tool9".into())
+    );
+    assert!(matches!(
+        UrdfChain::<R6>::from_urdf_str(UR5, "tool0", "base_link").unwrap_err(),
+        UrdfError::NoPath { .. }
+    ));
+    assert!(matches!(
+        UrdfChain::<R6>::from_urdf_str("<robot", "a", "b").unwrap_err(),
+        UrdfError::Parse(_)
+    ));
+    let zero_axis = UR5.replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#, 1);
+    assert_eq!(
+        UrdfChain::<R6>::from_urdf_str(&zero_axis, "base_link", "tool0").unwrap_err(),
+        UrdfError::BadGeometry {
+            joint: "shoulder_pan_joint".into()
+        }
+    );
+}
