@@ -285,7 +285,39 @@ impl<D: Dimension> Quantity<D> {
     /// The quantity written in the unit expression `unit` (`"mm/s"`, `"deg"`), which must
     /// be of dimension `D`.
     pub fn format_in(&self, unit: &str) -> Result<String, ParseError> {
+        Ok(self.display_in(unit)?.to_string())
+    }
+
+    /// A [`Display`](fmt::Display) of the quantity in the unit expression `unit`, which must be
+    /// of dimension `D`; the formatter's precision applies to the number.
+    ///
+    /// ```
+    /// use kinestat::units::{deg, s};
+    /// let w = 1.0 * deg / s;
+    /// assert_eq!(format!("{:.3}", w.display_in("rad/s").unwrap()), "0.017 rad/s");
+    /// assert!(w.display_in("m").is_err());
+    /// ```
+    pub fn display_in<'a>(&self, unit: &'a str) -> Result<InUnits<'a>, ParseError> {
         let factor = factor_of::<D>(unit)?;
-        Ok(format!("{} {}", self.si() / factor, unit.trim()))
+        Ok(InUnits {
+            value: self.si() / factor,
+            unit: unit.trim(),
+        })
+    }
+}
+
+/// A quantity shown in a chosen unit, from [`Quantity::display_in`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InUnits<'a> {
+    value: f64,
+    unit: &'a str,
+}
+
+impl fmt::Display for InUnits<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match f.precision() {
+            Some(p) => write!(f, "{:.*} {}", p, self.value, self.unit),
+            None => write!(f, "{} {}", self.value, self.unit),
+        }
     }
 }
