@@ -269,6 +269,7 @@ impl<K: Dimension, R: Shape, C: Shape> DecoupleWitness<K, R, C> {
     /// The pattern of entries a row-space metric may have nonzero and still give `A# = A†`
     /// (eq. 4.67 for the SAR): `M = P X P + (I − P) Y (I − P)` for symmetric `X`, `Y`, where
     /// `P = A A†`; entry `(i, j)` is free when `P` or `I − P` couples `i` and `j`.
+    #[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
     pub fn equivalent_row_metric_pattern(&self) -> Vec<Vec<bool>> {
         let n = R::LEN;
         let p = self
@@ -520,6 +521,7 @@ fn translated<K: Dimension, F: 'static, C: Shape>(
 /// Appends the linear conditions `P(t × dᵢ − mᵢ) = 0` on `t` under which every screw of the
 /// space spanned by `basis` is the sum of a free vector (zero direction part) and a screw
 /// through `t`; `P` removes the span of the free vectors' moment parts.
+#[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
 fn purity_conditions(
     basis: &[[f64; 6]],
     direction: usize,
@@ -588,6 +590,7 @@ fn purity_conditions(
 }
 
 /// The solution set of the stacked conditions `aᵢ · t = bᵢ`.
+#[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
 fn solve_affine(rows: &[(nalgebra::Vector3<f64>, f64)]) -> Result<DecoupleSet, LinalgError> {
     use nalgebra::{DMatrix as D, DVector, Vector3};
     if rows.is_empty() {
@@ -668,6 +671,7 @@ pub enum ScrewSystemClass {
 
 /// Whether `JᵀΔJ = 0` (Definition 7), within a relative tolerance: the reciprocal products of
 /// every pair of joint screws vanish. By Theorem 16 this holds in every frame or in none.
+#[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
 pub fn is_self_reciprocal<K: Dimension, F: 'static, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> bool {
@@ -830,6 +834,7 @@ impl Polynomial {
 /// parameter values in `[0.5, 1.5]`. Exact up to round-off when `f` is such a polynomial —
 /// as `det(JᵀJ)` and `det(J Jᵀ)` are in the link lengths — and then the residual is at the
 /// level of round-off; an error otherwise (the residual is reported).
+#[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
 pub fn fit_polynomial(
     variables: &[&str],
     degree: u32,

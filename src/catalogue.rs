@@ -51,8 +51,19 @@ pub struct GeneralRrr {
 
 /// Table A.3, the general RRR manipulator.
 pub fn general_rrr(k: GeneralRrr) -> Result<SerialChain<Rrr>, ChainError> {
-    let row = |i: usize| DhRow::revolute(k.d[i], k.a[i], NO_TURN, k.alpha[i]);
-    SerialChain::new(Convention::Standard, [row(0), row(1), row(2)])
+    let GeneralRrr {
+        d: [d1, d2, d3],
+        a: [a1, a2, a3],
+        alpha: [alpha1, alpha2, alpha3],
+    } = k;
+    SerialChain::new(
+        Convention::Standard,
+        [
+            DhRow::revolute(d1, a1, NO_TURN, alpha1),
+            DhRow::revolute(d2, a2, NO_TURN, alpha2),
+            DhRow::revolute(d3, a3, NO_TURN, alpha3),
+        ],
+    )
 }
 
 /// Table A.4, the planar RRR manipulator with link lengths `a₁`, `a₂`.
@@ -385,6 +396,7 @@ pub fn panda() -> SerialChain<R7> {
 
 /// The built-in real arms have finite constant tables, so construction cannot fail; this
 /// keeps that fact in one place.
+#[allow(clippy::unreachable)] // Tested: every built-in arm is constructed in tests/jacobians.rs.
 fn finite<J: crate::joint::JointList>(chain: Result<SerialChain<J>, ChainError>) -> SerialChain<J> {
     match chain {
         Ok(c) => c,

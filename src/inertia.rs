@@ -103,6 +103,7 @@ impl<J: JointList> SerialChain<J> {
     /// In the base frame, with `Sⱼ` the unit screw of joint `j` (column `j` of `⁰J`) and
     /// `Iᶜᵢ = Σ_{k ≥ i} Iₖ` the composite inertia of links `i..n`,
     /// `Mᵢⱼ = Sᵢᵀ Iᶜ_{max(i,j)} Sⱼ`.
+    #[allow(clippy::indexing_slicing)] // Indices run over 0..n for arrays and matrices of n = the joint count.
     pub fn joint_inertia(
         &self,
         q: &JointPositions<J>,

@@ -479,6 +479,7 @@ impl SingularValues {
 /// vectors are requested (nalgebra issue #1172, reproduced on rank-deficient 3×4 matrices
 /// in this crate's property tests). Jacobi is accurate to high relative precision and, on
 /// matrices of at most 16 columns, converges in a handful of sweeps without allocating.
+#[allow(clippy::indexing_slicing)] // Column indices run over 0..cols of the slice of cols × rows values built here.
 pub(crate) fn jacobi_svd(
     w: &mut [f64],
     m: usize,
@@ -538,6 +539,7 @@ pub(crate) fn jacobi_svd(
 }
 
 /// Columns `p`, `q` of a column-major matrix with `rows` rows: `(a, b) ← (c a − s b, s a + c b)`.
+#[allow(clippy::indexing_slicing)] // Column indices run over 0..cols of the slice of cols × rows values built here.
 fn rotate(a: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
     for i in 0..rows {
         let (x, y) = (a[p * rows + i], a[q * rows + i]);

@@ -115,6 +115,19 @@
 //! SI; [`Vector::as_si`] and [`Matrix::as_si`] are the explicit way out to nalgebra, where
 //! nothing is checked any more.
 #![forbid(unsafe_code)]
+// No panics from the library: each exception is allowed where it occurs, with the reason.
+#![cfg_attr(
+    not(test),
+    deny(
+        clippy::unwrap_used,
+        clippy::expect_used,
+        clippy::panic,
+        clippy::indexing_slicing,
+        clippy::unreachable,
+        clippy::todo,
+        clippy::unimplemented
+    )
+)]
 #![warn(missing_docs)]
 // `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

@@ -357,6 +357,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
 
 /// Symmetry within a relative tolerance (unit-invariant for dimensionally symmetric or
 /// squarable-symmetric matrices: `a_ij` and `a_ji` have the same units).
+#[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
 pub(crate) fn check_symmetric(a: &[f64], n: usize) -> Result<(), LinalgError> {
     for j in 0..n {
         for i in j + 1..n {
@@ -391,6 +392,7 @@ pub struct Svd<K> {
 impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// The SVD, only for uniform rows and columns (Theorem 4: a noncommensurate system never
     /// has a physically consistent SVD). For any units use [`Matrix::weighted_svd`].
+    #[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
     pub fn svd(&self) -> Result<Svd<K>, LinalgError>
     where
         R: Uniform,
@@ -463,6 +465,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
 }
 
 /// Index of the first pivot at which an unpivoted Cholesky factorisation fails.
+#[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
 pub(crate) fn first_bad_pivot(a: &[f64], n: usize) -> usize {
     let mut l = vec![0.0; n * n];
     for j in 0..n {

@@ -31,6 +31,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// For a Jacobian, `range` holds the twists of freedom (per unit joint rate) and
     /// `j.transpose().subspaces()?.null` the wrenches of constraint; every twist of freedom
     /// pairs to zero power with every wrench of constraint (Theorem 2).
+    #[allow(clippy::indexing_slicing)] // The order is a permutation of the singular values' indices.
     pub fn subspaces(&self) -> Result<Subspaces<K, R, C>, LinalgError> {
         self.check_finite()?;
         let (m, n) = (R::LEN, C::LEN);

@@ -182,6 +182,7 @@ impl<const N: usize> Length for Const<N> {
         m.try_inverse()
     }
     #[inline]
+    #[allow(clippy::indexing_slicing)] // Indices run over 0..N of an N × N matrix.
     fn determinant(m: &SMatrix<f64, N, N>) -> f64 {
         // Gaussian elimination with partial pivoting (nalgebra's `determinant` needs
         // `DimMin` bounds that a generic `Const<N>` cannot satisfy).
