@@ -201,6 +201,7 @@ pub type RayTwistShape<F> = Tagged<F, RayShape>;
 pub type Delta<F> = crate::matrix::Matrix<InverseLength, RayTwistShape<F>, TwistShape<F>>;
 
 /// `Δ`, so that `Δ V = [ω; v]` and the reciprocal product is `V₁ᵀ Δ V₂` (eq. 1.33).
+#[allow(clippy::indexing_slicing)] // i < 3 in a 6 × 6 matrix.
 pub fn delta<F: Frame>() -> Delta<F> {
     let mut d = nalgebra::Matrix6::zeros();
     for i in 0..3 {
