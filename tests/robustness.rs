@@ -1,0 +1,153 @@
+//! Bad numbers at the public API (issue 7, item 2): NaN and infinite input, tiny and huge
+//! lengths, singular configurations — each an error or a result of stated accuracy.
+
+use kinestat::catalogue;
+use kinestat::dimension::{Dimensionless, Mass};
+use kinestat::error::LinalgError;
+use kinestat::frame::Base;
+use kinestat::joint::{JointPositions, Joints, Rrr, Rrrp, R6};
+use kinestat::screw::{Twist, TwistShape};
+use kinestat::units::m;
+use kinestat::Metric;
+
+type TwistMetric = Metric<Mass, TwistShape<Base>>;
+
+fn twist_metric() -> TwistMetric {
+    TwistMetric::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap()
+}
+
+#[test]
+fn nan_joint_values_give_not_finite_errors_not_garbage() {
+    let arm = catalogue::puma560();
+    let q = JointPositions::<R6>::from_si_array([0.1, f64::NAN, 0.3, 0.4, 0.5, 0.6]);
+    let j = arm.jacobian::<0>(&q).unwrap();
+    let mq = Metric::<Dimensionless, Joints<R6>>::identity();
+    let err = j.weighted_inverse(&twist_metric(), &mq).unwrap_err();
+    assert!(matches!(err, LinalgError::NotFinite { .. }), "{err}");
+    let q = JointPositions::<R6>::from_si_array([0.1, f64::INFINITY, 0.3, 0.4, 0.5, 0.6]);
+    let j = arm.jacobian::<0>(&q).unwrap();
+    assert!(j.weighted_inverse(&twist_metric(), &mq).is_err());
+    assert!(kinestat::analysis::decouple_set(&j).is_err());
+    assert!(kinestat::analysis::pseudo_inverse_witness(&j).is_err());
+}
+
+#[test]
+fn nan_link_parameters_are_refused_when_the_chain_is_built() {
+    assert!(catalogue::planar_rrr(f64::NAN * m, 1.0 * m).is_err());
+    assert!(catalogue::scara(1.0 * m, f64::INFINITY * m).is_err());
+}
+
+#[test]
+fn metrics_that_are_not_positive_definite_are_refused() {
+    for diagonal in [
+        [1.0, 1.0, 1.0, 0.1, 0.1, -0.1],
+        [1.0, 1.0, 1.0, 0.1, 0.1, 0.0],
+        [1.0, 1.0, f64::NAN, 0.1, 0.1, 0.1],
+    ] {
+        assert!(
+            TwistMetric::from_diagonal_si(diagonal).is_err(),
+            "{diagonal:?}"
+        );
+    }
+}
+
+/// A planar RRR from 1 pm to 1000 km: `J# V` in rad/s does not change when every length,
+/// the twist's linear part and the metric's weights move with the unit (eq. 4.26–4.27);
+/// relative error below 1e-10 over 18 orders of magnitude.
+#[test]
+fn weighted_inverse_holds_from_picometres_to_megametres() {
+    let q = JointPositions::<Rrr>::from_si_array([0.37, -0.81, 1.23]);
+    let reference = {
+        let j = catalogue::planar_rrr(0.7 * m, 0.45 * m)
+            .unwrap()
+            .jacobian::<0>(&q)
+            .unwrap();
+        let v = Twist::<Base>::from_si_array([0.1, 0.2, 0.0, 0.0, 0.0, 0.5]);
+        let mq = Metric::<Mass, Joints<Rrr>>::from_diagonal_si([1.0; 3]).unwrap();
+        (j.weighted_inverse(&twist_metric(), &mq).unwrap() * v).to_si_array()
+    };
+    for scale in [1e-12, 1e-6, 1e-3, 1e3, 1e6] {
+        let arm = catalogue::planar_rrr(0.7 * scale * m, 0.45 * scale * m).unwrap();
+        let j = arm.jacobian::<0>(&q).unwrap();
+        let v = Twist::<Base>::from_si_array([0.1 * scale, 0.2 * scale, 0.0, 0.0, 0.0, 0.5]);
+        // Mass-weighted: kg for translations, kg·m² for rotations.
+        let mv = TwistMetric::from_diagonal_si([
+            1.0,
+            1.0,
+            1.0,
+            0.1 * scale * scale,
+            0.1 * scale * scale,
+            0.1 * scale * scale,
+        ])
+        .unwrap();
+        let mq = Metric::<Mass, Joints<Rrr>>::from_diagonal_si([scale * scale; 3]).unwrap();
+        let rates = (j.weighted_inverse(&mv, &mq).unwrap() * v).to_si_array();
+        for (a, b) in rates.iter().zip(&reference) {
+            assert!(
+                (a - b).abs() <= 1e-10 * b.abs().max(1.0),
+                "scale {scale}: {a} vs {b}"
+            );
+        }
+    }
+}
+
+/// At singular configurations `J#` goes through the full-rank factorisation (eq. 1.79–1.81)
+/// and still satisfies the Penrose conditions J J# J = J and J# J J# = J#.
+#[test]
+fn singular_configurations_satisfy_penrose_conditions() {
+    let mq6 = Metric::<Dimensionless, Joints<R6>>::identity();
+    // PUMA 560 stretched: the elbow angle where det J changes sign near θ₃ = −π/2 (not
+    // exactly there, because of the a₃ offset), found by bisection; and at a wrist
+    // singularity (θ₅ = 0).
+    let puma = catalogue::puma560();
+    let det = |t3: f64| {
+        let q = JointPositions::<R6>::from_si_array([0.3, 0.2, t3, 0.4, 0.7, 0.1]);
+        puma.jacobian::<0>(&q).unwrap().as_si().determinant()
+    };
+    let (mut lo, mut hi) = (-2.0, -1.2);
+    assert!(det(lo) * det(hi) < 0.0, "no elbow singularity bracketed");
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if det(lo) * det(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    for q in [
+        [0.3, 0.2, lo, 0.4, 0.7, 0.1],
+        [0.3, 0.2, 0.5, 0.4, 0.0, 0.1],
+    ] {
+        let j = puma
+            .jacobian::<0>(&JointPositions::<R6>::from_si_array(q))
+            .unwrap();
+        let sigma = j.as_si().singular_values();
+        assert!(sigma.min() < 1e-12 * sigma.max(), "{q:?} is not singular");
+        let ji = j.weighted_inverse(&twist_metric(), &mq6).unwrap();
+        let jjj = j * ji * j;
+        let scale = j.as_si().abs().max();
+        assert!(
+            (jjj.as_si() - j.as_si()).abs().max() < 1e-9 * scale,
+            "{q:?}"
+        );
+        let iji = ji * j * ji;
+        assert!(
+            (iji.as_si() - ji.as_si()).abs().max() < 1e-9 * ji.as_si().abs().max(),
+            "{q:?}"
+        );
+    }
+    // SCARA with θ₂ = 0: the arm is stretched, rank 3.
+    let scara = catalogue::scara(0.7 * m, 0.45 * m).unwrap();
+    let j = scara
+        .jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([0.3, 0.0, 0.4, 0.1]))
+        .unwrap();
+    let sigma = j.as_si().singular_values();
+    assert!(
+        sigma.min() < 1e-12 * sigma.max(),
+        "SCARA at θ₂ = 0 is singular"
+    );
+    let mq = Metric::<Mass, Joints<Rrrp>>::from_diagonal_si([1.0, 1.0, 1.0, 1.0]).unwrap();
+    let ji = j.weighted_inverse(&twist_metric(), &mq).unwrap();
+    let jjj = j * ji * j;
+    assert!((jjj.as_si() - j.as_si()).abs().max() < 1e-9);
+}
