@@ -479,17 +479,7 @@ fn build() -> Vec<Row> {
         catalogue::puma260_plus_1(a1, 0.12 * m, a2),
         true
     );
-    arm!(
-        "CESAR (7R)",
-        catalogue::cesar(Cesar {
-            d2: 0.2 * m,
-            d3: 0.1 * m,
-            a3: 0.5 * m,
-            a4: 0.5 * m,
-            d7: 0.15 * m
-        }),
-        true
-    );
+    arm!("CESAR (7R)", catalogue::cesar(Cesar::default()), true);
     arm!(
         "K-1207 (7R)",
         catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m),

@@ -231,6 +231,21 @@ pub struct Cesar {
     pub d7: Quantity<Length>,
 }
 
+/// Illustrative values (the seed gives none for CESAR): d₂ = 0.2 m, d₃ = 0.1 m,
+/// a₃ = a₄ = 0.5 m, d₇ = 0.15 m — the values the report and the tests use.
+impl Default for Cesar {
+    fn default() -> Self {
+        let m = Quantity::<Length>::from_si;
+        Cesar {
+            d2: m(0.2),
+            d3: m(0.1),
+            a3: m(0.5),
+            a4: m(0.5),
+            d7: m(0.15),
+        }
+    }
+}
+
 /// Table A.15, the 7R CESAR research manipulator.
 pub fn cesar(k: Cesar) -> Result<SerialChain<R7>, ChainError> {
     SerialChain::new(

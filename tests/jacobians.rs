@@ -509,13 +509,7 @@ fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
         &catalogue::anthropomorphic_7r(0.4 * m, 0.3 * m).unwrap(),
         &q,
     );
-    let cesar = catalogue::Cesar {
-        d2: 0.2 * m,
-        d3: 0.1 * m,
-        a3: 0.5 * m,
-        a4: 0.5 * m,
-        d7: 0.15 * m,
-    };
+    let cesar = catalogue::Cesar::default();
     check_against_finite_differences(&catalogue::cesar(cesar).unwrap(), &q);
     check_against_finite_differences(
         &catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(),

@@ -196,13 +196,7 @@ fn table_3_3_redundant_manipulators() {
         "L^6",
         true,
     );
-    let cesar = catalogue::Cesar {
-        d2: 0.2 * m,
-        d3: 0.1 * m,
-        a3: 0.5 * m,
-        a4: 0.5 * m,
-        d7: 0.15 * m,
-    };
+    let cesar = catalogue::Cesar::default();
     check(
         "CESAR (7R)",
         &catalogue::cesar(cesar).unwrap(),
