@@ -31,7 +31,7 @@ use crate::typelevel::{Dim, Exponent};
 
 /// The uom quantity with these exponents and uom kind `K` (uom tells torque from energy and
 /// angular velocity from frequency by kind; kinestat, like SI, does not), in SI with `f64`.
-pub type Uom<L, M, T, I, Th, N, J, K> =
+type Uom<L, M, T, I, Th, N, J, K> =
     uom::si::Quantity<uom::si::ISQ<L, M, T, I, Th, N, J, K>, uom::si::SI<f64>, f64>;
 
 impl<L, M, T, I, Th, N, J, K> From<Quantity<Dim<L, M, T, I, Th, N, J>>>
