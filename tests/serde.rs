@@ -51,8 +51,16 @@ fn jacobians_round_trip_entry_by_entry() {
     let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.2]);
     let j = chain.jacobian::<0>(&q).unwrap();
     let text = serde_json::to_string(&j).unwrap();
-    // Row 0 is ∂v_x/∂q: m/s per rad/s (m) for revolute joints, dimensionless for the slider.
-    assert!(text.starts_with(r#"[[{"value":"#), "{text}");
+    // Linear rows: m/s per rad/s (m) for the revolute joints, m/s per m/s (1) for the
+    // slider; angular rows: rad/s per rad/s (1), rad/s per m/s (1/m).
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let units = |r: usize| -> Vec<String> {
+        (0..4)
+            .map(|c| value[r][c]["unit"].as_str().unwrap().to_owned())
+            .collect()
+    };
+    assert_eq!(units(0), ["m", "m", "m", ""]);
+    assert_eq!(units(5), ["", "", "", "1/m"]);
     let back: kinestat::Matrix<_, _, _> = serde_json::from_str(&text).unwrap();
     assert_eq!(back, j);
     // Entry (0, 0) written in s instead of m is refused, naming the entry.
