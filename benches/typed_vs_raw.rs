@@ -25,7 +25,7 @@ fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
 
 /// Eq. 4.7 on raw nalgebra, as `weighted_inverse` computes it for wide or square `A`:
 /// `W = M_x⁻¹ Aᵀ`, `G = A W`, `G` scaled to unit diagonal and inverted by Cholesky with the
-/// same condition check, `A# = W G⁻¹`.
+/// same condition check, `X = W G⁻¹`, then one Newton–Schulz step `A# = X + X (I − A X)`.
 fn raw_right_inverse<const M: usize, const N: usize>(
     a: &SMatrix<f64, M, N>,
     mx_inv: &SMatrix<f64, N, N>,
@@ -42,7 +42,9 @@ fn raw_right_inverse<const M: usize, const N: usize>(
         return None;
     }
     let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
-    Some(w * g_inv)
+    let x = w * g_inv;
+    let e = SMatrix::<f64, M, M>::identity() - a * x;
+    Some(x + x * e)
 }
 
 fn config() -> Criterion {

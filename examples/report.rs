@@ -16,14 +16,17 @@ use kinestat::analysis::{
     decouple_set, fit_polynomial, pseudo_inverse_witness, DecoupleSet, LengthPowers,
 };
 use kinestat::catalogue::{self, Cesar, GeneralRrr};
-use kinestat::chain::{Jacobian, SerialChain};
-use kinestat::dimension::{Mass, MomentOfInertia};
+use kinestat::chain::{ChainError, DhRow, Jacobian, SerialChain};
+use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
 use kinestat::frame::{Base, Frame, Link, TwistTransform};
-use kinestat::joint::{JointList, JointPositions, JointRates, Joints, Rrrp};
+use kinestat::joint::{
+    JointKind, JointList, JointPositions, JointRates, Joints, Prismatic, Revolute, Rrrp,
+};
 use kinestat::screw::{Twist, TwistShape};
-use kinestat::typelevel::VectorStorage;
+use kinestat::table::{DhTable, TableError};
+use kinestat::typelevel::{MatrixStorage, VectorStorage};
 use kinestat::units::{cm, m, rad, UnitSystem};
-use kinestat::Metric;
+use kinestat::{Matrix, Metric, Quantity, Shape};
 use nalgebra::{Matrix4, Rotation3, SMatrix, SVector, Vector3};
 
 kinestat::frame!(
@@ -43,9 +46,21 @@ struct Row {
 /// Default joint values (rad or m), generic in the sense of the seed's tables.
 const CONFIG: [f64; 7] = [0.37, -0.81, 1.23, 0.52, -0.44, 0.9, 0.3];
 
+/// The length unit of the report's numbers (`--units`).
+#[derive(Clone, Copy)]
+struct LengthUnit {
+    /// Its size in metres.
+    si: f64,
+    /// As written.
+    symbol: &'static str,
+}
+
 thread_local! {
     /// The joint values in use (`--joints`).
     static JOINTS: core::cell::Cell<[f64; 7]> = const { core::cell::Cell::new(CONFIG) };
+    /// The length unit in use (`--units`).
+    static LENGTH: core::cell::Cell<LengthUnit> =
+        const { core::cell::Cell::new(LengthUnit { si: 1.0, symbol: "m" }) };
 }
 
 fn general_frame() -> TwistTransform<Base, General> {
@@ -65,9 +80,23 @@ fn analyse<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (Stri
     (units.to_string(), pseudo_inverse_witness(j).is_ok())
 }
 
-/// Table rows for one arm: frames with equal results are grouped, as the seed prints them.
+/// The joint values in use for an arm with joints `kinds`: `--joints` (or the defaults), a
+/// prismatic joint's value in the `--units` length unit.
+fn joint_values(kinds: &[JointKind]) -> Vec<f64> {
+    let (values, length) = (JOINTS.with(|j| j.get()), LENGTH.with(|l| l.get()));
+    kinds
+        .iter()
+        .zip(values)
+        .map(|(kind, v)| match kind {
+            JointKind::Revolute => v,
+            JointKind::Prismatic => v * length.si,
+        })
+        .collect()
+}
+
+/// Table rows for one catalogue arm.
 fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
-    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&JOINTS.with(|j| j.get())));
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&joint_values(J::KINDS)));
     let mut results: Vec<(String, String, bool)> = Vec::new();
     macro_rules! frames {
         ($($i:literal),*) => {
@@ -78,11 +107,23 @@ fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, 
         };
     }
     frames!(0, 1, 2, 3, 4, 5, 6, 7);
-    if let Ok(j0) = chain.jacobian::<0>(&q) {
-        let (u, d) = analyse(&j0.expressed_in(&general_frame()), redundant);
-        results.push(("general".to_string(), u, d));
-    }
-    decouple_rows(rows, name, chain, &q, redundant);
+    let Ok(j0) = chain.jacobian::<0>(&q) else {
+        return;
+    };
+    let (u, d) = analyse(&j0.expressed_in(&general_frame()), redundant);
+    results.push(("general".to_string(), u, d));
+    decouple_rows(rows, name, &j0, redundant);
+    table_rows(rows, name, results, redundant);
+}
+
+/// Sections 3.2/3.3 and `decouple` from per-frame results: frames with equal results are
+/// grouped, as the seed prints them.
+fn table_rows(
+    rows: &mut Vec<Row>,
+    name: &str,
+    results: Vec<(String, String, bool)>,
+    redundant: bool,
+) {
     let section = if redundant { "3.3" } else { "3.2" };
     let quantity = if redundant {
         "units of Det[J J^T]"
@@ -130,19 +171,190 @@ fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, 
     }
 }
 
+kinestat::frame!(
+    /// The link frame a row of a user's arm is about (its number is in the row).
+    Expressing
+);
+
+/// A user's arm from a DH table file (`--dh FILE`): sections 3.2/3.3 and `decouple`, as for
+/// the catalogue.
+///
+/// Its joint kinds are known only at run time and each joint list is a type, so the arm's
+/// Jacobians come from the typed chain of its *revolute equivalent* — the same link frames at
+/// these joint values, each prismatic value folded into `d` — with the column of a prismatic
+/// joint replaced by `[z; 0]` (`z`, the revolute column's angular part, is the joint axis).
+/// Columns are then ordered revolute first: `det(JᵀJ)`, `det(J Jᵀ)`, the decouple set and
+/// whether `J†` is consistent do not change when columns are permuted (`(JP)† = Pᵀ J†`), and
+/// it leaves n + 1 joint lists per n to instantiate instead of 2ⁿ.
+fn user_arm(rows: &mut Vec<Row>, name: &str, table: &DhTable) -> Result<(), String> {
+    let kinds: Vec<JointKind> = table.rows().iter().map(|r| r.kind).collect();
+    let n = kinds.len();
+    if n > 7 {
+        return Err(format!(
+            "the report analyses arms of up to 7 joints; {name} has {n}"
+        ));
+    }
+    let q = joint_values(&kinds);
+    let equivalent: Vec<DhRow> = table
+        .rows()
+        .iter()
+        .zip(&q)
+        .map(|(row, qk)| match row.kind {
+            JointKind::Revolute => *row,
+            JointKind::Prismatic => DhRow::revolute(row.d + *qk * m, row.a, row.theta, row.alpha),
+        })
+        .collect();
+    let angles: Vec<f64> = kinds
+        .iter()
+        .zip(&q)
+        .map(|(k, qk)| if *k == JointKind::Revolute { *qk } else { 0.0 })
+        .collect();
+    let equivalent = DhTable::new(table.convention(), equivalent).map_err(|e| e.to_string())?;
+    type R = Revolute;
+    type P = Prismatic;
+    let frames = match n {
+        1 => revolute_jacobians::<(R,)>(&equivalent, &angles),
+        2 => revolute_jacobians::<(R, R)>(&equivalent, &angles),
+        3 => revolute_jacobians::<(R, R, R)>(&equivalent, &angles),
+        4 => revolute_jacobians::<(R, R, R, R)>(&equivalent, &angles),
+        5 => revolute_jacobians::<(R, R, R, R, R)>(&equivalent, &angles),
+        6 => revolute_jacobians::<(R, R, R, R, R, R)>(&equivalent, &angles),
+        _ => revolute_jacobians::<(R, R, R, R, R, R, R)>(&equivalent, &angles),
+    }
+    .map_err(|e| format!("{name}: {e}"))?;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by_key(|&k| kinds.get(k) == Some(&JointKind::Prismatic));
+    let frames: Vec<FrameColumns> = frames
+        .into_iter()
+        .map(|(frame, columns)| {
+            let sorted = order
+                .iter()
+                .filter_map(|&k| {
+                    let c = *columns.get(k)?;
+                    Some(match kinds.get(k) {
+                        Some(JointKind::Prismatic) => [c[3], c[4], c[5], 0.0, 0.0, 0.0],
+                        _ => c,
+                    })
+                })
+                .collect();
+            (frame, sorted)
+        })
+        .collect();
+    let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
+    let redundant = n > 6;
+    let go = match (revolute, n - revolute) {
+        (1, 0) => sorted_rows::<(R,)>,
+        (0, 1) => sorted_rows::<(P,)>,
+        (2, 0) => sorted_rows::<(R, R)>,
+        (1, 1) => sorted_rows::<(R, P)>,
+        (0, 2) => sorted_rows::<(P, P)>,
+        (3, 0) => sorted_rows::<(R, R, R)>,
+        (2, 1) => sorted_rows::<(R, R, P)>,
+        (1, 2) => sorted_rows::<(R, P, P)>,
+        (0, 3) => sorted_rows::<(P, P, P)>,
+        (4, 0) => sorted_rows::<(R, R, R, R)>,
+        (3, 1) => sorted_rows::<(R, R, R, P)>,
+        (2, 2) => sorted_rows::<(R, R, P, P)>,
+        (1, 3) => sorted_rows::<(R, P, P, P)>,
+        (0, 4) => sorted_rows::<(P, P, P, P)>,
+        (5, 0) => sorted_rows::<(R, R, R, R, R)>,
+        (4, 1) => sorted_rows::<(R, R, R, R, P)>,
+        (3, 2) => sorted_rows::<(R, R, R, P, P)>,
+        (2, 3) => sorted_rows::<(R, R, P, P, P)>,
+        (1, 4) => sorted_rows::<(R, P, P, P, P)>,
+        (0, 5) => sorted_rows::<(P, P, P, P, P)>,
+        (6, 0) => sorted_rows::<(R, R, R, R, R, R)>,
+        (5, 1) => sorted_rows::<(R, R, R, R, R, P)>,
+        (4, 2) => sorted_rows::<(R, R, R, R, P, P)>,
+        (3, 3) => sorted_rows::<(R, R, R, P, P, P)>,
+        (2, 4) => sorted_rows::<(R, R, P, P, P, P)>,
+        (1, 5) => sorted_rows::<(R, P, P, P, P, P)>,
+        (0, 6) => sorted_rows::<(P, P, P, P, P, P)>,
+        (7, 0) => sorted_rows::<(R, R, R, R, R, R, R)>,
+        (6, 1) => sorted_rows::<(R, R, R, R, R, R, P)>,
+        (5, 2) => sorted_rows::<(R, R, R, R, R, P, P)>,
+        (4, 3) => sorted_rows::<(R, R, R, R, P, P, P)>,
+        (3, 4) => sorted_rows::<(R, R, R, P, P, P, P)>,
+        (2, 5) => sorted_rows::<(R, R, P, P, P, P, P)>,
+        (1, 6) => sorted_rows::<(R, P, P, P, P, P, P)>,
+        _ => sorted_rows::<(P, P, P, P, P, P, P)>,
+    };
+    go(rows, name, &frames, redundant);
+    Ok(())
+}
+
+/// A frame's name and the Jacobian's columns (SI) in it.
+type FrameColumns = (String, Vec<[f64; 6]>);
+
+/// The Jacobian's columns (SI) in frames `0..=n` and in the general frame.
+fn revolute_jacobians<J: JointList>(
+    table: &DhTable,
+    angles: &[f64],
+) -> Result<Vec<FrameColumns>, ChainError> {
+    fn columns<K: Dimension, F: Frame, C: Shape>(j: &Matrix<K, TwistShape<F>, C>) -> Vec<[f64; 6]> {
+        (0..C::LEN)
+            .map(|c| core::array::from_fn(|r| j.get_si(r, c).unwrap_or(f64::NAN)))
+            .collect()
+    }
+    let chain = table.chain::<J>()?;
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(angles));
+    let mut out = Vec::new();
+    macro_rules! frames {
+        ($($i:literal),*) => {
+            $(match chain.jacobian::<$i>(&q) {
+                Ok(j) => out.push(($i.to_string(), columns(&j))),
+                Err(ChainError::FrameOutOfRange { .. }) => {}
+                Err(e) => return Err(e),
+            })*
+        };
+    }
+    frames!(0, 1, 2, 3, 4, 5, 6, 7);
+    let j0 = chain.jacobian::<0>(&q)?;
+    out.push((
+        "general".into(),
+        columns(&j0.expressed_in(&general_frame())),
+    ));
+    Ok(out)
+}
+
+/// Sections 3.2/3.3 and `decouple` for Jacobians with the joint list `S`, from their columns.
+fn sorted_rows<S: JointList>(
+    rows: &mut Vec<Row>,
+    name: &str,
+    frames: &[FrameColumns],
+    redundant: bool,
+) {
+    fn typed<S: JointList, F: Frame>(columns: &[[f64; 6]]) -> Jacobian<S, F> {
+        Jacobian::from_si(MatrixStorage::from_fn(|r, c| {
+            columns
+                .get(c)
+                .and_then(|col| col.get(r))
+                .copied()
+                .unwrap_or(f64::NAN)
+        }))
+    }
+    let results = frames
+        .iter()
+        .map(|(frame, columns)| {
+            let (units, decouples) = analyse(&typed::<S, Expressing>(columns), redundant);
+            (frame.clone(), units, decouples)
+        })
+        .collect();
+    if let Some((_, columns)) = frames.first() {
+        decouple_rows(rows, name, &typed::<S, Base>(columns), redundant);
+    }
+    table_rows(rows, name, results, redundant);
+}
+
 /// Section `decouple`: the decouple set in the base frame and, at a point of it, the
 /// manipulability measure, which is consistent there.
 fn decouple_rows<J: JointList>(
     rows: &mut Vec<Row>,
     name: &str,
-    chain: &SerialChain<J>,
-    q: &JointPositions<J>,
+    j0: &Jacobian<J, Base>,
     redundant: bool,
 ) {
-    let Ok(j0) = chain.jacobian::<0>(q) else {
-        return;
-    };
-    let set = match decouple_set(&j0) {
+    let set = match decouple_set(j0) {
         Ok(set) => set,
         Err(e) => {
             eprintln!("{name}: {e}");
@@ -154,7 +366,10 @@ fn decouple_rows<J: JointList>(
         manipulator: name.into(),
         frame: "0".into(),
         quantity: "decouple set".into(),
-        value: set.to_string(),
+        value: LENGTH.with(|l| match set.display_in(l.get().symbol) {
+            Ok(shown) => shown.to_string(),
+            Err(_) => set.to_string(),
+        }),
     });
     let point = match set {
         DecoupleSet::Everywhere => Some([0.0; 3]),
@@ -171,7 +386,8 @@ fn decouple_rows<J: JointList>(
         } else {
             LengthPowers::of_det_jtj(&jt)
         };
-        let value: f64 = units.terms.iter().map(|(_, c)| c).sum();
+        let length = LENGTH.with(|l| l.get());
+        let value = units.value_in(Quantity::from_si(length.si));
         let what = if redundant {
             "Det[J J^T] at a decouple point"
         } else {
@@ -182,7 +398,11 @@ fn decouple_rows<J: JointList>(
             manipulator: name.into(),
             frame: "t".into(),
             quantity: what.into(),
-            value: format!("{value:.6e} ({units})"),
+            value: if length.symbol == "m" {
+                format!("{value:.6e} ({units})")
+            } else {
+                format!("{value:.6e} ({units}, lengths in {})", length.symbol)
+            },
         });
     }
 }
@@ -423,20 +643,84 @@ fn rules(rows: &mut Vec<Row>) {
     }
 }
 
+/// What is done with each catalogue arm: its tables, or its DH table file.
+trait Visit {
+    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool);
+}
+
+/// Sections 3.2/3.3 and `decouple` for each arm.
+struct Tables<'a>(&'a mut Vec<Row>);
+
+impl Visit for Tables<'_> {
+    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool) {
+        table(self.0, name, chain, redundant);
+    }
+}
+
+/// Each arm's DH table written to a file in a folder (`--export-dh`).
+struct Export<'a> {
+    dir: &'a std::path::Path,
+    result: std::io::Result<()>,
+}
+
+impl Visit for Export<'_> {
+    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, _: bool) {
+        let file = self.dir.join(format!("{}.csv", slug(name)));
+        let text = format!(
+            "# {name}, from the kinestat catalogue\n{}",
+            DhTable::from(chain)
+        );
+        if self.result.is_ok() {
+            self.result = std::fs::write(file, text);
+        }
+    }
+}
+
+/// A file name for an arm: `"SCARA (RRRP)"` → `"scara-rrrp"`.
+fn slug(name: &str) -> String {
+    let lower: String = name
+        .to_lowercase()
+        .chars()
+        .map(|c| if c.is_alphanumeric() { c } else { '-' })
+        .collect();
+    lower
+        .split('-')
+        .filter(|w| !w.is_empty())
+        .collect::<Vec<_>>()
+        .join("-")
+}
+
+/// `--export-dh DIR`.
+fn export(dir: &std::path::Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut visit = Export {
+        dir,
+        result: Ok(()),
+    };
+    each_arm(&mut visit);
+    visit.result
+}
+
 fn build() -> Vec<Row> {
     let mut rows = Vec::new();
     rules(&mut rows);
+    each_arm(&mut Tables(&mut rows));
+    det_polynomials(&mut rows);
+    if rrrp2(&mut rows).is_none() {
+        eprintln!("skipped: the RRRP-2 demonstration failed");
+    }
+    rows
+}
+
+/// The catalogue arms of the report, with the link parameters of its tables.
+fn each_arm(visit: &mut impl Visit) {
     let (a1, a2) = (0.7 * m, 0.45 * m);
-    let ok = |r: Result<(), String>| {
-        if let Err(e) = r {
-            eprintln!("skipped: {e}")
-        }
-    };
     macro_rules! arm {
         ($name:expr, $chain:expr, $redundant:expr) => {
-            ok($chain
-                .map(|c| table(&mut rows, $name, &c, $redundant))
-                .map_err(|e| e.to_string()))
+            match $chain {
+                Ok(c) => visit.arm($name, &c, $redundant),
+                Err(e) => eprintln!("skipped {}: {e}", $name),
+            }
         };
     }
     arm!("PR Virtual", catalogue::pr_virtual(0.3 * m), false);
@@ -492,11 +776,29 @@ fn build() -> Vec<Row> {
         Ok::<_, kinestat::chain::ChainError>(catalogue::panda()),
         true
     );
-    det_polynomials(&mut rows);
-    if rrrp2(&mut rows).is_none() {
-        eprintln!("skipped: the RRRP-2 demonstration failed");
-    }
-    rows
+}
+
+/// The size in metres of a length unit expression (`mm`, `in`), if it is one.
+fn unit_size(unit: &str) -> Option<f64> {
+    let (factor, exponents) = kinestat::parse::parse_unit(unit).ok()?;
+    (exponents == kinestat::dimension::Length::EXPONENTS && !unit.trim().is_empty())
+        .then_some(factor)
+}
+
+/// Every value given as `--name VALUE` or `--name=VALUE`.
+fn options(args: &[String], name: &str) -> Vec<String> {
+    let flag = format!("--{name}");
+    let prefix = format!("--{name}=");
+    args.iter()
+        .enumerate()
+        .filter_map(|(i, a)| {
+            if *a == flag {
+                args.get(i + 1).cloned()
+            } else {
+                a.strip_prefix(&prefix).map(str::to_string)
+            }
+        })
+        .collect()
 }
 
 /// The value after `--name` (or in `--name=value`).
@@ -512,11 +814,19 @@ fn option(args: &[String], name: &str) -> Option<String> {
     })
 }
 
-const USAGE: &str = "usage: report [--format tsv] [--manipulator NAME] [--joints q1,q2,...]
+const USAGE: &str =
+    "usage: report [--format tsv] [--manipulator NAME] [--frame F] [--joints q1,q2,...]
+              [--units UNIT] [--dh FILE]
   --format tsv        tab-separated rows: section, manipulator, frame, quantity, value
   --manipulator NAME  only the manipulators whose name contains NAME (case-insensitive)
-  --joints q1,...     joint values in rad (revolute) or m (prismatic) for the tables,
-                      instead of the generic defaults 0.37,-0.81,1.23,0.52,-0.44,0.9,0.3";
+  --frame F           only the rows about frame F (0, 1, ..., general, t)
+  --joints q1,...     joint values in rad (revolute) or in UNIT (prismatic) for the tables,
+                      instead of the generic defaults 0.37,-0.81,1.23,0.52,-0.44,0.9,0.3
+  --units UNIT        the length unit of prismatic joint values, decouple-set geometry and
+                      determinants (m, cm, mm, um, km, in, ft; default m)
+  --dh FILE           analyse the arm in FILE (a DH table, format in kinestat::table) instead
+                      of the catalogue: sections 3.2 or 3.3, and decouple (repeatable)
+  --export-dh DIR     write the catalogue's arms to DIR as DH table files, one per arm";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -546,11 +856,64 @@ fn main() {
             }
         }
     }
+    if let Some(unit) = option(&args, "units") {
+        match unit_size(&unit) {
+            Some(si) => {
+                let symbol: &'static str = Box::leak(unit.trim().to_string().into_boxed_str());
+                LENGTH.with(|l| l.set(LengthUnit { si, symbol }));
+            }
+            None => {
+                eprintln!("--units wants a unit of length (m, mm, in, ...), got {unit:?}\n{USAGE}");
+                std::process::exit(2);
+            }
+        }
+    }
     let only = option(&args, "manipulator").map(|n| n.to_lowercase());
-    let mut rows = build();
+    if let Some(dir) = option(&args, "export-dh") {
+        if let Err(e) = export(std::path::Path::new(&dir)) {
+            eprintln!("--export-dh {dir}: {e}");
+            std::process::exit(2);
+        }
+        return;
+    }
+    let files = options(&args, "dh");
+    let mut rows = if files.is_empty() {
+        build()
+    } else {
+        let mut rows = Vec::new();
+        for path in files {
+            let fail = |e: String| -> ! {
+                eprintln!("--dh {path}: {e}");
+                std::process::exit(2)
+            };
+            let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(e.to_string()));
+            let table: DhTable = text
+                .parse()
+                .unwrap_or_else(|e: TableError| fail(e.to_string()));
+            let stem = std::path::Path::new(&path)
+                .file_stem()
+                .map_or(path.clone(), |s| s.to_string_lossy().into_owned());
+            let name = format!("{stem} ({})", table.kinds());
+            user_arm(&mut rows, &name, &table).unwrap_or_else(|e| fail(e));
+        }
+        rows
+    };
     if let Some(name) = &only {
         rows.retain(|r| {
             r.manipulator == "-" || r.manipulator.to_lowercase().contains(name.as_str())
+        });
+    }
+    if let Some(frame) = option(&args, "frame") {
+        // Rows of grouped frames (`0,1,2`) keep only the one asked for.
+        rows.retain_mut(|r| {
+            if r.frame == "-" {
+                return true;
+            }
+            let keep = r.frame.split(',').any(|f| f == frame);
+            if keep {
+                r.frame = frame.clone();
+            }
+            keep
         });
     }
     if tsv {
@@ -592,8 +955,11 @@ fn main() {
         ("det-poly", "Determinants as polynomials in the link parameters (θᵢ = i rad; eq. A.7 for the general RRR)"),
     ];
     for (section, title) in titles {
-        println!("{title}");
         let selected: Vec<&Row> = rows.iter().filter(|r| r.section == section).collect();
+        if selected.is_empty() {
+            continue;
+        }
+        println!("{title}");
         let w_name = selected
             .iter()
             .map(|r| r.manipulator.chars().count())
@@ -623,5 +989,109 @@ fn main() {
             );
         }
         println!();
+    }
+}
+
+/// The report's own checks, run by `cargo test` (the example is built as a test: Cargo.toml).
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rows of sections 3.2, 3.3 and `decouple` per arm, frames split.
+    fn by_arm(rows: &[Row]) -> std::collections::BTreeMap<String, Vec<[String; 4]>> {
+        let mut out: std::collections::BTreeMap<String, Vec<[String; 4]>> = Default::default();
+        for r in rows
+            .iter()
+            .filter(|r| matches!(r.section, "3.2" | "3.3" | "decouple"))
+        {
+            for frame in r.frame.split(',') {
+                out.entry(r.manipulator.clone()).or_default().push([
+                    r.section.to_string(),
+                    frame.to_string(),
+                    r.quantity.clone(),
+                    r.value.clone(),
+                ]);
+            }
+        }
+        for rows in out.values_mut() {
+            rows.sort();
+        }
+        out
+    }
+
+    /// Every catalogue arm written as a DH table file and read back through `--dh` (the path a
+    /// user's own arm takes: revolute equivalent, prismatic columns, columns reordered) gives
+    /// the very rows the typed catalogue chain gives — units per frame, decouple frames, the
+    /// decouple set and the determinant at a decouple point. The arms put prismatic joints
+    /// first (PR, SAR), in the middle (RPR, GP66+1) and last (SCARA, RRRP), and redundant.
+    #[test]
+    fn a_users_dh_file_gives_the_catalogue_rows() {
+        let mut catalogue_rows = Vec::new();
+        each_arm(&mut Tables(&mut catalogue_rows));
+        let expected = by_arm(&catalogue_rows);
+        assert_eq!(expected.len(), 20);
+        let dir = std::env::temp_dir().join(format!("kinestat-report-{}", std::process::id()));
+        export(&dir).unwrap();
+        let mut user_rows = Vec::new();
+        for name in expected.keys() {
+            let path = dir.join(format!("{}.csv", slug(name)));
+            let table: DhTable = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+            user_arm(&mut user_rows, name, &table).unwrap();
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+        let found = by_arm(&user_rows);
+        for (name, rows) in &expected {
+            assert_eq!(found.get(name), Some(rows), "{name}");
+        }
+    }
+
+    /// `--units mm`: the determinant at a decouple point, `L^2` for the RRRP-2 (Table 3.2,
+    /// frame 0), is 10⁶ times its value in m², and the decouple set's geometry is in mm.
+    #[test]
+    fn units_change_the_numbers_by_their_powers_of_length() {
+        let arm = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
+        let run = |unit: LengthUnit| {
+            LENGTH.with(|l| l.set(unit));
+            let mut rows = Vec::new();
+            table(&mut rows, "RRRP-2", &arm, false);
+            LENGTH.with(|l| {
+                l.set(LengthUnit {
+                    si: 1.0,
+                    symbol: "m",
+                })
+            });
+            rows
+        };
+        let metres = run(LengthUnit {
+            si: 1.0,
+            symbol: "m",
+        });
+        let millimetres = run(LengthUnit {
+            si: 1e-3,
+            symbol: "mm",
+        });
+        let det = |rows: &[Row]| -> f64 {
+            let row = rows.iter().find(|r| r.frame == "t").unwrap();
+            row.value.split(' ').next().unwrap().parse().unwrap()
+        };
+        let (a, b) = (det(&metres), det(&millimetres));
+        assert!((b / a - 1e6).abs() < 1e6 * 1e-6, "{a} m^2 vs {b} mm^2");
+        let t = |rows: &[Row]| rows.iter().find(|r| r.frame == "t").unwrap().value.clone();
+        assert!(
+            t(&millimetres).ends_with("(L^2, lengths in mm)"),
+            "{}",
+            t(&millimetres)
+        );
+        // At generic configurations the RRRP-2 decouples on a plane (tests/decouple_sets.rs).
+        let set = |rows: &[Row]| {
+            let row = rows.iter().find(|r| r.quantity == "decouple set").unwrap();
+            row.value.clone()
+        };
+        assert!(set(&metres).contains(") m with normal"), "{}", set(&metres));
+        assert!(
+            set(&millimetres).contains(") mm with normal"),
+            "{}",
+            set(&millimetres)
+        );
     }
 }

@@ -114,6 +114,20 @@ impl LengthPowers {
     pub fn is_consistent(&self) -> bool {
         self.terms.len() <= 1
     }
+
+    /// The scalar's number when lengths are measured in `unit`: `Σ c_p / uᵖ` — one number
+    /// times `unitᵖ` if consistent, and a number that changes with the unit otherwise (the
+    /// seed's point).
+    ///
+    /// ```
+    /// use kinestat::analysis::LengthPowers;
+    /// use kinestat::units::mm;
+    /// let det = LengthPowers { terms: vec![(2, 0.25)] }; // 0.25 m²
+    /// assert!((det.value_in(mm) - 250_000.0).abs() < 1e-9);
+    /// ```
+    pub fn value_in(&self, unit: crate::Quantity<crate::dimension::Length>) -> f64 {
+        self.terms.iter().map(|(p, c)| c / unit.si().powi(*p)).sum()
+    }
 }
 
 impl fmt::Display for LengthPowers {
@@ -310,16 +324,27 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     a: &Matrix<K, R, C>,
 ) -> Result<DecoupleWitness<K, R, C>, WitnessError> {
     a.check_finite()?;
-    // The Moore–Penrose inverse of the bare numbers, whatever their units.
+    // The Moore–Penrose inverse of the bare numbers, whatever their units — computed in the
+    // length unit that balances the numbers: consistency does not depend on the unit system
+    // (Fact 1), but floating point does, and with lengths in µm or km the rows of a twist
+    // Jacobian are 1e6 apart and the SVD loses the small entries (tests/accuracy.rs).
     let raw = pseudo_inverse_si::<R, C>;
-    let x = raw(a.as_si())?;
+    let length = lengths_in;
+    let ell = working_length(a);
+    let balanced = raw(&a.values_in(&length(ell)))?;
+    // Numbers in units of ℓ back to SI: `values_in` with the unit 1/ℓ multiplies by ℓᵉ.
+    let x = Matrix::<Inv<K>, C, R>::from_si(balanced).values_in(&length(1.0 / ell));
     let mut offending = Vec::new();
     for scale in [10.0, 0.125] {
-        let units = UnitSystem::si().with_length(crate::dimension::Quantity::from_si(1.0 / scale));
+        let units = length(ell / scale);
         let scaled = a.values_in(&units);
         let xs = raw(&scaled)?;
         // Expected: each entry of A† in the new units.
         let expected = Matrix::<Inv<K>, C, R>::from_si(x).values_in(&units);
+        // What floating point can tell apart: the SVD gives A† to about κ ε ‖A†‖ (normwise),
+        // κ estimated by ‖A‖_F ‖A†‖_F.
+        let kappa = scaled.frobenius_norm() * xs.frobenius_norm();
+        let floor = 64.0 * f64::EPSILON * kappa * max_abs(expected.as_slice());
         for j in 0..R::LEN {
             for i in 0..C::LEN {
                 let (got, want) = (
@@ -327,7 +352,7 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
                     expected.get(i, j).unwrap_or(0.0),
                 );
                 let size = got.abs().max(want.abs());
-                let differs = (got - want).abs() > 1e-8 * size.max(1e-300)
+                let differs = (got - want).abs() > (1e-8 * size).max(floor)
                     && size > 1e-12 * max_abs(expected.as_slice());
                 let known = offending
                     .iter()
@@ -350,6 +375,71 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     } else {
         Err(WitnessError::Inconsistent(offending))
     }
+}
+
+/// The length unit `ℓ` (in metres) in which the entries of `a` are closest to one size: the
+/// least-squares slope of `ln max|a_ij|` against the length exponent, over the groups of
+/// entries of equal exponent (the largest of each group, so that round-off entries do not
+/// count); 1 m if all entries have one exponent. Any unit gives the same answers in exact
+/// arithmetic; this one keeps floating point from losing the small rows.
+fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
+    let mut groups: Vec<(i8, f64)> = Vec::new();
+    for i in 0..R::LEN {
+        for j in 0..C::LEN {
+            let value = a.get_si(i, j).unwrap_or(0.0).abs();
+            let e = Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| e[0]);
+            if !(value > 0.0 && value.is_finite()) {
+                continue;
+            }
+            match groups.iter_mut().find(|(g, _)| *g == e) {
+                Some((_, largest)) => *largest = largest.max(value),
+                None => groups.push((e, value)),
+            }
+        }
+    }
+    let n = groups.len() as f64;
+    let points: Vec<(f64, f64)> = groups
+        .iter()
+        .map(|(e, v)| (f64::from(*e), v.ln()))
+        .collect();
+    let (me, ml) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (e, l)| (a + e / n, b + l / n));
+    let (cov, var) = points.iter().fold((0.0, 0.0), |(c, v), (e, l)| {
+        (c + (e - me) * (l - ml), v + (e - me) * (e - me))
+    });
+    if var > 0.0 {
+        (cov / var).exp().clamp(1e-12, 1e12)
+    } else {
+        1.0
+    }
+}
+
+/// The length unit to compute in: the balancing one if its numbers are much better
+/// conditioned (`‖A‖_F ‖A†‖_F` four times smaller) than the SI ones, else the metre. The
+/// comparison guards the case where every entry carrying a length is round-off (a revolute
+/// axis through the reference point): there the fit picks 1e-17 m and would blow the
+/// round-off up to the size of the true entries, and the SI numbers are the better ones.
+fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
+    let ell = balancing_length(a);
+    if ell == 1.0 {
+        return 1.0;
+    }
+    let condition = |m: &MatrixSi<R, C>| {
+        pseudo_inverse_si::<R, C>(m)
+            .map_or(f64::INFINITY, |x| m.frobenius_norm() * x.frobenius_norm())
+    };
+    let balanced = a.values_in(&lengths_in(ell));
+    if condition(&balanced) * 4.0 < condition(a.as_si()) {
+        ell
+    } else {
+        1.0
+    }
+}
+
+/// A unit system of SI units but for the length unit `metres` (in metres).
+fn lengths_in(metres: f64) -> UnitSystem {
+    UnitSystem::si().with_length(crate::dimension::Quantity::from_si(metres))
 }
 
 fn max_abs(values: &[f64]) -> f64 {
@@ -416,21 +506,77 @@ impl DecoupleSet {
     }
 }
 
+impl DecoupleSet {
+    /// A [`Display`](fmt::Display) with points in the length unit `unit` (`"mm"`, `"in"`);
+    /// an error if `unit` is not a length.
+    ///
+    /// ```
+    /// use kinestat::analysis::DecoupleSet;
+    /// let set = DecoupleSet::Point([0.25, 0.0, -0.5]);
+    /// assert_eq!(set.to_string(), "the point (0.2500, 0.0000, -0.5000) m");
+    /// assert_eq!(
+    ///     set.display_in("mm").unwrap().to_string(),
+    ///     "the point (250.0000, 0.0000, -500.0000) mm"
+    /// );
+    /// assert!(set.display_in("s").is_err());
+    /// ```
+    pub fn display_in<'a>(
+        &self,
+        unit: &'a str,
+    ) -> Result<DecoupleSetIn<'a>, crate::parse::ParseError> {
+        let factor = crate::parse::factor_of::<crate::dimension::Length>(unit)?;
+        Ok(DecoupleSetIn {
+            set: *self,
+            factor,
+            unit: unit.trim(),
+        })
+    }
+}
+
+/// A decouple set shown with its points in a chosen length unit, from
+/// [`DecoupleSet::display_in`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DecoupleSetIn<'a> {
+    set: DecoupleSet,
+    factor: f64,
+    unit: &'a str,
+}
+
 impl fmt::Display for DecoupleSet {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let v = |x: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", x[0], x[1], x[2]);
-        match *self {
+        DecoupleSetIn {
+            set: *self,
+            factor: 1.0,
+            unit: "m",
+        }
+        .fmt(f)
+    }
+}
+
+impl fmt::Display for DecoupleSetIn<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (s, u) = (self.factor, self.unit);
+        // Round-off below the printed precision is shown as 0, not −0.0000.
+        let c = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
+        let v = |x: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", c(x[0]), c(x[1]), c(x[2]));
+        let p = |x: [f64; 3]| v(x.map(|e| e / s));
+        match self.set {
             DecoupleSet::Everywhere => write!(f, "every point"),
             DecoupleSet::Nowhere => write!(f, "none"),
-            DecoupleSet::Point(p) => write!(f, "the point {} m", v(p)),
+            DecoupleSet::Point(x) => write!(f, "the point {} {u}", p(x)),
             DecoupleSet::Line { point, direction } => {
-                write!(f, "the line through {} m along {}", v(point), v(direction))
+                write!(
+                    f,
+                    "the line through {} {u} along {}",
+                    p(point),
+                    v(direction)
+                )
             }
             DecoupleSet::Plane { point, normal } => {
                 write!(
                     f,
-                    "the plane through {} m with normal {}",
-                    v(point),
+                    "the plane through {} {u} with normal {}",
+                    p(point),
                     v(normal)
                 )
             }
@@ -451,6 +597,39 @@ impl fmt::Display for DecoupleSet {
 /// every point, a plane, a line, a point, or none. The answer is checked against the scaling
 /// test of `J†` in the tests, at points on and off the set.
 pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
+    j: &Matrix<K, crate::screw::TwistShape<F>, C>,
+) -> Result<DecoupleSet, LinalgError> {
+    j.check_finite()?;
+    // In the balancing length unit the numbers, and so every rank decision below, are the
+    // same whatever unit the caller's numbers are in (µm to km: tests/accuracy.rs); the
+    // geometry comes back in metres.
+    let ell = balancing_length(j);
+    let balanced =
+        Matrix::<K, crate::screw::TwistShape<F>, C>::from_si(j.values_in(&lengths_in(ell)));
+    Ok(decouple_set_si(&balanced)?.scaled(ell))
+}
+
+impl DecoupleSet {
+    /// The set with its points multiplied by `factor`.
+    fn scaled(self, factor: f64) -> Self {
+        let s = |p: [f64; 3]| p.map(|x| x * factor);
+        match self {
+            DecoupleSet::Point(p) => DecoupleSet::Point(s(p)),
+            DecoupleSet::Line { point, direction } => DecoupleSet::Line {
+                point: s(point),
+                direction,
+            },
+            DecoupleSet::Plane { point, normal } => DecoupleSet::Plane {
+                point: s(point),
+                normal,
+            },
+            other => other,
+        }
+    }
+}
+
+/// [`decouple_set`] on numbers taken as they are.
+fn decouple_set_si<K: Dimension, F: 'static, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> Result<DecoupleSet, LinalgError> {
     use nalgebra::Vector3;

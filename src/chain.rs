@@ -180,6 +180,13 @@ pub enum ChainError {
         /// Its value in SI.
         value: f64,
     },
+    /// A table has another number of joints than the joint list.
+    JointCount {
+        /// Joints in the joint list.
+        declared: usize,
+        /// Rows in the table.
+        found: usize,
+    },
     /// A Jacobian was asked in link frame `frame`, but the chain has only `links` links.
     FrameOutOfRange {
         /// The frame asked for.
@@ -212,6 +219,10 @@ impl fmt::Display for ChainError {
                     joint + 1
                 )
             }
+            ChainError::JointCount { declared, found } => write!(
+                f,
+                "the joint list has {declared} joints but the table has {found} rows"
+            ),
             ChainError::FrameOutOfRange { frame, links } => write!(
                 f,
                 "frame {frame} does not exist: the chain has frames 0 to {links}"
@@ -221,6 +232,24 @@ impl fmt::Display for ChainError {
 }
 
 impl std::error::Error for ChainError {}
+
+/// An error naming the first joint value that is NaN or infinite.
+fn check_joint_values<J: JointList>(q: &JointPositions<J>) -> Result<(), ChainError> {
+    match q
+        .as_si()
+        .as_slice()
+        .iter()
+        .enumerate()
+        .find(|(_, x)| !x.is_finite())
+    {
+        None => Ok(()),
+        Some((joint, &value)) => Err(ChainError::NotFinite {
+            joint,
+            parameter: "joint value",
+            value,
+        }),
+    }
+}
 
 /// The rows of a table for the joint list `J`: `[DhRow; N]`.
 pub type Rows<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<DhRow>;
@@ -341,12 +370,13 @@ impl<J: JointList> SerialChain<J> {
     }
 
     /// Forward kinematics: the pose `⁰Tᵢ` of link frame `i` in the base frame, or an error
-    /// if there is no frame `i`.
+    /// if there is no frame `i` or a joint value is NaN or infinite.
     pub fn link_pose(&self, i: usize, q: &JointPositions<J>) -> Result<Isometry3<f64>, ChainError> {
         let n = self.joints();
         if i > n {
             return Err(ChainError::FrameOutOfRange { frame: i, links: n });
         }
+        check_joint_values(q)?;
         Ok(Self::frame(&self.frames(q), i).isometry())
     }
 
@@ -374,7 +404,12 @@ impl<J: JointList> SerialChain<J> {
     }
 
     /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<0>` is the base, `Link<n>` the
-    /// last link), referenced to that frame's origin; an error if there is no frame `I`.
+    /// last link), referenced to that frame's origin; an error if there is no frame `I` or a
+    /// joint value is NaN or infinite.
+    ///
+    /// The table's parameters are finite (checked by [`SerialChain::new`]); lengths beyond
+    /// about 1e150 m overflow the cross products and give infinite entries, which every
+    /// inverse and analysis then refuses with [`crate::LinalgError::NotFinite`].
     pub fn jacobian<const I: usize>(
         &self,
         q: &JointPositions<J>,
@@ -383,6 +418,7 @@ impl<J: JointList> SerialChain<J> {
         if I > n {
             return Err(ChainError::FrameOutOfRange { frame: I, links: n });
         }
+        check_joint_values(q)?;
         Ok(self.jacobian_at_frame(I, q))
     }
 

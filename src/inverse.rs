@@ -8,7 +8,9 @@
 //!   wide or square, and eq. 4.8, `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u`, when it is tall — each needs
 //!   only one of the metrics (the metric keeps its inverse and Cholesky factor). It is taken
 //!   when the Gram matrix `H`, scaled to unit diagonal (which removes any choice of units),
-//!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`].
+//!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`]. One Newton–Schulz step
+//!   (`X + X(I − AX)`, or `X + (I − XA)X` when tall) follows, since the normal equations
+//!   alone leave residuals of order `κ²ε`.
 //! * Otherwise, with Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the
 //!   metric-normalised matrix `B = L_uᵀ A L_x⁻ᵀ` — the same for every choice of units and
 //!   frames once the metrics are transformed with them — gives `A# = L_x⁻ᵀ B† L_uᵀ`, and the
@@ -22,6 +24,16 @@
 //! of units. The explicit full-rank forms ([`Matrix::weighted_right_inverse`],
 //! [`Matrix::weighted_left_inverse`]) refuse a Gram matrix whose unit-diagonal scaling has a
 //! Frobenius condition above `n / τ²`.
+//!
+//! # Accuracy
+//!
+//! With `κ` the ratio of the largest to the smallest weighted singular value
+//! ([`Matrix::weighted_svd`], the same in every unit system), the four Penrose conditions
+//! hold to `c κ ε` in the metrics' coordinates (`D_u A D_x⁻¹`, `D = diag(√mᵢᵢ)`), and `A#`
+//! computed in any unit system from µm to km is the same to `c κ ε`: `c ≤ 32`, measured
+//! worst 5.6 at 20 catalogue arms × 20 random configurations × 2 frames × 5 unit systems, and
+//! 12.3 approaching the PUMA 560's wrist and the SCARA's elbow singularities up to
+//! `κ = 1.2e10` (`tests/accuracy.rs`). Beyond `1/τ` the rank is truncated.
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
 use crate::error::LinalgError;
@@ -329,7 +341,17 @@ fn right_inverse<R: Shape, C: Shape>(
     let w = mx_inv.mul_matrix::<R::Len>(&a.transpose());
     let g = a.mul_matrix::<R::Len>(&w);
     let g_inv = equilibrated_inverse::<R>(&g, limit)?;
-    Some(w.mul_matrix::<R::Len>(&g_inv))
+    let x = w.mul_matrix::<R::Len>(&g_inv);
+    // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
+    // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
+    let e = identity::<R>() - a.mul_matrix::<R::Len>(&x);
+    Some(x + x.mul_matrix::<R::Len>(&e))
+}
+
+/// The identity of `U × U`.
+#[inline(always)]
+fn identity<U: Shape>() -> MatrixSi<U, U> {
+    MatrixStorage::from_fn(|i, j| if i == j { 1.0 } else { 0.0 })
 }
 
 /// Eq. 4.8, `(Aᵀ M_u A)⁻¹ Aᵀ M_u`, if the Gram matrix passes `limit`.
@@ -342,7 +364,10 @@ fn left_inverse<R: Shape, C: Shape>(
     let v = a.tr_mul_matrix::<R::Len>(mu);
     let h = v.mul_matrix::<C::Len>(a);
     let h_inv = equilibrated_inverse::<C>(&h, limit)?;
-    Some(h_inv.mul_matrix::<R::Len>(&v))
+    let x = h_inv.mul_matrix::<R::Len>(&v);
+    // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
+    let e = identity::<C>() - x.mul_matrix::<C::Len>(a);
+    Some(x + e.mul_matrix::<R::Len>(&x))
 }
 
 /// The largest Frobenius condition of an equilibrated Gram matrix that a full-rank formula

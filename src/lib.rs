@@ -83,7 +83,8 @@
 //! ```
 //!
 //! **At the edges.** Quantities parse from text (`"12.5 mm/s".parse()`, [`parse`]) and print
-//! in chosen units ([`Quantity::format_in`]); with the `serde` feature, quantities, vectors,
+//! in chosen units ([`Quantity::format_in`]); Denavit–Hartenberg tables read from text files
+//! and are checked against a joint list ([`table`]); with the `serde` feature, quantities, vectors,
 //! matrices, metrics and DH tables are written with their units and checked on reading; with
 //! the `uom` feature they convert to and from `uom` quantities of the same dimension; with
 //! the `urdf` feature, serial chains load from URDF.
@@ -152,6 +153,7 @@ pub mod screw;
 pub mod serialize;
 pub mod space;
 pub mod subspace;
+pub mod table;
 pub mod typelevel;
 pub mod units;
 #[cfg(feature = "urdf")]

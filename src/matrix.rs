@@ -325,7 +325,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         let eig = nalgebra::SymmetricEigen::try_new(
             self.si.to_dmatrix(),
             crate::inverse::EIGEN_EPSILON,
-            0,
+            MAX_ITERATIONS,
         )
         .ok_or(LinalgError::NoConvergence {
             algorithm: "symmetric eigen-decomposition",
@@ -344,7 +344,13 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         R: Squarable<C>,
     {
         self.check_finite()?;
-        let values = self.si.to_dmatrix().complex_eigenvalues();
+        // nalgebra's `complex_eigenvalues()` iterates without a limit and never returns on
+        // some inputs with subnormal entries (found by the `numeric` fuzz target); bounded.
+        let schur = nalgebra::Schur::try_new(self.si.to_dmatrix(), f64::EPSILON, MAX_ITERATIONS)
+            .ok_or(LinalgError::NoConvergence {
+                algorithm: "Schur decomposition (eigenvalues)",
+            })?;
+        let values = schur.complex_eigenvalues();
         Ok(values
             .iter()
             .map(|z| Eigenvalue {
@@ -375,6 +381,10 @@ pub(crate) fn check_symmetric(a: &[f64], n: usize) -> Result<(), LinalgError> {
     }
     Ok(())
 }
+
+/// The iteration limit of nalgebra's eigen-decompositions (QR sweeps); its default, 0,
+/// means no limit.
+const MAX_ITERATIONS: usize = 10_000;
 
 /// Relative tolerance of the symmetry checks: `1e-10`.
 pub const SYMMETRY_TOLERANCE: f64 = 1e-10;

@@ -34,6 +34,8 @@ pub enum ParseError {
     UnknownUnit(String),
     /// A malformed unit expression (a dangling operator, a bad exponent).
     Syntax(String),
+    /// A unit or a value that does not fit in an `f64` once in SI (`g^-117`, `1e308 km`).
+    OutOfRange(String),
     /// The unit is of another dimension than the quantity asked for.
     Dimension {
         /// The unit as written.
@@ -52,6 +54,9 @@ impl fmt::Display for ParseError {
             ParseError::Number(n) => write!(f, "{n:?} is not a finite number"),
             ParseError::UnknownUnit(u) => write!(f, "unknown unit {u:?}"),
             ParseError::Syntax(s) => write!(f, "malformed unit expression {s:?}"),
+            ParseError::OutOfRange(s) => {
+                write!(f, "{s:?} is out of the range of f64 once written in SI")
+            }
             ParseError::Dimension {
                 unit,
                 found,
@@ -210,10 +215,16 @@ pub fn parse_unit(expression: &str) -> Result<(f64, [i8; 7]), ParseError> {
                         .map(|(_, f, d)| (*f, *d))
                         .ok_or(ParseError::UnknownUnit(name.clone()))?
                 };
-                let p = sign * power;
+                // Checked: `Ω^-911111111` overflowed the exponent sums (found by the
+                // `quantity` fuzz target).
+                let out_of_range = || ParseError::OutOfRange(text.into());
+                let p = power.checked_mul(sign).ok_or_else(out_of_range)?;
                 factor *= size.powi(p);
                 for (e, d) in exponents.iter_mut().zip(dims) {
-                    *e += p * i32::from(d);
+                    *e = p
+                        .checked_mul(i32::from(d))
+                        .and_then(|x| e.checked_add(x))
+                        .ok_or_else(out_of_range)?;
                 }
                 expect_term = false;
             }
@@ -221,6 +232,10 @@ pub fn parse_unit(expression: &str) -> Result<(f64, [i8; 7]), ParseError> {
     }
     if expect_term {
         return Err(ParseError::Syntax(text.into()));
+    }
+    // `g^-117` is 1e351 kg^-117: no f64 holds it (found by the `quantity` fuzz target).
+    if !factor.is_finite() || factor == 0.0 {
+        return Err(ParseError::OutOfRange(text.into()));
     }
     let mut out = [0i8; 7];
     for (o, e) in out.iter_mut().zip(exponents) {
@@ -259,7 +274,7 @@ fn split_number(text: &str) -> Result<(f64, &str), ParseError> {
 }
 
 /// The SI value of one `unit`, which must be of dimension `D`.
-fn factor_of<D: Dimension>(unit: &str) -> Result<f64, ParseError> {
+pub(crate) fn factor_of<D: Dimension>(unit: &str) -> Result<f64, ParseError> {
     let (factor, exponents) = parse_unit(unit)?;
     if exponents != D::EXPONENTS {
         return Err(ParseError::Dimension {
@@ -277,7 +292,11 @@ impl<D: Dimension> FromStr for Quantity<D> {
     /// A number followed by a unit expression of dimension `D`.
     fn from_str(text: &str) -> Result<Self, ParseError> {
         let (value, unit) = split_number(text)?;
-        Ok(Quantity::from_si(value * factor_of::<D>(unit)?))
+        let si = value * factor_of::<D>(unit)?;
+        if !si.is_finite() {
+            return Err(ParseError::OutOfRange(text.trim().into()));
+        }
+        Ok(Quantity::from_si(si))
     }
 }
 
@@ -299,8 +318,12 @@ impl<D: Dimension> Quantity<D> {
     /// ```
     pub fn display_in<'a>(&self, unit: &'a str) -> Result<InUnits<'a>, ParseError> {
         let factor = factor_of::<D>(unit)?;
+        let value = self.si() / factor;
+        if value.is_infinite() && self.si().is_finite() {
+            return Err(ParseError::OutOfRange(unit.trim().into()));
+        }
         Ok(InUnits {
-            value: self.si() / factor,
+            value,
             unit: unit.trim(),
         })
     }

@@ -66,7 +66,11 @@ fn read(w: &Written, expected: [i8; 7]) -> Result<f64, ParseError> {
     if !w.value.is_finite() {
         return Err(ParseError::Number(w.value.to_string()));
     }
-    Ok(w.value * factor)
+    let si = w.value * factor;
+    if !si.is_finite() {
+        return Err(ParseError::OutOfRange(format!("{} {}", w.value, w.unit)));
+    }
+    Ok(si)
 }
 
 impl<D: Dimension> Serialize for Quantity<D> {

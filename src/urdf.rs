@@ -80,6 +80,12 @@ pub enum UrdfError {
         /// The URDF joint's name.
         joint: String,
     },
+    /// The joints from `tip` towards the base come back to link `link`: the document's
+    /// links form a loop, not a tree.
+    Loop {
+        /// A link on the loop.
+        link: String,
+    },
 }
 
 impl fmt::Display for UrdfError {
@@ -106,6 +112,9 @@ impl fmt::Display for UrdfError {
                 f,
                 "joint {joint:?} is {kind}: only revolute, prismatic and fixed joints form a typed chain"
             ),
+            UrdfError::Loop { link } => {
+                write!(f, "the joints through link {link:?} form a loop, not a tree")
+            }
             UrdfError::BadGeometry { joint } => {
                 write!(f, "joint {joint:?} has a zero axis or a non-finite origin")
             }
@@ -186,10 +195,15 @@ impl<J: JointList> UrdfChain<J> {
                 return Err(UrdfError::NoLink(link.into()));
             }
         }
-        // Walk from the tip up to the base through each link's parent joint.
+        // Walk from the tip up to the base through each link's parent joint. A tree's path
+        // visits each link once; a document whose joints loop (a joint that is its own
+        // link's parent, found by the `urdf` fuzz target) would walk for ever.
         let mut path = Vec::new();
         let mut link = tip;
         while link != base {
+            if path.len() > robot.joints.len() {
+                return Err(UrdfError::Loop { link: link.into() });
+            }
             let joint = robot
                 .joints
                 .iter()

@@ -74,3 +74,44 @@ proptest! {
         prop_assert!((back.si() - value).abs() <= 1e-12 * value.abs().max(1e-300));
     }
 }
+
+/// Found by the `quantity` fuzz target: `g^-117` is 1e351 kg⁻¹¹⁷, beyond `f64`; it used to
+/// parse to an infinite factor. Also a finite number that overflows once in SI.
+#[test]
+fn units_and_values_beyond_f64_are_out_of_range_errors() {
+    use kinestat::dimension::{Dimensionless, Length};
+    use kinestat::parse::{parse_unit, ParseError};
+    use kinestat::Quantity;
+    assert!(matches!(
+        parse_unit("g^-117"),
+        Err(ParseError::OutOfRange(_))
+    ));
+    assert!(matches!(
+        parse_unit("g^117"),
+        Err(ParseError::OutOfRange(_))
+    ));
+    // Exponent sums that overflow `i32` (the fuzzer's `Ω^-911111111`), and `i32::MIN`.
+    assert!(matches!(
+        parse_unit("Ω^-911111111"),
+        Err(ParseError::OutOfRange(_))
+    ));
+    assert!(matches!(
+        parse_unit("1/m^-2147483648"),
+        Err(ParseError::OutOfRange(_))
+    ));
+    assert!(matches!(
+        "1e308 km".parse::<Quantity<Length>>(),
+        Err(ParseError::OutOfRange(_))
+    ));
+    assert!(matches!(
+        "1 g^-117 kg^117".parse::<Quantity<Dimensionless>>(),
+        Err(ParseError::OutOfRange(_))
+    ));
+    let big: Quantity<Length> = "1e307 m".parse().unwrap();
+    assert!(matches!(
+        big.format_in("um"),
+        Err(ParseError::OutOfRange(_))
+    ));
+    let back: Quantity<Length> = big.format_in("km").unwrap().parse().unwrap();
+    assert!((back.si() - 1e307).abs() <= 1e-12 * 1e307);
+}

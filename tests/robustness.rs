@@ -18,15 +18,38 @@ fn twist_metric() -> TwistMetric {
 
 #[test]
 fn nan_joint_values_give_not_finite_errors_not_garbage() {
+    use kinestat::chain::ChainError;
     let arm = catalogue::puma560();
     let q = JointPositions::<R6>::from_si_array([0.1, f64::NAN, 0.3, 0.4, 0.5, 0.6]);
-    let j = arm.jacobian::<0>(&q).unwrap();
+    let err = arm.jacobian::<0>(&q).unwrap_err();
+    assert!(
+        matches!(err, ChainError::NotFinite { joint: 1, .. }),
+        "{err}"
+    );
+    assert_eq!(err.to_string(), "joint 2: joint value is not finite (NaN)");
+    let q = JointPositions::<R6>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, f64::INFINITY]);
+    assert!(matches!(
+        arm.link_pose(3, &q),
+        Err(ChainError::NotFinite { joint: 5, .. })
+    ));
+    // A Jacobian with non-finite entries built by other means is refused downstream.
+    let q = JointPositions::<R6>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
+    let mut rows = arm.jacobian::<0>(&q).unwrap().into_si();
+    rows[(2, 3)] = f64::NAN;
+    let j = kinestat::chain::Jacobian::<R6, Base>::from_si(rows);
     let mq = Metric::<Dimensionless, Joints<R6>>::identity();
     let err = j.weighted_inverse(&twist_metric(), &mq).unwrap_err();
-    assert!(matches!(err, LinalgError::NotFinite { .. }), "{err}");
-    let q = JointPositions::<R6>::from_si_array([0.1, f64::INFINITY, 0.3, 0.4, 0.5, 0.6]);
-    let j = arm.jacobian::<0>(&q).unwrap();
-    assert!(j.weighted_inverse(&twist_metric(), &mq).is_err());
+    assert!(
+        matches!(
+            err,
+            LinalgError::NotFinite {
+                row: 2,
+                column: 3,
+                ..
+            }
+        ),
+        "{err}"
+    );
     assert!(kinestat::analysis::decouple_set(&j).is_err());
     assert!(kinestat::analysis::pseudo_inverse_witness(&j).is_err());
 }
@@ -150,4 +173,28 @@ fn singular_configurations_satisfy_penrose_conditions() {
     let ji = j.weighted_inverse(&twist_metric(), &mq).unwrap();
     let jjj = j * ji * j;
     assert!((jjj.as_si() - j.as_si()).abs().max() < 1e-9);
+}
+
+/// Found by the `numeric` fuzz target: a 3×3 matrix whose only non-zero entries are subnormal
+/// (2.07e-317) made nalgebra's Schur iteration run forever. Eigenvalues now come back (here:
+/// all of them negligible) or a `NoConvergence` error, never a hang.
+#[test]
+fn eigenvalues_of_a_subnormal_matrix_return() {
+    use kinestat::joint::Rrr;
+    use kinestat::Matrix;
+    let tiny = 2.070238e-317;
+    let a = Matrix::<Dimensionless, Joints<Rrr>, Joints<Rrr>>::from_si_rows([
+        [0.0, 0.0, 0.0],
+        [tiny, 0.0, 0.0],
+        [0.0, tiny, 0.0],
+    ]);
+    match a.eigenvalues() {
+        Ok(values) => {
+            assert_eq!(values.len(), 3);
+            assert!(values
+                .iter()
+                .all(|l| l.re.si().abs() < 1e-300 && l.im.si().abs() < 1e-300));
+        }
+        Err(e) => assert!(matches!(e, LinalgError::NoConvergence { .. }), "{e}"),
+    }
 }

@@ -129,3 +129,28 @@ fn mismatches_are_typed_errors_naming_the_joint() {
         }
     );
 }
+
+/// Found by the `urdf` fuzz target: a joint whose parent is its own child link (here the UR5's
+/// `wrist_3_joint` edited to `wrist_3_link → wrist_3_link`) made the walk from the tip to
+/// the base loop for ever. It is now the error `Loop`.
+#[test]
+fn a_loop_of_joints_is_an_error_not_a_hang() {
+    use kinestat::urdf::UrdfError;
+    let text = UR5.replace(
+        r#"<parent link="wrist_2_link"/><child link="wrist_3_link"/>"#,
+        r#"<parent link="wrist_3_link"/><child link="wrist_3_link"/>"#,
+    );
+    assert_ne!(text, UR5, "the edit must apply");
+    let err = UrdfChain::<R6>::from_urdf_str(&text, "base_link", "tool0").unwrap_err();
+    assert!(matches!(err, UrdfError::Loop { .. }), "{err}");
+    // A two-link loop too.
+    let text = r#"<robot name="loop">
+      <link name="a"/><link name="b"/><link name="c"/>
+      <joint name="ab" type="revolute"><parent link="b"/><child link="a"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="ba" type="revolute"><parent link="a"/><child link="b"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    let err = UrdfChain::<R6>::from_urdf_str(text, "c", "a").unwrap_err();
+    assert!(matches!(err, UrdfError::Loop { .. }), "{err}");
+}

@@ -1,0 +1,94 @@
+//! The numeric entry points with arbitrary `f64` input (NaN, ±∞, subnormals, 1e±300):
+//! never a panic; an answer given for finite input is finite.
+#![no_main]
+
+use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, LengthPowers};
+use kinestat::chain::{Convention, DhRow, Jacobian, SerialChain};
+use kinestat::dimension::{Dimensionless, Mass};
+use kinestat::frame::Base;
+use kinestat::joint::{JointKind, JointPositions, Joints, Rrr, Rrrp, R6};
+use kinestat::screw::TwistShape;
+use kinestat::units::{m, rad};
+use kinestat::{Matrix, Metric};
+use libfuzzer_sys::fuzz_target;
+
+/// The input read as little-endian `f64`s, repeated to fill `N`.
+fn numbers<const N: usize>(data: &[u8], skip: usize) -> [f64; N] {
+    let all: Vec<f64> = data
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    core::array::from_fn(|i| {
+        if all.is_empty() {
+            0.0
+        } else {
+            all[(i + skip) % all.len()]
+        }
+    })
+}
+
+fn rows<const R: usize, const C: usize>(x: [f64; 64], offset: usize) -> [[f64; C]; R] {
+    core::array::from_fn(|i| core::array::from_fn(|j| x[(offset + i * C + j) % 64]))
+}
+
+fuzz_target!(|data: &[u8]| {
+    let x: [f64; 64] = numbers(data, 0);
+    let finite = x.iter().all(|v| v.is_finite());
+
+    // A Jacobian of an R-R-R-P arm, a twist metric and a joint metric from the numbers.
+    let j = Jacobian::<Rrrp, Base>::from_si_rows(rows::<6, 4>(x, 0));
+    let mv = Metric::<Mass, TwistShape<Base>>::from_si(nalgebra::SMatrix::from_fn(|i, k| {
+        x[(24 + 6 * i.min(k) + i.max(k)) % 64]
+    }));
+    let mq = Metric::<Dimensionless, Joints<Rrrp>>::from_diagonal_si([x[60], x[61], x[62], x[63]]);
+    if let (Ok(mv), Ok(mq)) = (&mv, &mq) {
+        if let Ok(inverse) = j.weighted_inverse(mv, mq) {
+            assert!(inverse.check_finite().is_ok() || !finite);
+        }
+        let _ = j.kinestatic_filters(mv, mq);
+    }
+    let _ = j.subspaces();
+    let _ = j.rank();
+    let _ = decouple_set(&j);
+    let _ = pseudo_inverse_witness(&j);
+    let _ = manipulability(&j);
+    let _ = LengthPowers::of_det_jtj(&j);
+    // A squarable matrix (rows and columns in the same units): eigen-decompositions.
+    let a = Matrix::<Dimensionless, Joints<Rrr>, Joints<Rrr>>::from_si_rows(rows::<3, 3>(x, 3));
+    let _ = a.symmetric_eigen();
+    let _ = a.eigenvalues();
+    let _ = a.try_inverse();
+    let _ = a.transpose_mul_self().cholesky();
+    let square = Jacobian::<R6, Base>::from_si_rows(rows::<6, 6>(x, 7));
+    let _ = square.try_inverse();
+    let _ = square.unit_consistent_inverse();
+    let _ = square.determinant();
+    let _ = decouple_set(&square);
+    let _ = pseudo_inverse_witness(&square);
+
+    // A DH table from the numbers; its Jacobian at joint values from the numbers.
+    let table: [DhRow; 4] = core::array::from_fn(|i| {
+        let kind = if i == 3 {
+            JointKind::Prismatic
+        } else {
+            JointKind::Revolute
+        };
+        DhRow {
+            kind,
+            d: x[4 * i] * m,
+            a: x[4 * i + 1] * m,
+            theta: x[4 * i + 2] * rad,
+            alpha: x[4 * i + 3] * rad,
+        }
+    });
+    for convention in [Convention::Standard, Convention::Modified] {
+        if let Ok(chain) = SerialChain::<Rrrp>::new(convention, table) {
+            let q = JointPositions::<Rrrp>::from_si_array([x[16], x[17], x[18], x[19]]);
+            let _ = chain.forward_kinematics(&q);
+            let _ = chain.jacobian::<0>(&q);
+            let _ = chain.jacobian::<2>(&q);
+            let _ = chain.jacobian::<9>(&q);
+            let _ = chain.screw_system_class(&q);
+        }
+    }
+});

@@ -1,0 +1,27 @@
+//! URDF text: never a panic; a chain that loads gives finite poses and Jacobians at finite
+//! joint values. The first line names the base and tip links, the rest is the document.
+#![no_main]
+
+use kinestat::joint::{JointPositions, Rrr, R6};
+use kinestat::urdf::UrdfChain;
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let (names, document) = text.split_once('\n').unwrap_or(("base_link tool0", text));
+    let mut names = names.split_whitespace();
+    let base = names.next().unwrap_or("base_link");
+    let tip = names.next().unwrap_or("tool0");
+    if let Ok(chain) = UrdfChain::<R6>::from_urdf_str(document, base, tip) {
+        let q = JointPositions::<R6>::from_si_array([0.1, -0.2, 0.3, -0.4, 0.5, -0.6]);
+        let pose = chain.forward_kinematics(&q);
+        assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
+        assert!(chain.jacobian(&q).check_finite().is_ok());
+    }
+    if let Ok(chain) = UrdfChain::<Rrr>::from_urdf_str(document, base, tip) {
+        let q = JointPositions::<Rrr>::from_si_array([0.1, -0.2, 0.3]);
+        assert!(chain.jacobian(&q).check_finite().is_ok());
+    }
+});
