@@ -420,7 +420,7 @@ fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f6
 /// comparison guards the case where every entry carrying a length is round-off (a revolute
 /// axis through the reference point): there the fit picks 1e-17 m and would blow the
 /// round-off up to the size of the true entries, and the SI numbers are the better ones.
-fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
+pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
     let ell = balancing_length(a);
     if ell == 1.0 {
         return 1.0;
@@ -438,7 +438,7 @@ fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 
 }
 
 /// A unit system of SI units but for the length unit `metres` (in metres).
-fn lengths_in(metres: f64) -> UnitSystem {
+pub(crate) fn lengths_in(metres: f64) -> UnitSystem {
     UnitSystem::si().with_length(crate::dimension::Quantity::from_si(metres))
 }
 

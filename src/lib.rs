@@ -82,6 +82,12 @@
 //! assert!(set.contains([0.0; 3], 1e-9)); // frame 0's origin
 //! ```
 //!
+//! [`decomposition::decompose`] splits the twist and wrench spaces as ch. 6 does: twists of
+//! freedom and of nonfreedom (a membership test: the latter are no subspace), inaccessible
+//! twists and driving wrenches where they exist, the radical and the defect. Both analyses
+//! decide in the length unit that balances the Jacobian's numbers, so an arm in µm and one
+//! in km get the same answers (`tests/accuracy.rs`).
+//!
 //! **At the edges.** Quantities parse from text (`"12.5 mm/s".parse()`, [`parse`]) and print
 //! in chosen units ([`Quantity::format_in`]); Denavit–Hartenberg tables read from text files
 //! and are checked against a joint list ([`table`]); with the `serde` feature, quantities, vectors,
@@ -136,6 +142,7 @@
 pub mod analysis;
 pub mod catalogue;
 pub mod chain;
+pub mod decomposition;
 pub mod dimension;
 pub mod error;
 pub mod filter;

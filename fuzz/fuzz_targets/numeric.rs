@@ -50,6 +50,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = j.subspaces();
     let _ = j.rank();
     let _ = decouple_set(&j);
+    let _ = kinestat::decomposition::decompose(&j);
     let _ = pseudo_inverse_witness(&j);
     let _ = manipulability(&j);
     let _ = LengthPowers::of_det_jtj(&j);
@@ -64,6 +65,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = square.unit_consistent_inverse();
     let _ = square.determinant();
     let _ = decouple_set(&square);
+    let _ = kinestat::decomposition::decompose(&square);
     let _ = pseudo_inverse_witness(&square);
 
     // A DH table from the numbers; its Jacobian at joint values from the numbers.
