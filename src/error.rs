@@ -51,6 +51,11 @@ pub enum LinalgError {
         /// Which algorithm.
         algorithm: &'static str,
     },
+    /// Finite input whose result does not fit in an `f64`.
+    Overflow {
+        /// Which computation.
+        algorithm: &'static str,
+    },
 }
 
 impl fmt::Display for LinalgError {
@@ -79,6 +84,9 @@ impl fmt::Display for LinalgError {
                 "matrix is not symmetric: entry ({row}, {column}) = {upper} but ({column}, {row}) = {lower}"
             ),
             LinalgError::NoConvergence { algorithm } => write!(f, "{algorithm} did not converge"),
+            LinalgError::Overflow { algorithm } => {
+                write!(f, "the {algorithm} of these values overflows f64")
+            }
         }
     }
 }

@@ -328,7 +328,14 @@ pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     let bt = C::Len::solve_lower::<R::Len>(x.l, &a.tr_mul_matrix::<R::Len>(u.l));
     let b_pinv = svd_pinv::<R, C>(&bt.transpose(), tolerance)?;
     let y = C::Len::solve_lower_transpose::<R::Len>(x.l, &b_pinv);
-    Ok(y.mul_matrix::<R::Len>(&u.l.transpose()))
+    let result = y.mul_matrix::<R::Len>(&u.l.transpose());
+    // Finite input with a finite answer too large for `f64` (entries near 1e±300).
+    if result.as_slice().iter().any(|v| !v.is_finite()) {
+        return Err(LinalgError::Overflow {
+            algorithm: "weighted generalized inverse",
+        });
+    }
+    Ok(result)
 }
 
 /// Eq. 4.7, `M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, if the Gram matrix passes `limit`.

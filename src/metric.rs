@@ -47,7 +47,8 @@ pub struct Metric<K, U: Shape> {
 
 impl<K: Dimension, U: Shape> Metric<K, U> {
     /// A metric from a dimensionally symmetric matrix; an error unless it is finite,
-    /// symmetric and positive definite.
+    /// symmetric and positive definite to working precision (every Cholesky pivot `Lᵢᵢ²` at
+    /// least `n ε Mᵢᵢ`, which no change of units alters).
     pub fn new<R>(matrix: Matrix<K, R, U>) -> Result<Self, LinalgError>
     where
         R: DimensionallySymmetric<Dual<U>>,
@@ -58,6 +59,19 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         let l = U::Len::cholesky(matrix.as_si()).ok_or(LinalgError::NotPositiveDefinite {
             pivot: first_bad_pivot(matrix.as_si().as_slice(), U::LEN),
         })?;
+        // Positive definite to working precision: a pivot that is round-off against its
+        // diagonal entry (`Lᵢᵢ² < n ε Mᵢᵢ`, a ratio no change of units moves) means a
+        // singular matrix that rounding made look definite — the `numeric` fuzz target's
+        // rank-one metric of equal entries 8.9e-159, whose inverse overflowed `J#`.
+        for i in 0..U::LEN {
+            let (pivot, diagonal) = (
+                l.get(i, i).unwrap_or(0.0),
+                matrix.as_si().get(i, i).unwrap_or(0.0),
+            );
+            if !(pivot * pivot >= U::LEN as f64 * f64::EPSILON * diagonal) {
+                return Err(LinalgError::NotPositiveDefinite { pivot: i });
+            }
+        }
         let inverse = inverse_from_factor::<U>(&l);
         Ok(Metric { matrix, l, inverse })
     }

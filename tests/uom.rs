@@ -27,3 +27,16 @@ fn conversions_keep_values_and_dimensions() {
     let ours: Quantity<Power> = power.into();
     assert_eq!(ours.si(), 6.0);
 }
+
+/// `to_uom` / `from_uom`, the conversions whose wrong-dimension error is kinestat's own
+/// (`ui-tests/uom/velocity_into_length.rs`), keep the SI value both ways.
+#[test]
+fn to_uom_and_from_uom_keep_the_si_value() {
+    use kinestat::units::{m, s, N};
+    use kinestat::Quantity;
+    let v: u::Velocity = (2.5 * m / s).to_uom();
+    assert_eq!(v.value, 2.5);
+    let f: u::Force = (3.0 * N).to_uom();
+    let back = Quantity::<kinestat::dimension::Force>::from_uom(f);
+    assert_eq!(back.si(), 3.0);
+}
