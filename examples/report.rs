@@ -17,6 +17,7 @@ use kinestat::analysis::{
 };
 use kinestat::catalogue::{self, Cesar, GeneralRrr};
 use kinestat::chain::{ChainError, DhRow, Jacobian, SerialChain};
+use kinestat::decomposition::decompose;
 use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
 use kinestat::frame::{Base, Frame, Link, TwistTransform};
 use kinestat::joint::{
@@ -361,6 +362,31 @@ fn decouple_rows<J: JointList>(
             return;
         }
     };
+    // Ch. 6.2–6.5 in frame 0: which of the decompositions exist.
+    if let Ok(d) = decompose(j0) {
+        let split = match (d.inaccessible_twists(), d.driving_wrenches()) {
+            (Some(_), Some(_)) => "V = V_f ⊕ V_i and W = W_d ⊕ W_c",
+            (Some(_), None) => "V = V_f ⊕ V_i; W_nc is no subspace",
+            (None, Some(_)) => "W = W_d ⊕ W_c; V_nf is no subspace",
+            (None, None) => "none: V_nf and W_nc are no subspaces",
+        };
+        let radical = match d.radical().len() {
+            0 => "{0}: the defect is empty".to_string(),
+            k => format!("dimension {k}: the defect is not empty (no subspace)"),
+        };
+        for (quantity, value) in [
+            ("inaccessible twists, driving wrenches", split.to_string()),
+            ("radical ΔV_f ∩ W_c", radical),
+        ] {
+            rows.push(Row {
+                section: "decouple",
+                manipulator: name.into(),
+                frame: "0".into(),
+                quantity: quantity.into(),
+                value,
+            });
+        }
+    }
     rows.push(Row {
         section: "decouple",
         manipulator: name.into(),

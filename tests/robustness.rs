@@ -207,7 +207,10 @@ fn eigenvalues_of_a_subnormal_matrix_return() {
 fn a_rank_one_metric_is_refused_even_when_rounding_lets_cholesky_through() {
     let c = 8.89096555368769e-159;
     let err = TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(c)).unwrap_err();
-    assert!(matches!(err, LinalgError::NotPositiveDefinite { .. }), "{err}");
+    assert!(
+        matches!(err, LinalgError::NotPositiveDefinite { .. }),
+        "{err}"
+    );
     // Scaled to ordinary sizes it is refused too, and a well-conditioned tiny metric is not.
     assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(1.0)).is_err());
     assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::identity() * c).is_ok());
