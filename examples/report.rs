@@ -811,6 +811,21 @@ fn unit_size(unit: &str) -> Option<f64> {
         .then_some(factor)
 }
 
+/// `--frame F`: the rows about frame `F` (and those about no frame); rows of grouped frames
+/// (`0,1,2`) keep only the one asked for.
+fn select_frame(rows: &mut Vec<Row>, frame: &str) {
+    rows.retain_mut(|r| {
+        if r.frame == "-" {
+            return true;
+        }
+        let keep = r.frame.split(',').any(|f| f == frame);
+        if keep {
+            r.frame = frame.to_string();
+        }
+        keep
+    });
+}
+
 /// Every value given as `--name VALUE` or `--name=VALUE`.
 fn options(args: &[String], name: &str) -> Vec<String> {
     let flag = format!("--{name}");
@@ -930,17 +945,7 @@ fn main() {
         });
     }
     if let Some(frame) = option(&args, "frame") {
-        // Rows of grouped frames (`0,1,2`) keep only the one asked for.
-        rows.retain_mut(|r| {
-            if r.frame == "-" {
-                return true;
-            }
-            let keep = r.frame.split(',').any(|f| f == frame);
-            if keep {
-                r.frame = frame.clone();
-            }
-            keep
-        });
+        select_frame(&mut rows, &frame);
     }
     if tsv {
         // One row per frame (the readable tables group equal frames as the seed does);
@@ -1069,6 +1074,26 @@ mod tests {
         for (name, rows) in &expected {
             assert_eq!(found.get(name), Some(rows), "{name}");
         }
+    }
+
+    /// `--frame 2`: the RRRP-2's rows for frame 2 only — `L^2 + L^4` and no decouple frame
+    /// (Table 3.2, eq. 4.40) — and the grouped rows split.
+    #[test]
+    fn frame_selects_the_rows_of_one_frame() {
+        let mut rows = Vec::new();
+        table(
+            &mut rows,
+            "RRRP-2",
+            &catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap(),
+            false,
+        );
+        select_frame(&mut rows, "2");
+        assert!(rows.iter().all(|r| r.frame == "2"));
+        let value = |q: &str| rows.iter().find(|r| r.quantity == q).unwrap().value.clone();
+        assert_eq!(value("units of Det[J^T J]"), "L^2 + L^4");
+        assert_eq!(value("J† consistent (decouple frame)"), "no");
+        select_frame(&mut rows, "0");
+        assert!(rows.is_empty());
     }
 
     /// `--units mm`: the determinant at a decouple point, `L^2` for the RRRP-2 (Table 3.2,
