@@ -16,7 +16,8 @@
 //! with `c = 32`. These norms are dimensionless and the same in every unit system (a plain
 //! Frobenius norm of a twist Jacobian adds metres to radians). Measured worst case over 20
 //! arms × 20 configurations × 2 frames × 5 unit systems: 5.6 κε (Panda, PUMA 560), and on
-//! the singular sweeps 12.3 κε up to κ = 1.2e10. Before the Newton–Schulz step of the fast
+//! the singular sweeps 12.3 κε up to κ = 1.2e10, with metric weights from 1e-8 to 1e8
+//! 0.16 κε. Before the Newton–Schulz step of the fast
 //! path (`src/inverse.rs`), the normal equations of eq. 4.7/4.8 gave up to 389 κε (≈ 0.8 κ²ε,
 //! P50 at κ = 5e3): this test found it.
 
@@ -96,8 +97,18 @@ fn check<J: JointList, F: Frame>(
     j: &Jacobian<J, F>,
     random: &mut Random,
 ) -> (f64, f64) {
+    check_with_spread(name, j, random, 1.0)
+}
+
+/// [`check`] with metric weights `10^(spread · r)`, `r` uniform in [−1, 1).
+fn check_with_spread<J: JointList, F: Frame>(
+    name: &str,
+    j: &Jacobian<J, F>,
+    random: &mut Random,
+    spread: f64,
+) -> (f64, f64) {
     let n = <Joints<J> as Shape>::LEN;
-    let weight = |r: &mut Random| 10f64.powf(r.next());
+    let weight = |r: &mut Random| 10f64.powf(spread * r.next());
     let mv =
         Metric::<Mass, TwistShape<F>>::from_diagonal_si(core::array::from_fn(|_| weight(random)))
             .unwrap();
@@ -353,4 +364,27 @@ fn decouple_analysis_is_the_same_in_every_unit_system() {
         &catalogue::cesar(Cesar::default()).unwrap(),
         &mut random,
     );
+}
+
+/// Badly scaled metrics: weights from 1e-8 to 1e8 (a 1 g link next to a 100 t one, or
+/// rotations weighted 1e16 times the translations). The statement holds with the same `c`,
+/// `κ` now counting the weights; at the Panda and the PUMA 560, 20 configurations each.
+#[test]
+fn accuracy_holds_with_badly_scaled_metrics() {
+    let mut random = Random(0xbad5_ca1e);
+    let (puma, panda) = (catalogue::puma560(), catalogue::panda());
+    let mut worst: f64 = 0.0;
+    for _ in 0..20 {
+        let q6: Vec<f64> = (0..6).map(|_| 3.0 * random.next()).collect();
+        let q7: Vec<f64> = (0..7).map(|_| 3.0 * random.next()).collect();
+        let j6 = puma
+            .jacobian::<0>(&JointPositions::from_si(VectorStorage::from_slice(&q6)))
+            .unwrap();
+        let j7 = panda
+            .jacobian::<0>(&JointPositions::from_si(VectorStorage::from_slice(&q7)))
+            .unwrap();
+        worst = worst.max(check_with_spread("PUMA 560", &j6, &mut random, 8.0).0);
+        worst = worst.max(check_with_spread("Panda", &j7, &mut random, 8.0).0);
+    }
+    println!("badly scaled metrics: worst residual {worst:.2} κε");
 }
