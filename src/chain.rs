@@ -380,7 +380,8 @@ impl<J: JointList> SerialChain<J> {
         Ok(Self::frame(&self.frames(q), i).isometry())
     }
 
-    /// Forward kinematics of the last link frame, `⁰Tₙ`.
+    /// Forward kinematics of the last link frame, `⁰Tₙ`. Joint values are not checked (a
+    /// NaN gives a NaN pose); [`SerialChain::link_pose`] is the checked form.
     pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
         Self::frame(&self.frames(q), self.joints()).isometry()
     }
