@@ -320,6 +320,12 @@ fn commutes<U: Shape>(m: &MatrixSi<U, U>, p: &MatrixSi<U, U>) -> bool {
 /// gives every entry scaled by its units (Fact 1, Theorem 9). For a Jacobian this decides
 /// whether its frame is a decouple frame (Definition 1), and the returned matrix is the
 /// witness. Otherwise the error names the offending entries.
+///
+/// **Accuracy.** An entry is inconsistent when it moves by more than `max(1e-8 |entry|,
+/// 64 ε κ ‖A†‖_max)` (κ = ‖A‖_F ‖A†‖_F, what floating point can resolve) under the change of
+/// units; `A†` is computed in the length unit that balances `A`'s numbers. The verdict is the
+/// same for numbers in µm to km at all catalogue arms (`tests/accuracy.rs`); inconsistencies
+/// smaller than that floor cannot be seen.
 pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     a: &Matrix<K, R, C>,
 ) -> Result<DecoupleWitness<K, R, C>, WitnessError> {
@@ -596,6 +602,12 @@ impl fmt::Display for DecoupleSetIn<'_> {
 /// their span. All these conditions are *linear* in `t`, so the set is an affine subspace:
 /// every point, a plane, a line, a point, or none. The answer is checked against the scaling
 /// test of `J†` in the tests, at points on and off the set.
+///
+/// **Accuracy.** The rank and purity decisions use a relative tolerance of 1e-9 on unit
+/// basis screws, in the length unit that balances `j`'s numbers (so they do not depend on the
+/// caller's units). Across µm, mm, cm, m and km the class is the same and the geometry agrees
+/// to 1e-9 of the arm's size, at 3 random configurations of all 21 catalogue arms
+/// (`tests/accuracy.rs`).
 pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> Result<DecoupleSet, LinalgError> {

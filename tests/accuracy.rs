@@ -258,7 +258,7 @@ fn accuracy_holds_approaching_singular_configurations() {
 /// The decouple analysis across unit systems (µm to km): the arm's numbers in each unit
 /// give the same class of decouple set, its geometry in that unit to 1e-9 relative (of the
 /// arm's size), and the `J†` witness the same verdict, in frame 0 and in a general frame —
-/// at 3 random configurations of each catalogue arm with a decouple set or none.
+/// at 3 random configurations of each of the 21 catalogue arms.
 #[test]
 fn decouple_analysis_is_the_same_in_every_unit_system() {
     use kinestat::analysis::{decouple_set, pseudo_inverse_witness, DecoupleSet};
@@ -362,6 +362,49 @@ fn decouple_analysis_is_the_same_in_every_unit_system() {
     arm(
         "CESAR",
         &catalogue::cesar(Cesar::default()).unwrap(),
+        &mut random,
+    );
+    arm(
+        "general RRR",
+        &catalogue::general_rrr(GeneralRrr {
+            d: [0.1 * m, 0.25 * m, 0.05 * m],
+            a: [0.3 * m, a2, 0.2 * m],
+            alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
+        })
+        .unwrap(),
+        &mut random,
+    );
+    arm("PPP", &catalogue::ppp().unwrap(), &mut random);
+    arm("RRRP-3", &catalogue::rrrp3(a1, a2).unwrap(), &mut random);
+    arm("UR5", &catalogue::ur5(), &mut random);
+    arm(
+        "7R anthropomorphic",
+        &catalogue::anthropomorphic_7r(a1, a2).unwrap(),
+        &mut random,
+    );
+    arm(
+        "PUMA-260+1",
+        &catalogue::puma260_plus_1(a1, 0.12 * m, a2).unwrap(),
+        &mut random,
+    );
+    arm(
+        "K-1207",
+        &catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(),
+        &mut random,
+    );
+    arm(
+        "3P-4R",
+        &catalogue::p3r4_spherical_wrist().unwrap(),
+        &mut random,
+    );
+    arm(
+        "GP66+1",
+        &catalogue::gp66_plus_1(a1, a2).unwrap(),
+        &mut random,
+    );
+    arm(
+        "spherical RRR",
+        &catalogue::spherical_rrr().unwrap(),
         &mut random,
     );
 }
