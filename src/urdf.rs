@@ -184,7 +184,17 @@ impl<J: JointList> fmt::Debug for UrdfChain<J> {
 impl<J: JointList> UrdfChain<J> {
     /// The chain from URDF text, from link `base` to link `tip`.
     pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
-        let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse(e.to_string()))?;
+        // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer
+        // panics on an attribute whose namespace has no prefix (found by the `urdf` fuzz
+        // target): a document it cannot read is a parse error here, not a panic. (The panic's
+        // message still reaches stderr through the default panic hook.)
+        let robot = std::panic::catch_unwind(|| urdf_rs::read_from_string(text))
+            .map_err(|_| {
+                UrdfError::Parse(
+                    "urdf-rs's XML layer failed on this document (a namespaced attribute)".into(),
+                )
+            })?
+            .map_err(|e| UrdfError::Parse(e.to_string()))?;
         Self::from_robot(&robot, base, tip)
     }
 

@@ -154,3 +154,13 @@ fn a_loop_of_joints_is_an_error_not_a_hang() {
     let err = UrdfChain::<R6>::from_urdf_str(text, "c", "a").unwrap_err();
     assert!(matches!(err, UrdfError::Loop { .. }), "{err}");
 }
+
+/// Found by the `urdf` fuzz target: this document made urdf-rs's XML layer (RustyXML 0.3's
+/// writer) panic with "No namespace prefix bound". It is now a parse error.
+#[test]
+fn a_document_that_panics_the_xml_layer_is_a_parse_error() {
+    use kinestat::urdf::UrdfError;
+    let document = ">    <lmiit xmlns=\"-3\n  intl5\nf<+?xml<link name=\":a\"/me=\"b\"/><!ml<li\n";
+    let err = UrdfChain::<R6>::from_urdf_str(document, "a", "2c").unwrap_err();
+    assert!(matches!(err, UrdfError::Parse(_)), "{err}");
+}

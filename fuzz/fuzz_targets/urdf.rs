@@ -11,6 +11,12 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let (names, document) = text.split_once('\n').unwrap_or(("base_link tool0", text));
+    // urdf-rs's XML layer (RustyXML 0.3) panics on some namespaced attributes. kinestat
+    // catches that (`tests/urdf.rs`), but libFuzzer's panic hook aborts before any unwinding,
+    // so such documents are left out here.
+    if document.contains("xmlns") {
+        return;
+    }
     let mut names = names.split_whitespace();
     let base = names.next().unwrap_or("base_link");
     let tip = names.next().unwrap_or("tool0");
