@@ -203,3 +203,22 @@ fn no_inaccessible_twists_where_nothing_decouples() {
     assert!(d.inaccessible_twists().is_none());
     assert!(d.driving_wrenches().is_none());
 }
+
+/// Why the radical cannot depend on the frame: `Δ G Δ = G⁻ᵀ` for every rigid change of frame
+/// (eq. 1.4 and 1.17), so `ΔV_f` is carried exactly as the wrenches of constraint are.
+#[test]
+fn delta_conjugates_the_twist_transform_into_the_wrench_transform() {
+    for (angles, p) in [
+        ((0.3, -0.2, 0.5), [0.31, -0.47, 0.23]),
+        ((1.2, 0.7, -2.1), [-1.5, 0.02, 3.3]),
+    ] {
+        let g = TwistTransform::<Base, General>::new(
+            Rotation3::from_euler_angles(angles.0, angles.1, angles.2),
+            Vector3::from(p),
+        );
+        let g = nalgebra::Matrix6::from_column_slice(g.as_si().as_slice());
+        let delta = nalgebra::Matrix6::from_fn(|i, j| if (i + 3) % 6 == j { 1.0 } else { 0.0 });
+        let a = g.try_inverse().unwrap().transpose();
+        assert!((delta * g * delta - a).norm() < 1e-12);
+    }
+}
