@@ -403,7 +403,7 @@ fn equilibrated_inverse<U: Shape>(h: &MatrixSi<U, U>, limit: f64) -> Option<Matr
 }
 
 /// The first non-finite entry of a column-major matrix with `rows` rows, as an error.
-fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
+pub(crate) fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
     match a.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(k) => Err(LinalgError::NotFinite {

@@ -103,15 +103,7 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
 
     /// The first non-finite entry, as an error.
     pub fn check_finite(&self) -> Result<(), LinalgError> {
-        let rows = R::LEN;
-        match self.si.as_slice().iter().position(|v| !v.is_finite()) {
-            None => Ok(()),
-            Some(k) => Err(LinalgError::NotFinite {
-                row: k % rows,
-                column: k / rows,
-                value: self.si.as_slice().get(k).copied().unwrap_or(f64::NAN),
-            }),
-        }
+        crate::inverse::check_finite_si(self.si.as_slice(), R::LEN)
     }
 
     /// `Aᵀ`, mapping the dual of `R` to the dual of `C` with the same scale: so `Jᵀ` maps
@@ -457,21 +449,39 @@ pub struct Cholesky<K, U: Shape> {
 
 impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// Cholesky factorisation; only for dimensionally symmetric matrices (`R = C*`), and an
-    /// error unless symmetric positive definite.
+    /// error unless finite, symmetric and positive definite to working precision (as
+    /// [`crate::Metric::new`]).
     pub fn cholesky(&self) -> Result<Cholesky<K, C>, LinalgError>
     where
         R: DimensionallySymmetric<Dual<C>>,
     {
-        self.check_finite()?;
-        check_symmetric(self.si.as_slice(), C::LEN)?;
-        let l = C::Len::cholesky(&self.si).ok_or(LinalgError::NotPositiveDefinite {
-            pivot: first_bad_pivot(self.si.as_slice(), C::LEN),
-        })?;
         Ok(Cholesky {
-            l,
+            l: definite_cholesky::<C>(&self.si)?,
             units: PhantomData,
         })
     }
+}
+
+/// The Cholesky factor of a finite, symmetric matrix that is positive definite to working
+/// precision — every pivot `Lᵢᵢ² ≥ n ε Mᵢᵢ`, a ratio no change of units moves — for
+/// [`Matrix::cholesky`] and [`crate::Metric::new`]. A pivot that is round-off against its
+/// diagonal entry means a singular matrix that rounding made look definite (the `numeric`
+/// fuzz target's rank-one metric of equal entries 8.9e-159, whose inverse overflowed `J#`).
+pub(crate) fn definite_cholesky<U: Shape>(
+    m: &MatrixSi<U, U>,
+) -> Result<MatrixSi<U, U>, LinalgError> {
+    crate::inverse::check_finite_si(m.as_slice(), U::LEN)?;
+    check_symmetric(m.as_slice(), U::LEN)?;
+    let l = U::Len::cholesky(m).ok_or(LinalgError::NotPositiveDefinite {
+        pivot: first_bad_pivot(m.as_slice(), U::LEN),
+    })?;
+    for i in 0..U::LEN {
+        let (pivot, diagonal) = (l.get(i, i).unwrap_or(0.0), m.get(i, i).unwrap_or(0.0));
+        if !(pivot * pivot >= U::LEN as f64 * f64::EPSILON * diagonal) {
+            return Err(LinalgError::NotPositiveDefinite { pivot: i });
+        }
+    }
+    Ok(l)
 }
 
 /// Index of the first pivot at which an unpivoted Cholesky factorisation fails.

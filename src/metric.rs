@@ -5,7 +5,7 @@ use core::fmt;
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
 use crate::error::LinalgError;
-use crate::matrix::{check_symmetric, first_bad_pivot, Matrix, MatrixSi};
+use crate::matrix::{Matrix, MatrixSi};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
@@ -54,24 +54,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         R: DimensionallySymmetric<Dual<U>>,
     {
         let matrix: Matrix<K, Dual<U>, U> = Matrix::from_si(matrix.into_si());
-        matrix.check_finite()?;
-        check_symmetric(matrix.as_si().as_slice(), U::LEN)?;
-        let l = U::Len::cholesky(matrix.as_si()).ok_or(LinalgError::NotPositiveDefinite {
-            pivot: first_bad_pivot(matrix.as_si().as_slice(), U::LEN),
-        })?;
-        // Positive definite to working precision: a pivot that is round-off against its
-        // diagonal entry (`Lᵢᵢ² < n ε Mᵢᵢ`, a ratio no change of units moves) means a
-        // singular matrix that rounding made look definite — the `numeric` fuzz target's
-        // rank-one metric of equal entries 8.9e-159, whose inverse overflowed `J#`.
-        for i in 0..U::LEN {
-            let (pivot, diagonal) = (
-                l.get(i, i).unwrap_or(0.0),
-                matrix.as_si().get(i, i).unwrap_or(0.0),
-            );
-            if !(pivot * pivot >= U::LEN as f64 * f64::EPSILON * diagonal) {
-                return Err(LinalgError::NotPositiveDefinite { pivot: i });
-            }
-        }
+        let l = crate::matrix::definite_cholesky::<U>(matrix.as_si())?;
         let inverse = inverse_from_factor::<U>(&l);
         Ok(Metric { matrix, l, inverse })
     }

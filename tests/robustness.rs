@@ -214,4 +214,10 @@ fn a_rank_one_metric_is_refused_even_when_rounding_lets_cholesky_through() {
     // Scaled to ordinary sizes it is refused too, and a well-conditioned tiny metric is not.
     assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(1.0)).is_err());
     assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::identity() * c).is_ok());
+    // The same check guards `Matrix::cholesky`, which `Metric::new` shares.
+    type Gram = kinestat::Matrix<Mass, kinestat::space::Dual<TwistShape<Base>>, TwistShape<Base>>;
+    let err = Gram::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(c))
+        .cholesky()
+        .err();
+    assert!(matches!(err, Some(LinalgError::NotPositiveDefinite { .. })));
 }
