@@ -465,7 +465,7 @@ fn det_of<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
     } else {
         LengthPowers::of_det_jtj(j)
     };
-    p.terms.iter().map(|(_, c)| c).sum()
+    p.value_in(m)
 }
 
 /// The redundant arms at θᵢ = i rad (and dᵢ = i m for a prismatic joint), with the seed's
@@ -806,9 +806,8 @@ fn each_arm(visit: &mut impl Visit) {
 
 /// The size in metres of a length unit expression (`mm`, `in`), if it is one.
 fn unit_size(unit: &str) -> Option<f64> {
-    let (factor, exponents) = kinestat::parse::parse_unit(unit).ok()?;
-    (exponents == kinestat::dimension::Length::EXPONENTS && !unit.trim().is_empty())
-        .then_some(factor)
+    let one: Quantity<kinestat::dimension::Length> = format!("1 {unit}").parse().ok()?;
+    Some(one.si())
 }
 
 /// `--frame F`: the rows about frame `F` (and those about no frame); rows of grouped frames
@@ -844,15 +843,7 @@ fn options(args: &[String], name: &str) -> Vec<String> {
 
 /// The value after `--name` (or in `--name=value`).
 fn option(args: &[String], name: &str) -> Option<String> {
-    let flag = format!("--{name}");
-    let prefix = format!("--{name}=");
-    args.iter().enumerate().find_map(|(i, a)| {
-        if *a == flag {
-            args.get(i + 1).cloned()
-        } else {
-            a.strip_prefix(&prefix).map(str::to_string)
-        }
-    })
+    options(args, name).into_iter().next()
 }
 
 const USAGE: &str =
@@ -991,24 +982,16 @@ fn main() {
             continue;
         }
         println!("{title}");
-        let w_name = selected
-            .iter()
-            .map(|r| r.manipulator.chars().count())
-            .max()
-            .unwrap_or(0)
-            .max(11);
-        let w_frame = selected
-            .iter()
-            .map(|r| r.frame.chars().count())
-            .max()
-            .unwrap_or(0)
-            .max(5);
-        let w_quantity = selected
-            .iter()
-            .map(|r| r.quantity.chars().count())
-            .max()
-            .unwrap_or(0)
-            .max(8);
+        // Column widths: the longest entry, or the heading.
+        let width = |column: fn(&Row) -> &str, heading: &str| {
+            selected
+                .iter()
+                .map(|r| column(r).chars().count())
+                .fold(heading.chars().count(), usize::max)
+        };
+        let w_name = width(|r| &r.manipulator, "manipulator");
+        let w_frame = width(|r| &r.frame, "frame");
+        let w_quantity = width(|r| &r.quantity, "quantity");
         println!(
             "  {:<w_name$}  {:<w_frame$}  {:<w_quantity$}  value",
             "manipulator", "frame", "quantity"

@@ -211,43 +211,35 @@ impl DhTable {
 const COLUMNS: [&str; 5] = ["kind", "d", "a", "theta", "alpha"];
 
 /// One column of the header: its place and its unit (SI factor), if given.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 struct Column {
     index: usize,
-    unit: Option<f64>,
+    unit: Option<String>,
 }
 
-/// A quantity of dimension `D` from a cell, in the column's unit if the cell has none.
+/// A quantity of dimension `D` from a cell, in the column's unit if the cell has none (read by
+/// the quantity parser either way).
 fn cell<D: Dimension>(
     text: &str,
     column: &'static str,
-    unit: Option<f64>,
+    unit: Option<&str>,
     line: usize,
 ) -> Result<Quantity<D>, TableError> {
-    let bad = |error| TableError::Cell {
-        line,
-        column,
-        error,
-    };
     let text = text.trim();
     let bare = !text.is_empty()
         && text
             .chars()
             .all(|c| c.is_ascii_digit() || "+-.eE".contains(c));
-    if !bare {
-        return text.parse::<Quantity<D>>().map_err(bad);
-    }
-    let Some(factor) = unit else {
-        return Err(TableError::MissingUnit { line, column });
+    let parsed = match (bare, unit) {
+        (false, _) => text.parse::<Quantity<D>>(),
+        (true, Some(unit)) => format!("{text} {unit}").parse::<Quantity<D>>(),
+        (true, None) => return Err(TableError::MissingUnit { line, column }),
     };
-    let value: f64 = text
-        .parse()
-        .map_err(|_| bad(ParseError::Number(text.into())))?;
-    let si = value * factor;
-    if !si.is_finite() {
-        return Err(bad(ParseError::OutOfRange(text.into())));
-    }
-    Ok(Quantity::from_si(si))
+    parsed.map_err(|error| TableError::Cell {
+        line,
+        column,
+        error,
+    })
 }
 
 /// The header's columns, or why it is not one.
@@ -259,7 +251,7 @@ fn header(cells: &[&str], line: usize) -> Result<[Column; 5], TableError> {
             cells.len()
         )));
     }
-    let mut columns: [Option<Column>; 5] = [None; 5];
+    let mut columns: [Option<Column>; 5] = Default::default();
     for (index, text) in cells.iter().enumerate() {
         let (name, unit) = match text.split_once('[') {
             Some((name, rest)) => {
@@ -280,27 +272,22 @@ fn header(cells: &[&str], line: usize) -> Result<[Column; 5], TableError> {
             1 | 2 => Some(Length::EXPONENTS),
             _ => Some(Angle::EXPONENTS),
         };
-        let factor = match (unit, expected) {
+        let unit = match (unit, expected) {
             (None, _) => None,
             (Some(u), None) => return Err(problem(format!("the kind column has no unit ({u:?})"))),
             (Some(u), Some(exponents)) => {
-                let (factor, found) = parse_unit(u).map_err(|e| problem(e.to_string()))?;
+                let (_, found) = parse_unit(u).map_err(|e| problem(e.to_string()))?;
                 if found != exponents {
                     return Err(problem(format!(
                         "{u:?} is not a unit of {}",
                         if slot < 3 { "length" } else { "angle" }
                     )));
                 }
-                Some(factor)
+                Some(u.to_string())
             }
         };
         match columns.get_mut(slot) {
-            Some(c @ None) => {
-                *c = Some(Column {
-                    index,
-                    unit: factor,
-                })
-            }
+            Some(c @ None) => *c = Some(Column { index, unit }),
             _ => return Err(problem(format!("column {name:?} appears twice"))),
         }
     }
@@ -337,7 +324,7 @@ impl FromStr for DhTable {
                 };
                 continue;
             }
-            let Some(cols) = columns else {
+            let Some(cols) = &columns else {
                 columns = Some(header(&cells, line)?);
                 continue;
             };
@@ -351,7 +338,7 @@ impl FromStr for DhTable {
                 return Err(TableError::TooManyJoints(MAX_JOINTS + 1));
             }
             let [k, d, a, t, al] = cols;
-            let get = |c: Column| cells.get(c.index).copied().unwrap_or("");
+            let get = |c: &Column| cells.get(c.index).copied().unwrap_or("");
             let kind = match get(k).to_lowercase().as_str() {
                 "r" | "revolute" => JointKind::Revolute,
                 "p" | "prismatic" => JointKind::Prismatic,
@@ -364,10 +351,10 @@ impl FromStr for DhTable {
             };
             rows.push(DhRow {
                 kind,
-                d: cell(get(d), "d", d.unit, line)?,
-                a: cell(get(a), "a", a.unit, line)?,
-                theta: cell(get(t), "theta", t.unit, line)?,
-                alpha: cell(get(al), "alpha", al.unit, line)?,
+                d: cell(get(d), "d", d.unit.as_deref(), line)?,
+                a: cell(get(a), "a", a.unit.as_deref(), line)?,
+                theta: cell(get(t), "theta", t.unit.as_deref(), line)?,
+                alpha: cell(get(al), "alpha", al.unit.as_deref(), line)?,
             });
         }
         if columns.is_none() {

@@ -19,11 +19,7 @@ fn planar_rrr_det_is_a1_squared_a2_squared_s2_squared_eq_a9() {
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::planar_rrr(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
-        LengthPowers::of_det_jtj(&j)
-            .terms
-            .iter()
-            .map(|(_, c)| c)
-            .sum()
+        LengthPowers::of_det_jtj(&j).value_in(m)
     })
     .unwrap();
     assert_eq!(p.terms.len(), 1, "{p:?}");
@@ -38,11 +34,7 @@ fn rrrp2_frame2_det_eq_a27() {
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::rrrp2(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
-        LengthPowers::of_det_jtj(&j)
-            .terms
-            .iter()
-            .map(|(_, c)| c)
-            .sum()
+        LengthPowers::of_det_jtj(&j).value_in(m)
     })
     .unwrap();
     let (c2, s3) = (qv[1].cos(), qv[2].sin());
@@ -67,11 +59,7 @@ fn puma_260_plus_1_det_jjt_polynomial_eq_a45() {
     let p = fit_polynomial(&["a2", "d3", "d4"], 6, |x| {
         let chain = catalogue::puma260_plus_1(x[0] * m, x[1] * m, x[2] * m).unwrap();
         let j = chain.jacobian::<0>(&qs).unwrap();
-        LengthPowers::of_det_jjt(&j)
-            .terms
-            .iter()
-            .map(|(_, c)| c)
-            .sum()
+        LengthPowers::of_det_jjt(&j).value_in(m)
     })
     .unwrap();
     let (c2, c3, s23) = (q[1].cos(), q[2].cos(), (q[1] + q[2]).sin());
