@@ -336,8 +336,8 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     // Jacobian are 1e6 apart and the SVD loses the small entries (tests/accuracy.rs).
     let raw = pseudo_inverse_si::<R, C>;
     let length = lengths_in;
-    let ell = working_length(a);
-    let balanced = raw(&a.values_in(&length(ell)))?;
+    let (ell, balanced) = in_working_length(a);
+    let balanced = raw(balanced.as_si())?;
     // Numbers in units of ℓ back to SI: `values_in` with the unit 1/ℓ multiplies by ℓᵉ.
     let x = Matrix::<Inv<K>, C, R>::from_si(balanced).values_in(&length(1.0 / ell));
     let mut offending = Vec::new();
@@ -441,6 +441,14 @@ pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, 
     } else {
         1.0
     }
+}
+
+/// `a`'s numbers in the [`working_length`] `ℓ`, taken as SI numbers, and `ℓ`.
+pub(crate) fn in_working_length<K: Dimension, R: Shape, C: Shape>(
+    a: &Matrix<K, R, C>,
+) -> (f64, Matrix<K, R, C>) {
+    let ell = working_length(a);
+    (ell, Matrix::from_si(a.values_in(&lengths_in(ell))))
 }
 
 /// A unit system of SI units but for the length unit `metres` (in metres).
@@ -615,9 +623,7 @@ pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
     // In the balancing length unit the numbers, and so every rank decision below, are the
     // same whatever unit the caller's numbers are in (µm to km: tests/accuracy.rs); the
     // geometry comes back in metres.
-    let ell = balancing_length(j);
-    let balanced =
-        Matrix::<K, crate::screw::TwistShape<F>, C>::from_si(j.values_in(&lengths_in(ell)));
+    let (ell, balanced) = in_working_length(j);
     Ok(decouple_set_si(&balanced)?.scaled(ell))
 }
 

@@ -47,7 +47,7 @@
 //! lists the force `[0, 0, 1, 0, 0, 0]` instead, which does work on joint 3. kinestat finds
 //! the radical of eq. 6.73 (frame 2) in every frame.
 
-use crate::analysis::{lengths_in, working_length};
+use crate::analysis::in_working_length;
 use crate::dimension::Dimension;
 use crate::error::LinalgError;
 use crate::frame::Frame;
@@ -162,8 +162,7 @@ pub fn decompose<K: Dimension, F: Frame, C: Shape>(
     j: &Matrix<K, TwistShape<F>, C>,
 ) -> Result<Decomposition<F>, LinalgError> {
     j.check_finite()?;
-    let ell = working_length(j);
-    let balanced = Matrix::<K, TwistShape<F>, C>::from_si(j.values_in(&lengths_in(ell)));
+    let (ell, balanced) = in_working_length(j);
     // Orthonormal bases of the balanced numbers: columns of unit length, so round-off is on
     // the scale of ε and the tolerance can be absolute.
     let freedom: Vec<[f64; 6]> = balanced
