@@ -307,14 +307,7 @@ fn radical(constraint: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, LinalgError> {
         return Ok(Vec::new());
     }
     // (Cᵀ Δ C)_ij = f_i · n_j + n_i · f_j.
-    let klein = |a: &[f64; 6], b: &[f64; 6]| {
-        (0..3)
-            .map(|r| a.get(r).copied().unwrap_or(0.0) * b.get(r + 3).copied().unwrap_or(0.0))
-            .sum::<f64>()
-            + (0..3)
-                .map(|r| a.get(r + 3).copied().unwrap_or(0.0) * b.get(r).copied().unwrap_or(0.0))
-                .sum::<f64>()
-    };
+    let klein = crate::screw::klein_si;
     let mut m: Vec<f64> = (0..c)
         .flat_map(|j| (0..c).map(move |i| (i, j)))
         .map(|(i, j)| match (constraint.get(i), constraint.get(j)) {

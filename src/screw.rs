@@ -113,10 +113,7 @@ impl<S: Dimension, F: Frame> Screw<S, F> {
         &self,
         other: &Screw<S2, F>,
     ) -> Quantity<Prod<Prod<S, S2>, InverseLength>> {
-        let (a, b) = (self.to_si_array(), other.to_si_array());
-        Quantity::from_si(
-            a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2],
-        )
+        Quantity::from_si(klein_si(&self.to_si_array(), &other.to_si_array()))
     }
 
     /// The pitch `h = (ω · v) / (ω · ω)` (eq. 1.26), in metres; `None` for an infinite pitch
@@ -261,4 +258,10 @@ impl<F: Frame> Line<F> {
         let (d, m) = (self.direction, self.moment);
         Screw::<Length, F>::from_si_array([m.x, m.y, m.z, d.x, d.y, d.z])
     }
+}
+
+/// The Klein form `aᵀ Δ b` on bare numbers (eq. 1.33): the first three of each against the
+/// last three of the other — the same for axis and for ray coordinates.
+pub(crate) fn klein_si(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2]
 }
