@@ -137,9 +137,13 @@ fn radical_is_self_reciprocal_and_frame_invariant() {
             let as_twist = Twist::<F>::from_si_array([x[3], x[4], x[5], x[0], x[1], x[2]]);
             assert!(d.is_twist_of_freedom(&as_twist), "{name}: {x:?}");
             for b in d.radical() {
-                let (y, size) = (b.to_si_array(), 1.0);
+                // A zero test against the six numbers' sizes (these arms are about a metre
+                // across, so metres and N·m per N are of one size here; a pure couple has
+                // round-off force parts, so the sizes of the terms alone would be 0).
+                let y = b.to_si_array();
+                let norm = |v: &[f64; 6]| v.iter().map(|e| e * e).sum::<f64>().sqrt();
                 assert!(
-                    klein(x, y).abs() < 1e-9 * size,
+                    klein(x, y).abs() <= 1e-9 * norm(&x) * norm(&y),
                     "{name}: not self-reciprocal"
                 );
             }
