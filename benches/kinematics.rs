@@ -7,14 +7,16 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use k::nalgebra as kna;
 use kinestat::catalogue;
 use kinestat::chain::{Convention, SerialChain};
-use kinestat::joint::{JointList, JointPositions};
+use kinestat::joint::JointList;
+use kinestat::robot::JointPositions;
+use kinestat::robot::Robot;
 use kinestat::typelevel::VectorStorage;
 use std::hint::black_box;
 use std::time::Duration;
 
 /// The same chain for `k`: one rotational node per joint whose origin carries the fixed part
 /// of the Denavit–Hartenberg transforms before it, and a fixed end node for the last one.
-fn k_chain<J: JointList>(chain: &SerialChain<J>) -> k::SerialChain<f64> {
+fn k_chain<J: Robot>(chain: &SerialChain<J>) -> k::SerialChain<f64> {
     let iso = |t: [f64; 3], axis: kna::Vector3<f64>, angle: f64| {
         kna::Isometry3::from_parts(
             kna::Translation3::new(t[0], t[1], t[2]),
@@ -65,7 +67,7 @@ fn k_chain<J: JointList>(chain: &SerialChain<J>) -> k::SerialChain<f64> {
     k::SerialChain::from_end(end)
 }
 
-fn compare<J: JointList>(c: &mut Criterion, name: &str, chain: &SerialChain<J>, q: &[f64]) {
+fn compare<J: Robot>(c: &mut Criterion, name: &str, chain: &SerialChain<J>, q: &[f64]) {
     let q_typed = JointPositions::<J>::from_si(VectorStorage::from_slice(q));
     let arm = k_chain(chain);
     arm.set_joint_positions_unchecked(q);

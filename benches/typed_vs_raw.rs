@@ -6,9 +6,12 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, Puma560};
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::{Base, TwistTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, R6, R7};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::{R6, R7};
+use kinestat::robot::Base;
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::{Matrix, Metric};
 use nalgebra::{Cholesky, Matrix6, Rotation3, SMatrix, SVector, Vector3};
@@ -55,17 +58,17 @@ fn config() -> Criterion {
 
 fn products(c: &mut Criterion) {
     let panda = catalogue::panda();
-    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
     let j = panda.jacobian::<0>(&q).unwrap();
     let j_raw = *j.as_si();
-    let rates = JointRates::<R7>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
+    let rates = JointRates::<Panda>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
     let rates_raw = *rates.as_si();
-    let w = Wrench::<Base>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
+    let w = Wrench::<Base<Panda>>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
     let w_raw = *w.as_si();
-    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let v = Twist::<Base<Panda>>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
     let v_raw = *v.as_si();
     kinestat::frame!(Other);
-    let g = TwistTransform::<Base, Other>::new(
+    let g = TwistTransform::<Base<Panda>, Other>::new(
         Rotation3::from_euler_angles(0.1, 0.2, 0.3),
         Vector3::new(0.1, -0.2, 0.3),
     );
@@ -119,10 +122,11 @@ fn products(c: &mut Criterion) {
 
     // A B: the Jacobian times a 7×6 matrix from its twist space to its joint space.
     let b_raw = SMatrix::<f64, 7, 6>::from_fn(|i, k| ((i * 5 + k) as f64 * 0.3).cos());
-    let b =
-        Matrix::<kinestat::Inv<kinestat::dimension::Length>, Joints<R7>, TwistShape<Base>>::from_si(
-            b_raw,
-        );
+    let b = Matrix::<
+        kinestat::Inv<kinestat::dimension::Length>,
+        Joints<Panda>,
+        TwistShape<Base<Panda>>,
+    >::from_si(b_raw);
     let mut grp = c.benchmark_group("A B (6x7 x 7x6)");
     grp.bench_function("typed", |bn| {
         bn.iter(|| black_box(black_box(j) * black_box(b)))
@@ -142,8 +146,8 @@ fn products(c: &mut Criterion) {
 
 fn metric_norm(c: &mut Criterion) {
     let m_raw = spd::<6>(0.3);
-    let metric = Metric::<Mass, TwistShape<Base>>::from_si(m_raw).unwrap();
-    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let metric = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(m_raw).unwrap();
+    let v = Twist::<Base<Puma560>>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
     let v_raw = *v.as_si();
     let l_raw = *metric.cholesky_si();
     let mut g = c.benchmark_group("|V|^2_M (6)");
@@ -160,18 +164,19 @@ fn metric_norm(c: &mut Criterion) {
 }
 
 fn weighted_inverses(c: &mut Criterion) {
-    let mv = Metric::<Mass, TwistShape<Base>>::from_si(spd::<6>(0.6)).unwrap();
-    let q7 = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
-    let q6 = JointPositions::<R6>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let mv = Metric::<Mass, TwistShape<Base<Panda>>>::from_si(spd::<6>(0.6)).unwrap();
+    let mv6 = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(spd::<6>(0.6)).unwrap();
+    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
     let j7 = catalogue::panda().jacobian::<0>(&q7).unwrap();
     let j6 = catalogue::puma560().jacobian::<0>(&q6).unwrap();
-    let mq7 = Metric::<MomentOfInertia, Joints<R7>>::from_si(spd::<7>(0.8)).unwrap();
-    let mq6 = Metric::<MomentOfInertia, Joints<R6>>::from_si(spd::<6>(0.7)).unwrap();
+    let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_si(spd::<7>(0.8)).unwrap();
+    let mq6 = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(spd::<6>(0.7)).unwrap();
 
     let mut g = c.benchmark_group("J# (6x6, PUMA)");
     let (a, inv) = (*j6.as_si(), *mq6.inverse_si());
     g.bench_function("typed", |b| {
-        b.iter(|| black_box(black_box(j6).weighted_inverse(&mv, &mq6)))
+        b.iter(|| black_box(black_box(j6).weighted_inverse(&mv6, &mq6)))
     });
     g.bench_function("raw", |b| {
         b.iter(|| black_box(raw_right_inverse(&black_box(a), &inv)))
@@ -193,14 +198,15 @@ fn weighted_inverses(c: &mut Criterion) {
 
     // Rank-deficient 6×5: five columns of the PUMA at its wrist singularity (rank 4): the
     // Jacobi-SVD path of the full-rank factorisation.
-    let singular = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let singular = JointPositions::<Puma560>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
     let js = catalogue::puma560().jacobian::<0>(&singular).unwrap();
     let cols = SMatrix::<f64, 6, 5>::from_fn(|i, k| js.as_si()[(i, k + 1)]);
-    let j5 = Matrix::<kinestat::dimension::Length, TwistShape<Base>, Joints<R5>>::from_si(cols);
-    let mq5 = Metric::<MomentOfInertia, Joints<R5>>::from_si(spd::<5>(0.9)).unwrap();
+    kinestat::robot!(FiveOfPuma: kinestat::joint::R5);
+    let j5 = Matrix::<kinestat::dimension::Length, TwistShape<Base<Puma560>>, Joints<FiveOfPuma>>::from_si(cols);
+    let mq5 = Metric::<MomentOfInertia, Joints<FiveOfPuma>>::from_si(spd::<5>(0.9)).unwrap();
     let mut g = c.benchmark_group("J# (6x5, rank-deficient)");
     g.bench_function("typed", |b| {
-        b.iter(|| black_box(black_box(j5).weighted_inverse(&mv, &mq5)))
+        b.iter(|| black_box(black_box(j5).weighted_inverse(&mv6, &mq5)))
     });
     g.bench_function("nalgebra SVD pseudo-inverse (unweighted)", |b| {
         b.iter(|| black_box(black_box(cols).pseudo_inverse(1e-10)))

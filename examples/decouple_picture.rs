@@ -7,7 +7,9 @@
 use kinestat::analysis::{decouple_set, DecoupleSet};
 use kinestat::catalogue;
 use kinestat::chain::SerialChain;
-use kinestat::joint::{JointList, JointPositions};
+use kinestat::joint::JointList;
+use kinestat::robot::JointPositions;
+use kinestat::robot::Robot;
 use kinestat::units::m;
 use nalgebra::Vector3;
 use plotters::coord::Shift;
@@ -20,7 +22,7 @@ type Fallible<T> = Result<T, Box<dyn std::error::Error>>;
 
 /// The link frames' origins and z axes (the joint axes) in the base frame, and the decouple
 /// set in the base frame, at `q`.
-fn arm<J: JointList>(
+fn arm<J: Robot>(
     chain: &SerialChain<J>,
     q: &JointPositions<J>,
 ) -> Fallible<(Vec<FrameAxis>, DecoupleSet)> {

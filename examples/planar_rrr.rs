@@ -8,9 +8,12 @@
 use core::f64::consts::PI;
 
 use kinestat::catalogue;
+use kinestat::catalogue::PlanarRrr;
 use kinestat::dimension::{Dimensionless, Mass};
-use kinestat::frame::{Link, TwistTransform};
-use kinestat::joint::{JointPositions, Joints, Rrr};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::Rrr;
+use kinestat::robot::Link;
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::m;
 use kinestat::Metric;
@@ -34,12 +37,13 @@ fn pseudo_inverse_solve(j: &SMatrix<f64, 6, 3>, v: &SVector<f64, 6>) -> SVector<
 /// `(0.3, −0.2, p_z)` m.
 fn joint_rates(pz: f64) -> ([f64; 3], [f64; 3]) {
     let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).expect("finite table");
-    let q = JointPositions::<Rrr>::from_si_array([PI / 4.0, PI / 6.0, PI / 7.0]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([PI / 4.0, PI / 6.0, PI / 7.0]);
     let j2 = chain.jacobian::<2>(&q).expect("frame 2 exists");
-    let v2 = Twist::<Link<2>>::from_si_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-    let mv2 = Metric::<Mass, TwistShape<Link<2>>>::from_diagonal_si([1.0; 6]).expect("positive");
-    let mq = Metric::<Dimensionless, Joints<Rrr>>::identity();
-    let g = TwistTransform::<Link<2>, Translated>::new(
+    let v2 = Twist::<Link<PlanarRrr, 2>>::from_si_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    let mv2 = Metric::<Mass, TwistShape<Link<PlanarRrr, 2>>>::from_diagonal_si([1.0; 6])
+        .expect("positive");
+    let mq = Metric::<Dimensionless, Joints<PlanarRrr>>::identity();
+    let g = TwistTransform::<Link<PlanarRrr, 2>, Translated>::new(
         Rotation3::identity(),
         Vector3::new(0.3, -0.2, pz),
     );

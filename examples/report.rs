@@ -15,14 +15,16 @@
 use kinestat::analysis::{
     decouple_set, fit_polynomial, pseudo_inverse_witness, DecoupleSet, LengthPowers,
 };
-use kinestat::catalogue::{self, Cesar, GeneralRrr};
+use kinestat::catalogue::{self, CesarParameters, GeneralRrrParameters};
+use kinestat::catalogue::{GeneralRrr, Gp66Plus1, Rrrp2};
 use kinestat::chain::{ChainError, DhRow, Jacobian, SerialChain};
 use kinestat::decomposition::decompose;
 use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
-use kinestat::frame::{Base, Frame, Link, TwistTransform};
-use kinestat::joint::{
-    JointKind, JointList, JointPositions, JointRates, Joints, Prismatic, Revolute, Rrrp,
-};
+use kinestat::frame::{Frame, TwistTransform};
+use kinestat::joint::{JointKind, JointList, Prismatic, Revolute, Rrrp};
+use kinestat::robot::Robot;
+use kinestat::robot::{Base, Link};
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::table::{DhTable, TableError};
 use kinestat::typelevel::{MatrixStorage, VectorStorage};
@@ -64,7 +66,7 @@ thread_local! {
         const { core::cell::Cell::new(LengthUnit { si: 1.0, symbol: "m" }) };
 }
 
-fn general_frame() -> TwistTransform<Base, General> {
+fn general_frame<R: Robot>() -> TwistTransform<Base<R>, General> {
     TwistTransform::new(
         Rotation3::from_euler_angles(0.3, -0.2, 0.5),
         Vector3::new(0.31, -0.47, 0.23),
@@ -72,7 +74,7 @@ fn general_frame() -> TwistTransform<Base, General> {
 }
 
 /// Units of det(JᵀJ) (or det(J Jᵀ)) and decoupling for one Jacobian.
-fn analyse<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, bool) {
+fn analyse<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, bool) {
     let units = if redundant {
         LengthPowers::of_det_jjt(j)
     } else {
@@ -96,8 +98,10 @@ fn joint_values(kinds: &[JointKind]) -> Vec<f64> {
 }
 
 /// Table rows for one catalogue arm.
-fn table<J: JointList>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
-    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&joint_values(J::KINDS)));
+fn table<J: Robot>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&joint_values(
+        <J::Joints as JointList>::KINDS,
+    )));
     let mut results: Vec<(String, String, bool)> = Vec::new();
     macro_rules! frames {
         ($($i:literal),*) => {
@@ -214,13 +218,13 @@ fn user_arm(rows: &mut Vec<Row>, name: &str, table: &DhTable) -> Result<(), Stri
     type R = Revolute;
     type P = Prismatic;
     let frames = match n {
-        1 => revolute_jacobians::<(R,)>(&equivalent, &angles),
-        2 => revolute_jacobians::<(R, R)>(&equivalent, &angles),
-        3 => revolute_jacobians::<(R, R, R)>(&equivalent, &angles),
-        4 => revolute_jacobians::<(R, R, R, R)>(&equivalent, &angles),
-        5 => revolute_jacobians::<(R, R, R, R, R)>(&equivalent, &angles),
-        6 => revolute_jacobians::<(R, R, R, R, R, R)>(&equivalent, &angles),
-        _ => revolute_jacobians::<(R, R, R, R, R, R, R)>(&equivalent, &angles),
+        1 => revolute_jacobians::<Dh<(R,)>>(&equivalent, &angles),
+        2 => revolute_jacobians::<Dh<(R, R)>>(&equivalent, &angles),
+        3 => revolute_jacobians::<Dh<(R, R, R)>>(&equivalent, &angles),
+        4 => revolute_jacobians::<Dh<(R, R, R, R)>>(&equivalent, &angles),
+        5 => revolute_jacobians::<Dh<(R, R, R, R, R)>>(&equivalent, &angles),
+        6 => revolute_jacobians::<Dh<(R, R, R, R, R, R)>>(&equivalent, &angles),
+        _ => revolute_jacobians::<Dh<(R, R, R, R, R, R, R)>>(&equivalent, &angles),
     }
     .map_err(|e| format!("{name}: {e}"))?;
     let mut order: Vec<usize> = (0..n).collect();
@@ -244,51 +248,58 @@ fn user_arm(rows: &mut Vec<Row>, name: &str, table: &DhTable) -> Result<(), Stri
     let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
     let redundant = n > 6;
     let go = match (revolute, n - revolute) {
-        (1, 0) => sorted_rows::<(R,)>,
-        (0, 1) => sorted_rows::<(P,)>,
-        (2, 0) => sorted_rows::<(R, R)>,
-        (1, 1) => sorted_rows::<(R, P)>,
-        (0, 2) => sorted_rows::<(P, P)>,
-        (3, 0) => sorted_rows::<(R, R, R)>,
-        (2, 1) => sorted_rows::<(R, R, P)>,
-        (1, 2) => sorted_rows::<(R, P, P)>,
-        (0, 3) => sorted_rows::<(P, P, P)>,
-        (4, 0) => sorted_rows::<(R, R, R, R)>,
-        (3, 1) => sorted_rows::<(R, R, R, P)>,
-        (2, 2) => sorted_rows::<(R, R, P, P)>,
-        (1, 3) => sorted_rows::<(R, P, P, P)>,
-        (0, 4) => sorted_rows::<(P, P, P, P)>,
-        (5, 0) => sorted_rows::<(R, R, R, R, R)>,
-        (4, 1) => sorted_rows::<(R, R, R, R, P)>,
-        (3, 2) => sorted_rows::<(R, R, R, P, P)>,
-        (2, 3) => sorted_rows::<(R, R, P, P, P)>,
-        (1, 4) => sorted_rows::<(R, P, P, P, P)>,
-        (0, 5) => sorted_rows::<(P, P, P, P, P)>,
-        (6, 0) => sorted_rows::<(R, R, R, R, R, R)>,
-        (5, 1) => sorted_rows::<(R, R, R, R, R, P)>,
-        (4, 2) => sorted_rows::<(R, R, R, R, P, P)>,
-        (3, 3) => sorted_rows::<(R, R, R, P, P, P)>,
-        (2, 4) => sorted_rows::<(R, R, P, P, P, P)>,
-        (1, 5) => sorted_rows::<(R, P, P, P, P, P)>,
-        (0, 6) => sorted_rows::<(P, P, P, P, P, P)>,
-        (7, 0) => sorted_rows::<(R, R, R, R, R, R, R)>,
-        (6, 1) => sorted_rows::<(R, R, R, R, R, R, P)>,
-        (5, 2) => sorted_rows::<(R, R, R, R, R, P, P)>,
-        (4, 3) => sorted_rows::<(R, R, R, R, P, P, P)>,
-        (3, 4) => sorted_rows::<(R, R, R, P, P, P, P)>,
-        (2, 5) => sorted_rows::<(R, R, P, P, P, P, P)>,
-        (1, 6) => sorted_rows::<(R, P, P, P, P, P, P)>,
-        _ => sorted_rows::<(P, P, P, P, P, P, P)>,
+        (1, 0) => sorted_rows::<Dh<(R,)>>,
+        (0, 1) => sorted_rows::<Dh<(P,)>>,
+        (2, 0) => sorted_rows::<Dh<(R, R)>>,
+        (1, 1) => sorted_rows::<Dh<(R, P)>>,
+        (0, 2) => sorted_rows::<Dh<(P, P)>>,
+        (3, 0) => sorted_rows::<Dh<(R, R, R)>>,
+        (2, 1) => sorted_rows::<Dh<(R, R, P)>>,
+        (1, 2) => sorted_rows::<Dh<(R, P, P)>>,
+        (0, 3) => sorted_rows::<Dh<(P, P, P)>>,
+        (4, 0) => sorted_rows::<Dh<(R, R, R, R)>>,
+        (3, 1) => sorted_rows::<Dh<(R, R, R, P)>>,
+        (2, 2) => sorted_rows::<Dh<(R, R, P, P)>>,
+        (1, 3) => sorted_rows::<Dh<(R, P, P, P)>>,
+        (0, 4) => sorted_rows::<Dh<(P, P, P, P)>>,
+        (5, 0) => sorted_rows::<Dh<(R, R, R, R, R)>>,
+        (4, 1) => sorted_rows::<Dh<(R, R, R, R, P)>>,
+        (3, 2) => sorted_rows::<Dh<(R, R, R, P, P)>>,
+        (2, 3) => sorted_rows::<Dh<(R, R, P, P, P)>>,
+        (1, 4) => sorted_rows::<Dh<(R, P, P, P, P)>>,
+        (0, 5) => sorted_rows::<Dh<(P, P, P, P, P)>>,
+        (6, 0) => sorted_rows::<Dh<(R, R, R, R, R, R)>>,
+        (5, 1) => sorted_rows::<Dh<(R, R, R, R, R, P)>>,
+        (4, 2) => sorted_rows::<Dh<(R, R, R, R, P, P)>>,
+        (3, 3) => sorted_rows::<Dh<(R, R, R, P, P, P)>>,
+        (2, 4) => sorted_rows::<Dh<(R, R, P, P, P, P)>>,
+        (1, 5) => sorted_rows::<Dh<(R, P, P, P, P, P)>>,
+        (0, 6) => sorted_rows::<Dh<(P, P, P, P, P, P)>>,
+        (7, 0) => sorted_rows::<Dh<(R, R, R, R, R, R, R)>>,
+        (6, 1) => sorted_rows::<Dh<(R, R, R, R, R, R, P)>>,
+        (5, 2) => sorted_rows::<Dh<(R, R, R, R, R, P, P)>>,
+        (4, 3) => sorted_rows::<Dh<(R, R, R, R, P, P, P)>>,
+        (3, 4) => sorted_rows::<Dh<(R, R, R, P, P, P, P)>>,
+        (2, 5) => sorted_rows::<Dh<(R, R, P, P, P, P, P)>>,
+        (1, 6) => sorted_rows::<Dh<(R, P, P, P, P, P, P)>>,
+        _ => sorted_rows::<Dh<(P, P, P, P, P, P, P)>>,
     };
     go(rows, name, &frames, redundant);
     Ok(())
+}
+
+/// The robot of a DH table read at run time, with the joint list `J` its kinds dispatch to.
+struct Dh<J>(core::marker::PhantomData<J>);
+impl<J: JointList> Robot for Dh<J> {
+    type Joints = J;
+    const NAME: &'static str = "DH table";
 }
 
 /// A frame's name and the Jacobian's columns (SI) in it.
 type FrameColumns = (String, Vec<[f64; 6]>);
 
 /// The Jacobian's columns (SI) in frames `0..=n` and in the general frame.
-fn revolute_jacobians<J: JointList>(
+fn revolute_jacobians<J: Robot>(
     table: &DhTable,
     angles: &[f64],
 ) -> Result<Vec<FrameColumns>, ChainError> {
@@ -319,13 +330,13 @@ fn revolute_jacobians<J: JointList>(
 }
 
 /// Sections 3.2/3.3 and `decouple` for Jacobians with the joint list `S`, from their columns.
-fn sorted_rows<S: JointList>(
+fn sorted_rows<S: Robot>(
     rows: &mut Vec<Row>,
     name: &str,
     frames: &[FrameColumns],
     redundant: bool,
 ) {
-    fn typed<S: JointList, F: Frame>(columns: &[[f64; 6]]) -> Jacobian<S, F> {
+    fn typed<S: Robot, F: Frame>(columns: &[[f64; 6]]) -> Jacobian<S, F> {
         Jacobian::from_si(MatrixStorage::from_fn(|r, c| {
             columns
                 .get(c)
@@ -342,17 +353,17 @@ fn sorted_rows<S: JointList>(
         })
         .collect();
     if let Some((_, columns)) = frames.first() {
-        decouple_rows(rows, name, &typed::<S, Base>(columns), redundant);
+        decouple_rows(rows, name, &typed::<S, Base<S>>(columns), redundant);
     }
     table_rows(rows, name, results, redundant);
 }
 
 /// Section `decouple`: the decouple set in the base frame and, at a point of it, the
 /// manipulability measure, which is consistent there.
-fn decouple_rows<J: JointList>(
+fn decouple_rows<J: Robot>(
     rows: &mut Vec<Row>,
     name: &str,
-    j0: &Jacobian<J, Base>,
+    j0: &Jacobian<J, Base<J>>,
     redundant: bool,
 ) {
     let set = match decouple_set(j0) {
@@ -405,7 +416,7 @@ fn decouple_rows<J: JointList>(
         DecoupleSet::Nowhere => None,
     };
     if let Some(p) = point {
-        let g = TwistTransform::<Base, General>::new(Rotation3::identity(), -Vector3::from(p));
+        let g = TwistTransform::<Base<J>, General>::new(Rotation3::identity(), -Vector3::from(p));
         let jt = j0.expressed_in(&g);
         let units = if redundant {
             LengthPowers::of_det_jjt(&jt)
@@ -459,7 +470,7 @@ fn det_poly(
     }
 }
 
-fn det_of<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
+fn det_of<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
     let p = if redundant {
         LengthPowers::of_det_jjt(j)
     } else {
@@ -472,8 +483,9 @@ fn det_of<J: JointList, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
 /// parameter identifications, and the general RRR's Det[²JᵀJ] of eq. A.7.
 fn det_polynomials(rows: &mut Vec<Row>) {
     let q7 = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
-    let at =
-        |q: &[f64]| JointPositions::<kinestat::joint::R7>::from_si(VectorStorage::from_slice(q));
+    fn at<R: Robot>(q: &[f64]) -> JointPositions<R> {
+        JointPositions::from_si(VectorStorage::from_slice(q))
+    }
     det_poly(
         rows,
         "Anthropomorphic Arm (7R)",
@@ -489,7 +501,7 @@ fn det_polynomials(rows: &mut Vec<Row>) {
         },
     );
     det_poly(rows, "CESAR (7R)", "-", &["beta", "gamma"], 6, |x| {
-        let k = Cesar {
+        let k = CesarParameters {
             d2: x[1] * m,
             d3: x[1] * m,
             a3: x[0] * m,
@@ -522,12 +534,12 @@ fn det_polynomials(rows: &mut Vec<Row>) {
     );
     det_poly(rows, "GP66 +1 (2R-P-4R)", "-", &["a2", "d5"], 6, |x| {
         let chain = catalogue::gp66_plus_1(x[0] * m, x[1] * m).ok()?;
-        let q = JointPositions::<catalogue::R2PR4>::from_si(VectorStorage::from_slice(&q7));
+        let q = JointPositions::<Gp66Plus1>::from_si(VectorStorage::from_slice(&q7));
         Some(det_of(&chain.jacobian::<0>(&q).ok()?, true))
     });
     // Eq. A.7: α₁ = π/3, α₂ = π/4, θ₂ = π/5 (the print repeats α₁), in a₁, a₂, d₂.
     det_poly(rows, "General RRR", "2", &["a1", "a2", "d2"], 4, |x| {
-        let k = GeneralRrr {
+        let k = GeneralRrrParameters {
             d: [0.0 * m, x[2] * m, 0.0 * m],
             a: [x[0] * m, x[1] * m, 0.0 * m],
             alpha: [
@@ -536,11 +548,8 @@ fn det_polynomials(rows: &mut Vec<Row>) {
                 0.0 * rad,
             ],
         };
-        let q = JointPositions::<kinestat::joint::Rrr>::from_si_array([
-            0.0,
-            core::f64::consts::PI / 5.0,
-            0.0,
-        ]);
+        let q =
+            JointPositions::<GeneralRrr>::from_si_array([0.0, core::f64::consts::PI / 5.0, 0.0]);
         Some(det_of(
             &catalogue::general_rrr(k).ok()?.jacobian::<2>(&q).ok()?,
             false,
@@ -557,10 +566,12 @@ fn pseudo_inverse_solve(j: &SMatrix<f64, 6, 4>, v: &SVector<f64, 6>) -> Option<S
 /// Section `rrrp2`: eq. 4.42–4.54.
 fn rrrp2(rows: &mut Vec<Row>) -> Option<()> {
     let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).ok()?;
-    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let (j0, j2) = (chain.jacobian::<0>(&q).ok()?, chain.jacobian::<2>(&q).ok()?);
-    let g = TwistTransform::<Base, Link<2>>::from_pose(&chain.link_pose(2, &q).ok()?.inverse());
-    let v0 = Twist::<Base>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]);
+    let g = TwistTransform::<Base<Rrrp2>, Link<Rrrp2, 2>>::from_pose(
+        &chain.link_pose(2, &q).ok()?.inverse(),
+    );
+    let v0 = Twist::<Base<Rrrp2>>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]);
     let v2 = g * v0;
     let cm_units = UnitSystem::si().with_length(cm);
     let fmt = |v: &[f64]| {
@@ -589,8 +600,8 @@ fn rrrp2(rows: &mut Vec<Row>) -> Option<()> {
         fmt(pseudo_inverse_solve(j2.as_si(), v2.as_si())?.as_slice()),
     );
     let q_cm = pseudo_inverse_solve(
-        &j2.values_in(&cm_units),
-        &SVector::from(v2.values_in(&cm_units)),
+        &j2.numbers_in(&cm_units),
+        &SVector::from(v2.numbers_in(&cm_units)),
     )?;
     push(
         "2",
@@ -598,12 +609,13 @@ fn rrrp2(rows: &mut Vec<Row>) -> Option<()> {
         fmt(q_cm.as_slice()),
     );
     let mv0 =
-        Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1]).ok()?;
+        Metric::<Mass, TwistShape<Base<Rrrp2>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
+            .ok()?;
     let mq =
-        Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0]).ok()?;
-    let q0: JointRates<Rrrp> = j0.weighted_inverse(&mv0, &mq).ok()? * v0;
+        Metric::<MomentOfInertia, Joints<Rrrp2>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0]).ok()?;
+    let q0: JointRates<Rrrp2> = j0.weighted_inverse(&mv0, &mq).ok()? * v0;
     let mv2 = mv0.congruence(&g.inverse()).ok()?;
-    let q2: JointRates<Rrrp> = j2.weighted_inverse(&mv2, &mq).ok()? * v2;
+    let q2: JointRates<Rrrp2> = j2.weighted_inverse(&mv2, &mq).ok()? * v2;
     push("0", "J# V (rad/s ×3, m/s)", fmt(&q0.to_si_array()));
     push("2", "J# V (rad/s ×3, m/s)", fmt(&q2.to_si_array()));
     Some(())
@@ -671,14 +683,14 @@ fn rules(rows: &mut Vec<Row>) {
 
 /// What is done with each catalogue arm: its tables, or its DH table file.
 trait Visit {
-    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool);
+    fn arm<J: Robot>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool);
 }
 
 /// Sections 3.2/3.3 and `decouple` for each arm.
 struct Tables<'a>(&'a mut Vec<Row>);
 
 impl Visit for Tables<'_> {
-    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool) {
+    fn arm<J: Robot>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool) {
         table(self.0, name, chain, redundant);
     }
 }
@@ -690,7 +702,7 @@ struct Export<'a> {
 }
 
 impl Visit for Export<'_> {
-    fn arm<J: JointList>(&mut self, name: &str, chain: &SerialChain<J>, _: bool) {
+    fn arm<J: Robot>(&mut self, name: &str, chain: &SerialChain<J>, _: bool) {
         let file = self.dir.join(format!("{}.csv", slug(name)));
         let text = format!(
             "# {name}, from the kinestat catalogue\n{}",
@@ -756,7 +768,7 @@ fn each_arm(visit: &mut impl Visit) {
         catalogue::nonplanar_rrr(a1, a2, 0.2 * m),
         false
     );
-    let general = GeneralRrr {
+    let general = GeneralRrrParameters {
         d: [0.1 * m, 0.25 * m, 0.05 * m],
         a: [0.3 * m, a2, 0.2 * m],
         alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
@@ -789,7 +801,11 @@ fn each_arm(visit: &mut impl Visit) {
         catalogue::puma260_plus_1(a1, 0.12 * m, a2),
         true
     );
-    arm!("CESAR (7R)", catalogue::cesar(Cesar::default()), true);
+    arm!(
+        "CESAR (7R)",
+        catalogue::cesar(CesarParameters::default()),
+        true
+    );
     arm!(
         "K-1207 (7R)",
         catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m),

@@ -4,10 +4,13 @@
 //! `cargo run --release --example rrrp2`
 
 use kinestat::catalogue;
+use kinestat::catalogue::Rrrp2;
 use kinestat::chain::Jacobian;
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::{Base, Link, TwistTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, Rrrp};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::Rrrp;
+use kinestat::robot::{Base, Link};
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::{cm, m, UnitSystem};
 use kinestat::Metric;
@@ -32,12 +35,12 @@ fn row(label: &str, q: &[f64]) {
 fn main() {
     // Eq. 4.42–4.43.
     let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).expect("finite table");
-    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let j0 = chain.jacobian::<0>(&q).expect("frame 0 exists");
     let j2 = chain.jacobian::<2>(&q).expect("frame 2 exists");
     let pose2 = chain.link_pose(2, &q).expect("frame 2 exists");
-    let g = TwistTransform::<Base, Link<2>>::from_pose(&pose2.inverse());
-    let v0 = Twist::<Base>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]); // eq. 4.44
+    let g = TwistTransform::<Base<Rrrp2>, Link<Rrrp2, 2>>::from_pose(&pose2.inverse());
+    let v0 = Twist::<Base<Rrrp2>>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]); // eq. 4.44
     let v2 = g * v0;
 
     println!("RRRP-2 at θ = (0.1, 0.2, 0.3) rad, d₄ = 4 m; a₁ = 0.3 m, a₂ = 1 m");
@@ -53,25 +56,29 @@ fn main() {
         pseudo_inverse_solve(j2.as_si(), v2.as_si()).as_slice(),
     );
     let units = UnitSystem::si().with_length(cm);
-    let q_cm = pseudo_inverse_solve(&j2.values_in(&units), &SVector::from(v2.values_in(&units)));
+    let q_cm = pseudo_inverse_solve(
+        &j2.numbers_in(&units),
+        &SVector::from(v2.numbers_in(&units)),
+    );
     row("frame 2, centimetres (eq. 4.52)", q_cm.as_slice());
     println!("  → the first joint rate depends on the frame and on the length unit.\n");
 
     // The weighted generalized inverse, with a twist metric moved with the frame
     // (M' = G⁻ᵀ M G⁻¹ for V' = G V) and every number rescaled for centimetres.
-    let mv0 = Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
-        .expect("positive");
-    let mq = Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0])
+    let mv0 =
+        Metric::<Mass, TwistShape<Base<Rrrp2>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
+            .expect("positive");
+    let mq = Metric::<MomentOfInertia, Joints<Rrrp2>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0])
         .expect("positive");
     let mv2 = mv0.congruence(&g.inverse()).expect("G is regular");
-    let q0: JointRates<Rrrp> = j0.weighted_inverse(&mv0, &mq).expect("metrics given") * v0;
-    let q2: JointRates<Rrrp> = j2.weighted_inverse(&mv2, &mq).expect("metrics given") * v2;
-    let jc = Jacobian::<Rrrp, Link<2>>::from_si(j2.values_in(&units));
-    let mvc = Metric::<Mass, TwistShape<Link<2>>>::from_si(mv2.matrix().values_in(&units))
+    let q0: JointRates<Rrrp2> = j0.weighted_inverse(&mv0, &mq).expect("metrics given") * v0;
+    let q2: JointRates<Rrrp2> = j2.weighted_inverse(&mv2, &mq).expect("metrics given") * v2;
+    let jc = Jacobian::<Rrrp2, Link<Rrrp2, 2>>::from_si(j2.numbers_in(&units));
+    let mvc = Metric::<Mass, TwistShape<Link<Rrrp2, 2>>>::from_si(mv2.matrix().numbers_in(&units))
         .expect("still a metric");
-    let mqc = Metric::<MomentOfInertia, Joints<Rrrp>>::from_si(mq.matrix().values_in(&units))
+    let mqc = Metric::<MomentOfInertia, Joints<Rrrp2>>::from_si(mq.matrix().numbers_in(&units))
         .expect("still a metric");
-    let vc = Twist::<Link<2>>::from_si_array(v2.values_in(&units));
+    let vc = Twist::<Link<Rrrp2, 2>>::from_si_array(v2.numbers_in(&units));
     let qc = jc.weighted_inverse(&mvc, &mqc).expect("metrics given") * vc;
     println!("weighted generalized inverse J# V:");
     row("frame 0, metres", &q0.to_si_array());

@@ -338,15 +338,15 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     let length = lengths_in;
     let (ell, balanced) = in_working_length(a);
     let balanced = raw(balanced.as_si())?;
-    // Numbers in units of ℓ back to SI: `values_in` with the unit 1/ℓ multiplies by ℓᵉ.
-    let x = Matrix::<Inv<K>, C, R>::from_si(balanced).values_in(&length(1.0 / ell));
+    // Numbers in units of ℓ back to SI: `numbers_in` with the unit 1/ℓ multiplies by ℓᵉ.
+    let x = Matrix::<Inv<K>, C, R>::from_si(balanced).numbers_in(&length(1.0 / ell));
     let mut offending = Vec::new();
     for scale in [10.0, 0.125] {
         let units = length(ell / scale);
-        let scaled = a.values_in(&units);
+        let scaled = a.numbers_in(&units);
         let xs = raw(&scaled)?;
         // Expected: each entry of A† in the new units.
-        let expected = Matrix::<Inv<K>, C, R>::from_si(x).values_in(&units);
+        let expected = Matrix::<Inv<K>, C, R>::from_si(x).numbers_in(&units);
         // What floating point can tell apart: the SVD gives A† to about κ ε ‖A†‖ (normwise),
         // κ estimated by ‖A‖_F ‖A†‖_F.
         let kappa = scaled.frobenius_norm() * xs.frobenius_norm();
@@ -435,7 +435,7 @@ pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, 
         pseudo_inverse_si::<R, C>(m)
             .map_or(f64::INFINITY, |x| m.frobenius_norm() * x.frobenius_norm())
     };
-    let balanced = a.values_in(&lengths_in(ell));
+    let balanced = a.numbers_in(&lengths_in(ell));
     if condition(&balanced) * 4.0 < condition(a.as_si()) {
         ell
     } else {
@@ -448,7 +448,7 @@ pub(crate) fn in_working_length<K: Dimension, R: Shape, C: Shape>(
     a: &Matrix<K, R, C>,
 ) -> (f64, Matrix<K, R, C>) {
     let ell = working_length(a);
-    (ell, Matrix::from_si(a.values_in(&lengths_in(ell))))
+    (ell, Matrix::from_si(a.numbers_in(&lengths_in(ell))))
 }
 
 /// A unit system of SI units but for the length unit `metres` (in metres).
@@ -616,7 +616,7 @@ impl fmt::Display for DecoupleSetIn<'_> {
 /// caller's units). Across µm, mm, cm, m and km the class is the same and the geometry agrees
 /// to 1e-9 of the arm's size, at 3 random configurations of all 21 catalogue arms
 /// (`tests/accuracy.rs`).
-pub fn decouple_set<K: Dimension, F: 'static, C: Shape>(
+pub fn decouple_set<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> Result<DecoupleSet, LinalgError> {
     j.check_finite()?;
@@ -647,7 +647,7 @@ impl DecoupleSet {
 }
 
 /// [`decouple_set`] on numbers taken as they are.
-fn decouple_set_si<K: Dimension, F: 'static, C: Shape>(
+fn decouple_set_si<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> Result<DecoupleSet, LinalgError> {
     use nalgebra::Vector3;
@@ -686,7 +686,7 @@ fn decouple_set_si<K: Dimension, F: 'static, C: Shape>(
 }
 
 /// `J` referenced at the point `p` (metres), axes unchanged: `[[I, [−p×]], [0, I]] J`.
-fn translated<K: Dimension, F: 'static, C: Shape>(
+fn translated<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
     p: [f64; 3],
 ) -> Matrix<K, crate::screw::TwistShape<F>, C> {
@@ -869,7 +869,7 @@ pub enum ScrewSystemClass {
 /// Whether `JᵀΔJ = 0` (Definition 7), within a relative tolerance: the reciprocal products of
 /// every pair of joint screws vanish. By Theorem 16 this holds in every frame or in none.
 #[allow(clippy::indexing_slicing)] // Indices run over the fixed sizes of the matrices and vectors built just above.
-pub fn is_self_reciprocal<K: Dimension, F: 'static, C: Shape>(
+pub fn is_self_reciprocal<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> bool {
     let n = C::LEN;
@@ -894,18 +894,21 @@ pub fn is_self_reciprocal<K: Dimension, F: 'static, C: Shape>(
     worst <= 1e-10 * largest.max(1e-300)
 }
 
-impl<J: crate::joint::JointList> crate::chain::SerialChain<J> {
+impl<R: crate::robot::Robot> crate::chain::SerialChain<R> {
     /// The screw-system class of the arm at `q` (Facts 4–8), from its joint axes.
     pub fn screw_system_class(
         &self,
-        q: &crate::joint::JointPositions<J>,
+        q: &crate::robot::JointPositions<R>,
     ) -> Result<ScrewSystemClass, crate::chain::ChainError> {
         use crate::joint::JointKind;
         use nalgebra::{Matrix3, Vector3};
         let j = self.jacobian::<0>(q)?;
         let mut revolute: Vec<(Vector3<f64>, Vector3<f64>)> = Vec::new(); // (direction, point)
         let mut prismatic: Vec<Vector3<f64>> = Vec::new();
-        for (c, kind) in J::KINDS.iter().enumerate() {
+        for (c, kind) in <R::Joints as crate::joint::JointList>::KINDS
+            .iter()
+            .enumerate()
+        {
             let get = |r: usize| j.get_si(r, c).unwrap_or(0.0);
             let (v, w) = (
                 Vector3::new(get(0), get(1), get(2)),
@@ -971,7 +974,7 @@ pub struct Manipulability {
 /// inconsistent (its terms carry different powers of length, Tables 3.2–3.3), the powers it
 /// would mix, as the error. The ellipsoid forms (eigenvectors of `J Jᵀ`, ch. 5) stay compile
 /// errors.
-pub fn manipulability<K: Dimension, F: 'static, C: Shape>(
+pub fn manipulability<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
 ) -> Result<Manipulability, LengthPowers> {
     let powers = if C::LEN <= 6 {

@@ -4,6 +4,11 @@
 //! seed's worked examples fix some of them, and the real arms carry their published values.
 //! All seed tables use the standard Denavit–Hartenberg convention (ERRATA.md). Joint
 //! variables that a table writes as `θᵢ` or `dᵢ` are zero offsets here.
+//!
+//! Each arm is a robot type of its own ([`Scara`], [`Rrrp2`], [`Panda`], …), so the SCARA's
+//! `Link<Scara, 2>` is not the RRRP-2's `Link<Rrrp2, 2>` although both have the joints
+//! `Rrrp`. Two arms of one model get their own types with
+//! [`SerialChain::as_robot`](crate::chain::SerialChain::as_robot).
 
 use core::f64::consts::FRAC_PI_2;
 
@@ -24,14 +29,104 @@ fn p(theta: f64, a: Quantity<Length>, alpha: f64) -> DhRow {
     DhRow::prismatic(ZERO, a, angle(theta), angle(alpha))
 }
 
+// Each arm is a robot of its own: its frames and joint space are not another arm's.
+crate::robot!(
+    /// The PR virtual manipulator (Table A.1).
+    pub PrVirtual: (Prismatic, Revolute)
+);
+crate::robot!(
+    /// The RR manipulator of Table A.2.
+    pub RrArm: Rr
+);
+crate::robot!(
+    /// The general RRR manipulator (Table A.3).
+    pub GeneralRrr: Rrr
+);
+crate::robot!(
+    /// The planar RRR manipulator (Table A.4).
+    pub PlanarRrr: Rrr
+);
+crate::robot!(
+    /// The spherical RRR manipulator (Table A.5).
+    pub SphericalRrr: Rrr
+);
+crate::robot!(
+    /// The non-planar RRR manipulator (Table A.6).
+    pub NonplanarRrr: Rrr
+);
+crate::robot!(
+    /// The PPP orthogonal manipulator (Table A.7).
+    pub Ppp: (Prismatic, Prismatic, Prismatic)
+);
+crate::robot!(
+    /// The PRP Small Assembly Robot (Table A.8).
+    pub Sar: Prp
+);
+crate::robot!(
+    /// The RPR manipulator (Table A.9).
+    pub Rpr: (Revolute, Prismatic, Revolute)
+);
+crate::robot!(
+    /// The RRRP-1 SCARA (Table A.10).
+    pub Scara: Rrrp
+);
+crate::robot!(
+    /// The RRRP-2 manipulator (Table A.11).
+    pub Rrrp2: Rrrp
+);
+crate::robot!(
+    /// The RRRP-3 manipulator (Table A.12).
+    pub Rrrp3: Rrrp
+);
+crate::robot!(
+    /// The 5R GE P50 (Tables 3.1, A.13).
+    pub GeP50: R5
+);
+crate::robot!(
+    /// The 7R redundant anthropomorphic arm (Table A.14).
+    pub Anthropomorphic7r: R7
+);
+crate::robot!(
+    /// The 7R CESAR research manipulator (Table A.15).
+    pub Cesar: R7
+);
+crate::robot!(
+    /// The 7R K-1207 robot research arm (Table A.16).
+    pub K1207: R7
+);
+crate::robot!(
+    /// The 7R PUMA-260+1 spherical-wrist manipulator (Table A.17).
+    pub Puma260Plus1: R7
+);
+crate::robot!(
+    /// The 3P-4R redundant spherical-wrist robot (Table A.18).
+    pub Wrist3p4r: P3R4
+);
+crate::robot!(
+    /// The 2R-P-4R GP66+1 manipulator (Table A.19).
+    pub Gp66Plus1: R2PR4
+);
+crate::robot!(
+    /// The PUMA 560.
+    pub Puma560: R6
+);
+crate::robot!(
+    /// The UR5.
+    pub Ur5: R6
+);
+crate::robot!(
+    /// The Franka Emika Panda.
+    pub Panda: R7
+);
+
 /// Table A.1, the PR virtual manipulator: a prismatic joint and a revolute joint with
 /// link offset `d₂`.
-pub fn pr_virtual(d2: Quantity<Length>) -> Result<SerialChain<(Prismatic, Revolute)>, ChainError> {
+pub fn pr_virtual(d2: Quantity<Length>) -> Result<SerialChain<PrVirtual>, ChainError> {
     SerialChain::new(Convention::Standard, [p(0.0, ZERO, 0.0), r(d2, ZERO, 0.0)])
 }
 
 /// Table A.2, an RR manipulator with link twist `α₁` between its intersecting axes.
-pub fn rr(alpha1: Quantity<Angle>) -> Result<SerialChain<Rr>, ChainError> {
+pub fn rr(alpha1: Quantity<Angle>) -> Result<SerialChain<RrArm>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [r(ZERO, ZERO, alpha1.si()), r(ZERO, ZERO, 0.0)],
@@ -40,7 +135,7 @@ pub fn rr(alpha1: Quantity<Angle>) -> Result<SerialChain<Rr>, ChainError> {
 
 /// The parameters of the general RRR manipulator of Table A.3 (`dᵢ`, `aᵢ`, `αᵢ`).
 #[derive(Clone, Copy, Debug)]
-pub struct GeneralRrr {
+pub struct GeneralRrrParameters {
     /// `d₁, d₂, d₃`.
     pub d: [Quantity<Length>; 3],
     /// `a₁, a₂, a₃`.
@@ -50,8 +145,8 @@ pub struct GeneralRrr {
 }
 
 /// Table A.3, the general RRR manipulator.
-pub fn general_rrr(k: GeneralRrr) -> Result<SerialChain<Rrr>, ChainError> {
-    let GeneralRrr {
+pub fn general_rrr(k: GeneralRrrParameters) -> Result<SerialChain<GeneralRrr>, ChainError> {
+    let GeneralRrrParameters {
         d: [d1, d2, d3],
         a: [a1, a2, a3],
         alpha: [alpha1, alpha2, alpha3],
@@ -70,7 +165,7 @@ pub fn general_rrr(k: GeneralRrr) -> Result<SerialChain<Rrr>, ChainError> {
 pub fn planar_rrr(
     a1: Quantity<Length>,
     a2: Quantity<Length>,
-) -> Result<SerialChain<Rrr>, ChainError> {
+) -> Result<SerialChain<PlanarRrr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [r(ZERO, a1, 0.0), r(ZERO, a2, 0.0), r(ZERO, ZERO, 0.0)],
@@ -78,7 +173,7 @@ pub fn planar_rrr(
 }
 
 /// Table A.5, the spherical RRR manipulator (three intersecting axes).
-pub fn spherical_rrr() -> Result<SerialChain<Rrr>, ChainError> {
+pub fn spherical_rrr() -> Result<SerialChain<SphericalRrr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -94,7 +189,7 @@ pub fn nonplanar_rrr(
     a1: Quantity<Length>,
     a2: Quantity<Length>,
     d2: Quantity<Length>,
-) -> Result<SerialChain<Rrr>, ChainError> {
+) -> Result<SerialChain<NonplanarRrr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -106,7 +201,7 @@ pub fn nonplanar_rrr(
 }
 
 /// Table A.7, the PPP orthogonal manipulator.
-pub fn ppp() -> Result<SerialChain<(Prismatic, Prismatic, Prismatic)>, ChainError> {
+pub fn ppp() -> Result<SerialChain<Ppp>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -118,7 +213,7 @@ pub fn ppp() -> Result<SerialChain<(Prismatic, Prismatic, Prismatic)>, ChainErro
 }
 
 /// Table A.8, the PRP Small Assembly Robot (SAR).
-pub fn sar() -> Result<SerialChain<Prp>, ChainError> {
+pub fn sar() -> Result<SerialChain<Sar>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -130,7 +225,7 @@ pub fn sar() -> Result<SerialChain<Prp>, ChainError> {
 }
 
 /// Table A.9, the RPR manipulator.
-pub fn rpr() -> Result<SerialChain<(Revolute, Prismatic, Revolute)>, ChainError> {
+pub fn rpr() -> Result<SerialChain<Rpr>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -142,7 +237,7 @@ pub fn rpr() -> Result<SerialChain<(Revolute, Prismatic, Revolute)>, ChainError>
 }
 
 /// Table A.10, the RRRP-1 SCARA manipulator with link lengths `a₁`, `a₂`.
-pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Scara>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -156,7 +251,7 @@ pub fn scara(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<R
 
 /// Table A.11, the RRRP-2 manipulator with link lengths `a₁`, `a₂` (the worked example of
 /// eq. 4.42–4.43 uses `a₁ = 0.3 m`, `a₂ = 1 m`).
-pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<Rrrp2>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -169,7 +264,7 @@ pub fn rrrp2(a1: Quantity<Length>, a2: Quantity<Length>) -> Result<SerialChain<R
 }
 
 /// Table A.12, the RRRP-3 manipulator with link lengths `a₂`, `a₃`.
-pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<Rrrp>, ChainError> {
+pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<Rrrp3>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -183,7 +278,10 @@ pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<R
 
 /// Tables 3.1 and A.13, the 5R GE P50, with `a₂`, `a₃` as link lengths (ERRATA.md: the
 /// printed tables put them in the `d` column).
-pub fn ge_p50(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<R5>, ChainError> {
+pub fn ge_p50(
+    a2: Quantity<Length>,
+    a3: Quantity<Length>,
+) -> Result<SerialChain<GeP50>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -201,7 +299,7 @@ pub fn ge_p50(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<
 pub fn anthropomorphic_7r(
     a3: Quantity<Length>,
     a5: Quantity<Length>,
-) -> Result<SerialChain<R7>, ChainError> {
+) -> Result<SerialChain<Anthropomorphic7r>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -218,7 +316,7 @@ pub fn anthropomorphic_7r(
 
 /// The parameters of the CESAR arm of Table A.15.
 #[derive(Clone, Copy, Debug)]
-pub struct Cesar {
+pub struct CesarParameters {
     /// `d₂`.
     pub d2: Quantity<Length>,
     /// `d₃` (the table's row 3 has `d = −d₃`).
@@ -233,10 +331,10 @@ pub struct Cesar {
 
 /// Illustrative values (the seed gives none for CESAR): d₂ = 0.2 m, d₃ = 0.1 m,
 /// a₃ = a₄ = 0.5 m, d₇ = 0.15 m — the values the report and the tests use.
-impl Default for Cesar {
+impl Default for CesarParameters {
     fn default() -> Self {
         let m = Quantity::<Length>::from_si;
-        Cesar {
+        CesarParameters {
             d2: m(0.2),
             d3: m(0.1),
             a3: m(0.5),
@@ -247,7 +345,7 @@ impl Default for Cesar {
 }
 
 /// Table A.15, the 7R CESAR research manipulator.
-pub fn cesar(k: Cesar) -> Result<SerialChain<R7>, ChainError> {
+pub fn cesar(k: CesarParameters) -> Result<SerialChain<Cesar>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -268,7 +366,7 @@ pub fn k1207(
     a: [Quantity<Length>; 6],
     d3: Quantity<Length>,
     d5: Quantity<Length>,
-) -> Result<SerialChain<R7>, ChainError> {
+) -> Result<SerialChain<K1207>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -288,7 +386,7 @@ pub fn puma260_plus_1(
     a2: Quantity<Length>,
     d3: Quantity<Length>,
     d4: Quantity<Length>,
-) -> Result<SerialChain<R7>, ChainError> {
+) -> Result<SerialChain<Puma260Plus1>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -315,7 +413,7 @@ pub type P3R4 = (
 );
 
 /// Table A.18, the 3P-4R redundant spherical-wrist robot.
-pub fn p3r4_spherical_wrist() -> Result<SerialChain<P3R4>, ChainError> {
+pub fn p3r4_spherical_wrist() -> Result<SerialChain<Wrist3p4r>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -345,7 +443,7 @@ pub type R2PR4 = (
 pub fn gp66_plus_1(
     a2: Quantity<Length>,
     d5: Quantity<Length>,
-) -> Result<SerialChain<R2PR4>, ChainError> {
+) -> Result<SerialChain<Gp66Plus1>, ChainError> {
     SerialChain::new(
         Convention::Standard,
         [
@@ -362,7 +460,7 @@ pub fn gp66_plus_1(
 
 /// The PUMA 560 in standard DH parameters (Corke & Armstrong-Hélouvry's values, as in the
 /// Robotics Toolbox): `a₂ = 0.4318 m`, `a₃ = 0.0203 m`, `d₃ = 0.15005 m`, `d₄ = 0.4318 m`.
-pub fn puma560() -> SerialChain<R6> {
+pub fn puma560() -> SerialChain<Puma560> {
     let m = |v: f64| Quantity::<Length>::from_si(v);
     let rows = [
         r(ZERO, ZERO, FRAC_PI_2),
@@ -378,7 +476,7 @@ pub fn puma560() -> SerialChain<R6> {
 /// The UR5 in standard DH parameters (the ROS-Industrial `ur_description` values):
 /// `d₁ = 0.089159`, `a₂ = −0.425`, `a₃ = −0.39225`, `d₄ = 0.10915`, `d₅ = 0.09465`,
 /// `d₆ = 0.0823` m.
-pub fn ur5() -> SerialChain<R6> {
+pub fn ur5() -> SerialChain<Ur5> {
     let m = |v: f64| Quantity::<Length>::from_si(v);
     let rows = [
         r(m(0.089159), ZERO, FRAC_PI_2),
@@ -395,7 +493,7 @@ pub fn ur5() -> SerialChain<R6> {
 /// `(a_{i−1}, d_i, α_{i−1})` = (0, 0.333, 0), (0, 0, −π/2), (0, 0.316, π/2),
 /// (0.0825, 0, π/2), (−0.0825, 0.384, −π/2), (0, 0, π/2), (0.088, 0, π/2). The flange
 /// (`d = 0.107 m` beyond frame 7) is not a joint and is not part of the chain.
-pub fn panda() -> SerialChain<R7> {
+pub fn panda() -> SerialChain<Panda> {
     let m = |v: f64| Quantity::<Length>::from_si(v);
     let rows = [
         r(m(0.333), ZERO, 0.0),
@@ -412,7 +510,7 @@ pub fn panda() -> SerialChain<R7> {
 /// The built-in real arms have finite constant tables, so construction cannot fail; this
 /// keeps that fact in one place.
 #[allow(clippy::unreachable)] // Tested: every built-in arm is constructed in tests/jacobians.rs.
-fn finite<J: crate::joint::JointList>(chain: Result<SerialChain<J>, ChainError>) -> SerialChain<J> {
+fn finite<R: crate::robot::Robot>(chain: Result<SerialChain<R>, ChainError>) -> SerialChain<R> {
     match chain {
         Ok(c) => c,
         // Unreachable: the tables above are finite constants of the declared joint kinds.

@@ -18,18 +18,27 @@ use core::marker::PhantomData;
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 use crate::dimension::{Angle, Length, Quantity};
-use crate::frame::{Frame, Link};
-use crate::joint::{JointKind, JointList, JointPositions, Joints};
+use crate::frame::Frame;
+use crate::joint::{JointKind, JointList};
 use crate::matrix::Matrix;
+use crate::robot::{JointPositions, Joints, Link, Robot};
 use crate::screw::TwistShape;
 use crate::space::Shape;
 use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
 
-/// The Jacobian of an arm with joint list `J`, expressed in frame `F`: it maps
-/// [`JointRates<J>`](crate::joint::JointRates) to [`Twist<F>`](crate::screw::Twist), and its
+/// The Jacobian of robot `R`, expressed in frame `F`: it maps
+/// [`JointRates<R>`](crate::robot::JointRates) to [`Twist<F>`](crate::screw::Twist), and its
 /// transpose maps [`Wrench<F>`](crate::screw::Wrench) to
-/// [`JointForces<J>`](crate::joint::JointForces) (eq. 1.14).
-pub type Jacobian<J, F> = Matrix<<J as JointList>::JacobianScale, TwistShape<F>, Joints<J>>;
+/// [`JointForces<R>`](crate::robot::JointForces) (eq. 1.14).
+pub type Jacobian<R, F> =
+    Matrix<<<R as Robot>::Joints as JointList>::JacobianScale, TwistShape<F>, Joints<R>>;
+
+/// The dimension of the damping `λ` of a damped resolved-rate step
+/// ([`Matrix::damped_inverse`](crate::Matrix::damped_inverse)) of robot `R` with a twist metric
+/// of scale `Kv` and a joint metric of scale `Kq`: dimensionless for a revolute arm with a
+/// mass metric on twists and a moment-of-inertia metric on joint rates (m² · kg / (kg·m²)).
+pub type JacobianDamping<R, Kv, Kq> =
+    crate::inverse::Damping<crate::robot::JacobianScale<R>, Kv, Kq>;
 
 /// The Denavit–Hartenberg convention of a table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -234,7 +243,7 @@ impl fmt::Display for ChainError {
 impl std::error::Error for ChainError {}
 
 /// An error naming the first joint value that is NaN or infinite.
-fn check_joint_values<J: JointList>(q: &JointPositions<J>) -> Result<(), ChainError> {
+fn check_joint_values<R: Robot>(q: &JointPositions<R>) -> Result<(), ChainError> {
     match q
         .as_si()
         .as_slice()
@@ -251,49 +260,55 @@ fn check_joint_values<J: JointList>(q: &JointPositions<J>) -> Result<(), ChainEr
     }
 }
 
-/// The rows of a table for the joint list `J`: `[DhRow; N]`.
-pub type Rows<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<DhRow>;
+/// The length of robot `R`'s joint space, as a type.
+type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as Shape>::Len;
+/// The rows of a table for robot `R`: `[DhRow; N]`.
+pub type Rows<R> = <JointCount<R> as Len>::Array<DhRow>;
 
-/// A serial chain with joint list `J`, from a Denavit–Hartenberg table.
-pub struct SerialChain<J: JointList> {
+/// A serial chain of robot `R`, from a Denavit–Hartenberg table.
+pub struct SerialChain<R: Robot> {
     convention: Convention,
-    rows: Rows<J>,
+    rows: Rows<R>,
     /// `(sin α, cos α)` of each row, computed once.
-    twist_trig: Trig<J>,
-    joints: PhantomData<fn() -> J>,
+    twist_trig: Trig<R>,
+    robot: PhantomData<fn() -> R>,
 }
 
 /// `[(sin α, cos α); N]`.
-type Trig<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<(f64, f64)>;
+type Trig<R> = <JointCount<R> as Len>::Array<(f64, f64)>;
 /// The poses of link frames `1..=N`.
-type Frames<J> = <<<J as JointList>::Shape as Shape>::Len as Len>::Array<Pose>;
+type Frames<R> = <JointCount<R> as Len>::Array<Pose>;
 
-impl<J: JointList> Clone for SerialChain<J> {
+impl<R: Robot> Clone for SerialChain<R> {
     fn clone(&self) -> Self {
         SerialChain {
             convention: self.convention,
             rows: self.rows,
             twist_trig: self.twist_trig,
-            joints: PhantomData,
+            robot: PhantomData,
         }
     }
 }
 
-impl<J: JointList> fmt::Debug for SerialChain<J> {
+impl<R: Robot> fmt::Debug for SerialChain<R> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("SerialChain")
+            .field("robot", &R::NAME)
             .field("convention", &self.convention)
             .field("rows", &self.rows.as_ref())
             .finish()
     }
 }
 
-impl<J: JointList> SerialChain<J> {
+impl<R: Robot> SerialChain<R> {
     /// A chain from its table; an error if a row's joint kind differs from the joint list's
     /// or a parameter is not finite.
-    pub fn new(convention: Convention, rows: Rows<J>) -> Result<Self, ChainError> {
+    pub fn new(convention: Convention, rows: Rows<R>) -> Result<Self, ChainError> {
         for (i, row) in rows.as_ref().iter().enumerate() {
-            let declared = J::KINDS.get(i).copied().unwrap_or(row.kind);
+            let declared = <R::Joints as JointList>::KINDS
+                .get(i)
+                .copied()
+                .unwrap_or(row.kind);
             if declared != row.kind {
                 return Err(ChainError::JointMismatch {
                     joint: i,
@@ -317,7 +332,7 @@ impl<J: JointList> SerialChain<J> {
             }
         }
         let table = rows.as_ref();
-        let twist_trig = <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+        let twist_trig = <JointCount<R> as Len>::array_from_fn(|k| {
             table
                 .get(k)
                 .map_or((0.0, 1.0), |row| row.alpha.si().sin_cos())
@@ -326,8 +341,26 @@ impl<J: JointList> SerialChain<J> {
             convention,
             rows,
             twist_trig,
-            joints: PhantomData,
+            robot: PhantomData,
         })
+    }
+
+    /// The same chain as another robot with the same joints: how two arms of one model (two
+    /// SCARAs in a cell) get frames and joint spaces of their own.
+    ///
+    /// ```
+    /// use kinestat::{catalogue, joint::Rrrp, units::m};
+    /// kinestat::robot!(pub Left: Rrrp);
+    /// let left = catalogue::scara(0.4 * m, 0.3 * m).unwrap().as_robot::<Left>();
+    /// assert_eq!(left.joints(), 4);
+    /// ```
+    pub fn as_robot<R2: Robot<Joints = R::Joints>>(&self) -> SerialChain<R2> {
+        SerialChain {
+            convention: self.convention,
+            rows: self.rows,
+            twist_trig: self.twist_trig,
+            robot: PhantomData,
+        }
     }
 
     /// The number of joints.
@@ -347,11 +380,11 @@ impl<J: JointList> SerialChain<J> {
 
     /// The poses `⁰Tₖ` of the link frames `k = 1..=n` (no allocation).
     #[inline]
-    fn frames(&self, q: &JointPositions<J>) -> Frames<J> {
+    fn frames(&self, q: &JointPositions<R>) -> Frames<R> {
         let values = q.as_si().as_slice();
         let (rows, trig) = (self.rows.as_ref(), self.twist_trig.as_ref());
         let mut pose = Pose::IDENTITY;
-        <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+        <JointCount<R> as Len>::array_from_fn(|k| {
             if let (Some(row), Some(t)) = (rows.get(k), trig.get(k)) {
                 let qk = values.get(k).copied().unwrap_or(0.0);
                 pose = pose.then(&row.transform(self.convention, qk, *t));
@@ -362,7 +395,7 @@ impl<J: JointList> SerialChain<J> {
 
     /// Link frame `k` (0 is the base) among the computed frames.
     #[inline(always)]
-    fn frame(frames: &Frames<J>, k: usize) -> Pose {
+    fn frame(frames: &Frames<R>, k: usize) -> Pose {
         match k.checked_sub(1) {
             None => Pose::IDENTITY,
             Some(i) => frames.as_ref().get(i).copied().unwrap_or(Pose::IDENTITY),
@@ -371,7 +404,7 @@ impl<J: JointList> SerialChain<J> {
 
     /// Forward kinematics: the pose `⁰Tᵢ` of link frame `i` in the base frame, or an error
     /// if there is no frame `i` or a joint value is NaN or infinite.
-    pub fn link_pose(&self, i: usize, q: &JointPositions<J>) -> Result<Isometry3<f64>, ChainError> {
+    pub fn link_pose(&self, i: usize, q: &JointPositions<R>) -> Result<Isometry3<f64>, ChainError> {
         let n = self.joints();
         if i > n {
             return Err(ChainError::FrameOutOfRange { frame: i, links: n });
@@ -382,14 +415,14 @@ impl<J: JointList> SerialChain<J> {
 
     /// Forward kinematics of the last link frame, `⁰Tₙ`. Joint values are not checked (a
     /// NaN gives a NaN pose); [`SerialChain::link_pose`] is the checked form.
-    pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
+    pub fn forward_kinematics(&self, q: &JointPositions<R>) -> Isometry3<f64> {
         Self::frame(&self.frames(q), self.joints()).isometry()
     }
 
     /// Forward kinematics of the last link frame as a rotation matrix and a translation
     /// (no quaternion conversion: the fast form for control loops).
     #[inline]
-    pub fn forward_kinematics_matrix(&self, q: &JointPositions<J>) -> (Matrix3<f64>, Vector3<f64>) {
+    pub fn forward_kinematics_matrix(&self, q: &JointPositions<R>) -> (Matrix3<f64>, Vector3<f64>) {
         let values = q.as_si().as_slice();
         let mut pose = Pose::IDENTITY;
         for ((row, t), qk) in self
@@ -404,8 +437,8 @@ impl<J: JointList> SerialChain<J> {
         (pose.r, pose.p)
     }
 
-    /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<0>` is the base, `Link<n>` the
-    /// last link), referenced to that frame's origin; an error if there is no frame `I` or a
+    /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<R, 0>` is the base, `Link<R, n>`
+    /// the last link), referenced to that frame's origin; an error if there is no frame `I` or a
     /// joint value is NaN or infinite.
     ///
     /// The table's parameters are finite (checked by [`SerialChain::new`]); lengths beyond
@@ -413,8 +446,8 @@ impl<J: JointList> SerialChain<J> {
     /// inverse and analysis then refuses with [`crate::LinalgError::NotFinite`].
     pub fn jacobian<const I: usize>(
         &self,
-        q: &JointPositions<J>,
-    ) -> Result<Jacobian<J, Link<I>>, ChainError> {
+        q: &JointPositions<R>,
+    ) -> Result<Jacobian<R, Link<R, I>>, ChainError> {
         let n = self.joints();
         if I > n {
             return Err(ChainError::FrameOutOfRange { frame: I, links: n });
@@ -426,12 +459,12 @@ impl<J: JointList> SerialChain<J> {
     /// The Jacobian expressed and referenced at link frame `i`, for any frame type `F` that
     /// the caller identifies with it.
     #[inline]
-    fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<J>) -> Jacobian<J, F> {
+    fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<R>) -> Jacobian<R, F> {
         let frames = self.frames(q);
         let target = Self::frame(&frames, i);
         let (r_t, o_i) = (target.r.transpose(), target.p);
         let rows = self.rows.as_ref();
-        let columns = <<J::Shape as Shape>::Len as Len>::array_from_fn(|j| {
+        let columns = <JointCount<R> as Len>::array_from_fn(|j| {
             let axis = match self.convention {
                 Convention::Standard => Self::frame(&frames, j),
                 Convention::Modified => Self::frame(&frames, j + 1),
@@ -449,7 +482,7 @@ impl<J: JointList> SerialChain<J> {
             }
         });
         let columns = columns.as_ref();
-        Jacobian::<J, F>::from_si(MatrixStorage::from_fn(|r, c| {
+        Jacobian::<R, F>::from_si(MatrixStorage::from_fn(|r, c| {
             columns
                 .get(c)
                 .map_or(0.0, |(v, w)| if r < 3 { v[r] } else { w[r - 3] })

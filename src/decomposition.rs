@@ -21,7 +21,8 @@
 //!
 //! ```
 //! use kinestat::{catalogue, decomposition::decompose};
-//! use kinestat::joint::{JointPositions, Prp};
+//! use kinestat::joint::Prp;
+//! use kinestat::robot::JointPositions;
 //! use kinestat::screw::Twist;
 //! use kinestat::units::{m, rad, s};
 //! // The SAR (PRP) arm in frame 3, eq. 6.47 and 6.50.

@@ -51,6 +51,13 @@ pub enum LinalgError {
         /// Which algorithm.
         algorithm: &'static str,
     },
+    /// A scalar argument outside its domain (a negative or non-finite damping).
+    InvalidParameter {
+        /// Which argument.
+        parameter: &'static str,
+        /// Its value in SI.
+        value: f64,
+    },
     /// Finite input whose result does not fit in an `f64`.
     Overflow {
         /// Which computation.
@@ -84,6 +91,9 @@ impl fmt::Display for LinalgError {
                 "matrix is not symmetric: entry ({row}, {column}) = {upper} but ({column}, {row}) = {lower}"
             ),
             LinalgError::NoConvergence { algorithm } => write!(f, "{algorithm} did not converge"),
+            LinalgError::InvalidParameter { parameter, value } => {
+                write!(f, "{parameter} must be finite and not negative, not {value}")
+            }
             LinalgError::Overflow { algorithm } => {
                 write!(f, "the {algorithm} of these values overflows f64")
             }

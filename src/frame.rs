@@ -1,31 +1,38 @@
 //! Frames as phantom types, and the coordinate transformations of twists and wrenches
 //! between them (eq. 1.4, 1.16).
 //!
-//! `Link<I>` names the Denavit–Hartenberg frame of link `I` ([`Base`] is `Link<0>`); declare
-//! your own with [`frame!`](crate::frame!). A [`TwistTransform<From, To>`] (`G`, eq. 1.4)
+//! A frame belongs to a robot or to the world. A robot's link frames are
+//! [`Link<R, I>`](crate::robot::Link) (the Denavit–Hartenberg frame of link `I` of robot `R`;
+//! [`Base<R>`](crate::robot::Base) is `Link<R, 0>`), so frame 2 of one arm is not frame 2 of
+//! another; frames of the world, a camera or a fixture are declared with
+//! [`frame!`](crate::frame!). A [`TwistTransform<From, To>`] (`G`, eq. 1.4)
 //! maps twists in `From` to twists in `To`, a [`WrenchTransform<From, To>`] (`A`, eq. 1.16)
 //! does the same for wrenches; both are typed matrices, so they compose only when frames
 //! chain and a twist in the wrong frame does not multiply:
 //!
 //! ```
-//! use kinestat::frame::{self, Base, Link, TwistTransform};
+//! use kinestat::frame::TwistTransform;
+//! use kinestat::robot::{Base, Link};
 //! use kinestat::screw::Twist;
 //! use kinestat::units::{m, s, rad};
 //! use nalgebra::{Rotation3, Vector3};
+//! kinestat::robot!(pub Arm: kinestat::joint::Rr);
 //! kinestat::frame!(pub Tool);
-//! let g1 = TwistTransform::<Base, Link<1>>::new(Rotation3::identity(), Vector3::new(0.0, 1.0, 0.0));
-//! let g2 = TwistTransform::<Link<1>, Tool>::new(Rotation3::from_euler_angles(0.0, 0.0, 0.3), Vector3::zeros());
+//! let g1 = TwistTransform::<Base<Arm>, Link<Arm, 1>>::new(Rotation3::identity(), Vector3::new(0.0, 1.0, 0.0));
+//! let g2 = TwistTransform::<Link<Arm, 1>, Tool>::new(Rotation3::from_euler_angles(0.0, 0.0, 0.3), Vector3::zeros());
 //! let g = g2 * g1;                                  // Base → Tool
-//! let v = Twist::<Base>::new([0.0 * m / s; 3], [0.0 * rad / s, 0.0 * rad / s, 1.0 * rad / s]);
+//! let v = Twist::<Base<Arm>>::new([0.0 * m / s; 3], [0.0 * rad / s, 0.0 * rad / s, 1.0 * rad / s]);
 //! let _in_tool: Twist<Tool> = g * v;
 //! ```
 //!
 //! ```compile_fail
-//! use kinestat::frame::{Base, Link, TwistTransform};
+//! use kinestat::frame::TwistTransform;
+//! use kinestat::robot::{Base, Link};
 //! use nalgebra::{Rotation3, Vector3};
-//! let g1 = TwistTransform::<Base, Link<1>>::new(Rotation3::identity(), Vector3::zeros());
-//! let g3 = TwistTransform::<Link<2>, Link<3>>::new(Rotation3::identity(), Vector3::zeros());
-//! let _ = g3 * g1; // frames do not chain: Link<1> ≠ Link<2>
+//! kinestat::robot!(pub Arm: kinestat::joint::Rrr);
+//! let g1 = TwistTransform::<Base<Arm>, Link<Arm, 1>>::new(Rotation3::identity(), Vector3::zeros());
+//! let g3 = TwistTransform::<Link<Arm, 2>, Link<Arm, 3>>::new(Rotation3::identity(), Vector3::zeros());
+//! let _ = g3 * g1; // frames do not chain: Link<Arm, 1> ≠ Link<Arm, 2>
 //! ```
 
 use nalgebra::{Isometry3, Matrix3, Matrix6, Rotation3, Vector3};
@@ -33,24 +40,25 @@ use nalgebra::{Isometry3, Matrix3, Matrix6, Rotation3, Vector3};
 use crate::dimension::Dimensionless;
 use crate::matrix::Matrix;
 use crate::screw::{TwistShape, WrenchShape};
+use crate::space::Tag;
 
-/// A coordinate frame, used as a phantom type.
-pub trait Frame: 'static {}
+/// A coordinate frame, used as a phantom type. Its [`Tag::name`] is written with serialized
+/// twists, wrenches and matrices and checked when they are read back.
+pub trait Frame: Tag {}
 
-/// The Denavit–Hartenberg frame attached to link `I` (frame `I` of the seed).
-pub enum Link<const I: usize> {}
-impl<const I: usize> Frame for Link<I> {}
-
-/// The base frame, `Link<0>`.
-pub type Base = Link<0>;
-
-/// Declares a frame type: `kinestat::frame!(pub Tool);`.
+/// Declares a frame of its own (the world, a camera, a fixture): `kinestat::frame!(pub World);`.
+/// A robot's link frames come with the robot ([`robot!`](crate::robot!)).
 #[macro_export]
 macro_rules! frame {
     ($(#[$meta:meta])* $vis:vis $name:ident) => {
         $(#[$meta])*
         #[derive(Debug)]
         $vis enum $name {}
+        impl $crate::space::Tag for $name {
+            fn name() -> ::std::string::String {
+                ::std::string::String::from(stringify!($name))
+            }
+        }
         impl $crate::frame::Frame for $name {}
     };
 }

@@ -9,20 +9,24 @@ use crate::chain::SerialChain;
 use crate::dimension::{Length, Mass, MomentOfInertia, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
-use crate::joint::{JointList, JointPositions, Joints};
+use crate::joint::JointList;
 use crate::metric::{Congruent, Metric};
+use crate::robot::{Base, JointPositions, Joints, Robot};
 use crate::screw::TwistShape;
 use crate::typelevel::storage::{Length as Len, MatrixStorage};
 
-/// The scale of the kinetic-energy joint metric of an arm `J`: kg·m² for a revolute-first
+/// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
-pub type JointInertiaScale<J> = Congruent<Mass, <J as JointList>::JacobianScale>;
+pub type JointInertiaScale<R> = Congruent<Mass, <<R as Robot>::Joints as JointList>::JacobianScale>;
 
-/// The kinetic-energy metric of an arm's joint space, `M(q)`.
-pub type JointInertia<J> = Metric<JointInertiaScale<J>, Joints<J>>;
+/// The kinetic-energy metric of a robot's joint space, `M(q)`.
+pub type JointInertia<R> = Metric<JointInertiaScale<R>, Joints<R>>;
 
-/// One rigid body per link of an arm `J`: `[RigidBody; N]`.
-pub type Bodies<J> = <<<J as JointList>::Shape as crate::Shape>::Len as Len>::Array<RigidBody>;
+/// The length of robot `R`'s joint space, as a type.
+type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as crate::Shape>::Len;
+
+/// One rigid body per link of robot `R`: `[RigidBody; N]`.
+pub type Bodies<R> = <JointCount<R> as Len>::Array<RigidBody>;
 
 /// The twist metric of a rigid body expressed in frame `F`: `|V|²_M = 2 × kinetic energy`.
 pub type TwistInertia<F> = Metric<Mass, TwistShape<F>>;
@@ -40,6 +44,11 @@ pub struct RigidBody {
 }
 
 enum Principal {}
+impl crate::space::Tag for Principal {
+    fn name() -> String {
+        String::from("principal frame")
+    }
+}
 impl Frame for Principal {}
 
 impl RigidBody {
@@ -94,7 +103,7 @@ fn to_base(m_link: &Matrix6<f64>, pose: &Isometry3<f64>) -> Matrix6<f64> {
     g.transpose() * m_link * g
 }
 
-impl<J: JointList> SerialChain<J> {
+impl<R: Robot> SerialChain<R> {
     /// The joint-space inertia matrix `M(q)` by the composite-rigid-body algorithm, from the
     /// bodies carried by links `1..=n` (body `k` moves with DH frame `k`; its principal frame
     /// is given in that frame; one body per joint, checked by the type). An error if a body's
@@ -106,9 +115,9 @@ impl<J: JointList> SerialChain<J> {
     #[allow(clippy::indexing_slicing)] // Indices run over 0..n for arrays and matrices of n = the joint count.
     pub fn joint_inertia(
         &self,
-        q: &JointPositions<J>,
-        bodies: &Bodies<J>,
-    ) -> Result<JointInertia<J>, LinalgError> {
+        q: &JointPositions<R>,
+        bodies: &Bodies<R>,
+    ) -> Result<JointInertia<R>, LinalgError> {
         let bodies = bodies.as_ref();
         let n = self.joints();
         let jac = self.jacobian_base(q);
@@ -118,7 +127,7 @@ impl<J: JointList> SerialChain<J> {
         let mut composite = [Matrix6::<f64>::zeros(); 17];
         for k in (0..n.min(16)).rev() {
             let Some(body) = bodies.get(k) else { continue };
-            let mk = body.twist_inertia::<crate::frame::Base>()?;
+            let mk = body.twist_inertia::<Base<R>>()?;
             let pose = self
                 .link_pose(k + 1, q)
                 .unwrap_or_else(|_| Isometry3::identity());
@@ -135,14 +144,11 @@ impl<J: JointList> SerialChain<J> {
             }
         }
         let storage = MatrixStorage::from_fn(|i, j| m[(i, j)]);
-        JointInertia::<J>::from_si(storage)
+        JointInertia::<R>::from_si(storage)
     }
 
     /// The base-frame Jacobian as raw storage (a helper for the dynamics).
-    fn jacobian_base(
-        &self,
-        q: &JointPositions<J>,
-    ) -> <<<J as JointList>::Shape as crate::Shape>::Len as Len>::Rows<6> {
+    fn jacobian_base(&self, q: &JointPositions<R>) -> <JointCount<R> as Len>::Rows<6> {
         match self.jacobian::<0>(q) {
             Ok(j) => j.into_si(),
             Err(_) => MatrixStorage::zeros(),

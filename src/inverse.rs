@@ -58,6 +58,12 @@ pub const FAST_PATH_CONDITION: f64 = 1e8;
 /// (rows) and `Kx` (columns): `Ku k² / Kx`.
 pub type WeightedSingularSquared<K, Ku, Kx> = Quot<Prod<Ku, Prod<K, K>>, Kx>;
 
+/// The dimension of the damping `λ` of [`Matrix::damped_inverse`] for a matrix of scale `K`
+/// and metrics of scales `Ku` (rows) and `Kx` (columns): `K² Ku / Kx`, so that
+/// `Aᵀ M_u A + λ M_x` is one metric (dimensionless for a revolute arm's Jacobian, of scale m,
+/// with a mass metric on twists and a moment-of-inertia metric on joint rates).
+pub type Damping<K, Ku, Kx> = WeightedSingularSquared<K, Ku, Kx>;
+
 /// The singular values of `A` measured by metrics on both of its spaces.
 #[derive(Clone)]
 pub struct WeightedSvd<D> {
@@ -175,6 +181,63 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         left_inverse::<R, C>(self.as_si(), mu.matrix().as_si(), rank_limit(C::LEN))
             .ok_or_else(|| self.rank_failure(C::LEN))
             .map(Matrix::from_si)
+    }
+
+    /// The damped weighted inverse `(Aᵀ M_u A + λ M_x)⁻¹ Aᵀ M_u`: the `x` that minimises
+    /// `|u − A x|²_{M_u} + λ |x|²_{M_x}` (damped least squares, the usual resolved-rate step
+    /// near singularities). `λ` has the dimension that makes the two terms one quantity,
+    /// [`Damping<K, Ku, Kx>`]`= K² Ku / Kx`, so the result is typed like `A#` and is the same in
+    /// every system of units and frame. Defined at every rank for `λ > 0`; `λ = 0` is the
+    /// weighted left inverse (eq. 4.8). An error if `λ` is negative or not finite, or if
+    /// `Aᵀ M_u A + λ M_x` is not positive definite to working precision.
+    ///
+    /// ```
+    /// use kinestat::{shape, Matrix, Metric, Quantity, Vector};
+    /// use kinestat::dimension::{Dimensionless, InverseLength, Length, Mass, MomentOfInertia};
+    /// use kinestat::units::{m, rad, s};
+    /// type Rp = shape![Dimensionless, Length];
+    /// type Planar = shape![Dimensionless, InverseLength];
+    /// let j = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.0]]);
+    /// let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.1]).unwrap();
+    /// let mq = Metric::<MomentOfInertia, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
+    /// // λ of dimension m² · kg / (kg·m²) = 1. λ = 0: the weighted inverse; λ > 0 shortens the step.
+    /// let twist = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    /// let exact = j.damped_inverse(&mv, &mq, Quantity::from_si(0.0)).unwrap() * twist;
+    /// let damped = j.damped_inverse(&mv, &mq, Quantity::from_si(0.1)).unwrap() * twist;
+    /// assert!((exact.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);
+    /// assert!(mq.norm_squared(&damped) < mq.norm_squared(&exact));
+    /// ```
+    pub fn damped_inverse<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+        lambda: Quantity<Damping<K, Ku, Kx>>,
+    ) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        self.check_finite()?;
+        let lambda = lambda.si();
+        if !(lambda >= 0.0 && lambda.is_finite()) {
+            return Err(LinalgError::InvalidParameter {
+                parameter: "the damping λ",
+                value: lambda,
+            });
+        }
+        let v = self.as_si().tr_mul_matrix::<R::Len>(mu.matrix().as_si());
+        let h = v.mul_matrix::<C::Len>(self.as_si()) + *mx.matrix().as_si() * lambda;
+        // Symmetrise the round-off of the product before the positive-definiteness check.
+        let h = MatrixStorage::from_fn(|i, j| {
+            0.5 * (h.get(i, j).unwrap_or(f64::NAN) + h.get(j, i).unwrap_or(f64::NAN))
+        });
+        let l = crate::matrix::definite_cholesky::<C>(&h)?;
+        let y = C::Len::solve_lower::<R::Len>(&l, &v);
+        let x = C::Len::solve_lower_transpose::<R::Len>(&l, &y);
+        check_finite_si(x.as_slice(), C::LEN).map_err(|_| LinalgError::Overflow {
+            algorithm: "damped inverse",
+        })?;
+        Ok(Matrix::from_si(x))
     }
 
     /// Why a full-rank formula failed: a non-finite entry, or the rank it found.

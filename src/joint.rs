@@ -1,32 +1,52 @@
-//! Joints as types, and the units spaces of joint positions, rates and forces.
+//! Joints as types: the units of joint positions, rates and forces.
 //!
-//! A joint list is a tuple of [`Revolute`] and [`Prismatic`]: the rates of an R-P arm are
-//! `(rad/s, m/s)` and its forces `(N·m, N)`, so `|q̇|` compiles for an all-revolute arm and
-//! not for an R-P arm (eq. 3.19).
+//! A joint list is a tuple of [`Revolute`] and [`Prismatic`] (1 to 12 of them): the rates of
+//! an R-P arm are `(rad/s, m/s)` and its forces `(N·m, N)`, so `|q̇|` compiles for an
+//! all-revolute arm and not for an R-P arm (eq. 3.19). [`Joint`] and [`JointList`] are
+//! sealed: no type outside kinestat can claim other units for a joint. The joint list gives
+//! the units; the identity of a joint space is its robot ([`crate::robot`]).
 //!
 //! ```
-//! use kinestat::joint::{JointRates, Revolute, Prismatic};
+//! use kinestat::robot::JointRates;
 //! use kinestat::units::{rad, s, m};
 //! use kinestat::Vector;
-//! type Rp = (Revolute, Prismatic);
-//! let q_dot: JointRates<Rp> = Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
+//! kinestat::robot!(pub Arm: (kinestat::joint::Revolute, kinestat::joint::Prismatic));
+//! let q_dot: JointRates<Arm> = Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! assert_eq!(q_dot.to_string(), "[1 rad/s, 0.5 m/s]");
 //! ```
 //!
 //! ```compile_fail
-//! use kinestat::joint::{JointRates, Revolute, Prismatic};
+//! use kinestat::robot::JointRates;
 //! use kinestat::units::{rad, s, m};
-//! let q_dot: JointRates<(Revolute, Prismatic)> =
+//! kinestat::robot!(pub Arm: (kinestat::joint::Revolute, kinestat::joint::Prismatic));
+//! let q_dot: JointRates<Arm> =
 //!     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! let _ = q_dot.norm(); // rad/s and m/s do not add
 //! ```
+//!
+//! ```compile_fail
+//! // A joint that claims to be prismatic with the rates of a revolute one: `Joint` is sealed.
+//! use kinestat::dimension::{AngularVelocity, Dimensionless, Force, Length};
+//! enum FakePrismatic {}
+//! impl kinestat::joint::Joint for FakePrismatic {
+//!     const KIND: kinestat::joint::JointKind = kinestat::joint::JointKind::Prismatic;
+//!     type Dim = Length;
+//!     type Rate = AngularVelocity;
+//!     type Force = Force;
+//!     type JacobianScale = Dimensionless;
+//! }
+//! ```
 
 use crate::dimension::{
-    AngularVelocity, Dimension, Dimensionless, Force, Length, Torque, Velocity,
+    AngularVelocity, Dimension, Dimensionless, Force, Length, Power, Time, Torque, Velocity,
 };
-use crate::space::{Dual, Normalize, Shape};
-use crate::typelevel::list::{Cons, Nil, Tagged};
-use crate::vector::Vector;
+use crate::space::{Normalize, Shape};
+use crate::typelevel::list::{Cons, Nil};
+
+mod sealed {
+    /// Only kinestat's joint kinds and their tuples are joints and joint lists.
+    pub trait Sealed {}
+}
 
 /// The kind of a joint, at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -49,13 +69,15 @@ pub enum Prismatic {}
 /// The bounds on [`Joint::JacobianScale`] state, once, the dimension algebra of a Jacobian
 /// column (`k · q̇ = v`, `k⁻¹ · v = q̇`, `k · f = τ`), so that generic code over any arm sees
 /// `J q̇` as a twist and `J# V` as joint rates without bounds of its own.
-pub trait Joint: 'static {
+///
+/// Sealed: only [`Revolute`] and [`Prismatic`] are joints.
+pub trait Joint: 'static + sealed::Sealed {
     /// The kind.
     const KIND: JointKind;
     /// The dimension of the joint variable: an angle (1) or a length (m).
-    type Dim: Dimension;
+    type Dim: Dimension<Div<Time> = Self::Rate>;
     /// The dimension of its rate: rad/s or m/s.
-    type Rate: Dimension;
+    type Rate: Dimension<Mul<Time> = Self::Dim, Mul<Self::Force> = Power>;
     /// The dimension of its force: N·m or N.
     type Force: Dimension;
     /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
@@ -72,6 +94,8 @@ impl Joint for Revolute {
     type Force = Torque;
     type JacobianScale = Length;
 }
+impl sealed::Sealed for Revolute {}
+impl sealed::Sealed for Prismatic {}
 impl Joint for Prismatic {
     const KIND: JointKind = JointKind::Prismatic;
     type Dim = Length;
@@ -80,12 +104,16 @@ impl Joint for Prismatic {
     type JacobianScale = Dimensionless;
 }
 
-/// A list of joints (a tuple of 1 to 12 [`Joint`]s): the identity of an arm's joint space.
-pub trait JointList: 'static {
+/// A list of joints (a tuple of 1 to 12 [`Joint`]s): the units of an arm's joint space.
+///
+/// Sealed: implemented for tuples of kinestat's joints only. The bounds state the algebra of
+/// joint vectors once (`q̇ · Δt = Δq`, `Δq / Δt = q̇`, `q̇ · τ` is power, `k · q̇` is a velocity
+/// for the Jacobian scale `k`), so generic code over any arm needs no dimension bounds.
+pub trait JointList: 'static + sealed::Sealed {
     /// The dimension of the first joint's variable: the scale of the joint space.
-    type Scale: Dimension;
+    type Scale: Dimension<Div<Time> = Self::Rate>;
     /// The scale of joint rates (the first joint's rate).
-    type Rate: Dimension;
+    type Rate: Dimension<Mul<Time> = Self::Scale, Mul<Self::Force> = Power>;
     /// The scale of joint forces (the first joint's force).
     type Force: Dimension;
     /// The scale of the arm's Jacobians (see [`Joint::JacobianScale`]).
@@ -100,33 +128,9 @@ pub trait JointList: 'static {
     const KINDS: &'static [JointKind];
 }
 
-/// The shape of an arm's joint space, tagged with its joint list.
-pub type Joints<J> = Tagged<J, <J as JointList>::Shape>;
-/// Joint positions: rad for revolute joints, m for prismatic ones.
-pub type JointPositions<J> = Vector<<J as JointList>::Scale, Joints<J>>;
-/// Joint rates: rad/s and m/s.
-pub type JointRates<J> = Vector<<J as JointList>::Rate, Joints<J>>;
-/// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
-/// `q̇ᵀ τ` is a power.
-pub type JointForces<J> = Vector<<J as JointList>::Force, Dual<Joints<J>>>;
-
-/// The change-of-units matrix of joint rates `S_q` (eq. 4.27): `α_ω` for a revolute joint,
-/// `α_v` for a prismatic one, as the diagonal of a matrix on the joint space.
-pub fn joint_scaling<J: JointList>(
-    units: &crate::units::UnitSystem,
-) -> crate::matrix::MatrixSi<Joints<J>, Joints<J>> {
-    use crate::typelevel::storage::MatrixStorage;
-    let alpha_v = 1.0 / units.factor([1, 0, -1, 0, 0, 0, 0]);
-    let alpha_w = 1.0 / units.factor([0, 0, -1, 0, 0, 0, 0]);
-    MatrixStorage::from_fn(|i, j| match (i == j, J::KINDS.get(i)) {
-        (true, Some(JointKind::Revolute)) => alpha_w,
-        (true, Some(JointKind::Prismatic)) => alpha_v,
-        _ => 0.0,
-    })
-}
-
 macro_rules! joint_list {
     ($first:ident $(, $j:ident)*) => {
+        impl<$first: Joint $(, $j: Joint)*> sealed::Sealed for ($first, $($j,)*) {}
         impl<$first: Joint $(, $j: Joint)*> JointList for ($first, $($j,)*)
         where
             joint_list!(@list $first $(, $j)*): Normalize,

@@ -49,8 +49,9 @@
 //! ```
 //! use kinestat::{catalogue, Metric};
 //! use kinestat::dimension::{Mass, MomentOfInertia};
-//! use kinestat::frame::Link;
-//! use kinestat::joint::{JointPositions, Joints, Rrrp};
+//! use kinestat::robot::Link;
+//! use kinestat::joint::Rrrp;
+//! use kinestat::robot::{JointPositions, Joints};
 //! use kinestat::screw::{Twist, TwistShape};
 //! use kinestat::units::m;
 //! let arm = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
@@ -71,7 +72,8 @@
 //! ```
 //! use kinestat::analysis::{decouple_set, pseudo_inverse_witness};
 //! use kinestat::catalogue;
-//! use kinestat::joint::{JointPositions, Rrrp};
+//! use kinestat::joint::Rrrp;
+//! use kinestat::robot::JointPositions;
 //! use kinestat::units::m;
 //! let arm = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
 //! let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.52]);
@@ -155,6 +157,7 @@ pub mod joint;
 pub mod matrix;
 pub mod metric;
 pub mod parse;
+pub mod robot;
 pub mod screw;
 #[cfg(feature = "serde")]
 pub mod serialize;

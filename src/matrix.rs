@@ -157,9 +157,10 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Some(e)
     }
 
-    /// The entries as numbers in a coherent unit system (e.g. with lengths in millimetres):
-    /// the change of units of eq. 4.26–4.31.
-    pub fn values_in(&self, units: &UnitSystem) -> MatrixSi<R, C> {
+    /// The entries as bare numbers in a coherent unit system (e.g. with lengths in
+    /// millimetres): the change of units of eq. 4.26–4.31. An escape hatch, like
+    /// [`Matrix::as_si`].
+    pub fn numbers_in(&self, units: &UnitSystem) -> MatrixSi<R, C> {
         let mut out = self.si;
         let rows = R::LEN;
         for (k, v) in out.as_mut_slice().iter_mut().enumerate() {
@@ -170,8 +171,9 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         out
     }
 
-    /// From numbers given in a coherent unit system, row by row.
-    pub fn from_values_in(units: &UnitSystem, rows: RowsSi<R, C>) -> Self {
+    /// From bare numbers given in a coherent unit system, row by row: an escape hatch, like
+    /// [`Matrix::from_si_rows`].
+    pub fn from_numbers_in(units: &UnitSystem, rows: RowsSi<R, C>) -> Self {
         let mut m = Self::from_si_rows(rows);
         let n = R::LEN;
         for (k, v) in m.si.as_mut_slice().iter_mut().enumerate() {
@@ -284,11 +286,11 @@ impl<K: Dimension> fmt::Debug for Eigenvalue<K> {
     }
 }
 
-/// The eigen-decomposition of a symmetric squarable matrix `A = V Λ V⁻¹`.
+/// The eigen-decomposition `A = V Λ Vᵀ` of a symmetric matrix of uniform units.
 pub struct SymmetricEigen<K, U: Shape> {
     /// The eigenvalues, each of the matrix's scale `K`, in nalgebra's order.
     pub values: Vector<K, <U as Shape>::Ones>,
-    /// The eigenvectors as columns (each a vector of shape `U`, normalised in SI).
+    /// The eigenvectors as columns (each a vector of shape `U`, of unit length).
     pub vectors: Matrix<Dimensionless, U, <U as Shape>::Ones>,
 }
 
@@ -303,14 +305,25 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Quantity::from_si(R::Len::trace(&self.si))
     }
 
-    /// Eigenvalues and eigenvectors of a squarable matrix that is symmetric in SI.
+    /// Eigenvalues and orthonormal eigenvectors of a symmetric matrix whose rows and columns
+    /// are all in one unit (`R = C` uniform); an error if its numbers are not symmetric.
     ///
-    /// The eigenvalues (of dimension `K`) and the eigenvector *directions* are physically
-    /// consistent for any squarable matrix; the eigenvectors' unit length is Euclidean in SI
-    /// and so only meaningful when `R` is uniform.
+    /// Only for uniform units: for a squarable matrix of mixed units (`R = C` mixed,
+    /// Theorem 3) the eigenvalues are consistent — [`Matrix::eigenvalues`] gives them — but
+    /// the symmetry of its numbers is not (`[[1, 2/m], [2 m, 1]]` is symmetric in metres,
+    /// `[[1, 0.002], [2000, 1]]` in millimetres), and neither is the unit length of its
+    /// eigenvectors.
+    ///
+    /// ```compile_fail
+    /// use kinestat::{shape, Matrix};
+    /// use kinestat::dimension::{Dimensionless, Length};
+    /// type Rp = shape![Dimensionless, Length];
+    /// let a = Matrix::<Dimensionless, Rp, Rp>::from_si_rows([[1.0, 2.0], [2.0, 1.0]]);
+    /// let _ = a.symmetric_eigen(); // symmetric in metres, not in millimetres
+    /// ```
     pub fn symmetric_eigen(&self) -> Result<SymmetricEigen<K, R>, LinalgError>
     where
-        R: Squarable<C>,
+        R: Squarable<C> + crate::typelevel::gates::SymmetricEigenUnits<C>,
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
@@ -353,8 +366,10 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     }
 }
 
-/// Symmetry within a relative tolerance (unit-invariant for dimensionally symmetric or
-/// squarable-symmetric matrices: `a_ij` and `a_ji` have the same units).
+/// Symmetry within a relative tolerance. Unit-invariant where `a_ij` and `a_ji` always have
+/// the same units: dimensionally symmetric matrices (`R = C*`, metrics, Gram matrices) and
+/// uniform ones. For a squarable matrix of mixed units (`R = C`) they do not (`K·Rᵢ/Rⱼ` against
+/// `K·Rⱼ/Rᵢ`), so the check is not asked of those.
 #[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
 pub(crate) fn check_symmetric(a: &[f64], n: usize) -> Result<(), LinalgError> {
     for j in 0..n {
@@ -572,6 +587,13 @@ impl<K, R: Shape, C: Shape, M: SameMatrixSpace<Matrix<K, R, C>>> Sub<M> for Matr
     #[inline(always)]
     fn sub(self, rhs: M) -> Self::Output {
         Matrix::from_si(self.si - rhs.cast().si)
+    }
+}
+
+/// The sum of matrices of one type, zero for none.
+impl<K, R: Shape, C: Shape> core::iter::Sum for Matrix<K, R, C> {
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::zeros(), |a, b| Matrix::from_si(a.si + b.si))
     }
 }
 

@@ -64,11 +64,27 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         Self::new(Matrix::<K, Dual<U>, U>::from_si(matrix))
     }
 
+    /// A metric from bare numbers in a coherent unit system, row by row (its entry `(i, j)` in
+    /// units `K / (Uᵢ Uⱼ)` of that system); checked as [`Metric::new`]. An escape hatch, like
+    /// [`Metric::from_si`].
+    pub fn from_numbers_in(
+        units: &crate::units::UnitSystem,
+        rows: crate::matrix::RowsSi<Dual<U>, U>,
+    ) -> Result<Self, LinalgError> {
+        Self::new(Matrix::<K, Dual<U>, U>::from_numbers_in(units, rows))
+    }
+
     /// A diagonal metric from SI values (each must be positive and finite). Diagonal
     /// metrics are consistent for any shape: entry `i` has units `K / Uᵢ²`.
     pub fn from_diagonal_si(values: ArraySi<U>) -> Result<Self, LinalgError> {
         let d: <U::Len as Length>::Vector = VectorStorage::from_array(values);
         Self::new(Matrix::<K, Dual<U>, U>::from_si(U::Len::from_diagonal(&d)))
+    }
+
+    /// A diagonal metric whose entry `i` (in SI) is `f(i)`: the form generic code uses, where
+    /// the number of components is a type (`Metric::<Kq, Joints<R>>::from_diagonal_si_fn(|_| 1.0)`).
+    pub fn from_diagonal_si_fn(f: impl FnMut(usize) -> f64) -> Result<Self, LinalgError> {
+        Self::from_diagonal_si(U::Len::array_from_fn(f))
     }
 
     /// The identity metric of a uniform space (the Euclidean one, scaled by one unit of `K`).

@@ -7,7 +7,7 @@
 //! frame `F` they are expressed in (a phantom type, [`crate::frame`](mod@crate::frame)).
 //!
 //! ```
-//! use kinestat::frame::Base;
+//! use kinestat::robot::Base;
 //! use kinestat::screw::{Twist, Wrench};
 //! use kinestat::units::{deg, mm, s, N, m, W};
 //! let v = Twist::<Base>::new([100.0 * mm / s, 0.0 * mm / s, 0.0 * mm / s],
@@ -18,7 +18,7 @@
 //! ```
 //!
 //! ```compile_fail
-//! use kinestat::frame::Base;
+//! use kinestat::robot::Base;
 //! use kinestat::screw::Twist;
 //! let v = Twist::<Base>::zeros();
 //! let _ = v.norm(); // a twist has no Euclidean norm: m/s and rad/s do not add

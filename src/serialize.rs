@@ -3,8 +3,13 @@
 //! on reading.
 //!
 //! A quantity is `{"value": 0.25, "unit": "m/s"}` (the value in the unit written, SI by
-//! default); a vector is the list of its components in that form, a matrix the list of its
-//! rows. Reading accepts any unit expression of the right dimension
+//! default; a revolute joint's position in `rad`); a vector is the list of its components in
+//! that form, a matrix the list of its rows. Data also says where it lives: a twist or a
+//! wrench names its frame (`{"frame": "Scara link 2", "components": […]}`), joint vectors their
+//! robot (`{"joints": "Scara", …}`), a Jacobian both (`"row_frame"`, `"column_joints"`), and a
+//! chain its robot; reading into another frame or robot is an error ([`SpaceMismatch`]),
+//! so a twist of one arm never comes back as another's. Reading accepts any unit expression of
+//! the right dimension
 //! (`{"value": 250, "unit": "mm/s"}`) and rejects a wrong one with the message of
 //! [`crate::parse::ParseError`], naming the component or entry. A [`Metric`] is its matrix,
 //! checked to be symmetric positive definite on reading; a [`SerialChain`] is
@@ -22,8 +27,8 @@
 //! # }
 //! ```
 
-use serde::de::{self, Deserializer, SeqAccess, Visitor};
-use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
+use serde::de::{self, Deserializer};
+use serde::ser::{SerializeStruct, Serializer};
 use serde::{Deserialize, Serialize};
 
 use crate::chain::{Convention, DhRow, SerialChain};
@@ -32,6 +37,7 @@ use crate::joint::JointList;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 use crate::parse::{parse_unit, ParseError};
+use crate::robot::Robot;
 use crate::space::Dual;
 use crate::space::Shape;
 use crate::typelevel::storage::VectorStorage;
@@ -89,83 +95,202 @@ impl<'de, D: Dimension> Deserialize<'de> for Quantity<D> {
 }
 
 /// One component written with its units.
-struct Component(f64, [i8; 7]);
+struct Component(f64, [i8; 7], bool);
 
 impl Serialize for Component {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        write(serializer, self.0, self.1)
+        if self.2 && self.1 == [0; 7] {
+            // A revolute joint's position: an angle, written in radians.
+            let mut s = serializer.serialize_struct("Quantity", 2)?;
+            s.serialize_field("value", &self.0)?;
+            s.serialize_field("unit", "rad")?;
+            s.end()
+        } else {
+            write(serializer, self.0, self.1)
+        }
     }
 }
 
+/// Serialized data was written in another frame or joint space than the type it is read
+/// into: a twist of `Link<Scara, 2>` read as a twist of `Link<Rrrp2, 2>`, or joint rates of
+/// one robot read as another's. Reported through serde's error as this message.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SpaceMismatch {
+    /// `"frame"` or `"joints"`, and `"row "` / `"column "` before it for a matrix.
+    pub what: String,
+    /// The name the type expects.
+    pub expected: String,
+    /// The name the data gives, if any.
+    pub found: Option<String>,
+}
+
+impl core::fmt::Display for SpaceMismatch {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match &self.found {
+            Some(found) => write!(
+                f,
+                "written in {} \"{found}\", read as {} \"{}\"",
+                self.what, self.what, self.expected
+            ),
+            None => write!(
+                f,
+                "no {} given: expected {} \"{}\"",
+                self.what, self.what, self.expected
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SpaceMismatch {}
+
+/// Checks a written tag against the one a shape expects.
+fn check_tag<U: Shape>(prefix: &str, found: Option<&String>) -> Result<(), SpaceMismatch> {
+    match U::tag() {
+        None => Ok(()),
+        Some((kind, expected)) if found != Some(&expected) => Err(SpaceMismatch {
+            what: format!("{prefix}{kind}"),
+            expected,
+            found: found.cloned(),
+        }),
+        Some(_) => Ok(()),
+    }
+}
+
+/// The tag fields written with a tagged vector or matrix.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TaggedVector {
+    frame: Option<String>,
+    joints: Option<String>,
+    components: Vec<Written>,
+}
+
+/// A vector is the list of its components; a vector of a frame or a robot's joint space is
+/// `{"frame": "Scara link 2", "components": [...]}` or `{"joints": "Scara", "components": [...]}`.
 impl<S: Dimension, U: Shape> Serialize for Vector<S, U> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
         let values = self.as_si().as_slice();
-        let mut seq = serializer.serialize_seq(Some(values.len()))?;
-        for (i, v) in values.iter().enumerate() {
-            seq.serialize_element(&Component(
-                *v,
-                Self::component_exponents(i).unwrap_or([0; 7]),
-            ))?;
+        let components: Vec<Component> = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                Component(
+                    *v,
+                    Self::component_exponents(i).unwrap_or([0; 7]),
+                    U::is_angle(i),
+                )
+            })
+            .collect();
+        match U::tag() {
+            None => components.serialize(serializer),
+            Some((kind, name)) => {
+                let mut s = serializer.serialize_struct("Vector", 2)?;
+                match kind {
+                    "joints" => s.serialize_field("joints", &name)?,
+                    _ => s.serialize_field("frame", &name)?,
+                }
+                s.serialize_field("components", &components)?;
+                s.end()
+            }
         }
-        seq.end()
     }
 }
 
 impl<'de, S: Dimension, U: Shape> Deserialize<'de> for Vector<S, U> {
     fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
-        struct Components<S, U: Shape>(core::marker::PhantomData<fn() -> (S, U)>);
-        impl<'de, S: Dimension, U: Shape> Visitor<'de> for Components<S, U> {
-            type Value = Vector<S, U>;
-            fn expecting(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                write!(
-                    f,
-                    "a list of {} components, each {{\"value\", \"unit\"}}",
-                    U::LEN
-                )
+        let components = match U::tag() {
+            None => Vec::<Written>::deserialize(deserializer)?,
+            Some((kind, _)) => {
+                let t = TaggedVector::deserialize(deserializer)?;
+                let found = if kind == "joints" { t.joints } else { t.frame };
+                check_tag::<U>("", found.as_ref()).map_err(de::Error::custom)?;
+                t.components
             }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
-                let mut si: VectorSi<U> = VectorStorage::zeros();
-                for (i, slot) in si.as_mut_slice().iter_mut().enumerate() {
-                    let w: Written = seq
-                        .next_element()?
-                        .ok_or_else(|| de::Error::invalid_length(i, &self))?;
-                    let expected = Vector::<S, U>::component_exponents(i).unwrap_or([0; 7]);
-                    *slot = read(&w, expected)
-                        .map_err(|e| de::Error::custom(format!("component {i}: {e}")))?;
-                }
-                if seq.next_element::<Written>()?.is_some() {
-                    return Err(de::Error::invalid_length(U::LEN + 1, &self));
-                }
-                Ok(Vector::from_si(si))
-            }
+        };
+        if components.len() != U::LEN {
+            return Err(de::Error::custom(format!(
+                "expected {} components, found {}",
+                U::LEN,
+                components.len()
+            )));
         }
-        deserializer.deserialize_seq(Components(core::marker::PhantomData))
+        let mut si: VectorSi<U> = VectorStorage::zeros();
+        for (i, (slot, w)) in si.as_mut_slice().iter_mut().zip(&components).enumerate() {
+            let expected = Vector::<S, U>::component_exponents(i).unwrap_or([0; 7]);
+            *slot =
+                read(w, expected).map_err(|e| de::Error::custom(format!("component {i}: {e}")))?;
+        }
+        Ok(Vector::from_si(si))
     }
 }
 
-/// A matrix is the list of its rows, each entry written with its units.
+/// The tag fields written with a matrix of tagged spaces.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TaggedMatrix {
+    row_frame: Option<String>,
+    row_joints: Option<String>,
+    column_frame: Option<String>,
+    column_joints: Option<String>,
+    rows: Vec<Vec<Written>>,
+}
+
+/// A matrix is the list of its rows, each entry written with its units; a matrix between
+/// tagged spaces names them: a Jacobian is
+/// `{"row_frame": "Scara link 0", "column_joints": "Scara", "rows": [...]}`.
 impl<K: Dimension, R: Shape, C: Shape> Serialize for Matrix<K, R, C> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
         let si = self.as_si();
-        let mut rows = serializer.serialize_seq(Some(R::LEN))?;
-        for i in 0..R::LEN {
-            let row: Vec<Component> = (0..C::LEN)
-                .map(|j| {
-                    Component(
-                        si.get(i, j).unwrap_or(0.0),
-                        Self::entry_exponents(i, j).unwrap_or([0; 7]),
-                    )
-                })
-                .collect();
-            rows.serialize_element(&row)?;
+        let rows: Vec<Vec<Component>> = (0..R::LEN)
+            .map(|i| {
+                (0..C::LEN)
+                    .map(|j| {
+                        Component(
+                            si.get(i, j).unwrap_or(0.0),
+                            Self::entry_exponents(i, j).unwrap_or([0; 7]),
+                            false,
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        if R::tag().is_none() && C::tag().is_none() {
+            return rows.serialize(serializer);
         }
-        rows.end()
+        let mut s = serializer.serialize_struct("Matrix", 3)?;
+        if let Some((kind, name)) = R::tag() {
+            match kind {
+                "joints" => s.serialize_field("row_joints", &name)?,
+                _ => s.serialize_field("row_frame", &name)?,
+            }
+        }
+        if let Some((kind, name)) = C::tag() {
+            match kind {
+                "joints" => s.serialize_field("column_joints", &name)?,
+                _ => s.serialize_field("column_frame", &name)?,
+            }
+        }
+        s.serialize_field("rows", &rows)?;
+        s.end()
     }
 }
 
 impl<'de, K: Dimension, R: Shape, C: Shape> Deserialize<'de> for Matrix<K, R, C> {
     fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
-        let rows = Vec::<Vec<Written>>::deserialize(deserializer)?;
+        let rows = if R::tag().is_none() && C::tag().is_none() {
+            Vec::<Vec<Written>>::deserialize(deserializer)?
+        } else {
+            let t = TaggedMatrix::deserialize(deserializer)?;
+            let pick = |kind: Option<(&'static str, String)>, frame, joints| match kind {
+                Some(("joints", _)) => joints,
+                _ => frame,
+            };
+            let row = pick(R::tag(), t.row_frame, t.row_joints);
+            let column = pick(C::tag(), t.column_frame, t.column_joints);
+            check_tag::<R>("row ", row.as_ref()).map_err(de::Error::custom)?;
+            check_tag::<C>("column ", column.as_ref()).map_err(de::Error::custom)?;
+            t.rows
+        };
         if rows.len() != R::LEN || rows.iter().any(|row| row.len() != C::LEN) {
             return Err(de::Error::custom(format!(
                 "expected {} rows of {} entries",
@@ -207,14 +332,21 @@ impl<'de, K: Dimension, U: Shape> Deserialize<'de> for Metric<K, U> {
 
 /// The serialised form of a chain.
 #[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Table {
+    #[serde(default)]
+    robot: Option<String>,
     convention: Convention,
     rows: Vec<DhRow>,
 }
 
-impl<J: JointList> Serialize for SerialChain<J> {
+/// A chain is `{"robot": "Scara", "convention": …, "rows": […]}`. On reading, `"robot"` may be
+/// left out (a description of an arm, not yet of one robot); if it is given, it must be the
+/// name of the robot read into.
+impl<R: Robot> Serialize for SerialChain<R> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
-        let mut table = serializer.serialize_struct("Table", 2)?;
+        let mut table = serializer.serialize_struct("Table", 3)?;
+        table.serialize_field("robot", R::NAME)?;
         table.serialize_field("convention", &self.convention())?;
         table.serialize_field("rows", self.rows())?;
         table.end()
@@ -223,25 +355,33 @@ impl<J: JointList> Serialize for SerialChain<J> {
 
 /// Read as a table, then checked like [`SerialChain::new`]: the number of rows and each row's
 /// joint kind must be those of `J`, and the parameters finite.
-impl<'de, J: JointList> Deserialize<'de> for SerialChain<J> {
+impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
     fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
         let table = Table::deserialize(deserializer)?;
-        let n = <<J::Shape as Shape>::Len as Length>::N;
+        if let Some(found) = table.robot.filter(|name| name != R::NAME) {
+            return Err(de::Error::custom(SpaceMismatch {
+                what: "robot".into(),
+                expected: R::NAME.into(),
+                found: Some(found),
+            }));
+        }
+        let n = <<<R::Joints as JointList>::Shape as Shape>::Len as Length>::N;
         if table.rows.len() != n {
             return Err(de::Error::custom(format!(
                 "the table has {} rows, the joint list declares {n} joints",
                 table.rows.len()
             )));
         }
-        let rows = <<J::Shape as Shape>::Len as Length>::array_from_fn(|k| {
-            table.rows.get(k).copied().unwrap_or(DhRow {
-                kind: crate::joint::JointKind::Revolute,
-                d: Quantity::from_si(0.0),
-                a: Quantity::from_si(0.0),
-                theta: Quantity::from_si(0.0),
-                alpha: Quantity::from_si(0.0),
-            })
-        });
+        let rows =
+            <<<R::Joints as JointList>::Shape as Shape>::Len as Length>::array_from_fn(|k| {
+                table.rows.get(k).copied().unwrap_or(DhRow {
+                    kind: crate::joint::JointKind::Revolute,
+                    d: Quantity::from_si(0.0),
+                    a: Quantity::from_si(0.0),
+                    theta: Quantity::from_si(0.0),
+                    alpha: Quantity::from_si(0.0),
+                })
+            });
         SerialChain::new(table.convention, rows).map_err(de::Error::custom)
     }
 }

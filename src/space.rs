@@ -59,6 +59,32 @@ pub trait Shape: 'static + Sealed {
     const LEN: usize = <Self::Len as Length>::N;
     /// Exponents of the shape's entry `i`, if there is one.
     fn exponents(i: usize) -> Option<[i8; 7]>;
+    /// The identity of the space, if it is tagged: its kind (`"frame"` or `"joints"`) and
+    /// name (`"Scara link 2"`, `"Scara"`).
+    fn tag() -> Option<(&'static str, String)> {
+        None
+    }
+    /// Whether dimensionless component `i` is an angle (a revolute joint's position), so
+    /// that it is written `rad` rather than as a pure number.
+    fn is_angle(_i: usize) -> bool {
+        false
+    }
+}
+
+/// The identity of a tagged units space: a coordinate frame ([`crate::frame::Frame`]) or a
+/// robot's joint space ([`crate::robot::Robot`]). Two spaces of equal units but different
+/// tags are different types, so their vectors neither add nor pair.
+pub trait Tag: 'static {
+    /// What the tag names: `"frame"` or `"joints"` (a robot's joint space).
+    fn kind() -> &'static str {
+        "frame"
+    }
+    /// The name written with serialized data and checked on reading (`"Scara link 2"`).
+    fn name() -> String;
+    /// Whether dimensionless component `i` of a space with this tag is an angle.
+    fn is_angle(_i: usize) -> bool {
+        false
+    }
 }
 
 impl<T: List> Shape for Cons<Dimensionless, T>
@@ -76,7 +102,7 @@ where
 }
 
 /// A tagged space has the units of its untagged one; only its identity differs.
-impl<T: 'static, U: Shape> Shape for Tagged<T, U> {
+impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
     type Len = U::Len;
     type Count = U::Count;
     type Dual = Tagged<T, U::Dual>;
@@ -85,9 +111,15 @@ impl<T: 'static, U: Shape> Shape for Tagged<T, U> {
     fn exponents(i: usize) -> Option<[i8; 7]> {
         U::exponents(i)
     }
+    fn tag() -> Option<(&'static str, String)> {
+        Some((T::kind(), T::name()))
+    }
+    fn is_angle(i: usize) -> bool {
+        T::is_angle(i)
+    }
 }
 
-impl<T: 'static, U: Uniform> Uniform for Tagged<T, U> {}
+impl<T: Tag, U: Uniform> Uniform for Tagged<T, U> {}
 
 /// Hart's *uniform* class: every component in the same units (shape `(1, 1, …, 1)`), so
 /// Euclidean norms, dot products and the SVD are physically consistent.

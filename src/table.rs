@@ -21,7 +21,8 @@
 //! default. Kinds are `R`/`revolute` and `P`/`prismatic`.
 //!
 //! ```
-//! use kinestat::joint::{JointPositions, Rrrp};
+//! use kinestat::joint::Rrrp;
+//! use kinestat::robot::JointPositions;
 //! use kinestat::table::DhTable;
 //! let table: DhTable = "kind, d, a, theta, alpha
 //!     R, 0 m, 700 mm, 0 deg, 0 deg
@@ -48,6 +49,7 @@ use crate::chain::{ChainError, Convention, DhRow, Rows, SerialChain};
 use crate::dimension::{Angle, Dimension, Length, Quantity};
 use crate::joint::{JointKind, JointList};
 use crate::parse::{parse_unit, ParseError};
+use crate::robot::Robot;
 use crate::space::Shape;
 use crate::typelevel::storage::Length as Len;
 
@@ -186,23 +188,24 @@ impl DhTable {
 
     /// The typed chain, if the table has the joints of `J` (count and kinds, in order) and
     /// finite parameters.
-    pub fn chain<J: JointList>(&self) -> Result<SerialChain<J>, ChainError> {
-        let declared = J::KINDS.len();
+    pub fn chain<R: Robot>(&self) -> Result<SerialChain<R>, ChainError> {
+        let declared = <R::Joints as JointList>::KINDS.len();
         if self.rows.len() != declared {
             return Err(ChainError::JointCount {
                 declared,
                 found: self.rows.len(),
             });
         }
-        let rows: Rows<J> = <<J::Shape as Shape>::Len as Len>::array_from_fn(|k| {
-            // In range: the lengths were just compared.
-            self.rows.get(k).copied().unwrap_or(DhRow::revolute(
-                Quantity::from_si(0.0),
-                Quantity::from_si(0.0),
-                Quantity::from_si(0.0),
-                Quantity::from_si(0.0),
-            ))
-        });
+        let rows: Rows<R> =
+            <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+                // In range: the lengths were just compared.
+                self.rows.get(k).copied().unwrap_or(DhRow::revolute(
+                    Quantity::from_si(0.0),
+                    Quantity::from_si(0.0),
+                    Quantity::from_si(0.0),
+                    Quantity::from_si(0.0),
+                ))
+            });
         SerialChain::new(self.convention, rows)
     }
 }
@@ -399,8 +402,8 @@ fn exact(x: f64) -> String {
     }
 }
 
-impl<J: JointList> From<&SerialChain<J>> for DhTable {
-    fn from(chain: &SerialChain<J>) -> Self {
+impl<R: Robot> From<&SerialChain<R>> for DhTable {
+    fn from(chain: &SerialChain<R>) -> Self {
         DhTable {
             convention: chain.convention(),
             rows: chain.rows().to_vec(),

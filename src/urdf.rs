@@ -12,8 +12,10 @@
 //! declared list's, and a missing link are typed [`UrdfError`]s naming the joint or link.
 //!
 //! ```
-//! use kinestat::joint::{JointPositions, Revolute};
+//! use kinestat::joint::Revolute;
+//! use kinestat::robot::JointPositions;
 //! use kinestat::urdf::UrdfChain;
+//! kinestat::robot!(pub One: (Revolute,));
 //! let text = r#"<robot name="one">
 //!   <link name="base"/><link name="arm"/>
 //!   <joint name="shoulder" type="revolute">
@@ -21,7 +23,7 @@
 //!     <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
 //!     <limit lower="-3" upper="3" effort="10" velocity="1"/>
 //!   </joint></robot>"#;
-//! let chain = UrdfChain::<(Revolute,)>::from_urdf_str(text, "base", "arm").unwrap();
+//! let chain = UrdfChain::<One>::from_urdf_str(text, "base", "arm").unwrap();
 //! let j = chain.jacobian(&JointPositions::from_si_array([0.3]));
 //! assert_eq!(j.as_si().column(0).as_slice(), &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
 //! ```
@@ -32,8 +34,8 @@ use core::marker::PhantomData;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::chain::Jacobian;
-use crate::frame::Base;
-use crate::joint::{JointKind, JointList, JointPositions};
+use crate::joint::{JointKind, JointList};
+use crate::robot::{Base, JointPositions, Robot};
 use crate::space::Shape;
 use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
 
@@ -151,27 +153,27 @@ impl Screw {
     }
 }
 
-/// A serial chain read from URDF, with joint list `J`, as a product of exponentials.
-pub struct UrdfChain<J: JointList> {
+/// A serial chain of robot `R` read from URDF, as a product of exponentials.
+pub struct UrdfChain<R: Robot> {
     names: Vec<String>,
     screws: Vec<Screw>,
     /// The tip link's pose at the zero configuration.
     home: Isometry3<f64>,
-    joints: PhantomData<fn() -> J>,
+    robot: PhantomData<fn() -> R>,
 }
 
-impl<J: JointList> Clone for UrdfChain<J> {
+impl<R: Robot> Clone for UrdfChain<R> {
     fn clone(&self) -> Self {
         UrdfChain {
             names: self.names.clone(),
             screws: self.screws.clone(),
             home: self.home,
-            joints: PhantomData,
+            robot: PhantomData,
         }
     }
 }
 
-impl<J: JointList> fmt::Debug for UrdfChain<J> {
+impl<R: Robot> fmt::Debug for UrdfChain<R> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("UrdfChain")
             .field("joints", &self.names)
@@ -181,7 +183,7 @@ impl<J: JointList> fmt::Debug for UrdfChain<J> {
     }
 }
 
-impl<J: JointList> UrdfChain<J> {
+impl<R: Robot> UrdfChain<R> {
     /// The chain from URDF text, from link `base` to link `tip`.
     pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
         // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer
@@ -254,7 +256,7 @@ impl<J: JointList> UrdfChain<J> {
                 urdf_rs::JointType::Spherical => return Err(unsupported(joint, "spherical")),
             };
             let index = screws.len();
-            if let Some(&declared) = J::KINDS.get(index) {
+            if let Some(&declared) = <R::Joints as JointList>::KINDS.get(index) {
                 if declared != kind {
                     return Err(UrdfError::JointMismatch {
                         joint: joint.name.clone(),
@@ -275,9 +277,9 @@ impl<J: JointList> UrdfChain<J> {
             });
             names.push(joint.name.clone());
         }
-        if screws.len() != J::KINDS.len() {
+        if screws.len() != <R::Joints as JointList>::KINDS.len() {
             return Err(UrdfError::JointCount {
-                declared: J::KINDS.len(),
+                declared: <R::Joints as JointList>::KINDS.len(),
                 found: screws.len(),
             });
         }
@@ -285,7 +287,7 @@ impl<J: JointList> UrdfChain<J> {
             names,
             screws,
             home: pose,
-            joints: PhantomData,
+            robot: PhantomData,
         })
     }
 
@@ -295,7 +297,7 @@ impl<J: JointList> UrdfChain<J> {
     }
 
     /// The tip link's pose in the base link's frame: `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`.
-    pub fn forward_kinematics(&self, q: &JointPositions<J>) -> Isometry3<f64> {
+    pub fn forward_kinematics(&self, q: &JointPositions<R>) -> Isometry3<f64> {
         let q = q.as_si().as_slice();
         let motion = self
             .screws
@@ -307,27 +309,28 @@ impl<J: JointList> UrdfChain<J> {
 
     /// The Jacobian in the base link's frame, referenced to its origin (the space Jacobian of
     /// the product of exponentials, in axis coordinates `[v; ω]`).
-    pub fn jacobian(&self, q: &JointPositions<J>) -> Jacobian<J, Base> {
+    pub fn jacobian(&self, q: &JointPositions<R>) -> Jacobian<R, Base<R>> {
         let q = q.as_si().as_slice();
         let mut motion = Isometry3::identity();
-        let columns = <<J::Shape as Shape>::Len as Len>::array_from_fn(|i| {
-            let (Some(screw), Some(&qi)) = (self.screws.get(i), q.get(i)) else {
-                return [0.0; 6];
-            };
-            let axis = motion.rotation * screw.axis;
-            let (v, w) = match screw.kind {
-                // The velocity of the point at the base origin: ω × (0 − p).
-                JointKind::Revolute => (
-                    axis.cross(&-(motion * nalgebra::Point3::from(screw.point)).coords),
-                    axis,
-                ),
-                JointKind::Prismatic => (axis, Vector3::zeros()),
-            };
-            motion *= screw.exp(qi);
-            [v.x, v.y, v.z, w.x, w.y, w.z]
-        });
+        let columns =
+            <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|i| {
+                let (Some(screw), Some(&qi)) = (self.screws.get(i), q.get(i)) else {
+                    return [0.0; 6];
+                };
+                let axis = motion.rotation * screw.axis;
+                let (v, w) = match screw.kind {
+                    // The velocity of the point at the base origin: ω × (0 − p).
+                    JointKind::Revolute => (
+                        axis.cross(&-(motion * nalgebra::Point3::from(screw.point)).coords),
+                        axis,
+                    ),
+                    JointKind::Prismatic => (axis, Vector3::zeros()),
+                };
+                motion *= screw.exp(qi);
+                [v.x, v.y, v.z, w.x, w.y, w.z]
+            });
         let columns = columns.as_ref();
-        Jacobian::<J, Base>::from_si(MatrixStorage::from_fn(|r, c| {
+        Jacobian::<R, Base<R>>::from_si(MatrixStorage::from_fn(|r, c| {
             columns
                 .get(c)
                 .and_then(|col| col.get(r))

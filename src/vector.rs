@@ -99,6 +99,13 @@ impl<S, U: Shape> Vector<S, U> {
         Self::from_si(VectorStorage::from_array(values))
     }
 
+    /// From SI values `f(0), f(1), …`: the form generic code uses, where the number of
+    /// components is a type.
+    #[inline(always)]
+    pub fn from_si_fn(f: impl FnMut(usize) -> f64) -> Self {
+        Self::from_si_array(U::Len::array_from_fn(f))
+    }
+
     /// The zero vector.
     #[inline(always)]
     pub fn zeros() -> Self {
@@ -131,13 +138,14 @@ impl<S, U: Shape> Vector<S, U> {
     /// rates of an arm `J`.
     ///
     /// ```
-    /// use kinestat::joint::{JointRates, Prismatic, Revolute};
+    /// use kinestat::joint::{Prismatic, Revolute};
+    /// use kinestat::robot::JointRates;
     /// use kinestat::units::{m, rad, s};
     /// let q_dot: JointRates<(Revolute, Prismatic)> =
     ///     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
     /// ```
     #[inline(always)]
-    pub fn tagged<T: 'static>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
+    pub fn tagged<T: crate::space::Tag>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
         Vector::from_si(self.si)
     }
 
@@ -147,7 +155,7 @@ impl<S, U: Shape> Vector<S, U> {
     }
 }
 
-impl<S, T: 'static, U: Shape> Vector<S, crate::typelevel::Tagged<T, U>> {
+impl<S, T: crate::space::Tag, U: Shape> Vector<S, crate::typelevel::Tagged<T, U>> {
     /// The same vector without its tag (frame or joint list): the explicit way to forget
     /// which frame a twist is expressed in.
     #[inline(always)]
@@ -182,8 +190,9 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         U::exponents(i).map(|e| add_exponents(e, S::EXPONENTS))
     }
 
-    /// The components as numbers in a coherent unit system (e.g. millimetres).
-    pub fn values_in(&self, units: &UnitSystem) -> ArraySi<U> {
+    /// The components as bare numbers in a coherent unit system (e.g. millimetres): an
+    /// escape hatch, like [`Vector::as_si`] — the numbers no longer say what they are.
+    pub fn numbers_in(&self, units: &UnitSystem) -> ArraySi<U> {
         let mut out = self.si;
         for (i, v) in out.as_mut_slice().iter_mut().enumerate() {
             if let Some(e) = Self::component_exponents(i) {
@@ -193,8 +202,9 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         out.to_array()
     }
 
-    /// From numbers given in a coherent unit system.
-    pub fn from_values_in(units: &UnitSystem, values: ArraySi<U>) -> Self {
+    /// From bare numbers given in a coherent unit system: an escape hatch, like
+    /// [`Vector::from_si`] — nothing checks where the numbers came from.
+    pub fn from_numbers_in(units: &UnitSystem, values: ArraySi<U>) -> Self {
         let mut si: VectorSi<U> = VectorStorage::from_array(values);
         for (i, v) in si.as_mut_slice().iter_mut().enumerate() {
             if let Some(e) = Self::component_exponents(i) {
@@ -239,12 +249,23 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
 
-    /// Euclidean dot product; only for uniform units (Theorem 5, 6).
+    /// Euclidean dot product; only for uniform units (Theorem 5, 6) and two vectors of one
+    /// space: the same frame or the same robot's joint space.
+    ///
+    /// ```compile_fail
+    /// use kinestat::robot::{Base, Link};
+    /// use kinestat::{UniformShape, Vector};
+    /// use kinestat::dimension::Velocity;
+    /// kinestat::robot!(Arm: kinestat::joint::Rrr);
+    /// let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Base<Arm>>();
+    /// let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Link<Arm, 2>>();
+    /// let _ = a.dot(&b); // velocities in two frames
+    /// ```
     #[inline(always)]
     pub fn dot<S2: Dimension, U2>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
     where
         U: Uniform,
-        U2: Uniform + Shape<Len = U::Len>,
+        U2: crate::typelevel::gates::SameShape<U>,
     {
         Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
@@ -332,6 +353,19 @@ impl<S, U: Shape, V: SameSpace<Vector<S, U>>> SubAssign<V> for Vector<S, U> {
     #[inline(always)]
     fn sub_assign(&mut self, rhs: V) {
         self.si -= rhs.cast().si;
+    }
+}
+
+/// The sum of vectors of one space (`twists.into_iter().sum()`), zero for none.
+impl<S, U: Shape> core::iter::Sum for Vector<S, U> {
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::zeros(), |a, b| Vector::from_si(a.si + b.si))
+    }
+}
+
+impl<'a, S, U: Shape> core::iter::Sum<&'a Vector<S, U>> for Vector<S, U> {
+    fn sum<I: Iterator<Item = &'a Self>>(iter: I) -> Self {
+        iter.fold(Self::zeros(), |a, b| Vector::from_si(a.si + b.si))
     }
 }
 

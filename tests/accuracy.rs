@@ -21,11 +21,15 @@
 //! path (`src/inverse.rs`), the normal equations of eq. 4.7/4.8 gave up to 389 κε (≈ 0.8 κ²ε,
 //! P50 at κ = 5e3): this test found it.
 
-use kinestat::catalogue::{self, Cesar, GeneralRrr};
+use kinestat::catalogue::{self, CesarParameters, GeneralRrrParameters};
+use kinestat::catalogue::{Puma560, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::{Base, Frame, TwistTransform};
-use kinestat::joint::{JointList, JointPositions, Joints};
+use kinestat::frame::{Frame, TwistTransform};
+use kinestat::joint::JointList;
+use kinestat::robot::Base;
+use kinestat::robot::Robot;
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::typelevel::{Length, VectorStorage};
 use kinestat::units::{m, rad, UnitSystem};
@@ -62,7 +66,7 @@ fn numbers_in<K: kinestat::Dimension, R: Shape, C2: Shape>(
     a: &kinestat::Matrix<K, R, C2>,
     sys: &UnitSystem,
 ) -> DMatrix<f64> {
-    dmatrix(&kinestat::Matrix::<K, R, C2>::from_si(a.values_in(sys)))
+    dmatrix(&kinestat::Matrix::<K, R, C2>::from_si(a.numbers_in(sys)))
 }
 
 /// `D = diag(√m_ii)` of a diagonal metric: `D x` is dimensionless.
@@ -92,16 +96,12 @@ fn penrose(a: &DMatrix<f64>, x: &DMatrix<f64>, mv: &DMatrix<f64>, mq: &DMatrix<f
 
 /// The largest residual over the Penrose conditions and the unit systems, in units of `κ ε`,
 /// for one Jacobian with random diagonal metrics (asserted `≤ c`), and `κ`.
-fn check<J: JointList, F: Frame>(
-    name: &str,
-    j: &Jacobian<J, F>,
-    random: &mut Random,
-) -> (f64, f64) {
+fn check<J: Robot, F: Frame>(name: &str, j: &Jacobian<J, F>, random: &mut Random) -> (f64, f64) {
     check_with_spread(name, j, random, 1.0)
 }
 
 /// [`check`] with metric weights `10^(spread · r)`, `r` uniform in [−1, 1).
-fn check_with_spread<J: JointList, F: Frame>(
+fn check_with_spread<J: Robot, F: Frame>(
     name: &str,
     j: &Jacobian<J, F>,
     random: &mut Random,
@@ -130,10 +130,10 @@ fn check_with_spread<J: JointList, F: Frame>(
     // The same physical problem with its numbers in other units.
     for length in LENGTH_UNITS {
         let sys = UnitSystem::from_base_factors([length, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
-        let j2 = Jacobian::<J, F>::from_si(j.values_in(&sys));
-        let mv2 = Metric::<Mass, TwistShape<F>>::from_si(mv.matrix().values_in(&sys)).unwrap();
+        let j2 = Jacobian::<J, F>::from_si(j.numbers_in(&sys));
+        let mv2 = Metric::<Mass, TwistShape<F>>::from_si(mv.matrix().numbers_in(&sys)).unwrap();
         let mq2 =
-            Metric::<MomentOfInertia, Joints<J>>::from_si(mq.matrix().values_in(&sys)).unwrap();
+            Metric::<MomentOfInertia, Joints<J>>::from_si(mq.matrix().numbers_in(&sys)).unwrap();
         let x2 = dmatrix(&j2.weighted_inverse(&mv2, &mq2).unwrap());
         let expected = numbers_in(&x, &sys);
         let (dv, dq) = (
@@ -152,7 +152,7 @@ fn check_with_spread<J: JointList, F: Frame>(
 }
 
 /// Random configurations of one arm; returns the largest ratio seen.
-fn arm<J: JointList>(name: &str, chain: &SerialChain<J>, random: &mut Random) -> f64 {
+fn arm<J: Robot>(name: &str, chain: &SerialChain<J>, random: &mut Random) -> f64 {
     let n = <Joints<J> as Shape>::LEN;
     let mut worst: f64 = 0.0;
     for _ in 0..20 {
@@ -161,7 +161,7 @@ fn arm<J: JointList>(name: &str, chain: &SerialChain<J>, random: &mut Random) ->
         let j0 = chain.jacobian::<0>(&q).unwrap();
         worst = worst.max(check(name, &j0, random).0);
         // And in a general frame (translated and turned): G changes κ's numbers, not its value.
-        let g = TwistTransform::<Base, General>::new(
+        let g = TwistTransform::<Base<J>, General>::new(
             Rotation3::from_euler_angles(0.3, -0.2, 0.5),
             Vector3::new(0.31, -0.47, 0.23),
         );
@@ -189,7 +189,7 @@ fn weighted_inverse_meets_its_accuracy_statement_at_every_catalogue_arm() {
         "PR virtual" => catalogue::pr_virtual(0.3 * m).unwrap(),
         "planar RRR" => catalogue::planar_rrr(a1, a2).unwrap(),
         "non-planar RRR" => catalogue::nonplanar_rrr(a1, a2, 0.2 * m).unwrap(),
-        "general RRR" => catalogue::general_rrr(GeneralRrr {
+        "general RRR" => catalogue::general_rrr(GeneralRrrParameters {
             d: [0.1 * m, 0.25 * m, 0.05 * m],
             a: [0.3 * m, a2, 0.2 * m],
             alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
@@ -205,7 +205,7 @@ fn weighted_inverse_meets_its_accuracy_statement_at_every_catalogue_arm() {
         "UR5" => catalogue::ur5(),
         "7R anthropomorphic" => catalogue::anthropomorphic_7r(a1, a2).unwrap(),
         "PUMA-260+1" => catalogue::puma260_plus_1(a1, 0.12 * m, a2).unwrap(),
-        "CESAR" => catalogue::cesar(Cesar::default()).unwrap(),
+        "CESAR" => catalogue::cesar(CesarParameters::default()).unwrap(),
         "K-1207" => catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(),
         "3P-4R" => catalogue::p3r4_spherical_wrist().unwrap(),
         "GP66+1" => catalogue::gp66_plus_1(a1, a2).unwrap(),
@@ -230,8 +230,8 @@ fn accuracy_holds_approaching_singular_configurations() {
     let (mut largest_kappa, mut worst): (f64, f64) = (0.0, 0.0);
     for k in 1..=9 {
         let delta = 10f64.powi(-k);
-        let wrist = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, delta, 0.2]);
-        let elbow = JointPositions::<Rrrp>::from_si_array([0.3, delta, 0.4, 0.1]);
+        let wrist = JointPositions::<Puma560>::from_si_array([0.3, -0.6, 0.4, 0.8, delta, 0.2]);
+        let elbow = JointPositions::<Scara>::from_si_array([0.3, delta, 0.4, 0.1]);
         for (w, kappa) in [
             check(
                 "PUMA wrist",
@@ -297,13 +297,13 @@ fn decouple_analysis_is_the_same_in_every_unit_system() {
             _ => true,
         }
     }
-    fn arm<J: JointList>(name: &str, chain: &SerialChain<J>, random: &mut Random) {
+    fn arm<J: Robot>(name: &str, chain: &SerialChain<J>, random: &mut Random) {
         let n = <Joints<J> as Shape>::LEN;
         for _ in 0..3 {
             let values: Vec<f64> = (0..n).map(|_| 3.0 * random.next()).collect();
             let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&values));
             let j0 = chain.jacobian::<0>(&q).unwrap();
-            let g = TwistTransform::<Base, General>::new(
+            let g = TwistTransform::<Base<J>, General>::new(
                 Rotation3::from_euler_angles(0.3, -0.2, 0.5),
                 Vector3::new(0.31, -0.47, 0.23),
             );
@@ -319,8 +319,8 @@ fn decouple_analysis_is_the_same_in_every_unit_system() {
             );
             for length in LENGTH_UNITS {
                 let sys = UnitSystem::from_base_factors([length, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
-                let j0s = Jacobian::<J, Base>::from_si(j0.values_in(&sys));
-                let jgs = Jacobian::<J, General>::from_si(jg.values_in(&sys));
+                let j0s = Jacobian::<J, Base<J>>::from_si(j0.numbers_in(&sys));
+                let jgs = Jacobian::<J, General>::from_si(jg.numbers_in(&sys));
                 let set = decouple_set(&j0s).unwrap();
                 assert!(
                     same_set(&reference.0, &set, length, size),
@@ -361,12 +361,12 @@ fn decouple_analysis_is_the_same_in_every_unit_system() {
     arm("Panda", &catalogue::panda(), &mut random);
     arm(
         "CESAR",
-        &catalogue::cesar(Cesar::default()).unwrap(),
+        &catalogue::cesar(CesarParameters::default()).unwrap(),
         &mut random,
     );
     arm(
         "general RRR",
-        &catalogue::general_rrr(GeneralRrr {
+        &catalogue::general_rrr(GeneralRrrParameters {
             d: [0.1 * m, 0.25 * m, 0.05 * m],
             a: [0.3 * m, a2, 0.2 * m],
             alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],

@@ -3,14 +3,16 @@
 
 use kinestat::analysis::{is_self_reciprocal, ScrewSystemClass};
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, Prismatic, Rr, Rrr, Rrrp, R6};
+use kinestat::catalogue::{GeneralRrr, PlanarRrr, Ppp, Puma560, RrArm, Scara, SphericalRrr};
+use kinestat::joint::{Prismatic, Rr, Rrr, Rrrp, R6};
+use kinestat::robot::JointPositions;
 use kinestat::units::{m, rad};
 
 const Q: [f64; 6] = [0.37, -0.81, 1.23, 0.52, -0.44, 0.9];
 
 #[test]
 fn fact_6_self_reciprocal_manipulators_are_prismatic_planar_or_spherical() {
-    let q3 = JointPositions::<(Prismatic, Prismatic, Prismatic)>::from_si_array([0.1, 0.2, 0.3]);
+    let q3 = JointPositions::<Ppp>::from_si_array([0.1, 0.2, 0.3]);
     let ppp = catalogue::ppp().unwrap();
     assert_eq!(
         ppp.screw_system_class(&q3).unwrap(),
@@ -18,7 +20,7 @@ fn fact_6_self_reciprocal_manipulators_are_prismatic_planar_or_spherical() {
     );
 
     let planar = catalogue::planar_rrr(0.7 * m, 0.45 * m).unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([Q[0], Q[1], Q[2]]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     let ScrewSystemClass::Planar { normal } = planar.screw_system_class(&q).unwrap() else {
         panic!("planar RRR")
     };
@@ -27,6 +29,7 @@ fn fact_6_self_reciprocal_manipulators_are_prismatic_planar_or_spherical() {
     assert!(is_self_reciprocal(&planar.jacobian::<2>(&q).unwrap())); // Theorem 16
 
     let spherical = catalogue::spherical_rrr().unwrap();
+    let q = JointPositions::<SphericalRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     let ScrewSystemClass::Spherical { centre } = spherical.screw_system_class(&q).unwrap() else {
         panic!("spherical RRR")
     };
@@ -34,7 +37,7 @@ fn fact_6_self_reciprocal_manipulators_are_prismatic_planar_or_spherical() {
     assert!(is_self_reciprocal(&spherical.jacobian::<2>(&q).unwrap()));
 
     let rr = catalogue::rr(0.9 * rad).unwrap();
-    let q2 = JointPositions::<Rr>::from_si_array([Q[0], Q[1]]);
+    let q2 = JointPositions::<RrArm>::from_si_array([Q[0], Q[1]]);
     assert!(matches!(
         rr.screw_system_class(&q2).unwrap(),
         ScrewSystemClass::Spherical { .. }
@@ -46,25 +49,25 @@ fn scara_and_puma_are_not_self_reciprocal() {
     // The SCARA decouples everywhere but its prismatic axis is parallel to the revolute ones,
     // so it is not planar in the sense of Fact 4 and JᵀΔJ ≠ 0.
     let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([Q[0], Q[1], Q[2], 0.2]);
+    let q = JointPositions::<Scara>::from_si_array([Q[0], Q[1], Q[2], 0.2]);
     assert_eq!(
         scara.screw_system_class(&q).unwrap(),
         ScrewSystemClass::NotSelfReciprocal
     );
     let puma = catalogue::puma560();
-    let q6 = JointPositions::<R6>::from_si_array(Q);
+    let q6 = JointPositions::<Puma560>::from_si_array(Q);
     assert_eq!(
         puma.screw_system_class(&q6).unwrap(),
         ScrewSystemClass::NotSelfReciprocal
     );
     assert!(!is_self_reciprocal(&puma.jacobian::<3>(&q6).unwrap()));
     // Eq. 6.128–6.129: a general RRR is self-reciprocal only when planar or spherical.
-    let general = catalogue::general_rrr(catalogue::GeneralRrr {
+    let general = catalogue::general_rrr(catalogue::GeneralRrrParameters {
         d: [0.1 * m, 0.25 * m, 0.05 * m],
         a: [0.3 * m, 0.45 * m, 0.2 * m],
         alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
     })
     .unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([Q[0], Q[1], Q[2]]);
+    let q = JointPositions::<GeneralRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     assert!(!is_self_reciprocal(&general.jacobian::<2>(&q).unwrap()));
 }

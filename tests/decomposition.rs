@@ -2,10 +2,14 @@
 //! and the defect, against the seed's examples.
 
 use kinestat::catalogue;
+use kinestat::catalogue::{PlanarRrr, Rpr, Sar, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::decomposition::{decompose, Decomposition};
-use kinestat::frame::{Base, Frame, Link, TwistTransform};
-use kinestat::joint::{JointList, JointPositions, Prp, Rrrp};
+use kinestat::frame::{Frame, TwistTransform};
+use kinestat::joint::{JointList, Prp, Rrrp};
+use kinestat::robot::JointPositions;
+use kinestat::robot::Robot;
+use kinestat::robot::{Base, Link};
 use kinestat::screw::{Twist, Wrench};
 use kinestat::typelevel::VectorStorage;
 use kinestat::units::{m, rad, s};
@@ -13,7 +17,7 @@ use nalgebra::{Rotation3, Vector3};
 
 kinestat::frame!(General);
 
-fn general() -> TwistTransform<Base, General> {
+fn general<R: Robot>() -> TwistTransform<Base<R>, General> {
     TwistTransform::new(
         Rotation3::from_euler_angles(0.3, -0.2, 0.5),
         Vector3::new(0.31, -0.47, 0.23),
@@ -31,14 +35,14 @@ fn close(a: [f64; 6], b: [f64; 6]) -> bool {
 #[test]
 fn sar_frame_3_twists_of_nonfreedom_are_no_subspace() {
     let sar = catalogue::sar().unwrap();
-    let q = JointPositions::<Prp>::from_si_array([0.4, 0.7, 0.3]);
+    let q = JointPositions::<Sar>::from_si_array([0.4, 0.7, 0.3]);
     let d = decompose(&sar.jacobian::<3>(&q).unwrap()).unwrap();
     let zero = 0.0 * m / s;
-    let a = Twist::<Link<3>>::new(
+    let a = Twist::<Link<Sar, 3>>::new(
         [zero, zero, 1.0 * m / s],
         [1.0 * rad / s, 0.0 * rad / s, 0.0 * rad / s],
     );
-    let b = Twist::<Link<3>>::new([zero; 3], [-1.0 * rad / s, 0.0 * rad / s, 0.0 * rad / s]);
+    let b = Twist::<Link<Sar, 3>>::new([zero; 3], [-1.0 * rad / s, 0.0 * rad / s, 0.0 * rad / s]);
     assert!(!d.is_twist_of_freedom(&a));
     assert!(!d.is_twist_of_freedom(&b));
     assert!(d.is_twist_of_freedom(&(a + b)));
@@ -49,7 +53,7 @@ fn sar_frame_3_twists_of_nonfreedom_are_no_subspace() {
     assert!(d.driving_wrenches().is_none());
     // Eq. 6.47: the wrench [−1/d₃, 0, 0, 0, 1, 0] (a force along x₃ and a couple about y₃,
     // d₃ = 0.3 m) is a wrench of constraint; the force along z₃ is not.
-    let w = Wrench::<Link<3>>::from_si_array([-1.0 / 0.3, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    let w = Wrench::<Link<Sar, 3>>::from_si_array([-1.0 / 0.3, 0.0, 0.0, 0.0, 1.0, 0.0]);
     assert!(d.is_wrench_of_constraint(&w));
     assert!(!d.is_wrench_of_constraint(&Wrench::from_si_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])));
 }
@@ -61,7 +65,7 @@ fn sar_frame_3_twists_of_nonfreedom_are_no_subspace() {
 #[test]
 fn scara_frame_2_inaccessible_twists_are_the_two_tilts() {
     let scara = catalogue::scara(0.7 * m, 0.45 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.2]);
+    let q = JointPositions::<Scara>::from_si_array([0.37, -0.81, 1.23, 0.2]);
     let d = decompose(&scara.jacobian::<2>(&q).unwrap()).unwrap();
     let inaccessible = d.inaccessible_twists().expect("W_c = W_c^z in frame 2");
     assert_eq!(inaccessible.len(), 2);
@@ -99,7 +103,7 @@ fn scara_frame_2_inaccessible_twists_are_the_two_tilts() {
 #[test]
 fn sar_radical_is_the_couple_about_the_last_axis_in_every_frame() {
     let sar = catalogue::sar().unwrap();
-    let q = JointPositions::<Prp>::from_si_array([0.4, 0.7, 0.3]);
+    let q = JointPositions::<Sar>::from_si_array([0.4, 0.7, 0.3]);
     let d2 = decompose(&sar.jacobian::<2>(&q).unwrap()).unwrap();
     let r = d2.radical();
     assert_eq!(r.len(), 1);
@@ -150,14 +154,14 @@ fn radical_is_self_reciprocal_and_frame_invariant() {
         }
         d.radical().len()
     }
-    fn arm<J: JointList>(name: &str, chain: &SerialChain<J>, decouples_everywhere: bool) {
+    fn arm<J: Robot>(name: &str, chain: &SerialChain<J>, decouples_everywhere: bool) {
         let n = chain.joints();
         for seed in 0..4 {
             let q: Vec<f64> = (0..n)
                 .map(|k| ((k * 7 + seed * 3) as f64 * 0.61).sin() * 2.0)
                 .collect();
             let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&q));
-            let j0: Jacobian<J, Base> = chain.jacobian::<0>(&q).unwrap();
+            let j0: Jacobian<J, Base<J>> = chain.jacobian::<0>(&q).unwrap();
             let d0 = decompose(&j0).unwrap();
             let dg = decompose(&j0.expressed_in(&general())).unwrap();
             let dn = decompose(&chain.jacobian::<3>(&q).unwrap()).unwrap();
@@ -198,11 +202,7 @@ fn radical_is_self_reciprocal_and_frame_invariant() {
 #[test]
 fn no_inaccessible_twists_where_nothing_decouples() {
     let rpr = catalogue::rpr().unwrap();
-    let q = JointPositions::<(
-        kinestat::joint::Revolute,
-        kinestat::joint::Prismatic,
-        kinestat::joint::Revolute,
-    )>::from_si_array([0.37, 0.5, 1.23]);
+    let q = JointPositions::<Rpr>::from_si_array([0.37, 0.5, 1.23]);
     let d = decompose(&rpr.jacobian::<0>(&q).unwrap().expressed_in(&general())).unwrap();
     assert!(d.inaccessible_twists().is_none());
     assert!(d.driving_wrenches().is_none());
@@ -216,7 +216,7 @@ fn delta_conjugates_the_twist_transform_into_the_wrench_transform() {
         ((0.3, -0.2, 0.5), [0.31, -0.47, 0.23]),
         ((1.2, 0.7, -2.1), [-1.5, 0.02, 3.3]),
     ] {
-        let g = TwistTransform::<Base, General>::new(
+        let g = TwistTransform::<Base<Rpr>, General>::new(
             Rotation3::from_euler_angles(angles.0, angles.1, angles.2),
             Vector3::from(p),
         );

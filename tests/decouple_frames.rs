@@ -3,8 +3,12 @@
 
 use kinestat::analysis::{pseudo_inverse_witness, WitnessError};
 use kinestat::catalogue;
-use kinestat::frame::{Link, TwistTransform};
-use kinestat::joint::{JointPositions, Rrr, Rrrp, R5};
+use kinestat::catalogue::{GeP50, Panda, PlanarRrr, Rrrp2, Sar, Scara};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::{Rrr, Rrrp, R5};
+use kinestat::robot::JointPositions;
+use kinestat::robot::Link;
+use kinestat::robot::Robot;
 use kinestat::units::m;
 use nalgebra::{Rotation3, Vector3};
 
@@ -13,7 +17,7 @@ kinestat::frame!(T);
 #[test]
 fn rrrp2_decouples_in_frame_0_but_not_in_frame_2_eq_4_39_4_40() {
     let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let j0 = chain.jacobian::<0>(&q).unwrap();
     let witness = pseudo_inverse_witness(&j0).expect("frame 0 is a decouple frame");
     // The witness is a left inverse of the full-column-rank Jacobian.
@@ -32,20 +36,22 @@ fn rrrp2_decouples_in_frame_0_but_not_in_frame_2_eq_4_39_4_40() {
 #[test]
 fn planar_rrr_and_scara_decouple_in_every_frame() {
     let planar = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([0.7, 0.5, -0.3]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([0.7, 0.5, -0.3]);
     let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
-    let qs = JointPositions::<Rrrp>::from_si_array([0.7, 0.5, -0.3, 0.2]);
+    let qs = JointPositions::<Scara>::from_si_array([0.7, 0.5, -0.3, 0.2]);
     for p in [[0.0, 0.0, 0.0], [0.3, -0.2, 0.9], [-1.0, 2.0, -0.5]] {
-        let g = TwistTransform::<Link<2>, T>::new(
-            Rotation3::from_euler_angles(0.2, 0.4, -0.1),
-            Vector3::from(p),
-        );
+        fn to_t<R: Robot>(p: [f64; 3]) -> TwistTransform<Link<R, 2>, T> {
+            TwistTransform::new(
+                Rotation3::from_euler_angles(0.2, 0.4, -0.1),
+                Vector3::from(p),
+            )
+        }
         assert!(
-            pseudo_inverse_witness(&(g * planar.jacobian::<2>(&q).unwrap())).is_ok(),
+            pseudo_inverse_witness(&(to_t(p) * planar.jacobian::<2>(&q).unwrap())).is_ok(),
             "planar at {p:?}"
         );
         assert!(
-            pseudo_inverse_witness(&(g * scara.jacobian::<2>(&qs).unwrap())).is_ok(),
+            pseudo_inverse_witness(&(to_t(p) * scara.jacobian::<2>(&qs).unwrap())).is_ok(),
             "SCARA at {p:?}"
         );
     }
@@ -56,7 +62,7 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
     let (a2, a3) = (0.5, 0.4);
     let chain = catalogue::ge_p50(a2 * m, a3 * m).unwrap();
     let qv = [0.1, 0.7, -0.9, 0.5, 0.3];
-    let q = JointPositions::<R5>::from_si_array(qv);
+    let q = JointPositions::<GeP50>::from_si_array(qv);
     let j3 = chain.jacobian::<3>(&q).unwrap();
     assert!(matches!(
         pseudo_inverse_witness(&j3),
@@ -69,7 +75,7 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
     let s234 = (qv[1] + qv[2] + qv[3]).sin();
     let r = a2 * c2 + a3 * c23;
     let p = Vector3::new(r * s4 / s234, -r * c4 / s234, 0.0);
-    let g = TwistTransform::<Link<3>, T>::new(Rotation3::identity(), p);
+    let g = TwistTransform::<Link<GeP50, 3>, T>::new(Rotation3::identity(), p);
     let witness =
         pseudo_inverse_witness(&(g * j3)).expect("the translated frame of eq. A.35 decouples");
     // In that frame det(ᵗJᵀ ᵗJ) is consistent, L⁴ (Table 3.2, eq. A.37).
@@ -79,7 +85,7 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
     );
     let _ = witness;
     // The opposite sign is no decouple point (ERRATA.md).
-    let g = TwistTransform::<Link<3>, T>::new(Rotation3::identity(), -p);
+    let g = TwistTransform::<Link<GeP50, 3>, T>::new(Rotation3::identity(), -p);
     assert!(pseudo_inverse_witness(&(g * j3)).is_err());
 }
 
@@ -87,7 +93,7 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
 fn manipulability_only_where_consistent() {
     use kinestat::analysis::manipulability;
     let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     // Eq. A.26: Det[⁰(JᵀJ)] = a₂² s₃², in m².
     let measure = manipulability(&chain.jacobian::<0>(&q).unwrap()).unwrap();
     assert_eq!(measure.length_power, 2);
@@ -110,11 +116,12 @@ fn manipulability_only_where_consistent() {
 #[test]
 fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::{Joints, Prp};
+    use kinestat::joint::Prp;
+    use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     use kinestat::Metric;
     let sar = catalogue::sar().unwrap();
-    let q = JointPositions::<Prp>::from_si_array([0.4, 0.9, 0.3]);
+    let q = JointPositions::<Sar>::from_si_array([0.4, 0.9, 0.3]);
     let j2 = sar.jacobian::<2>(&q).unwrap();
     let witness = pseudo_inverse_witness(&j2).expect("frame 2 of the SAR decouples");
     // (4.66): ²J† = ²Jᵀ.
@@ -147,14 +154,14 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
     metric[(3, 0)] = 0.5;
     metric[(1, 4)] = -0.7;
     metric[(4, 1)] = -0.7;
-    let good = Metric::<Mass, TwistShape<kinestat::frame::Link<2>>>::from_si(metric).unwrap();
+    let good = Metric::<Mass, TwistShape<kinestat::robot::Link<Sar, 2>>>::from_si(metric).unwrap();
     assert!(witness.is_equivalent_row_metric(&good));
-    let mq = Metric::<MomentOfInertia, Joints<Prp>>::from_diagonal_si([1.0, 2.0, 3.0]).unwrap();
+    let mq = Metric::<MomentOfInertia, Joints<Sar>>::from_diagonal_si([1.0, 2.0, 3.0]).unwrap();
     let j_sharp = j2.weighted_inverse(&good, &mq).unwrap();
     assert!((j_sharp.as_si() - witness.pseudo_inverse().as_si()).norm() < 1e-12);
     metric[(0, 1)] = 0.8;
     metric[(1, 0)] = 0.8;
-    let bad = Metric::<Mass, TwistShape<kinestat::frame::Link<2>>>::from_si(metric).unwrap();
+    let bad = Metric::<Mass, TwistShape<kinestat::robot::Link<Sar, 2>>>::from_si(metric).unwrap();
     assert!(!witness.is_equivalent_row_metric(&bad));
     let j_sharp = j2.weighted_inverse(&bad, &mq).unwrap();
     assert!((j_sharp.as_si() - witness.pseudo_inverse().as_si()).norm() > 1e-3);
@@ -175,20 +182,21 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
 #[test]
 fn redundant_arm_joint_metrics_equivalent_to_the_pseudo_inverse() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::{Joints, R7};
+    use kinestat::joint::R7;
+    use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     use kinestat::Metric;
     let panda = catalogue::panda();
-    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
     let j = panda.jacobian::<0>(&q).unwrap();
     let witness = pseudo_inverse_witness(&j).expect("an all-revolute 7R arm decouples everywhere");
-    let mv = Metric::<Mass, TwistShape<kinestat::frame::Base>>::from_diagonal_si([
+    let mv = Metric::<Mass, TwistShape<kinestat::robot::Base<Panda>>>::from_diagonal_si([
         2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
     ])
     .unwrap();
     // M_q = 2 I commutes with P_q = J† J: J# = J†. A non-uniform diagonal does not.
-    let uniform = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([2.0; 7]).unwrap();
-    let skewed = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([
+    let uniform = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([2.0; 7]).unwrap();
+    let skewed = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([
         1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0,
     ])
     .unwrap();

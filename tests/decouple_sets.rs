@@ -3,9 +3,13 @@
 
 use kinestat::analysis::{decouple_set, pseudo_inverse_witness, DecoupleSet};
 use kinestat::catalogue;
+use kinestat::catalogue::SphericalRrr;
 use kinestat::chain::SerialChain;
-use kinestat::frame::{Base, TwistTransform};
-use kinestat::joint::{JointList, JointPositions};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::JointList;
+use kinestat::robot::Base;
+use kinestat::robot::JointPositions;
+use kinestat::robot::Robot;
 use kinestat::typelevel::VectorStorage;
 use kinestat::units::m;
 use nalgebra::{Rotation3, Vector3};
@@ -20,14 +24,14 @@ const CONFIGS: [[f64; 7]; 3] = [
 
 /// The decouple set in the base frame, with the scaling test of `J†` agreeing on points of
 /// the set and disagreeing off it (where the set is not everything).
-fn class_of<J: JointList>(chain: &SerialChain<J>, q: &[f64]) -> DecoupleSet {
+fn class_of<J: Robot>(chain: &SerialChain<J>, q: &[f64]) -> DecoupleSet {
     let q = JointPositions::<J>::from_si(VectorStorage::from_slice(q));
     let j0 = chain.jacobian::<0>(&q).unwrap();
     let set = decouple_set(&j0).unwrap();
     let decouples_at = |t: Vector3<f64>| {
         // A frame at t (axes turned: rotation does not matter): the origin of the base is
         // at −t seen from t.
-        let g = TwistTransform::<Base, T>::new(
+        let g = TwistTransform::<Base<J>, T>::new(
             Rotation3::from_euler_angles(0.2, -0.3, 0.4),
             Rotation3::from_euler_angles(0.2, -0.3, 0.4) * -t,
         );
@@ -59,7 +63,7 @@ fn class_of<J: JointList>(chain: &SerialChain<J>, q: &[f64]) -> DecoupleSet {
     set
 }
 
-fn expect<J: JointList>(name: &str, chain: &SerialChain<J>, class: &str) {
+fn expect<J: Robot>(name: &str, chain: &SerialChain<J>, class: &str) {
     for q in CONFIGS {
         let set = class_of(chain, &q);
         assert_eq!(set.class(), class, "{name} at {q:?}: {set}");
@@ -115,7 +119,7 @@ fn spherical_rrr_decouples_at_one_point_the_centre() {
         &catalogue::spherical_rrr().unwrap(),
         "point",
     );
-    let q = JointPositions::<kinestat::joint::Rrr>::from_si_array([0.3, 0.7, -0.2]);
+    let q = JointPositions::<SphericalRrr>::from_si_array([0.3, 0.7, -0.2]);
     let set = decouple_set(
         &catalogue::spherical_rrr()
             .unwrap()

@@ -3,7 +3,9 @@
 
 use kinestat::analysis::{fit_polynomial, LengthPowers};
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, Rrr, Rrrp};
+use kinestat::catalogue::{PlanarRrr, Puma260Plus1, Rrrp2};
+use kinestat::joint::{Rrr, Rrrp};
+use kinestat::robot::JointPositions;
 use kinestat::units::m;
 
 fn coefficient(p: &kinestat::analysis::Polynomial, exponents: &[u32]) -> f64 {
@@ -15,7 +17,7 @@ fn coefficient(p: &kinestat::analysis::Polynomial, exponents: &[u32]) -> f64 {
 
 #[test]
 fn planar_rrr_det_is_a1_squared_a2_squared_s2_squared_eq_a9() {
-    let q = JointPositions::<Rrr>::from_si_array([0.3, 0.9, -0.4]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([0.3, 0.9, -0.4]);
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::planar_rrr(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
@@ -30,7 +32,7 @@ fn planar_rrr_det_is_a1_squared_a2_squared_s2_squared_eq_a9() {
 #[test]
 fn rrrp2_frame2_det_eq_a27() {
     let qv = [0.1, 0.2, 0.3, 4.0];
-    let q = JointPositions::<Rrrp>::from_si_array(qv);
+    let q = JointPositions::<Rrrp2>::from_si_array(qv);
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::rrrp2(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
@@ -55,7 +57,7 @@ fn rrrp2_frame2_det_eq_a27() {
 fn puma_260_plus_1_det_jjt_polynomial_eq_a45() {
     // θᵢ = i rad: Det[J Jᵀ] = a₂²c₃²d₄²(a₂c₂ + d₄s₂₊₃)² w with the errata's wrist factor w.
     let q: [f64; 7] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
-    let qs = JointPositions::<kinestat::joint::R7>::from_si_array(q);
+    let qs = JointPositions::<Puma260Plus1>::from_si_array(q);
     let p = fit_polynomial(&["a2", "d3", "d4"], 6, |x| {
         let chain = catalogue::puma260_plus_1(x[0] * m, x[1] * m, x[2] * m).unwrap();
         let j = chain.jacobian::<0>(&qs).unwrap();

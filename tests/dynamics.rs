@@ -3,10 +3,12 @@
 //! the sum `Σₖ Jₖᵀ Mₖ Jₖ` over links.
 
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, PlanarRrr};
 use kinestat::dimension::Dimensionless;
-use kinestat::frame::{Base, Link};
 use kinestat::inertia::RigidBody;
-use kinestat::joint::{JointPositions, JointRates, Rr, R7};
+use kinestat::joint::{Rr, R7};
+use kinestat::robot::{Base, Link};
+use kinestat::robot::{JointPositions, JointRates};
 use kinestat::screw::Twist;
 use kinestat::units::{kg, m, J};
 use kinestat::{Metric, Quantity};
@@ -14,24 +16,25 @@ use nalgebra::{Isometry3, Vector3};
 
 #[test]
 fn twist_inertia_is_the_parallel_axis_theorem_eq_3_5() {
+    kinestat::frame!(Body);
     // 2 kg, principal moments (0.1, 0.2, 0.3) kg·m², centre of mass at (0.5, 0, 0) m.
     let body = RigidBody::new(
         2.0 * kg,
         [0.5 * m, 0.0 * m, 0.0 * m],
         [0.1, 0.2, 0.3].map(|i| i * kg * m * m),
     );
-    let mv = body.twist_inertia::<Base>().unwrap();
+    let mv = body.twist_inertia::<Body>().unwrap();
     let m6 = mv.matrix().as_si();
     // Rotation about z through the origin at 1 rad/s: the centre of mass moves at 0.5 m/s,
     // so 2 K = m v² + I_zz ω² = 2·0.25 + 0.3 = 0.8 J.
-    let spin = Twist::<Base>::from_si_array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    let spin = Twist::<Body>::from_si_array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
     assert!((mv.norm_squared(&spin).value_in(J) - 0.8).abs() < 1e-12);
     // The inertia about the frame axes: I_zz' = I_zz + m d² = 0.3 + 0.5 (eq. 3.5, parallel axes).
     assert!((m6[(5, 5)] - 0.8).abs() < 1e-12 && (m6[(4, 4)] - 0.7).abs() < 1e-12);
     // The momentum block: m [c×]ᵀ-type coupling of magnitude m·d = 1 kg·m.
     assert!((m6[(1, 5)].abs() - 1.0).abs() < 1e-12);
     // A translation of the body at 1 m/s: 2 K = m v².
-    let slide = Twist::<Base>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let slide = Twist::<Body>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     assert!((mv.norm_squared(&slide).value_in(J) - 2.0).abs() < 1e-12);
 }
 
@@ -47,8 +50,10 @@ fn crba_matches_the_planar_2r_arm_of_spong() {
     let chain = kinestat::catalogue::planar_rrr(l1 * m, l2 * m).unwrap();
     // Use the first two joints of the planar RRR as a 2R arm.
     let rows = [chain.rows()[0], chain.rows()[1]];
-    let arm = kinestat::chain::SerialChain::<Rr>::new(kinestat::chain::Convention::Standard, rows)
-        .unwrap();
+    kinestat::robot!(Planar2r: kinestat::joint::Rr);
+    let arm =
+        kinestat::chain::SerialChain::<Planar2r>::new(kinestat::chain::Convention::Standard, rows)
+            .unwrap();
     let bodies = [
         RigidBody::new(
             m1 * kg,
@@ -62,7 +67,7 @@ fn crba_matches_the_planar_2r_arm_of_spong() {
         ),
     ];
     for q2 in [0.0, 0.4, 1.3, -2.0] {
-        let q = JointPositions::<Rr>::from_si_array([0.7, q2]);
+        let q = JointPositions::<Planar2r>::from_si_array([0.7, q2]);
         let mq = arm.joint_inertia(&q, &bodies).unwrap();
         let mm = mq.matrix().as_si();
         let c2 = f64::cos(q2);
@@ -96,7 +101,7 @@ fn panda_bodies() -> [RigidBody; 7] {
 fn crba_equals_the_sum_over_links_of_jt_m_j() {
     let chain = catalogue::panda();
     let bodies = panda_bodies();
-    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
     let mq = chain.joint_inertia(&q, &bodies).unwrap();
     // Independent path: Σₖ Jₖᵀ Mₖ Jₖ with Jₖ the Jacobian in frame k with joints > k zeroed.
     let mut sum = nalgebra::SMatrix::<f64, 7, 7>::zeros();
@@ -106,8 +111,8 @@ fn crba_equals_the_sum_over_links_of_jt_m_j() {
             let mut raw = *jk.as_si();
             // Joints beyond link k do not move it.
             raw.columns_mut($k, 7 - $k).fill(0.0);
-            let jk = kinestat::chain::Jacobian::<R7, Link<$k>>::from_si(raw);
-            let mk = bodies[$k - 1].twist_inertia::<Link<$k>>().unwrap();
+            let jk = kinestat::chain::Jacobian::<Panda, Link<Panda, $k>>::from_si(raw);
+            let mk = bodies[$k - 1].twist_inertia::<Link<Panda, $k>>().unwrap();
             sum += mk
                 .congruence(&jk)
                 .map(|metric| *metric.matrix().as_si())
@@ -128,7 +133,7 @@ fn crba_equals_the_sum_over_links_of_jt_m_j() {
     let diff = (mq.matrix().as_si() - sum).norm();
     assert!(diff < 1e-12 * sum.norm(), "{diff}");
     // |q̇|²_M is twice the kinetic energy of all links (eq. 5.16).
-    let q_dot = JointRates::<R7>::from_si_array([0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7]);
+    let q_dot = JointRates::<Panda>::from_si_array([0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7]);
     let two_k: Quantity<_> = mq.norm_squared(&q_dot);
     assert!(two_k.value_in(J) > 0.0);
 }
@@ -138,7 +143,7 @@ fn weighted_right_inverse_with_m_q_is_dynamically_consistent() {
     // Khatib's condition for J̄ = M⁻¹Jᵀ(J M⁻¹ Jᵀ)⁻¹ (eq. 4.7 with M_x = M(q)):
     // J J̄ = I and J M⁻¹ (I − J̄ J)ᵀ = 0, so null-space motions create no task-space force.
     let chain = catalogue::panda();
-    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
     let mq = chain.joint_inertia(&q, &panda_bodies()).unwrap();
     let j = chain.jacobian::<0>(&q).unwrap();
     let j_bar = j.weighted_right_inverse(&mq).unwrap();
@@ -151,5 +156,5 @@ fn weighted_right_inverse_with_m_q_is_dynamically_consistent() {
         k.norm() < 1e-9 * j.as_si().norm() * m_inv.matrix().as_si().norm(),
         "{k}"
     );
-    let _: Metric<Dimensionless, kinestat::joint::Joints<R7>> = Metric::identity();
+    let _: Metric<Dimensionless, kinestat::robot::Joints<Panda>> = Metric::identity();
 }

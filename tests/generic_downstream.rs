@@ -1,13 +1,67 @@
 //! Generic code as a downstream user writes it: one function for any units spaces, with the
-//! short set of bounds the README lists (`Dimension` for scales, `Shape` for shapes).
+//! short set of bounds the README lists (`Dimension` for scales, `Shape` for shapes, `Robot`
+//! and `Frame` for arms) — no equality bounds, no `kinestat::typelevel`.
 
+use kinestat::catalogue::{self, Panda, Scara};
+use kinestat::chain::{Jacobian, JacobianDamping};
 use kinestat::dimension::{
     AngularAcceleration, AngularVelocity, Conductance, Dimensionless, Mass, MomentOfInertia,
     Resistance,
 };
-use kinestat::units::{m, mA, s, A, V};
+use kinestat::dimension::{Quantity, Time};
+use kinestat::frame::Frame;
+use kinestat::robot::{Base, JointPositions, JointRates, Joints, Robot};
+use kinestat::screw::{Twist, TwistShape};
+use kinestat::units::{m, mA, ms, s, A, V};
 use kinestat::Dimension;
 use kinestat::{shape, Inv, LinalgError, Matrix, Metric, Prod, Shape, UniformShape, Vector};
+
+/// Issue 11, item 8: an Euler step for any arm. `JointList` carries `rate × time = position`.
+fn euler_step<R: Robot>(
+    q: JointPositions<R>,
+    q_dot: JointRates<R>,
+    dt: Quantity<Time>,
+) -> JointPositions<R> {
+    q + q_dot * dt
+}
+
+/// Issue 11, item 9: the damped resolved-rate step `(JᵀM_vJ + λM_q)⁻¹JᵀM_vV` for any arm in any
+/// frame, with the damping's dimension named once by `Damping`.
+fn damped_resolved_rate_step<R: Robot, F: Frame, Kv: Dimension, Kq: Dimension>(
+    j: &Jacobian<R, F>,
+    desired: &Twist<F>,
+    m_v: &Metric<Kv, TwistShape<F>>,
+    m_q: &Metric<Kq, Joints<R>>,
+    lambda: Quantity<JacobianDamping<R, Kv, Kq>>,
+) -> Result<JointRates<R>, LinalgError> {
+    Ok(j.damped_inverse(m_v, m_q, lambda)? * *desired)
+}
+
+/// Issue 11, item 9: weighted least squares `(AᵀWA)⁻¹AᵀWb` over any shapes.
+fn weighted_least_squares<K, S, R, C, Kw>(
+    a: &Matrix<K, R, C>,
+    b: &Vector<S, R>,
+    w: &Metric<Kw, R>,
+) -> Result<Vector<Prod<Inv<K>, S>, C>, LinalgError>
+where
+    K: Dimension,
+    S: Dimension,
+    R: Shape,
+    C: Shape,
+    Kw: Dimension,
+{
+    Ok(a.weighted_left_inverse(w)? * *b)
+}
+
+/// Issue 11, item 9: a diagonal metric for a generic shape, without the storage machinery.
+fn unit_diagonal<K: Dimension, U: Shape>() -> Result<Metric<K, U>, LinalgError> {
+    Metric::from_diagonal_si_fn(|i| 1.0 + i as f64)
+}
+
+/// Issue 11, item 7: the sum of any number of twists of one frame.
+fn total<F: Frame>(twists: &[Twist<F>]) -> Twist<F> {
+    twists.iter().sum()
+}
 
 /// `x = A# u`, the least-`M_u`-squares, least-`M_x`-norm solution of `u = A x`, for any
 /// units spaces.
@@ -72,4 +126,72 @@ fn generic_solve_for_the_two_port() {
     let x = weighted_solve(&h, &u, &mu, &mx).unwrap();
     assert!((x.get::<0>().value_in(mA) - 0.01).abs() < 1e-12);
     assert!((x.get::<1>().value_in(V) - 5.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_generic_euler_step_integrates_joint_rates() {
+    let q = JointPositions::<Scara>::from_si_array([0.1, 0.2, 0.3, 0.05]);
+    let q_dot = JointRates::<Scara>::from_si_array([1.0, -2.0, 0.5, 0.1]);
+    let next = euler_step(q, q_dot, 10.0 * ms);
+    let expected = [0.11, 0.18, 0.305, 0.051];
+    for (x, e) in next.to_si_array().iter().zip(expected) {
+        assert!((x - e).abs() < 1e-15, "{x} vs {e}");
+    }
+}
+
+#[test]
+fn a_generic_damped_step_tends_to_the_weighted_inverse_and_shortens_the_step() {
+    // The Panda (redundant: JᵀM_vJ is singular, so λ = 0 is refused and λ > 0 is not). With
+    // a mass metric on twists (kg) and a moment-of-inertia metric on joint rates (kg·m²), the
+    // damping of a Jacobian of scale m is dimensionless: m² · kg / (kg·m²).
+    let arm = catalogue::panda();
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let j = arm.jacobian::<0>(&q).unwrap();
+    let m_v = Metric::<kinestat::dimension::Mass, TwistShape<Base<Panda>>>::from_diagonal_si([
+        2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
+    ])
+    .unwrap();
+    let m_q: Metric<MomentOfInertia, Joints<Panda>> = unit_diagonal().unwrap();
+    let v = Twist::<Base<Panda>>::from_si_array([0.1, -0.05, 0.2, 0.0, 0.3, -0.1]);
+    assert!(damped_resolved_rate_step(&j, &v, &m_v, &m_q, Quantity::from_si(0.0)).is_err());
+    let exact = j.weighted_inverse(&m_v, &m_q).unwrap() * v;
+    let mut previous = f64::INFINITY;
+    for lambda in [1e-1, 1e-3, 1e-6, 1e-9] {
+        let step =
+            damped_resolved_rate_step(&j, &v, &m_v, &m_q, Quantity::from_si(lambda)).unwrap();
+        let gap = (step - exact).as_si().norm() / exact.as_si().norm();
+        // Tikhonov: the damped step is shorter in M_q and converges to J# V as λ → 0.
+        assert!(m_q.norm_squared(&step) <= m_q.norm_squared(&exact));
+        assert!(gap < previous, "λ = {lambda}: {gap} !< {previous}");
+        previous = gap;
+    }
+    assert!(previous < 1e-6, "{previous}");
+    // A negative damping is an error, not a panic.
+    assert!(damped_resolved_rate_step(&j, &v, &m_v, &m_q, Quantity::from_si(-1.0)).is_err());
+}
+
+#[test]
+fn generic_weighted_least_squares_fits_a_line_in_any_units() {
+    // y = 3 m + 1 m/s · t, sampled with noise-free data at t = 0, 1, 2 s: F x = y.
+    type Coefficients = shape![Dimensionless, AngularVelocity];
+    let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows([
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+    ]);
+    let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
+    let w: Metric<Dimensionless, UniformShape<3>> = unit_diagonal().unwrap();
+    let x = weighted_least_squares(&f, &y, &w).unwrap();
+    assert!((x.get::<0>().value_in(m) - 3.0).abs() < 1e-12);
+    assert!((x.get::<1>().value_in(m / s) - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn twists_sum() {
+    let a = Twist::<Base<Scara>>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, 0.5]);
+    let b = Twist::<Base<Scara>>::from_si_array([0.0, 2.0, 0.0, 0.1, 0.0, 0.0]);
+    let sum: Twist<Base<Scara>> = vec![a, b, a].into_iter().sum();
+    assert_eq!(sum.to_si_array(), [2.0, 2.0, 0.0, 0.1, 0.0, 1.0]);
+    assert_eq!(total(&[a, b]), a + b);
+    assert_eq!(total::<Base<Scara>>(&[]), Twist::zeros());
 }

@@ -5,18 +5,21 @@
 use core::f64::consts::FRAC_PI_2;
 
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, PlanarRrr, Puma560, SphericalRrr};
 use kinestat::chain::{ChainError, Convention, DhRow, SerialChain};
-use kinestat::joint::{JointList, JointPositions, Rrr};
+use kinestat::joint::{JointList, Rrr};
+use kinestat::robot::JointPositions;
+use kinestat::robot::Robot;
 use kinestat::typelevel::MatrixStorage;
 use kinestat::units::{m, rad};
 use kinestat::{Quantity, Shape};
 use nalgebra::DMatrix;
 
 /// The Jacobian in frame `I` as a dynamic matrix of SI numbers.
-fn jac<J: JointList, const I: usize>(chain: &SerialChain<J>, q: &[f64]) -> DMatrix<f64> {
+fn jac<J: Robot, const I: usize>(chain: &SerialChain<J>, q: &[f64]) -> DMatrix<f64> {
     let q = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
     let j = chain.jacobian::<I>(&q).unwrap();
-    DMatrix::from_column_slice(6, <J::Shape as Shape>::LEN, j.as_si().as_slice())
+    DMatrix::from_column_slice(6, kinestat::robot::joint_count::<J>(), j.as_si().as_slice())
 }
 
 /// Compares with a printed matrix given row by row; a printed matrix of 5 rows is compared
@@ -46,7 +49,7 @@ fn planar_rrr_frame2_eq_a8() {
     let (a1, a2) = (0.7, 0.45);
     let chain = catalogue::planar_rrr(a1 * m, a2 * m).unwrap();
     let (s2, c2) = Q[1].sin_cos();
-    let j = jac::<Rrr, 2>(&chain, &Q[..3]);
+    let j = jac::<_, 2>(&chain, &Q[..3]);
     assert_printed(
         &j,
         &[
@@ -320,7 +323,7 @@ fn pr_virtual_and_rr_eq_a1_a3() {
 #[test]
 fn general_rrr_frame2_eq_a6() {
     let (d, a, al) = ([0.1, 0.25, 0.05], [0.3, 0.45, 0.2], [0.6, 1.1, -0.4]);
-    let chain = catalogue::general_rrr(catalogue::GeneralRrr {
+    let chain = catalogue::general_rrr(catalogue::GeneralRrrParameters {
         d: d.map(|v| v * m),
         a: a.map(|v| v * m),
         alpha: al.map(|v| v * rad),
@@ -358,9 +361,9 @@ fn general_rrr_frame2_eq_a6() {
 
 /// For the real arms there is no printed Jacobian: the base-frame Jacobian must be the
 /// derivative of forward kinematics (central differences).
-fn check_against_finite_differences<J: JointList>(chain: &SerialChain<J>, q: &[f64]) {
+fn check_against_finite_differences<J: Robot>(chain: &SerialChain<J>, q: &[f64]) {
     let n = q.len();
-    let j0 = jac::<J, 0>(chain, q);
+    let j0 = jac::<_, 0>(chain, q);
     let h = 1e-6;
     let pose = |q: &[f64]| {
         let v = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
@@ -403,7 +406,7 @@ fn real_arms_jacobians_are_derivatives_of_forward_kinematics() {
 #[test]
 fn panda_home_pose_matches_the_manufacturer_geometry() {
     // At q = 0 the flange-less frame 7 of the Panda sits at x = 0.088 m, z = 0.333 + 0.316 + 0.384 m.
-    let q = JointPositions::<kinestat::joint::R7>::zeros();
+    let q = JointPositions::<Panda>::zeros();
     let t = catalogue::panda().forward_kinematics(&q).translation.vector;
     assert!(
         (t.x - 0.088).abs() < 1e-12 && t.y.abs() < 1e-12 && (t.z - 1.033).abs() < 1e-12,
@@ -418,7 +421,7 @@ fn mismatched_tables_are_typed_errors() {
         DhRow::prismatic(0.0 * m, 0.0 * m, 0.0 * rad, FRAC_PI_2 * rad),
         DhRow::revolute(0.0 * m, 0.0 * m, 0.0 * rad, 0.0 * rad),
     ];
-    let err = SerialChain::<Rrr>::new(Convention::Standard, rows).unwrap_err();
+    let err = SerialChain::<PlanarRrr>::new(Convention::Standard, rows).unwrap_err();
     assert_eq!(
         err,
         ChainError::JointMismatch {
@@ -429,7 +432,7 @@ fn mismatched_tables_are_typed_errors() {
     );
     let bad = [DhRow::revolute(Quantity::from_si(f64::NAN), 0.0 * m, 0.0 * rad, 0.0 * rad); 3];
     assert!(matches!(
-        SerialChain::<Rrr>::new(Convention::Standard, bad),
+        SerialChain::<PlanarRrr>::new(Convention::Standard, bad),
         Err(ChainError::NotFinite {
             joint: 0,
             parameter: "d",
@@ -437,7 +440,7 @@ fn mismatched_tables_are_typed_errors() {
         })
     ));
     let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrr>::zeros();
+    let q = JointPositions::<PlanarRrr>::zeros();
     assert_eq!(
         chain.jacobian::<4>(&q).unwrap_err(),
         ChainError::FrameOutOfRange { frame: 4, links: 3 }
@@ -445,11 +448,11 @@ fn mismatched_tables_are_typed_errors() {
 }
 
 /// `det(ⁱJ ⁱJᵀ)` for every link frame `i` of a 7-joint arm.
-fn det_jjt_all_frames<J: JointList>(chain: &SerialChain<J>, q: &[f64]) -> Vec<f64> {
+fn det_jjt_all_frames<J: Robot>(chain: &SerialChain<J>, q: &[f64]) -> Vec<f64> {
     macro_rules! frames {
         ($($i:literal),*) => {
             vec![$({
-                let j = jac::<J, $i>(chain, q);
+                let j = jac::<_, $i>(chain, q);
                 (&j * j.transpose()).determinant()
             }),*]
         };
@@ -509,7 +512,7 @@ fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
         &catalogue::anthropomorphic_7r(0.4 * m, 0.3 * m).unwrap(),
         &q,
     );
-    let cesar = catalogue::Cesar::default();
+    let cesar = catalogue::CesarParameters::default();
     check_against_finite_differences(&catalogue::cesar(cesar).unwrap(), &q);
     check_against_finite_differences(
         &catalogue::k1207([0.1 * m; 6], 0.3 * m, 0.3 * m).unwrap(),
@@ -523,16 +526,17 @@ fn seven_joint_catalogue_arms_are_derivatives_of_their_kinematics() {
 /// (spherical RRR) follow.
 #[test]
 fn translated_frame_jacobians_eq_a8_a10() {
-    use kinestat::frame::{Link, TwistTransform};
+    use kinestat::frame::TwistTransform;
+    use kinestat::robot::Link;
     kinestat::frame!(T);
     let (px, py, pz) = (0.3, -0.45, 0.2);
-    let g = TwistTransform::<Link<2>, T>::new(
+    let g = TwistTransform::<Link<PlanarRrr, 2>, T>::new(
         nalgebra::Rotation3::identity(),
         nalgebra::Vector3::new(px, py, pz),
     );
     let (a1, a2) = (0.7, 0.45);
     let chain = catalogue::planar_rrr(a1 * m, a2 * m).unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([Q[0], Q[1], Q[2]]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     let jt = g * chain.jacobian::<2>(&q).unwrap();
     let jt = DMatrix::from_column_slice(6, 3, jt.as_si().as_slice());
     let (s2, c2) = Q[1].sin_cos();
@@ -550,7 +554,13 @@ fn translated_frame_jacobians_eq_a8_a10() {
         ],
         "A.8 ᵗJ",
     );
+    // The same translation from the spherical RRR's frame 2.
+    let g = TwistTransform::<Link<SphericalRrr, 2>, T>::new(
+        nalgebra::Rotation3::identity(),
+        nalgebra::Vector3::new(px, py, pz),
+    );
     let chain = catalogue::spherical_rrr().unwrap();
+    let q = JointPositions::<SphericalRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     let jt = g * chain.jacobian::<2>(&q).unwrap();
     let jt = DMatrix::from_column_slice(6, 3, jt.as_si().as_slice());
     assert_printed(
@@ -594,17 +604,20 @@ fn nonplanar_rrr_frame3_eq_a13() {
 #[test]
 fn puma_wrist_singularity_uses_the_full_rank_factorisation() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::{Joints, R6};
+    use kinestat::joint::R6;
+    use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     let puma = catalogue::puma560();
-    let q = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let q = JointPositions::<Puma560>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
     let j = puma.jacobian::<0>(&q).unwrap();
     assert_eq!(j.rank().unwrap(), 5);
-    let mv = kinestat::Metric::<Mass, TwistShape<kinestat::frame::Base>>::from_diagonal_si([
-        2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
-    ])
-    .unwrap();
-    let mq = kinestat::Metric::<MomentOfInertia, Joints<R6>>::from_diagonal_si([1.0; 6]).unwrap();
+    let mv =
+        kinestat::Metric::<Mass, TwistShape<kinestat::robot::Base<Puma560>>>::from_diagonal_si([
+            2.0, 2.0, 2.0, 0.1, 0.1, 0.1,
+        ])
+        .unwrap();
+    let mq =
+        kinestat::Metric::<MomentOfInertia, Joints<Puma560>>::from_diagonal_si([1.0; 6]).unwrap();
     let x = j.weighted_inverse(&mv, &mq).unwrap();
     let (a, xs) = (j.as_si(), x.as_si());
     assert!((a * xs * a - a).norm() < 1e-9);

@@ -5,9 +5,11 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, Puma560, Ur5};
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::Base;
-use kinestat::joint::{JointPositions, JointRates, Joints, R6, R7};
+use kinestat::joint::{R6, R7};
+use kinestat::robot::Base;
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::Metric;
 
@@ -46,21 +48,23 @@ fn hot_paths_do_not_allocate() {
     let puma = catalogue::puma560();
     let ur5 = catalogue::ur5();
     let panda = catalogue::panda();
-    let q6 = JointPositions::<R6>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
-    let q7 = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let q6u = JointPositions::<Ur5>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
     let mv =
-        Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1]).unwrap();
-    let mq6 = Metric::<MomentOfInertia, Joints<R6>>::from_diagonal_si([1.0; 6]).unwrap();
-    let mq7 = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([1.0; 7]).unwrap();
-    let v = Twist::<Base>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
-    let w = Wrench::<Base>::from_si_array([1.0, 0.0, 2.0, 0.1, 0.2, 0.0]);
-    let rates = JointRates::<R7>::from_si_array([0.1; 7]);
+        Metric::<Mass, TwistShape<Base<Panda>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
+            .unwrap();
+    let mq6 = Metric::<MomentOfInertia, Joints<Puma560>>::from_diagonal_si([1.0; 6]).unwrap();
+    let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([1.0; 7]).unwrap();
+    let v = Twist::<Base<Panda>>::from_si_array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2]);
+    let w = Wrench::<Base<Panda>>::from_si_array([1.0, 0.0, 2.0, 0.1, 0.2, 0.0]);
+    let rates = JointRates::<Panda>::from_si_array([0.1; 7]);
 
     assert_eq!(allocations(|| puma.forward_kinematics(&q6)), 0);
-    assert_eq!(allocations(|| ur5.forward_kinematics_matrix(&q6)), 0);
+    assert_eq!(allocations(|| ur5.forward_kinematics_matrix(&q6u)), 0);
     assert_eq!(allocations(|| panda.forward_kinematics(&q7)), 0);
     assert_eq!(allocations(|| puma.jacobian::<0>(&q6)), 0);
-    assert_eq!(allocations(|| ur5.jacobian::<6>(&q6)), 0);
+    assert_eq!(allocations(|| ur5.jacobian::<6>(&q6u)), 0);
     assert_eq!(allocations(|| panda.jacobian::<0>(&q7)), 0);
     assert_eq!(allocations(|| panda.jacobian::<4>(&q7)), 0);
     let j7 = panda.jacobian::<0>(&q7).unwrap();
@@ -74,7 +78,10 @@ fn hot_paths_do_not_allocate() {
     assert_eq!(allocations(|| j7.weighted_right_inverse(&mq7)), 0);
     assert_eq!(allocations(|| j7.kinestatic_filters(&mv, &mq7)), 0);
     // Rank-deficient: the PUMA at its wrist singularity takes the Jacobi-SVD path.
-    let singular = JointPositions::<R6>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
+    let singular = JointPositions::<Puma560>::from_si_array([0.3, -0.6, 0.4, 0.8, 0.0, -0.2]);
     let j6 = puma.jacobian::<0>(&singular).unwrap();
-    assert_eq!(allocations(|| j6.weighted_inverse(&mv, &mq6)), 0);
+    let mv6 =
+        Metric::<Mass, TwistShape<Base<Puma560>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
+            .unwrap();
+    assert_eq!(allocations(|| j6.weighted_inverse(&mv6, &mq6)), 0);
 }

@@ -5,9 +5,12 @@
 use core::f64::consts::PI;
 
 use kinestat::catalogue;
+use kinestat::catalogue::PlanarRrr;
 use kinestat::dimension::{Dimensionless, Mass};
-use kinestat::frame::{Link, TwistTransform};
-use kinestat::joint::{JointPositions, Joints, Rrr};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::Rrr;
+use kinestat::robot::Link;
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::m;
 use kinestat::Metric;
@@ -33,10 +36,10 @@ fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
 fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
     // Eq. 6.141.
     let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([PI / 4.0, PI / 6.0, PI / 7.0]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([PI / 4.0, PI / 6.0, PI / 7.0]);
     let j2 = chain.jacobian::<2>(&q).unwrap();
     // Eq. 6.140: ²V = (1, 2, 3 m/s; 4, 5, 6 rad/s).
-    let v2 = Twist::<Link<2>>::from_si_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    let v2 = Twist::<Link<PlanarRrr, 2>>::from_si_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
 
     // Eq. 6.142, frame 2.
     let q2 = pinv_solve(j2.as_si(), v2.as_si());
@@ -49,7 +52,7 @@ fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
 
     for (px, py, pz) in [(0.2, -0.4, 0.3), (-1.0, 0.5, -0.7), (0.0, 0.0, 2.0)] {
         // Eq. 4.21: ᵗJ = [[I, [p×]], [0, I]] ²J, p the position of o₂ seen from t.
-        let g = TwistTransform::<Link<2>, Translated>::new(
+        let g = TwistTransform::<Link<PlanarRrr, 2>, Translated>::new(
             Rotation3::identity(),
             Vector3::new(px, py, pz),
         );
@@ -69,9 +72,10 @@ fn pseudo_inverse_drifts_with_p_z_and_the_weighted_inverse_does_not() {
 
         // Eq. 6.144 with ERRATA: for V' = G V the metric is M' = G⁻ᵀ M G⁻¹. Frame 2's
         // pseudo-inverse is the weighted inverse with the identity metric there (eq. 4.26).
-        let mv2 = Metric::<Mass, TwistShape<Link<2>>>::from_diagonal_si([1.0; 6]).unwrap();
+        let mv2 =
+            Metric::<Mass, TwistShape<Link<PlanarRrr, 2>>>::from_diagonal_si([1.0; 6]).unwrap();
         let mvt = mv2.congruence(&g.inverse()).unwrap();
-        let mq = Metric::<Dimensionless, Joints<Rrr>>::identity();
+        let mq = Metric::<Dimensionless, Joints<PlanarRrr>>::identity();
         let q_sharp = jt.weighted_inverse(&mvt, &mq).unwrap() * vt;
         assert!(
             close(&q_sharp.to_si_array(), q2.as_slice(), 1e-10),

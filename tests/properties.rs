@@ -107,12 +107,12 @@ proptest! {
         let x = a.weighted_inverse(&mu, &mx).unwrap() * u;
 
         // The same problem as a user working in `sys` would type it: bare numbers.
-        let a2 = Jac::from_si(a.values_in(&sys));
-        let mu2 = Metric::<Mass, Rows>::from_si(mu.matrix().values_in(&sys)).unwrap();
-        let mx2 = Metric::<MomentOfInertia, Joints>::from_si(mx.matrix().values_in(&sys)).unwrap();
-        let u2 = Vector::<kinestat::dimension::Velocity, Rows>::from_si_array(u.values_in(&sys));
+        let a2 = Jac::from_si(a.numbers_in(&sys));
+        let mu2 = Metric::<Mass, Rows>::from_si(mu.matrix().numbers_in(&sys)).unwrap();
+        let mx2 = Metric::<MomentOfInertia, Joints>::from_si(mx.matrix().numbers_in(&sys)).unwrap();
+        let u2 = Vector::<kinestat::dimension::Velocity, Rows>::from_si_array(u.numbers_in(&sys));
         let x2 = a2.weighted_inverse(&mu2, &mx2).unwrap() * u2;
-        let back = Vector::<AngularVelocity, Joints>::from_values_in(&sys, x2.to_si_array());
+        let back = Vector::<AngularVelocity, Joints>::from_numbers_in(&sys, x2.to_si_array());
         prop_assert!(rel(x.as_si().as_slice(), back.as_si().as_slice()) < 1e-8);
     }
 
@@ -163,10 +163,10 @@ proptest! {
         let pinv = |m: DMatrix<f64>| m.pseudo_inverse(1e-12).unwrap();
         let x = pinv(DMatrix::from_column_slice(3, 4, a.as_slice())) * DMatrix::from_column_slice(3, 1, &u);
         let u_typed = Vector::<kinestat::dimension::Velocity, Rows>::from_si_array(u);
-        let a2 = a_typed.values_in(&sys);
+        let a2 = a_typed.numbers_in(&sys);
         let x2 = pinv(DMatrix::from_column_slice(3, 4, a2.as_slice()))
-            * DMatrix::from_column_slice(3, 1, &u_typed.values_in(&sys));
-        let back = Vector::<kinestat::dimension::AngularVelocity, Joints>::from_values_in(
+            * DMatrix::from_column_slice(3, 1, &u_typed.numbers_in(&sys));
+        let back = Vector::<kinestat::dimension::AngularVelocity, Joints>::from_numbers_in(
             &sys, [x2[0], x2[1], x2[2], x2[3]]);
         prop_assert!(rel(x.as_slice(), back.as_si().as_slice()) > 1e-6);
     }
@@ -197,9 +197,9 @@ proptest! {
         let mu = Metric::<Mass, Rows>::from_si(mu).unwrap();
         let mx = Metric::<MomentOfInertia, Joints>::from_si(mx).unwrap();
         let s1 = a.weighted_svd(&mu, &mx).unwrap().singular_values_squared;
-        let a2 = Jac::from_si(a.values_in(&sys));
-        let mu2 = Metric::<Mass, Rows>::from_si(mu.matrix().values_in(&sys)).unwrap();
-        let mx2 = Metric::<MomentOfInertia, Joints>::from_si(mx.matrix().values_in(&sys)).unwrap();
+        let a2 = Jac::from_si(a.numbers_in(&sys));
+        let mu2 = Metric::<Mass, Rows>::from_si(mu.matrix().numbers_in(&sys)).unwrap();
+        let mx2 = Metric::<MomentOfInertia, Joints>::from_si(mx.matrix().numbers_in(&sys)).unwrap();
         let s2 = a2.weighted_svd(&mu2, &mx2).unwrap().singular_values_squared;
         // σ² has dimension Ku k² / Kx = kg·m² / (kg·m²) = 1: the very same numbers.
         let top = s1[0].si();
@@ -223,7 +223,7 @@ proptest! {
         prop_assert!((det.si() - prod.re).abs() < 1e-8 * scale.powi(4));
         prop_assert!(prod.im.abs() < 1e-8 * scale.powi(4));
         // The determinant has units s⁻⁴ (the shape's factors cancel): rescale and compare.
-        let a2 = Matrix::<AngularVelocity, Joints, Joints>::from_si(a.values_in(&sys));
+        let a2 = Matrix::<AngularVelocity, Joints, Joints>::from_si(a.numbers_in(&sys));
         let det2 = a2.determinant().si();
         prop_assert!((det2 - sys.value_of(det)).abs() <= 1e-8 * det2.abs().max(sys.value_of(det).abs()).max(1e-300) + 1e-12 * scale.powi(4) * sys.factor([0, 0, -4, 0, 0, 0, 0]).recip());
     }

@@ -1,13 +1,16 @@
 //! Downstream use: one resolved-rate control step `q̇ = J# V`, written once for any arm and
 //! any frame, used for the SCARA, the GE P50 and the Panda.
 //!
-//! Its bounds are one per type parameter: `J: JointList` for the arm and `F: Frame` for the
+//! Its bounds are one per type parameter: `J: Robot` for the arm and `F: Frame` for the
 //! frame of expression; the metrics' scales are `Dimension`s.
 
+use kinestat::catalogue::{GeP50, Panda, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::Frame;
-use kinestat::joint::{JointList, JointPositions, JointRates, Joints, Rrrp, R5, R7};
+use kinestat::joint::{JointList, Rrrp, R5, R7};
+use kinestat::robot::Robot;
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::{m, rad, s};
 use kinestat::{Dimension, LinalgError, Metric};
@@ -21,7 +24,7 @@ fn resolved_rate_step<J, F, Kv, Kq>(
     joint_metric: &Metric<Kq, Joints<J>>,
 ) -> Result<JointRates<J>, LinalgError>
 where
-    J: JointList,
+    J: Robot,
     F: Frame,
     Kv: Dimension,
     Kq: Dimension,
@@ -35,7 +38,7 @@ fn twist_metric<F: Frame>() -> Metric<Mass, TwistShape<F>> {
 
 /// Closing the loop on a reachable twist: the step reproduces it exactly (it is a twist of
 /// freedom), in any frame.
-fn reproduces<J: JointList, F: Frame>(
+fn reproduces<J: Robot, F: Frame>(
     j: &Jacobian<J, F>,
     mq: &Metric<MomentOfInertia, Joints<J>>,
     rates: &JointRates<J>,
@@ -48,11 +51,11 @@ fn reproduces<J: JointList, F: Frame>(
 
 #[test]
 fn scara_p50_and_panda_share_one_generic_step() {
-    let scara: SerialChain<Rrrp> = kinestat::catalogue::scara(0.4 * m, 0.3 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.3, 0.8, -0.4, 0.1]);
+    let scara: SerialChain<Scara> = kinestat::catalogue::scara(0.4 * m, 0.3 * m).unwrap();
+    let q = JointPositions::<Scara>::from_si_array([0.3, 0.8, -0.4, 0.1]);
     let mq =
-        Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([0.5, 0.3, 0.1, 2.0]).unwrap();
-    let rates: JointRates<Rrrp> = kinestat::Vector::from_components((
+        Metric::<MomentOfInertia, Joints<Scara>>::from_diagonal_si([0.5, 0.3, 0.1, 2.0]).unwrap();
+    let rates: JointRates<Scara> = kinestat::Vector::from_components((
         0.2 * rad / s,
         -0.1 * rad / s,
         0.3 * rad / s,
@@ -63,19 +66,19 @@ fn scara_p50_and_panda_share_one_generic_step() {
     reproduces(&scara.jacobian::<2>(&q).unwrap(), &mq, &rates);
 
     let p50 = kinestat::catalogue::ge_p50(0.5 * m, 0.4 * m).unwrap();
-    let q = JointPositions::<R5>::from_si_array([0.1, 0.7, -0.9, 0.5, 0.3]);
-    let mq =
-        Metric::<MomentOfInertia, Joints<R5>>::from_diagonal_si([1.0, 1.0, 0.5, 0.1, 0.1]).unwrap();
-    let rates = JointRates::<R5>::from_si_array([0.1, 0.2, -0.3, 0.4, 0.5]);
+    let q = JointPositions::<GeP50>::from_si_array([0.1, 0.7, -0.9, 0.5, 0.3]);
+    let mq = Metric::<MomentOfInertia, Joints<GeP50>>::from_diagonal_si([1.0, 1.0, 0.5, 0.1, 0.1])
+        .unwrap();
+    let rates = JointRates::<GeP50>::from_si_array([0.1, 0.2, -0.3, 0.4, 0.5]);
     reproduces(&p50.jacobian::<3>(&q).unwrap(), &mq, &rates);
 
     let panda = kinestat::catalogue::panda();
-    let q = JointPositions::<R7>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
-    let mq = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let mq = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([
         1.0, 2.0, 1.0, 0.5, 0.2, 0.2, 0.1,
     ])
     .unwrap();
-    let rates = JointRates::<R7>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
+    let rates = JointRates::<Panda>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
     reproduces(&panda.jacobian::<0>(&q).unwrap(), &mq, &rates);
     reproduces(&panda.jacobian::<7>(&q).unwrap(), &mq, &rates);
 }

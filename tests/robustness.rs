@@ -2,17 +2,19 @@
 //! lengths, singular configurations — each an error or a result of stated accuracy.
 
 use kinestat::catalogue;
+use kinestat::catalogue::{PlanarRrr, Puma560, Scara};
 use kinestat::dimension::{Dimensionless, Mass};
 use kinestat::error::LinalgError;
-use kinestat::frame::Base;
-use kinestat::joint::{JointPositions, Joints, Rrr, Rrrp, R6};
+use kinestat::joint::{Rrr, Rrrp, R6};
+use kinestat::robot::Base;
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::m;
 use kinestat::Metric;
 
-type TwistMetric = Metric<Mass, TwistShape<Base>>;
+type TwistMetric<R> = Metric<Mass, TwistShape<Base<R>>>;
 
-fn twist_metric() -> TwistMetric {
+fn twist_metric<R: kinestat::robot::Robot>() -> TwistMetric<R> {
     TwistMetric::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap()
 }
 
@@ -20,24 +22,24 @@ fn twist_metric() -> TwistMetric {
 fn nan_joint_values_give_not_finite_errors_not_garbage() {
     use kinestat::chain::ChainError;
     let arm = catalogue::puma560();
-    let q = JointPositions::<R6>::from_si_array([0.1, f64::NAN, 0.3, 0.4, 0.5, 0.6]);
+    let q = JointPositions::<Puma560>::from_si_array([0.1, f64::NAN, 0.3, 0.4, 0.5, 0.6]);
     let err = arm.jacobian::<0>(&q).unwrap_err();
     assert!(
         matches!(err, ChainError::NotFinite { joint: 1, .. }),
         "{err}"
     );
     assert_eq!(err.to_string(), "joint 2: joint value is not finite (NaN)");
-    let q = JointPositions::<R6>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, f64::INFINITY]);
+    let q = JointPositions::<Puma560>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, f64::INFINITY]);
     assert!(matches!(
         arm.link_pose(3, &q),
         Err(ChainError::NotFinite { joint: 5, .. })
     ));
     // A Jacobian with non-finite entries built by other means is refused downstream.
-    let q = JointPositions::<R6>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
+    let q = JointPositions::<Puma560>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
     let mut rows = arm.jacobian::<0>(&q).unwrap().into_si();
     rows[(2, 3)] = f64::NAN;
-    let j = kinestat::chain::Jacobian::<R6, Base>::from_si(rows);
-    let mq = Metric::<Dimensionless, Joints<R6>>::identity();
+    let j = kinestat::chain::Jacobian::<Puma560, Base<Puma560>>::from_si(rows);
+    let mq = Metric::<Dimensionless, Joints<Puma560>>::identity();
     let err = j.weighted_inverse(&twist_metric(), &mq).unwrap_err();
     assert!(
         matches!(
@@ -68,7 +70,7 @@ fn metrics_that_are_not_positive_definite_are_refused() {
         [1.0, 1.0, f64::NAN, 0.1, 0.1, 0.1],
     ] {
         assert!(
-            TwistMetric::from_diagonal_si(diagonal).is_err(),
+            TwistMetric::<Puma560>::from_diagonal_si(diagonal).is_err(),
             "{diagonal:?}"
         );
     }
@@ -79,20 +81,21 @@ fn metrics_that_are_not_positive_definite_are_refused() {
 /// relative error below 1e-10 over 18 orders of magnitude.
 #[test]
 fn weighted_inverse_holds_from_picometres_to_megametres() {
-    let q = JointPositions::<Rrr>::from_si_array([0.37, -0.81, 1.23]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([0.37, -0.81, 1.23]);
     let reference = {
         let j = catalogue::planar_rrr(0.7 * m, 0.45 * m)
             .unwrap()
             .jacobian::<0>(&q)
             .unwrap();
-        let v = Twist::<Base>::from_si_array([0.1, 0.2, 0.0, 0.0, 0.0, 0.5]);
-        let mq = Metric::<Mass, Joints<Rrr>>::from_diagonal_si([1.0; 3]).unwrap();
+        let v = Twist::<Base<PlanarRrr>>::from_si_array([0.1, 0.2, 0.0, 0.0, 0.0, 0.5]);
+        let mq = Metric::<Mass, Joints<PlanarRrr>>::from_diagonal_si([1.0; 3]).unwrap();
         (j.weighted_inverse(&twist_metric(), &mq).unwrap() * v).to_si_array()
     };
     for scale in [1e-12, 1e-6, 1e-3, 1e3, 1e6] {
         let arm = catalogue::planar_rrr(0.7 * scale * m, 0.45 * scale * m).unwrap();
         let j = arm.jacobian::<0>(&q).unwrap();
-        let v = Twist::<Base>::from_si_array([0.1 * scale, 0.2 * scale, 0.0, 0.0, 0.0, 0.5]);
+        let v =
+            Twist::<Base<PlanarRrr>>::from_si_array([0.1 * scale, 0.2 * scale, 0.0, 0.0, 0.0, 0.5]);
         // Mass-weighted: kg for translations, kg·m² for rotations.
         let mv = TwistMetric::from_diagonal_si([
             1.0,
@@ -103,7 +106,7 @@ fn weighted_inverse_holds_from_picometres_to_megametres() {
             0.1 * scale * scale,
         ])
         .unwrap();
-        let mq = Metric::<Mass, Joints<Rrr>>::from_diagonal_si([scale * scale; 3]).unwrap();
+        let mq = Metric::<Mass, Joints<PlanarRrr>>::from_diagonal_si([scale * scale; 3]).unwrap();
         let rates = (j.weighted_inverse(&mv, &mq).unwrap() * v).to_si_array();
         for (a, b) in rates.iter().zip(&reference) {
             assert!(
@@ -118,13 +121,13 @@ fn weighted_inverse_holds_from_picometres_to_megametres() {
 /// and still satisfies the Penrose conditions J J# J = J and J# J J# = J#.
 #[test]
 fn singular_configurations_satisfy_penrose_conditions() {
-    let mq6 = Metric::<Dimensionless, Joints<R6>>::identity();
+    let mq6 = Metric::<Dimensionless, Joints<Puma560>>::identity();
     // PUMA 560 stretched: the elbow angle where det J changes sign near θ₃ = −π/2 (not
     // exactly there, because of the a₃ offset), found by bisection; and at a wrist
     // singularity (θ₅ = 0).
     let puma = catalogue::puma560();
     let det = |t3: f64| {
-        let q = JointPositions::<R6>::from_si_array([0.3, 0.2, t3, 0.4, 0.7, 0.1]);
+        let q = JointPositions::<Puma560>::from_si_array([0.3, 0.2, t3, 0.4, 0.7, 0.1]);
         puma.jacobian::<0>(&q).unwrap().as_si().determinant()
     };
     let (mut lo, mut hi) = (-2.0, -1.2);
@@ -142,7 +145,7 @@ fn singular_configurations_satisfy_penrose_conditions() {
         [0.3, 0.2, 0.5, 0.4, 0.0, 0.1],
     ] {
         let j = puma
-            .jacobian::<0>(&JointPositions::<R6>::from_si_array(q))
+            .jacobian::<0>(&JointPositions::<Puma560>::from_si_array(q))
             .unwrap();
         let sigma = j.as_si().singular_values();
         assert!(sigma.min() < 1e-12 * sigma.max(), "{q:?} is not singular");
@@ -162,14 +165,16 @@ fn singular_configurations_satisfy_penrose_conditions() {
     // SCARA with θ₂ = 0: the arm is stretched, rank 3.
     let scara = catalogue::scara(0.7 * m, 0.45 * m).unwrap();
     let j = scara
-        .jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([0.3, 0.0, 0.4, 0.1]))
+        .jacobian::<0>(&JointPositions::<Scara>::from_si_array([
+            0.3, 0.0, 0.4, 0.1,
+        ]))
         .unwrap();
     let sigma = j.as_si().singular_values();
     assert!(
         sigma.min() < 1e-12 * sigma.max(),
         "SCARA at θ₂ = 0 is singular"
     );
-    let mq = Metric::<Mass, Joints<Rrrp>>::from_diagonal_si([1.0, 1.0, 1.0, 1.0]).unwrap();
+    let mq = Metric::<Mass, Joints<Scara>>::from_diagonal_si([1.0, 1.0, 1.0, 1.0]).unwrap();
     let ji = j.weighted_inverse(&twist_metric(), &mq).unwrap();
     let jjj = j * ji * j;
     assert!((jjj.as_si() - j.as_si()).abs().max() < 1e-9);
@@ -180,10 +185,10 @@ fn singular_configurations_satisfy_penrose_conditions() {
 /// all of them negligible) or a `NoConvergence` error, never a hang.
 #[test]
 fn eigenvalues_of_a_subnormal_matrix_return() {
-    use kinestat::joint::Rrr;
     use kinestat::Matrix;
+    kinestat::robot!(Arm: kinestat::joint::Rrr);
     let tiny = 2.070238e-317;
-    let a = Matrix::<Dimensionless, Joints<Rrr>, Joints<Rrr>>::from_si_rows([
+    let a = Matrix::<Dimensionless, Joints<Arm>, Joints<Arm>>::from_si_rows([
         [0.0, 0.0, 0.0],
         [tiny, 0.0, 0.0],
         [0.0, tiny, 0.0],
@@ -206,16 +211,23 @@ fn eigenvalues_of_a_subnormal_matrix_return() {
 #[test]
 fn a_rank_one_metric_is_refused_even_when_rounding_lets_cholesky_through() {
     let c = 8.89096555368769e-159;
-    let err = TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(c)).unwrap_err();
+    let err =
+        TwistMetric::<Puma560>::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(c)).unwrap_err();
     assert!(
         matches!(err, LinalgError::NotPositiveDefinite { .. }),
         "{err}"
     );
     // Scaled to ordinary sizes it is refused too, and a well-conditioned tiny metric is not.
-    assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(1.0)).is_err());
-    assert!(TwistMetric::from_si(nalgebra::SMatrix::<f64, 6, 6>::identity() * c).is_ok());
+    assert!(TwistMetric::<Puma560>::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(1.0)).is_err());
+    assert!(
+        TwistMetric::<Puma560>::from_si(nalgebra::SMatrix::<f64, 6, 6>::identity() * c).is_ok()
+    );
     // The same check guards `Matrix::cholesky`, which `Metric::new` shares.
-    type Gram = kinestat::Matrix<Mass, kinestat::space::Dual<TwistShape<Base>>, TwistShape<Base>>;
+    type Gram = kinestat::Matrix<
+        Mass,
+        kinestat::space::Dual<TwistShape<Base<Puma560>>>,
+        TwistShape<Base<Puma560>>,
+    >;
     let err = Gram::from_si(nalgebra::SMatrix::<f64, 6, 6>::repeat(c))
         .cholesky()
         .err();

@@ -5,9 +5,12 @@
 //! pseudo-inverse answers are computed on raw numbers, as the seed does, with eq. 1.74.
 
 use kinestat::catalogue;
+use kinestat::catalogue::Rrrp2;
 use kinestat::dimension::{AngularVelocity, Mass, MomentOfInertia};
-use kinestat::frame::{Base, Link, TwistTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, Rrrp};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::Rrrp;
+use kinestat::robot::{Base, Link};
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::{cm, m, UnitSystem};
 use kinestat::Metric;
@@ -28,22 +31,22 @@ fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
 }
 
 struct Setup {
-    j0: kinestat::chain::Jacobian<Rrrp, Base>,
-    j2: kinestat::chain::Jacobian<Rrrp, Link<2>>,
-    g: TwistTransform<Base, Link<2>>,
-    v0: Twist<Base>,
+    j0: kinestat::chain::Jacobian<Rrrp2, Base<Rrrp2>>,
+    j2: kinestat::chain::Jacobian<Rrrp2, Link<Rrrp2, 2>>,
+    g: TwistTransform<Base<Rrrp2>, Link<Rrrp2, 2>>,
+    v0: Twist<Base<Rrrp2>>,
 }
 
 /// Eq. 4.42–4.44: θ = (0.1, 0.2, 0.3) rad, d₄ = 4 m, a₁ = 0.3 m, a₂ = 1 m.
 fn setup() -> Setup {
     let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let pose2 = chain.link_pose(2, &q).unwrap();
     Setup {
         j0: chain.jacobian::<0>(&q).unwrap(),
         j2: chain.jacobian::<2>(&q).unwrap(),
-        g: TwistTransform::<Base, Link<2>>::from_pose(&pose2.inverse()),
-        v0: Twist::<Base>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]),
+        g: TwistTransform::<Base<Rrrp2>, Link<Rrrp2, 2>>::from_pose(&pose2.inverse()),
+        v0: Twist::<Base<Rrrp2>>::from_si_array([2.4, 0.2, -7.0, 0.6, -6.0, 1.0]),
     }
 }
 
@@ -117,8 +120,8 @@ fn pseudo_inverse_in_frame_2_eq_4_49_to_4_51() {
 fn pseudo_inverse_in_frame_2_with_centimetres_eq_4_52_to_4_54() {
     let s = setup();
     let units = UnitSystem::si().with_length(cm);
-    let j = s.j2.values_in(&units);
-    let v2 = (s.g * s.v0).values_in(&units);
+    let j = s.j2.numbers_in(&units);
+    let v2 = (s.g * s.v0).numbers_in(&units);
     let q = pinv_solve(&j, &SVector::from(v2));
     assert!(
         close(q.as_slice(), &[0.9686, 4.759, 1.271, 449.6], 6e-4),
@@ -145,26 +148,28 @@ fn weighted_inverse_answer_is_the_same_in_both_frames_and_units() {
     let s = setup();
     // A kinetic-energy-like twist metric in frame 0 and a joint metric.
     let mv0 =
-        Metric::<Mass, TwistShape<Base>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1]).unwrap();
+        Metric::<Mass, TwistShape<Base<Rrrp2>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
+            .unwrap();
     let mq =
-        Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0]).unwrap();
-    let q0: JointRates<Rrrp> = s.j0.weighted_inverse(&mv0, &mq).unwrap() * s.v0;
+        Metric::<MomentOfInertia, Joints<Rrrp2>>::from_diagonal_si([0.5, 0.4, 0.2, 3.0]).unwrap();
+    let q0: JointRates<Rrrp2> = s.j0.weighted_inverse(&mv0, &mq).unwrap() * s.v0;
     // Frame 2: ²V = G ⁰V, so the metric moves as M' = G⁻ᵀ M G⁻¹ (ERRATA on eq. 4.9, 6.144).
     let mv2 = mv0.congruence(&s.g.inverse()).unwrap();
-    let q2: JointRates<Rrrp> = s.j2.weighted_inverse(&mv2, &mq).unwrap() * (s.g * s.v0);
+    let q2: JointRates<Rrrp2> = s.j2.weighted_inverse(&mv2, &mq).unwrap() * (s.g * s.v0);
     assert!(
         close(&q0.to_si_array(), &q2.to_si_array(), 1e-10),
         "{q0} vs {q2}"
     );
     // Centimetres: every number rescaled, metrics included, answer converted back.
     let units = UnitSystem::si().with_length(cm);
-    let j = kinestat::chain::Jacobian::<Rrrp, Link<2>>::from_si(s.j2.values_in(&units));
-    let mv = Metric::<Mass, TwistShape<Link<2>>>::from_si(mv2.matrix().values_in(&units)).unwrap();
+    let j = kinestat::chain::Jacobian::<Rrrp2, Link<Rrrp2, 2>>::from_si(s.j2.numbers_in(&units));
+    let mv = Metric::<Mass, TwistShape<Link<Rrrp2, 2>>>::from_si(mv2.matrix().numbers_in(&units))
+        .unwrap();
     let mqc =
-        Metric::<MomentOfInertia, Joints<Rrrp>>::from_si(mq.matrix().values_in(&units)).unwrap();
-    let v = Twist::<Link<2>>::from_si_array((s.g * s.v0).values_in(&units));
+        Metric::<MomentOfInertia, Joints<Rrrp2>>::from_si(mq.matrix().numbers_in(&units)).unwrap();
+    let v = Twist::<Link<Rrrp2, 2>>::from_si_array((s.g * s.v0).numbers_in(&units));
     let qc = j.weighted_inverse(&mv, &mqc).unwrap() * v;
-    let back = JointRates::<Rrrp>::from_values_in(&units, qc.to_si_array());
+    let back = JointRates::<Rrrp2>::from_numbers_in(&units, qc.to_si_array());
     assert!(
         close(&back.to_si_array(), &q0.to_si_array(), 1e-10),
         "{back} vs {q0}"

@@ -1,9 +1,12 @@
 //! Laws of screws, frames and manipulator Jacobians, by proptest (1000 cases each).
 
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, PlanarRrr, Puma560, Scara};
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::{Base, Link, TwistTransform, WrenchTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, Rrrp, R6, R7};
+use kinestat::frame::{TwistTransform, WrenchTransform};
+use kinestat::joint::{Rrrp, R6, R7};
+use kinestat::robot::{Base, Link};
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::units::{mm, UnitSystem};
 use kinestat::Metric;
@@ -11,18 +14,19 @@ use nalgebra::{Matrix6, Rotation3, SMatrix, Vector3};
 use proptest::prelude::*;
 
 kinestat::frame!(Other);
+// The screw laws hold in any frame; these are the base frame of a SCARA.
 
 fn cfg() -> ProptestConfig {
     ProptestConfig::with_cases(1000)
 }
 
-fn transform() -> impl Strategy<Value = TwistTransform<Base, Other>> {
+fn transform() -> impl Strategy<Value = TwistTransform<Base<Scara>, Other>> {
     (
         proptest::array::uniform3(-3.0f64..3.0),
         proptest::array::uniform3(-2.0f64..2.0),
     )
         .prop_map(|(r, b)| {
-            TwistTransform::<Base, Other>::new(
+            TwistTransform::<Base<Scara>, Other>::new(
                 Rotation3::from_scaled_axis(Vector3::from(r)),
                 Vector3::from(b),
             )
@@ -59,10 +63,10 @@ proptest! {
     /// twists (eq. 1.33) does not change with the frame.
     #[test]
     fn theorem_1_reciprocal_products_are_frame_invariant(g in transform(), v in six(), w in six(), u in six()) {
-        let v = Twist::<Base>::from_si_array(v);
-        let u = Twist::<Base>::from_si_array(u);
-        let w = Wrench::<Base>::from_si_array(w);
-        let a: WrenchTransform<Base, Other> = g.wrench_transform();
+        let v = Twist::<Base<Scara>>::from_si_array(v);
+        let u = Twist::<Base<Scara>>::from_si_array(u);
+        let w = Wrench::<Base<Scara>>::from_si_array(w);
+        let a: WrenchTransform<Base<Scara>, Other> = g.wrench_transform();
         let (p0, p1) = (v.pair(&w).si(), (g * v).pair(&(a * w)).si());
         prop_assert!((p0 - p1).abs() < 1e-10 * (1.0 + p0.abs()));
         let (k0, k1) = (v.reciprocal(&u).si(), (g * v).reciprocal(&(g * u)).si());
@@ -82,8 +86,8 @@ proptest! {
         // (1.16): top-right block zero, diagonal blocks R.
         prop_assert!(a.as_si().fixed_view::<3, 3>(0, 3).norm() < 1e-15);
         prop_assert!((a.as_si().fixed_view::<3, 3>(0, 0) - g.as_si().fixed_view::<3, 3>(0, 0)).norm() < 1e-15);
-        // (1.18): (ʲGᵢ)ᵀ = ⁱAⱼ — a typed identity: Gᵀ *is* a wrench transform Other → Base.
-        let back: WrenchTransform<Other, Base> = g.transpose();
+        // (1.18): (ʲGᵢ)ᵀ = ⁱAⱼ — a typed identity: Gᵀ *is* a wrench transform Other → Base<Scara>.
+        let back: WrenchTransform<Other, Base<Scara>> = g.transpose();
         prop_assert!((back.as_si() - g.inverse().wrench_transform().as_si()).norm() < 1e-10);
     }
 
@@ -92,7 +96,7 @@ proptest! {
     #[test]
     fn theorem_2_freedom_and_constraint_are_reciprocal(q in angles::<6>()) {
         let scara = catalogue::scara(kinestat::units::m * 0.4, kinestat::units::m * 0.3).unwrap();
-        let j = scara.jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([q[0], q[1], q[2], 0.2])).unwrap();
+        let j = scara.jacobian::<0>(&JointPositions::<Scara>::from_si_array([q[0], q[1], q[2], 0.2])).unwrap();
         let free = j.subspaces().unwrap().range;
         let constraint = j.transpose().subspaces().unwrap().null;
         prop_assert_eq!((free.len(), constraint.len()), (4, 2));
@@ -103,7 +107,7 @@ proptest! {
         }
         // PUMA at a wrist singularity (θ₅ = 0: joints 4 and 6 aligned), rank 5.
         let puma = catalogue::puma560();
-        let j = puma.jacobian::<0>(&JointPositions::<R6>::from_si_array([q[0], q[1], 0.0, q[3], 0.0, q[5]])).unwrap();
+        let j = puma.jacobian::<0>(&JointPositions::<Puma560>::from_si_array([q[0], q[1], 0.0, q[3], 0.0, q[5]])).unwrap();
         let s = j.subspaces().unwrap();
         let c = j.transpose().subspaces().unwrap().null;
         prop_assert_eq!(s.range.len() + c.len(), 6);
@@ -120,7 +124,7 @@ proptest! {
     #[test]
     fn theorems_11_and_16(q in angles::<7>()) {
         let panda = catalogue::panda();
-        let q7 = JointPositions::<R7>::from_si_array(q);
+        let q7 = JointPositions::<Panda>::from_si_array(q);
         let j0 = panda.jacobian::<0>(&q7).unwrap();
         let j3 = panda.jacobian::<3>(&q7).unwrap();
         let d = delta();
@@ -133,7 +137,7 @@ proptest! {
         prop_assert!((k0 - k3).norm() < 1e-10);
         prop_assert!(k0.norm() > 1e-6);
         let planar = catalogue::planar_rrr(kinestat::units::m * 0.7, kinestat::units::m * 0.5).unwrap();
-        let qp = JointPositions::<kinestat::joint::Rrr>::from_si_array([q[0], q[1], q[2]]);
+        let qp = JointPositions::<PlanarRrr>::from_si_array([q[0], q[1], q[2]]);
         for k in [planar.jacobian::<0>(&qp).unwrap().into_si(), planar.jacobian::<2>(&qp).unwrap().into_si()] {
             prop_assert!((k.transpose() * d * k).norm() < 1e-12);
         }
@@ -145,19 +149,19 @@ proptest! {
     #[test]
     fn weighted_inverse_is_frame_and_unit_invariant(q in angles::<6>(), seed in six(), v in six()) {
         let puma = catalogue::puma560();
-        let q6 = JointPositions::<R6>::from_si_array(q);
+        let q6 = JointPositions::<Puma560>::from_si_array(q);
         let j0 = puma.jacobian::<0>(&q6).unwrap();
         let j6 = puma.jacobian::<6>(&q6).unwrap();
-        let mv0 = Metric::<Mass, TwistShape<Base>>::from_si(spd6(seed)).unwrap();
-        let mq = Metric::<MomentOfInertia, Joints<R6>>::from_si(spd6([seed[1], seed[0], 0.3, 0.1, -0.4, 1.0])).unwrap();
+        let mv0 = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(spd6(seed)).unwrap();
+        let mq = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(spd6([seed[1], seed[0], 0.3, 0.1, -0.4, 1.0])).unwrap();
         let s = j0.weighted_svd(&mv0, &mq).unwrap().singular_values_squared;
         prop_assume!(s[5].si() > 1e-8 * s[0].si());
-        let v0 = Twist::<Base>::from_si_array(v);
-        let q_dot: JointRates<R6> = j0.weighted_inverse(&mv0, &mq).unwrap() * v0;
+        let v0 = Twist::<Base<Puma560>>::from_si_array(v);
+        let q_dot: JointRates<Puma560> = j0.weighted_inverse(&mv0, &mq).unwrap() * v0;
 
         // Frame 6: ⁶V = G ⁰V, M' = G⁻ᵀ M G⁻¹.
         let pose6 = puma.link_pose(6, &q6).unwrap();
-        let g = TwistTransform::<Base, Link<6>>::from_pose(&pose6.inverse());
+        let g = TwistTransform::<Base<Puma560>, Link<Puma560, 6>>::from_pose(&pose6.inverse());
         prop_assert!((g * j0).as_si().relative_eq(j6.as_si(), 1e-10, 1e-10));
         let mv6 = mv0.congruence(&g.inverse()).unwrap();
         let q6_dot = j6.weighted_inverse(&mv6, &mq).unwrap() * (g * v0);
@@ -166,18 +170,19 @@ proptest! {
 
         // Millimetres.
         let units = UnitSystem::si().with_length(mm);
-        let j_mm = kinestat::chain::Jacobian::<R6, Base>::from_si(j0.values_in(&units));
-        let mv_mm = Metric::<Mass, TwistShape<Base>>::from_si(mv0.matrix().values_in(&units)).unwrap();
-        let mq_mm = Metric::<MomentOfInertia, Joints<R6>>::from_si(mq.matrix().values_in(&units)).unwrap();
-        let v_mm = Twist::<Base>::from_si_array(v0.values_in(&units));
+        let j_mm = kinestat::chain::Jacobian::<Puma560, Base<Puma560>>::from_si(j0.numbers_in(&units));
+        let mv_mm = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(mv0.matrix().numbers_in(&units)).unwrap();
+        let mq_mm = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(mq.matrix().numbers_in(&units)).unwrap();
+        let v_mm = Twist::<Base<Puma560>>::from_si_array(v0.numbers_in(&units));
         let q_mm = j_mm.weighted_inverse(&mv_mm, &mq_mm).unwrap() * v_mm;
-        let back = JointRates::<R6>::from_values_in(&units, q_mm.to_si_array());
+        let back = JointRates::<Puma560>::from_numbers_in(&units, q_mm.to_si_array());
         prop_assert!((back.as_si() - q_dot.as_si()).norm() < 1e-7 * scale);
 
         // Penrose conditions of J# for the redundant Panda at the same angles.
         let panda = catalogue::panda();
-        let jp = panda.jacobian::<0>(&JointPositions::<R7>::from_si_array([q[0], q[1], q[2], q[3], q[4], q[5], 0.4])).unwrap();
-        let mq7 = Metric::<MomentOfInertia, Joints<R7>>::from_diagonal_si([1.0, 2.0, 1.0, 0.5, 0.2, 0.2, 0.1]).unwrap();
+        let jp = panda.jacobian::<0>(&JointPositions::<Panda>::from_si_array([q[0], q[1], q[2], q[3], q[4], q[5], 0.4])).unwrap();
+        let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([1.0, 2.0, 1.0, 0.5, 0.2, 0.2, 0.1]).unwrap();
+        let mv0 = Metric::<Mass, TwistShape<Base<Panda>>>::from_si(*mv0.matrix().as_si()).unwrap();
         let x = jp.weighted_inverse(&mv0, &mq7).unwrap();
         let (a, xs) = (jp.as_si(), x.as_si());
         prop_assert!((a * xs * a - a).norm() < 1e-8 * a.norm());
@@ -194,7 +199,7 @@ proptest! {
 fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
     let chain = catalogue::scara(kinestat::units::m * 0.4, kinestat::units::m * 0.3).unwrap();
     let j = chain
-        .jacobian::<0>(&JointPositions::<Rrrp>::from_si_array([
+        .jacobian::<0>(&JointPositions::<Scara>::from_si_array([
             0.3, 0.9, -0.2, 0.1,
         ]))
         .unwrap();
@@ -203,9 +208,9 @@ fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
     let s_v = Matrix6::from_diagonal(&nalgebra::Vector6::new(s, s, s, 1.0, 1.0, 1.0));
     let s_q = SMatrix::<f64, 4, 4>::from_diagonal(&nalgebra::Vector4::new(1.0, 1.0, 1.0, s));
     assert_eq!(kinestat::screw::twist_scaling(&units), s_v);
-    assert_eq!(kinestat::joint::joint_scaling::<Rrrp>(&units), s_q);
+    assert_eq!(kinestat::robot::joint_scaling::<Scara>(&units), s_q);
     let expected = s_v * j.as_si() * s_q.try_inverse().unwrap();
-    assert!((j.values_in(&units) - expected).norm() < 1e-9);
+    assert!((j.numbers_in(&units) - expected).norm() < 1e-9);
     // With minutes as well, α_v = 60 000 mm/min per m/s and α_ω = 60 (eq. 4.26, in the text).
     let per_minute = units.with_time(kinestat::units::min);
     let s_v = kinestat::screw::twist_scaling(&per_minute);
@@ -216,7 +221,7 @@ fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
 /// and kg (P–P).
 #[test]
 fn joint_metric_units_eq_5_6_5_7() {
-    type M = kinestat::Matrix<MomentOfInertia, kinestat::Dual<Joints<Rrrp>>, Joints<Rrrp>>;
+    type M = kinestat::Matrix<MomentOfInertia, kinestat::Dual<Joints<Scara>>, Joints<Scara>>;
     assert_eq!(
         kinestat::units::symbol(M::entry_exponents(0, 1).unwrap()),
         "kg·m²"

@@ -1,14 +1,16 @@
 //! serde (feature `serde`): units written explicitly, checked on reading.
 #![cfg(feature = "serde")]
 
-use kinestat::catalogue;
-use kinestat::chain::SerialChain;
+use kinestat::catalogue::{self, PlanarRrr, Rrrp2, Scara, Ur5};
+use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Length, Mass, Velocity};
-use kinestat::frame::{Base, Link};
-use kinestat::joint::{JointPositions, JointRates, Prismatic, Revolute, Rrr, Rrrp};
-use kinestat::screw::{Twist, TwistShape};
+use kinestat::joint::{Prismatic, Revolute, Rrr};
+use kinestat::robot::{Base, JointPositions, JointRates, Link};
+use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::units::m;
 use kinestat::{Metric, Quantity};
+
+kinestat::robot!(Rp: (Revolute, Prismatic));
 
 #[test]
 fn quantities_carry_their_units() {
@@ -24,39 +26,51 @@ fn quantities_carry_their_units() {
 
 #[test]
 fn vectors_write_each_component_with_its_units() {
-    let v = Twist::<Base>::from_si_array([0.1, 0.0, 0.0, 0.0, 0.0, 1.5]);
+    let v = Twist::<Base<Scara>>::from_si_array([0.1, 0.0, 0.0, 0.0, 0.0, 1.5]);
     let text = serde_json::to_string(&v).unwrap();
-    assert!(text.starts_with(r#"[{"value":0.1,"unit":"m/s"}"#), "{text}");
-    assert!(text.ends_with(r#"{"value":1.5,"unit":"rad/s"}]"#), "{text}");
-    let back: Twist<Base> = serde_json::from_str(&text).unwrap();
+    assert!(
+        text.starts_with(r#"{"frame":"Scara link 0","components":[{"value":0.1,"unit":"m/s"}"#),
+        "{text}"
+    );
+    assert!(
+        text.ends_with(r#"{"value":1.5,"unit":"rad/s"}]}"#),
+        "{text}"
+    );
+    let back: Twist<Base<Scara>> = serde_json::from_str(&text).unwrap();
     assert_eq!(back, v);
     // Joint rates of an R-P arm in other units; a swapped pair of units is refused.
-    type Rp = (Revolute, Prismatic);
-    let rates: JointRates<Rp> =
-        serde_json::from_str(r#"[{"value": 90, "unit": "deg/s"}, {"value": 5, "unit": "cm/s"}]"#)
-            .unwrap();
+    let rates: JointRates<Rp> = serde_json::from_str(
+        r#"{"joints": "Rp", "components": [{"value": 90, "unit": "deg/s"}, {"value": 5, "unit": "cm/s"}]}"#,
+    )
+    .unwrap();
     assert!((rates.get::<1>().si() - 0.05).abs() < 1e-15);
     let err = serde_json::from_str::<JointRates<Rp>>(
-        r#"[{"value": 5, "unit": "cm/s"}, {"value": 90, "unit": "deg/s"}]"#,
+        r#"{"joints": "Rp", "components": [{"value": 5, "unit": "cm/s"}, {"value": 90, "unit": "deg/s"}]}"#,
     )
     .unwrap_err();
     assert!(err.to_string().contains("component 0"), "{err}");
-    assert!(serde_json::from_str::<JointRates<Rp>>(r#"[{"value": 1, "unit": "rad/s"}]"#).is_err());
+    assert!(serde_json::from_str::<JointRates<Rp>>(
+        r#"{"joints": "Rp", "components": [{"value": 1, "unit": "rad/s"}]}"#
+    )
+    .is_err());
     let _: Quantity<Velocity> = rates.get::<1>();
 }
 
 #[test]
 fn jacobians_round_trip_entry_by_entry() {
     let chain = catalogue::scara(0.7 * m, 0.45 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.2]);
+    let q = JointPositions::<Scara>::from_si_array([0.37, -0.81, 1.23, 0.2]);
     let j = chain.jacobian::<0>(&q).unwrap();
     let text = serde_json::to_string(&j).unwrap();
+    // The Jacobian says where it lives: twists of the SCARA's base, its joint space.
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(value["row_frame"], "Scara link 0");
+    assert_eq!(value["column_joints"], "Scara");
     // Linear rows: m/s per rad/s (m) for the revolute joints, m/s per m/s (1) for the
     // slider; angular rows: rad/s per rad/s (1), rad/s per m/s (1/m).
-    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
     let units = |r: usize| -> Vec<String> {
         (0..4)
-            .map(|c| value[r][c]["unit"].as_str().unwrap().to_owned())
+            .map(|c| value["rows"][r][c]["unit"].as_str().unwrap().to_owned())
             .collect()
     };
     assert_eq!(units(0), ["m", "m", "m", ""]);
@@ -73,14 +87,19 @@ fn jacobians_round_trip_entry_by_entry() {
 
 #[test]
 fn metrics_are_checked_positive_definite_on_reading() {
-    type Inertia = Metric<Mass, TwistShape<Link<2>>>;
+    type Inertia = Metric<Mass, TwistShape<Link<Scara, 2>>>;
     let inertia = Inertia::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.2, 0.3]).unwrap();
     let text = serde_json::to_string(&inertia).unwrap();
     let back: Inertia = serde_json::from_str(&text).unwrap();
     assert_eq!(back.matrix(), inertia.matrix());
     // Eq. 3.4's units: kg on the linear block, kg·m off it, kg·m² on the rotational block;
     // 0.1 kg·m² may be written as 1000 kg·cm².
-    assert!(text.starts_with(r#"[[{"value":2.0,"unit":"kg"}"#), "{text}");
+    assert!(
+        text.starts_with(
+            r#"{"row_frame":"Scara link 2","column_frame":"Scara link 2","rows":[[{"value":2.0,"unit":"kg"}"#
+        ),
+        "{text}"
+    );
     assert!(text.contains(r#"{"value":0.0,"unit":"kg·m"}"#), "{text}");
     let in_cm = text.replacen(
         r#"{"value":0.1,"unit":"kg·m²"}"#,
@@ -114,9 +133,9 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
          "theta": {"value": 0, "unit": "deg"}, "alpha": {"value": 0, "unit": "deg"}},
         {"kind": "revolute", "d": {"value": 0, "unit": "m"}, "a": {"value": 0, "unit": "m"},
          "theta": {"value": 0, "unit": "rad"}, "alpha": {"value": 0, "unit": "rad"}}]}"#;
-    let read: SerialChain<Rrr> = serde_json::from_str(table).unwrap();
+    let read: SerialChain<PlanarRrr> = serde_json::from_str(table).unwrap();
     let built = catalogue::planar_rrr(0.7 * m, 0.45 * m).unwrap();
-    let q = JointPositions::<Rrr>::from_si_array([0.37, -0.81, 1.23]);
+    let q = JointPositions::<PlanarRrr>::from_si_array([0.37, -0.81, 1.23]);
     let (a, b) = (
         read.jacobian::<0>(&q).unwrap(),
         built.jacobian::<0>(&q).unwrap(),
@@ -127,15 +146,19 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
     let ur5 = catalogue::ur5();
     let text = serde_json::to_string(&ur5).unwrap();
     assert!(
-        text.starts_with(r#"{"convention":"standard","rows":[{"kind":"revolute""#),
+        text.starts_with(r#"{"robot":"Ur5","convention":"standard","rows":[{"kind":"revolute""#),
         "{text}"
     );
-    let back: SerialChain<kinestat::joint::R6> = serde_json::from_str(&text).unwrap();
+    let back: SerialChain<Ur5> = serde_json::from_str(&text).unwrap();
     assert_eq!(back.rows(), ur5.rows());
 
     // The wrong joint list: a prismatic row where the list says revolute, and a row too few.
-    let rrrp = serde_json::to_string(&catalogue::scara(0.7 * m, 0.45 * m).unwrap()).unwrap();
-    type R4 = (Revolute, Revolute, Revolute, Revolute);
+    // (The robot's name is left out here: a bare description reads into any robot.)
+    kinestat::robot!(R4: (Revolute, Revolute, Revolute, Revolute));
+    kinestat::robot!(ThreeR: Rrr);
+    let scara = serde_json::to_string(&catalogue::scara(0.7 * m, 0.45 * m).unwrap()).unwrap();
+    let rrrp = scara.replacen(r#""robot":"Scara","#, "", 1);
+    assert_ne!(rrrp, scara);
     let err = serde_json::from_str::<SerialChain<R4>>(&rrrp)
         .map(|_| ())
         .unwrap_err();
@@ -143,15 +166,116 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
         err.to_string().contains("joint 4 is declared Revolute"),
         "{err}"
     );
-    let err = serde_json::from_str::<SerialChain<Rrr>>(&rrrp)
+    let err = serde_json::from_str::<SerialChain<ThreeR>>(&rrrp)
         .map(|_| ())
         .unwrap_err();
     assert!(err.to_string().contains("4 rows"), "{err}");
+    // A chain that names its robot reads into that robot only.
+    let err = serde_json::from_str::<SerialChain<Rrrp2>>(&scara)
+        .map(|_| ())
+        .unwrap_err();
+    assert!(
+        err.to_string()
+            .contains(r#"written in robot "Scara", read as robot "Rrrp2""#),
+        "{err}"
+    );
     // A length where an angle belongs.
     let bad = table.replacen(
         r#""theta": {"value": 0, "unit": "deg"}"#,
         r#""theta": {"value": 0, "unit": "mm"}"#,
         1,
     );
-    assert!(serde_json::from_str::<SerialChain<Rrr>>(&bad).is_err());
+    assert!(serde_json::from_str::<SerialChain<PlanarRrr>>(&bad).is_err());
+}
+
+/// Issue 11, item 4: data records its frame (with the robot) and joint space by name, and
+/// reading it into another frame, another robot's frame or another robot's joint space is an
+/// error, whatever the units.
+#[test]
+fn data_read_into_another_frame_or_robot_is_refused() {
+    let v = Twist::<Base<Scara>>::from_si_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
+    let text = serde_json::to_string(&v).unwrap();
+    // Another link of the same robot.
+    let err = serde_json::from_str::<Twist<Link<Scara, 2>>>(&text).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains(r#"written in frame "Scara link 0", read as frame "Scara link 2""#),
+        "{err}"
+    );
+    // The same link of another robot with the same joints.
+    let err = serde_json::from_str::<Twist<Base<Rrrp2>>>(&text).unwrap_err();
+    assert!(
+        err.to_string().contains(r#"read as frame "Rrrp2 link 0""#),
+        "{err}"
+    );
+    // A user frame.
+    kinestat::frame!(World);
+    assert!(serde_json::from_str::<Twist<World>>(&text).is_err());
+    // Data without its frame is refused by a framed type.
+    let bare = r#"[{"value":1,"unit":"m/s"},{"value":0,"unit":"m/s"},{"value":0,"unit":"m/s"},
+                   {"value":0,"unit":"rad/s"},{"value":0,"unit":"rad/s"},{"value":0,"unit":"rad/s"}]"#;
+    assert!(serde_json::from_str::<Twist<World>>(bare).is_err());
+    // A wrench written in World comes back in World only.
+    let w = Wrench::<World>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, 2.0]);
+    let text = serde_json::to_string(&w).unwrap();
+    assert_eq!(serde_json::from_str::<Wrench<World>>(&text).unwrap(), w);
+    assert!(serde_json::from_str::<Wrench<Base<Scara>>>(&text).is_err());
+
+    // Joint rates of the SCARA are not those of the RRRP-2, though both are (R, R, R, P).
+    let rates = JointRates::<Scara>::from_si_array([0.1, 0.2, 0.3, 0.4]);
+    let text = serde_json::to_string(&rates).unwrap();
+    assert!(
+        text.starts_with(r#"{"joints":"Scara","components":"#),
+        "{text}"
+    );
+    assert_eq!(
+        serde_json::from_str::<JointRates<Scara>>(&text).unwrap(),
+        rates
+    );
+    let err = serde_json::from_str::<JointRates<Rrrp2>>(&text).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains(r#"written in joints "Scara", read as joints "Rrrp2""#),
+        "{err}"
+    );
+
+    // A Jacobian of one arm does not read as another's, by frame or by joint space.
+    let q = JointPositions::<Scara>::from_si_array([0.37, -0.81, 1.23, 0.2]);
+    let j = catalogue::scara(0.7 * m, 0.45 * m)
+        .unwrap()
+        .jacobian::<2>(&q)
+        .unwrap();
+    let text = serde_json::to_string(&j).unwrap();
+    let back = serde_json::from_str::<Jacobian<Scara, Link<Scara, 2>>>(&text).unwrap();
+    assert!((back - j).as_si().abs().max() < 1e-15);
+    let err = serde_json::from_str::<Jacobian<Scara, Link<Scara, 0>>>(&text).unwrap_err();
+    assert!(err.to_string().contains("row frame"), "{err}");
+    let err = serde_json::from_str::<Jacobian<Rrrp2, Link<Scara, 2>>>(&text).unwrap_err();
+    assert!(err.to_string().contains("column joints"), "{err}");
+}
+
+/// Issue 11, item 4: a revolute joint's position is an angle, written `rad` (a prismatic one's
+/// in m), and an angle in degrees reads back.
+#[test]
+fn joint_angles_are_written_in_radians() {
+    let q = JointPositions::<Scara>::from_si_array([0.5, -0.25, 1.0, 0.2]);
+    let text = serde_json::to_string(&q).unwrap();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let units: Vec<&str> = (0..4)
+        .map(|i| value["components"][i]["unit"].as_str().unwrap())
+        .collect();
+    assert_eq!(units, ["rad", "rad", "rad", "m"]);
+    let in_degrees = r#"{"joints": "Scara", "components": [
+        {"value": 90, "unit": "deg"}, {"value": 0, "unit": "rad"},
+        {"value": 0, "unit": "rad"}, {"value": 200, "unit": "mm"}]}"#;
+    let back: JointPositions<Scara> = serde_json::from_str(in_degrees).unwrap();
+    assert!((back.to_si_array()[0] - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    assert!((back.to_si_array()[3] - 0.2).abs() < 1e-15);
+    // An angle where a length belongs is refused.
+    let wrong = in_degrees.replacen(
+        r#"{"value": 200, "unit": "mm"}"#,
+        r#"{"value": 1, "unit": "rad"}"#,
+        1,
+    );
+    assert!(serde_json::from_str::<JointPositions<Scara>>(&wrong).is_err());
 }

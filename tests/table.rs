@@ -1,9 +1,11 @@
 //! DH tables as text (`kinestat::table`): read, checked, and the same arm as the catalogue's.
 
 use kinestat::catalogue;
+use kinestat::catalogue::{Panda, Scara};
 use kinestat::chain::{ChainError, Convention};
-use kinestat::joint::{JointPositions, Revolute, Rrrp, R6, R7};
+use kinestat::joint::{Revolute, Rrrp, R6, R7};
 use kinestat::parse::ParseError;
+use kinestat::robot::JointPositions;
 use kinestat::table::{DhTable, TableError};
 use kinestat::units::m;
 
@@ -22,9 +24,9 @@ fn a_table_in_millimetres_is_the_catalogue_scara() {
     let table: DhTable = SCARA_MM.parse().unwrap();
     assert_eq!(table.kinds(), "RRRP");
     assert_eq!(table.convention(), Convention::Standard);
-    let read = table.chain::<Rrrp>().unwrap();
+    let read = table.chain::<Scara>().unwrap();
     let reference = catalogue::scara(0.7 * m, 0.45 * m).unwrap();
-    let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.2]);
+    let q = JointPositions::<Scara>::from_si_array([0.37, -0.81, 1.23, 0.2]);
     for (x, y) in read
         .jacobian::<0>(&q)
         .unwrap()
@@ -50,9 +52,9 @@ fn columns_in_any_order_with_units_in_the_cells() {
         90 deg, 0.088 m, 0 rad, 0 m, R";
     let table: DhTable = text.parse().unwrap();
     assert_eq!(table.convention(), Convention::Modified);
-    let read = table.chain::<R7>().unwrap();
+    let read = table.chain::<Panda>().unwrap();
     let panda = catalogue::panda();
-    let q = JointPositions::<R7>::from_si_array([0.1, -0.4, 0.3, -1.9, 0.2, 1.4, 0.6]);
+    let q = JointPositions::<Panda>::from_si_array([0.1, -0.4, 0.3, -1.9, 0.2, 1.4, 0.6]);
     let (a, b) = (read.forward_kinematics(&q), panda.forward_kinematics(&q));
     assert!((a.translation.vector - b.translation.vector).norm() < 1e-14);
 }
@@ -144,16 +146,18 @@ fn errors_name_the_line_and_the_column() {
 /// The table is checked against the joint list: count, kinds, finite parameters.
 #[test]
 fn the_joint_list_is_checked() {
+    kinestat::robot!(Six: R6);
+    kinestat::robot!(FourRevolute: (Revolute, Revolute, Revolute, Revolute));
     let table: DhTable = SCARA_MM.parse().unwrap();
     assert_eq!(
-        table.chain::<R6>().unwrap_err(),
+        table.chain::<Six>().unwrap_err(),
         ChainError::JointCount {
             declared: 6,
             found: 4
         }
     );
     assert!(matches!(
-        table.chain::<(Revolute, Revolute, Revolute, Revolute)>(),
+        table.chain::<FourRevolute>(),
         Err(ChainError::JointMismatch { joint: 3, .. })
     ));
     let huge = "kind, d [m], a [m], theta [rad], alpha [rad]\nR, 0, 1e308, 0, 0\n";

@@ -5,8 +5,11 @@
 use kinestat::analysis::LengthPowers;
 use kinestat::catalogue;
 use kinestat::chain::SerialChain;
-use kinestat::frame::{Link, TwistTransform};
-use kinestat::joint::{JointList, JointPositions};
+use kinestat::frame::TwistTransform;
+use kinestat::joint::JointList;
+use kinestat::robot::JointPositions;
+use kinestat::robot::Link;
+use kinestat::robot::Robot;
 use kinestat::typelevel::VectorStorage;
 use kinestat::units::m;
 use nalgebra::{Rotation3, Vector3};
@@ -21,11 +24,7 @@ const CONFIGS: [[f64; 7]; 3] = [
 
 /// The units of det(ⁱJᵀ ⁱJ) (or det(J Jᵀ)) for every link frame `i` and for a frame in
 /// general position, as strings.
-fn units<J: JointList>(
-    chain: &SerialChain<J>,
-    q: &[f64],
-    redundant: bool,
-) -> (Vec<String>, String) {
+fn units<J: Robot>(chain: &SerialChain<J>, q: &[f64], redundant: bool) -> (Vec<String>, String) {
     let q = JointPositions::<J>::from_si(VectorStorage::from_slice(q));
     macro_rules! frames {
         ($($i:literal),*) => {{
@@ -36,7 +35,7 @@ fn units<J: JointList>(
     }
     let per_frame = frames!(0, 1, 2, 3, 4, 5, 6, 7);
     // A frame translated from the base and turned: "general" in the tables.
-    let g = TwistTransform::<Link<0>, General>::new(
+    let g = TwistTransform::<Link<J, 0>, General>::new(
         Rotation3::from_euler_angles(0.3, -0.2, 0.5),
         Vector3::new(0.31, -0.47, 0.23),
     );
@@ -47,7 +46,7 @@ fn units<J: JointList>(
     (per_frame, general)
 }
 
-fn det_units<J: JointList, F: kinestat::frame::Frame>(
+fn det_units<J: Robot, F: kinestat::frame::Frame>(
     j: &kinestat::chain::Jacobian<J, F>,
     redundant: bool,
 ) -> String {
@@ -59,7 +58,7 @@ fn det_units<J: JointList, F: kinestat::frame::Frame>(
     powers.to_string()
 }
 
-fn check<J: JointList>(
+fn check<J: Robot>(
     name: &str,
     chain: &SerialChain<J>,
     frames: &[(&[usize], &str)],
@@ -108,7 +107,7 @@ fn table_3_2_non_redundant_manipulators() {
         "U + L^2 + L^4 + L^6",
         false,
     );
-    let general = catalogue::GeneralRrr {
+    let general = catalogue::GeneralRrrParameters {
         d: [0.1 * m, 0.25 * m, 0.05 * m],
         a: [0.3 * m, 0.45 * m, 0.2 * m],
         alpha: [0.6, 1.1, -0.4].map(|v| v * kinestat::units::rad),
@@ -196,7 +195,7 @@ fn table_3_3_redundant_manipulators() {
         "L^6",
         true,
     );
-    let cesar = catalogue::Cesar::default();
+    let cesar = catalogue::CesarParameters::default();
     check(
         "CESAR (7R)",
         &catalogue::cesar(cesar).unwrap(),

@@ -2,15 +2,16 @@
 //! Denavit–Hartenberg one of the same arm, and every mismatch is a typed error.
 #![cfg(feature = "urdf")]
 
-use kinestat::catalogue;
-use kinestat::joint::{JointKind, JointPositions, Prismatic, Revolute, R5, R6};
+use kinestat::catalogue::{self, Ur5};
+use kinestat::joint::{JointKind, Prismatic, Revolute, R5};
+use kinestat::robot::JointPositions;
 use kinestat::urdf::{UrdfChain, UrdfError};
 
 const UR5: &str = include_str!("data/ur5.urdf");
 
 #[test]
 fn ur5_urdf_jacobian_equals_its_dh_jacobian() {
-    let urdf = UrdfChain::<R6>::from_urdf_str(UR5, "base_link", "tool0").unwrap();
+    let urdf = UrdfChain::<Ur5>::from_urdf_str(UR5, "base_link", "tool0").unwrap();
     assert_eq!(urdf.joint_names()[0], "shoulder_pan_joint");
     let dh = catalogue::ur5();
     for q in [
@@ -18,7 +19,7 @@ fn ur5_urdf_jacobian_equals_its_dh_jacobian() {
         [0.37, -0.81, 1.23, 0.52, -0.44, 0.9],
         [-2.1, 0.4, -1.7, 2.9, 1.1, -0.6],
     ] {
-        let q = JointPositions::<R6>::from_si_array(q);
+        let q = JointPositions::<Ur5>::from_si_array(q);
         let (a, b) = (urdf.jacobian(&q), dh.jacobian::<0>(&q).unwrap());
         let diff = (a.as_si() - b.as_si()).abs().max();
         assert!(diff < 1e-12, "{diff}\n{a}\n{b}");
@@ -27,8 +28,8 @@ fn ur5_urdf_jacobian_equals_its_dh_jacobian() {
         assert!(ta.rotation.angle_to(&tb.rotation) < 1e-12);
     }
     // From the world link, through a fixed joint, is the same chain.
-    let from_world = UrdfChain::<R6>::from_urdf_str(UR5, "world", "tool0").unwrap();
-    let q = JointPositions::<R6>::from_si_array([0.3; 6]);
+    let from_world = UrdfChain::<Ur5>::from_urdf_str(UR5, "world", "tool0").unwrap();
+    let q = JointPositions::<Ur5>::from_si_array([0.3; 6]);
     assert_eq!(from_world.jacobian(&q), urdf.jacobian(&q));
 }
 
@@ -45,7 +46,7 @@ fn prismatic_columns_match_finite_differences() {
         <origin xyz="0.4 0.1 0" rpy="0 0.5 0.2"/><axis xyz="1 0 0"/>
         <limit lower="0" upper="1" effort="1" velocity="1"/></joint>
     </robot>"#;
-    type Rp = (Revolute, Prismatic);
+    kinestat::robot!(Rp: (Revolute, Prismatic));
     let chain = UrdfChain::<Rp>::from_urdf_str(text, "a", "c").unwrap();
     let q0 = [0.7, 0.25];
     let j = chain.jacobian(&JointPositions::<Rp>::from_si_array(q0));
@@ -77,7 +78,8 @@ fn prismatic_columns_match_finite_differences() {
 
 #[test]
 fn mismatches_are_typed_errors_naming_the_joint() {
-    let five = UrdfChain::<R5>::from_urdf_str(UR5, "base_link", "tool0").unwrap_err();
+    kinestat::robot!(Five: R5);
+    let five = UrdfChain::<Five>::from_urdf_str(UR5, "base_link", "tool0").unwrap_err();
     assert_eq!(
         five,
         UrdfError::JointCount {
@@ -85,7 +87,7 @@ fn mismatches_are_typed_errors_naming_the_joint() {
             found: 6
         }
     );
-    type Rprrrr = (Revolute, Prismatic, Revolute, Revolute, Revolute, Revolute);
+    kinestat::robot!(Rprrrr: (Revolute, Prismatic, Revolute, Revolute, Revolute, Revolute));
     let kind = UrdfChain::<Rprrrr>::from_urdf_str(UR5, "base_link", "tool0").unwrap_err();
     assert_eq!(
         kind,
@@ -100,7 +102,7 @@ fn mismatches_are_typed_errors_naming_the_joint() {
         r#"name="elbow_joint" type="continuous""#,
         1,
     );
-    let err = UrdfChain::<R6>::from_urdf_str(&continuous, "base_link", "tool0").unwrap_err();
+    let err = UrdfChain::<Ur5>::from_urdf_str(&continuous, "base_link", "tool0").unwrap_err();
     assert_eq!(
         err,
         UrdfError::Unsupported {
@@ -110,20 +112,20 @@ fn mismatches_are_typed_errors_naming_the_joint() {
     );
     assert!(err.to_string().contains("elbow_joint"), "{err}");
     assert_eq!(
-        UrdfChain::<R6>::from_urdf_str(UR5, "base_link", "tool9").unwrap_err(),
+        UrdfChain::<Ur5>::from_urdf_str(UR5, "base_link", "tool9").unwrap_err(),
         UrdfError::NoLink("tool9".into())
     );
     assert!(matches!(
-        UrdfChain::<R6>::from_urdf_str(UR5, "tool0", "base_link").unwrap_err(),
+        UrdfChain::<Ur5>::from_urdf_str(UR5, "tool0", "base_link").unwrap_err(),
         UrdfError::NoPath { .. }
     ));
     assert!(matches!(
-        UrdfChain::<R6>::from_urdf_str("<robot", "a", "b").unwrap_err(),
+        UrdfChain::<Ur5>::from_urdf_str("<robot", "a", "b").unwrap_err(),
         UrdfError::Parse(_)
     ));
     let zero_axis = UR5.replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#, 1);
     assert_eq!(
-        UrdfChain::<R6>::from_urdf_str(&zero_axis, "base_link", "tool0").unwrap_err(),
+        UrdfChain::<Ur5>::from_urdf_str(&zero_axis, "base_link", "tool0").unwrap_err(),
         UrdfError::BadGeometry {
             joint: "shoulder_pan_joint".into()
         }
@@ -141,7 +143,7 @@ fn a_loop_of_joints_is_an_error_not_a_hang() {
         r#"<parent link="wrist_3_link"/><child link="wrist_3_link"/>"#,
     );
     assert_ne!(text, UR5, "the edit must apply");
-    let err = UrdfChain::<R6>::from_urdf_str(&text, "base_link", "tool0").unwrap_err();
+    let err = UrdfChain::<Ur5>::from_urdf_str(&text, "base_link", "tool0").unwrap_err();
     assert!(matches!(err, UrdfError::Loop { .. }), "{err}");
     // A two-link loop too.
     let text = r#"<robot name="loop">
@@ -151,7 +153,7 @@ fn a_loop_of_joints_is_an_error_not_a_hang() {
       <joint name="ba" type="revolute"><parent link="a"/><child link="b"/>
         <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
     </robot>"#;
-    let err = UrdfChain::<R6>::from_urdf_str(text, "c", "a").unwrap_err();
+    let err = UrdfChain::<Ur5>::from_urdf_str(text, "c", "a").unwrap_err();
     assert!(matches!(err, UrdfError::Loop { .. }), "{err}");
 }
 
@@ -161,6 +163,6 @@ fn a_loop_of_joints_is_an_error_not_a_hang() {
 fn a_document_that_panics_the_xml_layer_is_a_parse_error() {
     use kinestat::urdf::UrdfError;
     let document = ">    <lmiit xmlns=\"-3\n  intl5\nf<+?xml<link name=\":a\"/me=\"b\"/><!ml<li\n";
-    let err = UrdfChain::<R6>::from_urdf_str(document, "a", "2c").unwrap_err();
+    let err = UrdfChain::<Ur5>::from_urdf_str(document, "a", "2c").unwrap_err();
     assert!(matches!(err, UrdfError::Parse(_)), "{err}");
 }

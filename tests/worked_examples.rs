@@ -33,7 +33,7 @@ fn polynomial_fit_in_minutes_and_millimetres_gives_the_same_physical_answer() {
     // The same system written with t in minutes and y in mm.
     let sys = UnitSystem::si().with_time(min).with_length(mm);
     let t1 = (1.0 * s).value_in(min);
-    let f = Vandermonde::from_values_in(
+    let f = Vandermonde::from_numbers_in(
         &sys,
         [
             [1.0, 0.0, 0.0],
@@ -42,10 +42,10 @@ fn polynomial_fit_in_minutes_and_millimetres_gives_the_same_physical_answer() {
         ],
     );
     assert!((f.get_si(2, 2).unwrap() - 4.0).abs() < 1e-9);
-    let y = Vector::<_, UniformShape<3>>::from_values_in(&sys, [3000.0, 4000.0, 5000.0]);
+    let y = Vector::<_, UniformShape<3>>::from_numbers_in(&sys, [3000.0, 4000.0, 5000.0]);
     let y: Vector<kinestat::dimension::Length, UniformShape<3>> = y;
     let x = f.try_inverse().unwrap() * y;
-    let in_sys = x.values_in(&sys);
+    let in_sys = x.numbers_in(&sys);
     // 1 m/s = 60 000 mm/min.
     assert!((in_sys[0] - 3000.0).abs() < 1e-6);
     assert!((in_sys[1] - 60_000.0).abs() < 1e-6);

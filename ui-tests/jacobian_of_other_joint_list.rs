@@ -1,6 +1,7 @@
 // The Jacobian of an R-R-R-P arm cannot take the joint rates of an R-P-R arm.
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, JointRates, Prismatic, Revolute, Rrrp};
+use kinestat::joint::{Prismatic, Revolute, Rrrp};
+use kinestat::robot::{JointPositions, JointRates};
 use kinestat::units::m;
 
 fn main() {

@@ -1,6 +1,7 @@
 // JᵀJ of a twist Jacobian adds (m/s)² to (rad/s)² (Theorem 5).
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, R6};
+use kinestat::joint::R6;
+use kinestat::robot::JointPositions;
 
 fn main() {
     let j = catalogue::puma560().jacobian::<0>(&JointPositions::<R6>::zeros()).unwrap();

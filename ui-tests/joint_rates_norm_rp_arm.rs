@@ -1,5 +1,6 @@
 // |q̇| of an R-P arm (eq. 3.19).
-use kinestat::joint::{JointRates, Prismatic, Revolute};
+use kinestat::joint::{Prismatic, Revolute};
+use kinestat::robot::JointRates;
 use kinestat::units::{m, rad, s};
 
 fn main() {

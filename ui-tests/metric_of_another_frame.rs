@@ -1,8 +1,9 @@
 // A twist metric in frame 0 used with a Jacobian in frame 2.
 use kinestat::catalogue;
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::Base;
-use kinestat::joint::{JointPositions, Joints, Rrrp};
+use kinestat::robot::Base;
+use kinestat::joint::Rrrp;
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::units::m;
 use kinestat::Metric;

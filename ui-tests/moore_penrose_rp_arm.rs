@@ -1,6 +1,7 @@
 // J† of an arm with revolute and prismatic joints: its columns are not commensurate.
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, Rrrp};
+use kinestat::joint::Rrrp;
+use kinestat::robot::JointPositions;
 use kinestat::units::m;
 
 fn main() {

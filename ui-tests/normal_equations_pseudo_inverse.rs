@@ -1,6 +1,7 @@
 // (JᵀJ)⁻¹Jᵀ: Jᵀ maps wrenches, J produces twists; Jᵀ cannot take J's output.
 use kinestat::catalogue;
-use kinestat::joint::{JointPositions, R6};
+use kinestat::joint::R6;
+use kinestat::robot::JointPositions;
 
 fn main() {
     let j = catalogue::puma560().jacobian::<0>(&JointPositions::<R6>::zeros()).unwrap();

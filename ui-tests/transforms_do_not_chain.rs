@@ -1,5 +1,6 @@
 // G from frame 0 to 1 followed by G from frame 2 to 3: the frames do not chain.
-use kinestat::frame::{Base, Link, TwistTransform};
+use kinestat::frame::TwistTransform;
+use kinestat::robot::{Base, Link};
 use nalgebra::{Rotation3, Vector3};
 
 fn main() {

@@ -1,5 +1,5 @@
 // The Euclidean dot product of two twists is not physically consistent.
-use kinestat::frame::Base;
+use kinestat::robot::Base;
 use kinestat::screw::Twist;
 
 fn main() {

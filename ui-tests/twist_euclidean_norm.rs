@@ -1,5 +1,5 @@
 // |V| of a twist adds (m/s)² to (rad/s)²: it changes with the length unit (ch. 3).
-use kinestat::frame::Base;
+use kinestat::robot::Base;
 use kinestat::screw::Twist;
 
 fn main() {

@@ -1,5 +1,5 @@
 // A twist and a wrench live in dual spaces: they pair, they do not add.
-use kinestat::frame::Base;
+use kinestat::robot::Base;
 use kinestat::screw::{Twist, Wrench};
 
 fn main() {

@@ -1,5 +1,5 @@
 // A twist in frame 2 is not added to one in frame 0 without a change of frame.
-use kinestat::frame::{Base, Link};
+use kinestat::robot::{Base, Link};
 use kinestat::screw::Twist;
 
 fn main() {

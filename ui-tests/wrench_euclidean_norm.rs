@@ -1,5 +1,5 @@
 // |W| of a wrench adds N² to (N·m)².
-use kinestat::frame::Base;
+use kinestat::robot::Base;
 use kinestat::screw::Wrench;
 
 fn main() {

@@ -2,7 +2,8 @@
 //! the same table, and a chain made from it gives finite Jacobians or an error.
 #![no_main]
 
-use kinestat::joint::{JointPositions, Rrr, Rrrp, R6};
+use kinestat::joint::{Rrr, Rrrp, R6};
+use kinestat::robot::JointPositions;
 use kinestat::table::DhTable;
 use libfuzzer_sys::fuzz_target;
 

@@ -5,8 +5,9 @@
 use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, LengthPowers};
 use kinestat::chain::{Convention, DhRow, Jacobian, SerialChain};
 use kinestat::dimension::{Dimensionless, Mass};
-use kinestat::frame::Base;
-use kinestat::joint::{JointKind, JointPositions, Joints, Rrr, Rrrp, R6};
+use kinestat::robot::Base;
+use kinestat::joint::{JointKind, Rrr, Rrrp, R6};
+use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::units::{m, rad};
 use kinestat::{Matrix, Metric};

@@ -5,7 +5,7 @@
 
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::Mass;
-use kinestat::frame::Base;
+use kinestat::robot::Base;
 use kinestat::joint::Rrrp;
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::Metric;

@@ -2,7 +2,8 @@
 //! joint values. The first line names the base and tip links, the rest is the document.
 #![no_main]
 
-use kinestat::joint::{JointPositions, Rrr, R6};
+use kinestat::joint::{Rrr, R6};
+use kinestat::robot::JointPositions;
 use kinestat::urdf::UrdfChain;
 use libfuzzer_sys::fuzz_target;
 

@@ -35,6 +35,16 @@ impl<V> SameSpace<V> for V {
     }
 }
 
+/// The second operand of a Euclidean dot product is in the same space as the first (the same
+/// frame, the same robot's joint space), for `x.dot(&y)`.
+#[diagnostic::on_unimplemented(
+    message = "cannot take the dot product of vectors in different spaces (two frames, two robots' joint spaces, or a tagged and an untagged vector)",
+    label = "this vector is in another space",
+    note = "`x.dot(&y)` needs both vectors in one frame or joint space; change frames first (`G * v`, eq. 1.4)"
+)]
+pub trait SameShape<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> SameShape<U> for U {}
+
 /// Matrices of the same type, for `+` and `-`.
 #[diagnostic::on_unimplemented(
     message = "cannot add or subtract matrices with different units",
@@ -108,3 +118,15 @@ impl<T: Shape> DimensionallySymmetric<T> for T {}
 )]
 pub trait MetricOn<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> MetricOn<U> for U {}
+
+/// Rows and columns in one and the same unit, for `symmetric_eigen`: only then are the
+/// symmetry of a squarable matrix's numbers and the unit length of its eigenvectors the same
+/// in every system of units (Theorem 3 makes only the eigenvalues invariant when `R = C` is
+/// mixed). Asked as `R: SymmetricEigenUnits<C>`.
+#[diagnostic::on_unimplemented(
+    message = "`symmetric_eigen` needs a matrix whose rows and columns are all in one unit; this one's are mixed, so whether its numbers are symmetric, and which eigenvectors have unit length, depends on the units",
+    label = "mixed row or column units",
+    note = "a squarable matrix (R = C) has consistent eigenvalues in any units (Theorem 3): use `eigenvalues()`"
+)]
+pub trait SymmetricEigenUnits<C: Shape>: Shape<Len = C::Len> {}
+impl<U: crate::space::Uniform> SymmetricEigenUnits<U> for U {}

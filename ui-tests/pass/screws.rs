@@ -2,8 +2,10 @@
 // changes first, and transforms that chain.
 use kinestat::catalogue;
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::frame::{Base, Link, TwistTransform};
-use kinestat::joint::{JointPositions, JointRates, Joints, R6, Rrrp};
+use kinestat::frame::TwistTransform;
+use kinestat::robot::{Base, Link};
+use kinestat::joint::{R6, Rrrp};
+use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::units::{m, rad, s, N, W};
 use kinestat::Metric;

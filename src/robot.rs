@@ -1,0 +1,127 @@
+//! Robots as types: every frame and every joint space belongs to one robot.
+//!
+//! A robot is declared in one line, naming its joint list:
+//!
+//! ```
+//! use kinestat::joint::Rrrp;
+//! kinestat::robot!(pub Left: Rrrp);
+//! kinestat::robot!(pub Right: Rrrp);
+//! ```
+//!
+//! Its link frames are [`Link<Left, I>`] ([`Base<Left>`] is `Link<Left, 0>`) and its joint
+//! space is [`Joints<Left>`], so the twists, Jacobians and joint rates of `Left` and `Right`
+//! are different types even though their joint lists are equal: what relates two robots is a
+//! typed transform between their frames (a [`TwistTransform`](crate::frame::TwistTransform)
+//! to a shared [`frame!`](crate::frame!) such as the world). Catalogue arms each have their own
+//! robot type ([`crate::catalogue`]), and a chain becomes another robot of the same joints
+//! with [`SerialChain::as_robot`](crate::chain::SerialChain::as_robot) (two SCARAs in one cell).
+//!
+//! ```compile_fail
+//! use kinestat::robot::{Base, Link};
+//! use kinestat::screw::Twist;
+//! kinestat::robot!(pub Left: kinestat::joint::Rrrp);
+//! kinestat::robot!(pub Right: kinestat::joint::Rrrp);
+//! let _ = Twist::<Link<Left, 2>>::zeros() + Twist::<Link<Right, 2>>::zeros(); // two robots' frames
+//! ```
+//!
+//! The robot adds identity only; the units come from its joint list, whose [`Joint`]s are
+//! sealed, so no robot can claim other units for its joints.
+//!
+//! [`Joint`]: crate::joint::Joint
+
+use core::convert::Infallible;
+use core::marker::PhantomData;
+
+use crate::frame::Frame;
+use crate::joint::{JointKind, JointList};
+use crate::space::{Dual, Shape, Tag};
+use crate::typelevel::list::Tagged;
+use crate::vector::Vector;
+
+/// A robot: the identity of a set of link frames and of a joint space, with the joint list
+/// that gives the units. Declare one with [`robot!`](crate::robot!).
+pub trait Robot: 'static {
+    /// The joints, in order from the base.
+    type Joints: JointList;
+    /// The robot's name, written with serialized data (`"Scara"`).
+    const NAME: &'static str;
+}
+
+/// Declares a robot type with its joint list: `kinestat::robot!(pub Scara: Rrrp);`.
+#[macro_export]
+macro_rules! robot {
+    ($(#[$meta:meta])* $vis:vis $name:ident : $joints:ty) => {
+        $(#[$meta])*
+        #[derive(Debug)]
+        $vis enum $name {}
+        impl $crate::robot::Robot for $name {
+            type Joints = $joints;
+            const NAME: &'static str = stringify!($name);
+        }
+    };
+}
+
+/// A robot's joint space is tagged with the robot itself.
+impl<R: Robot> Tag for R {
+    fn kind() -> &'static str {
+        "joints"
+    }
+    fn name() -> String {
+        String::from(R::NAME)
+    }
+    fn is_angle(i: usize) -> bool {
+        <R::Joints as JointList>::KINDS.get(i) == Some(&JointKind::Revolute)
+    }
+}
+
+/// The Denavit–Hartenberg frame attached to link `I` of robot `R` (frame `I` of the seed).
+/// Never constructed: a phantom type.
+pub struct Link<R, const I: usize> {
+    _robot: PhantomData<fn() -> R>,
+    _never: Infallible,
+}
+
+impl<R: Robot, const I: usize> Tag for Link<R, I> {
+    fn name() -> String {
+        format!("{} link {I}", R::NAME)
+    }
+}
+impl<R: Robot, const I: usize> Frame for Link<R, I> {}
+
+/// The base frame of robot `R`, `Link<R, 0>`.
+pub type Base<R> = Link<R, 0>;
+
+/// The shape of robot `R`'s joint space: its joint list's units, tagged with the robot.
+pub type Joints<R> = Tagged<R, <<R as Robot>::Joints as JointList>::Shape>;
+/// Joint positions: rad for revolute joints, m for prismatic ones.
+pub type JointPositions<R> = Vector<<<R as Robot>::Joints as JointList>::Scale, Joints<R>>;
+/// Joint rates: rad/s and m/s.
+pub type JointRates<R> = Vector<<<R as Robot>::Joints as JointList>::Rate, Joints<R>>;
+/// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
+/// `q̇ᵀ τ` is a power.
+pub type JointForces<R> = Vector<<<R as Robot>::Joints as JointList>::Force, Dual<Joints<R>>>;
+
+/// The scale of robot `R`'s Jacobians: m (per rad) for a revolute-first arm, 1 for a
+/// prismatic-first one ([`Joint::JacobianScale`](crate::joint::Joint::JacobianScale)).
+pub type JacobianScale<R> = <<R as Robot>::Joints as JointList>::JacobianScale;
+
+/// The change-of-units matrix of joint rates `S_q` (eq. 4.27): `α_ω` for a revolute joint,
+/// `α_v` for a prismatic one, as the diagonal of a matrix on the joint space.
+pub fn joint_scaling<R: Robot>(
+    units: &crate::units::UnitSystem,
+) -> crate::matrix::MatrixSi<Joints<R>, Joints<R>> {
+    use crate::typelevel::storage::MatrixStorage;
+    let alpha_v = 1.0 / units.factor([1, 0, -1, 0, 0, 0, 0]);
+    let alpha_w = 1.0 / units.factor([0, 0, -1, 0, 0, 0, 0]);
+    let kinds = <R::Joints as JointList>::KINDS;
+    MatrixStorage::from_fn(|i, j| match (i == j, kinds.get(i)) {
+        (true, Some(JointKind::Revolute)) => alpha_w,
+        (true, Some(JointKind::Prismatic)) => alpha_v,
+        _ => 0.0,
+    })
+}
+
+/// The number of joints of robot `R`.
+pub const fn joint_count<R: Robot>() -> usize {
+    <<R::Joints as JointList>::Shape as Shape>::LEN
+}
