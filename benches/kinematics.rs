@@ -7,7 +7,6 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use k::nalgebra as kna;
 use kinestat::catalogue;
 use kinestat::chain::{Convention, SerialChain};
-use kinestat::joint::JointList;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
 use kinestat::typelevel::VectorStorage;

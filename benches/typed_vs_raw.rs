@@ -9,7 +9,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::{Panda, Puma560};
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::TwistTransform;
-use kinestat::joint::{R6, R7};
 use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
@@ -17,9 +16,6 @@ use kinestat::{Matrix, Metric};
 use nalgebra::{Cholesky, Matrix6, Rotation3, SMatrix, SVector, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
-
-/// Five revolute joints (a 6×5 Jacobian).
-type R5 = kinestat::joint::R5;
 
 fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
     let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin());

@@ -7,7 +7,6 @@
 use kinestat::analysis::{decouple_set, DecoupleSet};
 use kinestat::catalogue;
 use kinestat::chain::SerialChain;
-use kinestat::joint::JointList;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
 use kinestat::units::m;

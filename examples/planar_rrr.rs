@@ -11,7 +11,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::PlanarRrr;
 use kinestat::dimension::{Dimensionless, Mass};
 use kinestat::frame::TwistTransform;
-use kinestat::joint::Rrr;
 use kinestat::robot::Link;
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};

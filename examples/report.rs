@@ -21,7 +21,7 @@ use kinestat::chain::{ChainError, DhRow, Jacobian, SerialChain};
 use kinestat::decomposition::decompose;
 use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
 use kinestat::frame::{Frame, TwistTransform};
-use kinestat::joint::{JointKind, JointList, Prismatic, Revolute, Rrrp};
+use kinestat::joint::{JointKind, JointList, Prismatic, Revolute};
 use kinestat::robot::Robot;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};

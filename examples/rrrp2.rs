@@ -8,7 +8,6 @@ use kinestat::catalogue::Rrrp2;
 use kinestat::chain::Jacobian;
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::TwistTransform;
-use kinestat::joint::Rrrp;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};

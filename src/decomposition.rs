@@ -21,13 +21,13 @@
 //!
 //! ```
 //! use kinestat::{catalogue, decomposition::decompose};
-//! use kinestat::joint::Prp;
+//! use kinestat::catalogue::Sar;
 //! use kinestat::robot::JointPositions;
 //! use kinestat::screw::Twist;
 //! use kinestat::units::{m, rad, s};
 //! // The SAR (PRP) arm in frame 3, eq. 6.47 and 6.50.
 //! let sar = catalogue::sar().unwrap();
-//! let q = JointPositions::<Prp>::from_si_array([0.4, 0.7, 0.3]);
+//! let q = JointPositions::<Sar>::from_si_array([0.4, 0.7, 0.3]);
 //! let d = decompose(&sar.jacobian::<3>(&q).unwrap()).unwrap();
 //! let a = Twist::new([0.0 * m / s, 0.0 * m / s, 1.0 * m / s], [1.0 * rad / s, 0.0 * rad / s, 0.0 * rad / s]);
 //! let b = Twist::new([0.0 * m / s; 3], [-1.0 * rad / s, 0.0 * rad / s, 0.0 * rad / s]);

@@ -4,7 +4,7 @@
 //! an R-P arm are `(rad/s, m/s)` and its forces `(N·m, N)`, so `|q̇|` compiles for an
 //! all-revolute arm and not for an R-P arm (eq. 3.19). [`Joint`] and [`JointList`] are
 //! sealed: no type outside kinestat can claim other units for a joint. The joint list gives
-//! the units; the identity of a joint space is its robot ([`crate::robot`]).
+//! the units; the identity of a joint space is its robot ([`crate::robot`](mod@crate::robot)).
 //!
 //! ```
 //! use kinestat::robot::JointRates;
@@ -45,6 +45,11 @@ use crate::typelevel::list::{Cons, Nil};
 
 mod sealed {
     /// Only kinestat's joint kinds and their tuples are joints and joint lists.
+    #[diagnostic::on_unimplemented(
+        message = "`{Self}` is not one of kinestat's joints or joint lists: `Joint` and `JointList` are sealed",
+        label = "a joint type of your own could claim other units for its joint space",
+        note = "joints are `Revolute` and `Prismatic`, joint lists tuples of them (1 to 12); declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
+    )]
     pub trait Sealed {}
 }
 

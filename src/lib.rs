@@ -43,24 +43,35 @@
 //!
 //! **Screws and arms.** A [`screw::Twist<F>`] and a [`screw::Wrench<F>`] are vectors of dual
 //! shapes tagged with a frame `F` ([`frame`](mod@frame)); they only meet in the pairing, which is power.
-//! A [`chain::SerialChain<J>`] from a Denavit–Hartenberg table gives the Jacobian `ⁱJ` in any
-//! link frame, typed [`chain::Jacobian<J, F>`]; [`catalogue`] holds the seed's manipulators.
+//! Every frame belongs to a robot or to the world: a robot is a type declared in one line
+//! ([`robot!`], [module `robot`](mod@robot)) with its joint list, its link frames are [`robot::Link<R, I>`] and
+//! its joint space [`robot::Joints<R>`], so two arms with equal joints never mix their twists,
+//! Jacobians or joint rates; they meet through a typed transform to a shared frame. A
+//! [`chain::SerialChain<R>`] from a Denavit–Hartenberg table gives the Jacobian `ⁱJ` in any
+//! link frame, typed [`chain::Jacobian<R, F>`]; [`catalogue`] holds the seed's manipulators,
+//! each a robot of its own.
 //!
 //! ```
-//! use kinestat::{catalogue, Metric};
+//! use kinestat::catalogue::{self, Rrrp2};
 //! use kinestat::dimension::{Mass, MomentOfInertia};
-//! use kinestat::robot::Link;
-//! use kinestat::joint::Rrrp;
-//! use kinestat::robot::{JointPositions, Joints};
+//! use kinestat::robot::{JointPositions, Joints, Link};
 //! use kinestat::screw::{Twist, TwistShape};
-//! use kinestat::units::m;
+//! use kinestat::units::{m, rad, s};
+//! use kinestat::Metric;
 //! let arm = catalogue::rrrp2(0.3 * m, 1.0 * m).unwrap();
-//! let q = JointPositions::<Rrrp>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+//! let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
 //! let j2 = arm.jacobian::<2>(&q).unwrap();
-//! let mv = Metric::<Mass, TwistShape<Link<2>>>::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap();
-//! let mq = Metric::<MomentOfInertia, Joints<Rrrp>>::from_diagonal_si([1.0; 4]).unwrap();
-//! let rates = j2.weighted_inverse(&mv, &mq).unwrap() * Twist::<Link<2>>::zeros();
-//! assert_eq!(rates.to_si_array(), [0.0; 4]);
+//! let mv = Metric::<Mass, TwistShape<Link<Rrrp2, 2>>>::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap();
+//! let mq = Metric::<MomentOfInertia, Joints<Rrrp2>>::from_diagonal_si([1.0; 4]).unwrap();
+//! // The twist of eq. 4.41 in frame 2; J# gives the joint rates that produce it.
+//! let v = Twist::<Link<Rrrp2, 2>>::new(
+//!     [2.4 * m / s, 0.2 * m / s, -7.0 * m / s],
+//!     [0.6 * rad / s, -6.0 * rad / s, 1.0 * rad / s],
+//! );
+//! let rates = j2.weighted_inverse(&mv, &mq).unwrap() * v;
+//! // J J# V: the M_v-orthogonal projection of V on the twists the arm can make (eq. 6.10).
+//! let back = j2 * rates;
+//! assert!(mv.norm_squared(&back).si() <= mv.norm_squared(&v).si() * (1.0 + 1e-12));
 //! ```
 //!
 //! **Decouple points.** What depends on values is decided at run time and handed back
@@ -71,12 +82,11 @@
 //!
 //! ```
 //! use kinestat::analysis::{decouple_set, pseudo_inverse_witness};
-//! use kinestat::catalogue;
-//! use kinestat::joint::Rrrp;
+//! use kinestat::catalogue::{self, Rrrp2};
 //! use kinestat::robot::JointPositions;
 //! use kinestat::units::m;
 //! let arm = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
-//! let q = JointPositions::<Rrrp>::from_si_array([0.37, -0.81, 1.23, 0.52]);
+//! let q = JointPositions::<Rrrp2>::from_si_array([0.37, -0.81, 1.23, 0.52]);
 //! assert!(pseudo_inverse_witness(&arm.jacobian::<0>(&q).unwrap()).is_ok());
 //! assert!(pseudo_inverse_witness(&arm.jacobian::<2>(&q).unwrap()).is_err());
 //! let set = decouple_set(&arm.jacobian::<0>(&q).unwrap()).unwrap();
@@ -105,24 +115,48 @@
 //! |---|---|---|
 //! | `1.0 * m + 1.0 * s` | cannot combine quantities of different dimensions | |
 //! | `(2.0 * m).sqrt()` | `sqrt` needs a quantity whose dimension has only even exponents… | |
-//! | `rp_rates + pr_rates` | cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames or joint spaces) | change frames first: `g * v` |
+//! | `rp_rates + pr_rates`, `scara_rates + rrrp2_rates` | cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames, or in the joint spaces of two robots) | change frames first: `g * v` |
 //! | `rates.norm()`, `a.dot(&b)`, `j.svd()`, `j.transpose_mul_self()`, `j.pseudo_inverse_right()` on mixed units | this `Vector` or `Matrix` has components in different units (as a `Twist`, a `Wrench` or mixed `JointRates` do), so this Euclidean operation is not physically consistent | `metric.norm_squared(&x)`, `x.pair(&w)`, `j.weighted_svd(..)`, `j.weighted_inverse(..)` |
 //! | `twist.pair(&twist)` | these vectors cannot be paired: the second is not in the dual space of the first | pair a twist with a wrench |
-//! | `j * wrong_rates` | this `Matrix` cannot act on this `Vector`: the vector's units, frame or joint list are not those of the matrix's columns | |
+//! | `j * wrong_rates`, `scara_j * rrrp2_rates` | this `Matrix` cannot act on this `Vector`: the vector's units, frame or robot are not those of the matrix's columns | |
+//! | `a.dot(&b)` in two frames | cannot take the dot product of vectors in different spaces… | `g * b` first |
+//! | `impl Joint for MyJoint` | `MyJoint` is not one of kinestat's joints or joint lists: `Joint` and `JointList` are sealed | `robot!(Name: (Revolute, Prismatic))` |
+//! | `a.symmetric_eigen()` on mixed squarable units | `symmetric_eigen` needs a matrix whose rows and columns are all in one unit… | `a.eigenvalues()` |
 //! | `j * j` | cannot multiply these matrices: the rows of the right factor are not in the units (or frame) of the columns of the left | compose transforms whose frames chain |
 //! | `j.trace()`, `j.eigenvalues()` | this `Matrix` is not squarable… | eigenvalues of squarable matrices only |
 //! | `a.cholesky()`, `Metric::new(a)` with `R ≠ C*` | this `Matrix` is not dimensionally symmetric… | |
-//! | `twist_metric.norm_squared(&rates)`, a frame-0 metric with a frame-2 Jacobian | this `Metric` is defined on another units space (or frame) than the one it is used on | `twist_metric.congruence(&g)` first |
+//! | `twist_metric.norm_squared(&rates)`, a frame-0 metric with a frame-2 Jacobian | this `Metric` is defined on another units space (or frame, or robot) than the one it is used on | `twist_metric.congruence(&g)` first |
 //! | `j.mul_self_transpose().symmetric_eigen()` (the manipulability ellipsoid) | this `Matrix` is not squarable… | `j.weighted_svd(&m_v, &m_q)` |
-//! | `twist + wrench`, `twist_in_0 + twist_in_2` | cannot add or subtract vectors of different units spaces… | `g * twist_in_2` first |
+//! | `twist + wrench`, `twist_in_0 + twist_in_2`, the twists of two arms | cannot add or subtract vectors of different units spaces… | `g * twist_in_2` first |
 //!
 //! ## Where a guarantee stops
 //!
 //! The types decide what is consistent *for all values*. Value-dependent facts — a matrix
 //! being singular, a pseudo-inverse happening to be consistent at a decouple point — are
-//! decided at run time and return [`LinalgError`]s or typed results. Values are stored in
-//! SI; [`Vector::as_si`] and [`Matrix::as_si`] are the explicit way out to nalgebra, where
-//! nothing is checked any more.
+//! decided at run time and return [`LinalgError`]s or typed results.
+//!
+//! A robot's identity is its type name: [`robot!`] declares it, and serialized data records
+//! it by name (`"Scara"`), so two robot types of one name in different modules are told
+//! apart by the compiler but not by a file. A [`robot::Robot`] can also be implemented by hand;
+//! it only names a joint list, so it cannot claim other units.
+//!
+//! ## Escape hatches
+//!
+//! Values are stored in SI. These, and nothing else, move numbers in or out of the typed
+//! world; each says so in its name, and after it nothing is checked:
+//!
+//! | out of the types | into the types | what is dropped |
+//! |---|---|---|
+//! | [`Quantity::si`], [`Quantity::value_in`] | [`Quantity::from_si`] | the dimension |
+//! | [`Vector::as_si`], [`Vector::into_si`], [`Vector::to_si_array`] | [`Vector::from_si`], [`Vector::from_si_array`], [`Vector::from_si_fn`] | units, frame, robot |
+//! | [`Vector::numbers_in`] | [`Vector::from_numbers_in`] | the same, in a chosen system of units |
+//! | [`Matrix::as_si`], [`Matrix::into_si`], [`Matrix::get_si`] | [`Matrix::from_si`], [`Matrix::from_si_rows`] | units, frames, robot |
+//! | [`Matrix::numbers_in`] | [`Matrix::from_numbers_in`], [`Metric::from_numbers_in`] | the same, in a chosen system of units |
+//! | [`Metric::matrix`] then `as_si` | [`Metric::from_si`], [`Metric::from_diagonal_si`] (checked positive definite) | units, frame |
+//! | [`Vector::untagged`] | [`Vector::tagged`] | the frame or robot only (units are kept and checked) |
+//!
+//! Converting a quantity to another unit ([`Quantity::value_in`] with a unit, `format_in`) is
+//! not an escape: the unit's dimension is checked.
 #![forbid(unsafe_code)]
 // No panics from the library: each exception is allowed where it occurs, with the reason.
 #![cfg_attr(

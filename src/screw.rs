@@ -7,20 +7,20 @@
 //! frame `F` they are expressed in (a phantom type, [`crate::frame`](mod@crate::frame)).
 //!
 //! ```
-//! use kinestat::robot::Base;
 //! use kinestat::screw::{Twist, Wrench};
 //! use kinestat::units::{deg, mm, s, N, m, W};
-//! let v = Twist::<Base>::new([100.0 * mm / s, 0.0 * mm / s, 0.0 * mm / s],
+//! kinestat::frame!(World);
+//! let v = Twist::<World>::new([100.0 * mm / s, 0.0 * mm / s, 0.0 * mm / s],
 //!                            [0.0 * deg / s, 0.0 * deg / s, 90.0 * deg / s]);
-//! let w = Wrench::<Base>::new([2.0 * N, 0.0 * N, 0.0 * N], [0.0 * N * m, 0.0 * N * m, 1.0 * N * m]);
+//! let w = Wrench::<World>::new([2.0 * N, 0.0 * N, 0.0 * N], [0.0 * N * m, 0.0 * N * m, 1.0 * N * m]);
 //! let power = v.pair(&w);                      // 0.1 m/s · 2 N + π/2 rad/s · 1 N·m
 //! assert!((power.value_in(W) - (0.2 + core::f64::consts::FRAC_PI_2)).abs() < 1e-12);
 //! ```
 //!
 //! ```compile_fail
-//! use kinestat::robot::Base;
 //! use kinestat::screw::Twist;
-//! let v = Twist::<Base>::zeros();
+//! kinestat::frame!(World);
+//! let v = Twist::<World>::zeros();
 //! let _ = v.norm(); // a twist has no Euclidean norm: m/s and rad/s do not add
 //! ```
 

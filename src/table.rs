@@ -21,7 +21,7 @@
 //! default. Kinds are `R`/`revolute` and `P`/`prismatic`.
 //!
 //! ```
-//! use kinestat::joint::Rrrp;
+//! use kinestat::catalogue::Scara;
 //! use kinestat::robot::JointPositions;
 //! use kinestat::table::DhTable;
 //! let table: DhTable = "kind, d, a, theta, alpha
@@ -32,13 +32,14 @@
 //!     .parse()
 //!     .unwrap();
 //! assert_eq!(table.kinds(), "RRRP");
-//! let scara = table.chain::<Rrrp>().unwrap();
-//! let q = JointPositions::<Rrrp>::from_si_array([0.0, 0.0, 0.0, 0.1]);
+//! let scara = table.chain::<Scara>().unwrap(); // read as the catalogue's SCARA robot
+//! let q = JointPositions::<Scara>::from_si_array([0.0, 0.0, 0.0, 0.1]);
 //! let tip = scara.forward_kinematics(&q).translation.vector;
 //! assert!((tip.x - 1.15).abs() < 1e-12);
 //! // The joint list is checked: this table is not an all-revolute arm.
 //! use kinestat::joint::Revolute;
-//! let err = table.chain::<(Revolute, Revolute, Revolute, Revolute)>().unwrap_err();
+//! kinestat::robot!(FourRevolute: (Revolute, Revolute, Revolute, Revolute));
+//! let err = table.chain::<FourRevolute>().unwrap_err();
 //! assert_eq!(err.to_string(), "joint 4 is declared Revolute but the table gives a Prismatic joint");
 //! ```
 

@@ -133,15 +133,16 @@ impl<S, U: Shape> Vector<S, U> {
     /// The number of components.
     pub const LEN: usize = U::LEN;
 
-    /// The same vector in the space tagged with `T` (a frame or a joint list): how a
+    /// The same vector in the space tagged with `T` (a frame or a robot's joint space): how a
     /// vector built by [`Vector::from_components`] becomes a twist in frame `F` or the joint
-    /// rates of an arm `J`.
+    /// rates of robot `R`. The units are kept, and must be those of the tagged space.
     ///
     /// ```
     /// use kinestat::joint::{Prismatic, Revolute};
     /// use kinestat::robot::JointRates;
     /// use kinestat::units::{m, rad, s};
-    /// let q_dot: JointRates<(Revolute, Prismatic)> =
+    /// kinestat::robot!(Rp: (Revolute, Prismatic));
+    /// let q_dot: JointRates<Rp> =
     ///     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
     /// ```
     #[inline(always)]

@@ -26,7 +26,6 @@ use kinestat::catalogue::{Puma560, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::{Frame, TwistTransform};
-use kinestat::joint::JointList;
 use kinestat::robot::Base;
 use kinestat::robot::Robot;
 use kinestat::robot::{JointPositions, Joints};
@@ -223,7 +222,6 @@ fn weighted_inverse_meets_its_accuracy_statement_at_every_catalogue_arm() {
 /// that is the singular case of `tests/robustness.rs`.
 #[test]
 fn accuracy_holds_approaching_singular_configurations() {
-    use kinestat::joint::{Rrrp, R6};
     let mut random = Random(0x0123_4567);
     let puma = catalogue::puma560();
     let scara = catalogue::scara(0.7 * m, 0.45 * m).unwrap();

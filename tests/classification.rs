@@ -4,7 +4,6 @@
 use kinestat::analysis::{is_self_reciprocal, ScrewSystemClass};
 use kinestat::catalogue;
 use kinestat::catalogue::{GeneralRrr, PlanarRrr, Ppp, Puma560, RrArm, Scara, SphericalRrr};
-use kinestat::joint::{Prismatic, Rr, Rrr, Rrrp, R6};
 use kinestat::robot::JointPositions;
 use kinestat::units::{m, rad};
 

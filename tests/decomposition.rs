@@ -2,11 +2,10 @@
 //! and the defect, against the seed's examples.
 
 use kinestat::catalogue;
-use kinestat::catalogue::{PlanarRrr, Rpr, Sar, Scara};
+use kinestat::catalogue::{Rpr, Sar, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::decomposition::{decompose, Decomposition};
 use kinestat::frame::{Frame, TwistTransform};
-use kinestat::joint::{JointList, Prp, Rrrp};
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
 use kinestat::robot::{Base, Link};

@@ -5,7 +5,6 @@ use kinestat::analysis::{pseudo_inverse_witness, WitnessError};
 use kinestat::catalogue;
 use kinestat::catalogue::{GeP50, Panda, PlanarRrr, Rrrp2, Sar, Scara};
 use kinestat::frame::TwistTransform;
-use kinestat::joint::{Rrr, Rrrp, R5};
 use kinestat::robot::JointPositions;
 use kinestat::robot::Link;
 use kinestat::robot::Robot;
@@ -116,7 +115,7 @@ fn manipulability_only_where_consistent() {
 #[test]
 fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::Prp;
+
     use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     use kinestat::Metric;
@@ -182,7 +181,7 @@ fn sar_equivalent_metrics_eq_4_66_4_67_and_selection_matrices() {
 #[test]
 fn redundant_arm_joint_metrics_equivalent_to_the_pseudo_inverse() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::R7;
+
     use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     use kinestat::Metric;

@@ -6,7 +6,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::SphericalRrr;
 use kinestat::chain::SerialChain;
 use kinestat::frame::TwistTransform;
-use kinestat::joint::JointList;
 use kinestat::robot::Base;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;

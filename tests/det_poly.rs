@@ -4,7 +4,6 @@
 use kinestat::analysis::{fit_polynomial, LengthPowers};
 use kinestat::catalogue;
 use kinestat::catalogue::{PlanarRrr, Puma260Plus1, Rrrp2};
-use kinestat::joint::{Rrr, Rrrp};
 use kinestat::robot::JointPositions;
 use kinestat::units::m;
 

@@ -3,11 +3,10 @@
 //! the sum `Σₖ Jₖᵀ Mₖ Jₖ` over links.
 
 use kinestat::catalogue;
-use kinestat::catalogue::{Panda, PlanarRrr};
+use kinestat::catalogue::Panda;
 use kinestat::dimension::Dimensionless;
 use kinestat::inertia::RigidBody;
-use kinestat::joint::{Rr, R7};
-use kinestat::robot::{Base, Link};
+use kinestat::robot::Link;
 use kinestat::robot::{JointPositions, JointRates};
 use kinestat::screw::Twist;
 use kinestat::units::{kg, m, J};

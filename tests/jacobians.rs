@@ -7,12 +7,11 @@ use core::f64::consts::FRAC_PI_2;
 use kinestat::catalogue;
 use kinestat::catalogue::{Panda, PlanarRrr, Puma560, SphericalRrr};
 use kinestat::chain::{ChainError, Convention, DhRow, SerialChain};
-use kinestat::joint::{JointList, Rrr};
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
 use kinestat::typelevel::MatrixStorage;
 use kinestat::units::{m, rad};
-use kinestat::{Quantity, Shape};
+use kinestat::Quantity;
 use nalgebra::DMatrix;
 
 /// The Jacobian in frame `I` as a dynamic matrix of SI numbers.
@@ -604,7 +603,7 @@ fn nonplanar_rrr_frame3_eq_a13() {
 #[test]
 fn puma_wrist_singularity_uses_the_full_rank_factorisation() {
     use kinestat::dimension::{Mass, MomentOfInertia};
-    use kinestat::joint::R6;
+
     use kinestat::robot::Joints;
     use kinestat::screw::TwistShape;
     let puma = catalogue::puma560();

@@ -7,7 +7,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use kinestat::catalogue;
 use kinestat::catalogue::{Panda, Puma560, Ur5};
 use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::joint::{R6, R7};
 use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};

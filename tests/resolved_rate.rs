@@ -8,7 +8,6 @@ use kinestat::catalogue::{GeP50, Panda, Scara};
 use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::Frame;
-use kinestat::joint::{JointList, Rrrp, R5, R7};
 use kinestat::robot::Robot;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};

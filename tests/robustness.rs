@@ -5,7 +5,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::{PlanarRrr, Puma560, Scara};
 use kinestat::dimension::{Dimensionless, Mass};
 use kinestat::error::LinalgError;
-use kinestat::joint::{Rrr, Rrrp, R6};
 use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};

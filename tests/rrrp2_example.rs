@@ -8,7 +8,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::Rrrp2;
 use kinestat::dimension::{AngularVelocity, Mass, MomentOfInertia};
 use kinestat::frame::TwistTransform;
-use kinestat::joint::Rrrp;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};

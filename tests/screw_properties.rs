@@ -4,7 +4,6 @@ use kinestat::catalogue;
 use kinestat::catalogue::{Panda, PlanarRrr, Puma560, Scara};
 use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::{TwistTransform, WrenchTransform};
-use kinestat::joint::{Rrrp, R6, R7};
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};

@@ -5,7 +5,6 @@
 use kinestat::catalogue;
 use kinestat::catalogue::{Rrrp2, Scara};
 use kinestat::dimension::{Length, Mass, MomentOfInertia, Velocity};
-use kinestat::joint::Rrrp;
 use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{delta, prismatic_screw, revolute_screw, Line, Twist, TwistShape, Wrench};

@@ -3,7 +3,7 @@
 use kinestat::catalogue;
 use kinestat::catalogue::{Panda, Scara};
 use kinestat::chain::{ChainError, Convention};
-use kinestat::joint::{Revolute, Rrrp, R6, R7};
+use kinestat::joint::{Revolute, R6};
 use kinestat::parse::ParseError;
 use kinestat::robot::JointPositions;
 use kinestat::table::{DhTable, TableError};

@@ -6,7 +6,6 @@ use kinestat::analysis::LengthPowers;
 use kinestat::catalogue;
 use kinestat::chain::SerialChain;
 use kinestat::frame::TwistTransform;
-use kinestat::joint::JointList;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Link;
 use kinestat::robot::Robot;

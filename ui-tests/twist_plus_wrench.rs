@@ -1,7 +1,8 @@
 // A twist and a wrench live in dual spaces: they pair, they do not add.
-use kinestat::robot::Base;
 use kinestat::screw::{Twist, Wrench};
 
+kinestat::frame!(World);
+
 fn main() {
-    let _ = Twist::<Base>::zeros() + Wrench::<Base>::zeros();
+    let _ = Twist::<World>::zeros() + Wrench::<World>::zeros();
 }

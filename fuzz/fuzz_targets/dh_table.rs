@@ -2,10 +2,15 @@
 //! the same table, and a chain made from it gives finite Jacobians or an error.
 #![no_main]
 
-use kinestat::joint::{Rrr, Rrrp, R6};
+
 use kinestat::robot::JointPositions;
 use kinestat::table::DhTable;
 use libfuzzer_sys::fuzz_target;
+
+// Robots of these joint lists, for the typed chains below.
+kinestat::robot!(Rrr: kinestat::joint::Rrr);
+kinestat::robot!(Rrrp: kinestat::joint::Rrrp);
+kinestat::robot!(R6: kinestat::joint::R6);
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {

@@ -6,12 +6,17 @@ use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, L
 use kinestat::chain::{Convention, DhRow, Jacobian, SerialChain};
 use kinestat::dimension::{Dimensionless, Mass};
 use kinestat::robot::Base;
-use kinestat::joint::{JointKind, Rrr, Rrrp, R6};
+use kinestat::joint::{JointKind};
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::units::{m, rad};
 use kinestat::{Matrix, Metric};
 use libfuzzer_sys::fuzz_target;
+
+// Robots of these joint lists, for the typed chains below.
+kinestat::robot!(Rrr: kinestat::joint::Rrr);
+kinestat::robot!(Rrrp: kinestat::joint::Rrrp);
+kinestat::robot!(R6: kinestat::joint::R6);
 
 /// The input read as little-endian `f64`s, repeated to fill `N`.
 fn numbers<const N: usize>(data: &[u8], skip: usize) -> [f64; N] {
@@ -37,8 +42,8 @@ fuzz_target!(|data: &[u8]| {
     let finite = x.iter().all(|v| v.is_finite());
 
     // A Jacobian of an R-R-R-P arm, a twist metric and a joint metric from the numbers.
-    let j = Jacobian::<Rrrp, Base>::from_si_rows(rows::<6, 4>(x, 0));
-    let mv = Metric::<Mass, TwistShape<Base>>::from_si(nalgebra::SMatrix::from_fn(|i, k| {
+    let j = Jacobian::<Rrrp, Base<Rrrp>>::from_si_rows(rows::<6, 4>(x, 0));
+    let mv = Metric::<Mass, TwistShape<Base<Rrrp>>>::from_si(nalgebra::SMatrix::from_fn(|i, k| {
         x[(24 + 6 * i.min(k) + i.max(k)) % 64]
     }));
     let mq = Metric::<Dimensionless, Joints<Rrrp>>::from_diagonal_si([x[60], x[61], x[62], x[63]]);
@@ -61,7 +66,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = a.eigenvalues();
     let _ = a.try_inverse();
     let _ = a.transpose_mul_self().cholesky();
-    let square = Jacobian::<R6, Base>::from_si_rows(rows::<6, 6>(x, 7));
+    let square = Jacobian::<R6, Base<R6>>::from_si_rows(rows::<6, 6>(x, 7));
     let _ = square.try_inverse();
     let _ = square.unit_consistent_inverse();
     let _ = square.determinant();

@@ -2,10 +2,14 @@
 //! joint values. The first line names the base and tip links, the rest is the document.
 #![no_main]
 
-use kinestat::joint::{Rrr, R6};
+
 use kinestat::robot::JointPositions;
 use kinestat::urdf::UrdfChain;
 use libfuzzer_sys::fuzz_target;
+
+// Robots of these joint lists, for the typed chains below.
+kinestat::robot!(Rrr: kinestat::joint::Rrr);
+kinestat::robot!(R6: kinestat::joint::R6);
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {

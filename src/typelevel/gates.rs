@@ -20,9 +20,9 @@ impl<D> SameDimension<D> for D {}
 
 /// Vectors of the same units space, for `+` and `-`.
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames or joint spaces)",
+    message = "cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames, or in the joint spaces of two robots)",
     label = "this vector has other units",
-    note = "`x + y` needs both vectors in the same units space and frame; change frames first (`G * v`, eq. 1.4), and pair twists with wrenches (`v.pair(&w)`, eq. 1.35)"
+    note = "`x + y` needs both vectors in the same units space and frame (of the same robot); change frames first (`G * v`, eq. 1.4), and pair twists with wrenches (`v.pair(&w)`, eq. 1.35)"
 )]
 pub trait SameSpace<V> {
     /// The identity, seen at the type the compiler knows.
@@ -47,9 +47,9 @@ impl<U: Shape> SameShape<U> for U {}
 
 /// Matrices of the same type, for `+` and `-`.
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract matrices with different units",
+    message = "cannot add or subtract matrices with different units, frames or robots",
     label = "this matrix has other units",
-    note = "`A + B` needs equal scale, row units and column units"
+    note = "`A + B` needs equal scale, row units and column units, in the same frames and joint spaces"
 )]
 pub trait SameMatrixSpace<M> {
     /// The identity, seen at the type the compiler knows.
@@ -64,7 +64,7 @@ impl<M> SameMatrixSpace<M> for M {
 
 /// The second operand of a pairing `⟨x, y⟩ = xᵀy` is in the dual space of the first.
 #[diagnostic::on_unimplemented(
-    message = "these vectors cannot be paired: the second is not in the dual space of the first",
+    message = "these vectors cannot be paired: the second is not in the dual space of the first (other units, or another frame or robot)",
     label = "not the dual of the first vector's space",
     note = "`⟨x, y⟩` needs shape(y) = shape(x)* (a twist pairs with a wrench to give power, eq. 1.35)"
 )]
@@ -73,7 +73,7 @@ impl<T: Shape> Pairing<T> for T {}
 
 /// A vector in the column space of a matrix, for `A x`.
 #[diagnostic::on_unimplemented(
-    message = "this `Matrix` cannot act on this `Vector`: the vector's units, frame or joint list are not those of the matrix's columns",
+    message = "this `Matrix` cannot act on this `Vector`: the vector's units, frame or robot are not those of the matrix's columns",
     label = "vector of the wrong units space",
     note = "`A x` needs the column units of `A` to be the shape of `x` (eq. 2.6–2.8)"
 )]
@@ -112,7 +112,7 @@ impl<T: Shape> DimensionallySymmetric<T> for T {}
 
 /// A vector in the space a metric is defined on.
 #[diagnostic::on_unimplemented(
-    message = "this `Metric` is defined on another units space (or frame) than the one it is used on",
+    message = "this `Metric` is defined on another units space (or frame, or robot) than the one it is used on",
     label = "metric of another space",
     note = "a metric measures vectors of its own space only; move it by congruence (M' = GᵀMG, eq. 1.84) first"
 )]
@@ -129,4 +129,5 @@ impl<U: Shape> MetricOn<U> for U {}
     note = "a squarable matrix (R = C) has consistent eigenvalues in any units (Theorem 3): use `eigenvalues()`"
 )]
 pub trait SymmetricEigenUnits<C: Shape>: Shape<Len = C::Len> {}
+#[diagnostic::do_not_recommend]
 impl<U: crate::space::Uniform> SymmetricEigenUnits<U> for U {}
