@@ -117,7 +117,7 @@ fn main() -> Fallible<()> {
     let path = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "docs/decouple_sets.svg".into());
-    // The report's link lengths and configuration (`examples/report.rs`).
+    // The report's link lengths and configuration (`report/src/main.rs`).
     let (a1, a2) = (0.7 * m, 0.45 * m);
 
     let rrrp2 = catalogue::rrrp2(a1, a2)?;

@@ -204,6 +204,10 @@ pub mod units;
 pub mod urdf;
 pub mod vector;
 
+/// nalgebra, whose types the public API takes and returns (`Isometry3`, `Rotation3`, `SMatrix`):
+/// the version kinestat is built with.
+pub use nalgebra;
+
 pub use dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt};
 pub use error::LinalgError;
 pub use matrix::Matrix;

@@ -1,16 +1,18 @@
-//! The kinestat report: the seed's consistency tables, computed from the catalogue.
+//! The kinestat report: the seed's consistency tables, computed from the catalogue, and the
+//! same analysis of a user's own arm read from a DH table file.
 //!
-//! `cargo run --release --example report` prints readable tables;
-//! `cargo run --release --example report -- --format tsv` prints every row, one per frame, as
-//! tab-separated `section, manipulator, frame, quantity, value`; `--manipulator NAME` selects
-//! arms, `--joints q1,q2,…` sets the joint values (`--help` for all).
+//! `cargo run --release -p kinestat-report` prints readable tables; `-- --format tsv`
+//! prints every row, one per frame, as tab-separated `section, manipulator, frame, quantity,
+//! value`; `-- --help` lists the options. Every bad input (an unknown option, a value that
+//! does not parse, a frame or manipulator that does not exist, joint values of the wrong
+//! count, an arm whose numbers overflow, a folder that cannot be written) is an error with a
+//! one-line message and exit status 2 (usage) or 1 (analysis).
 //!
-//! Sections: `rules` (the type rules at work on a planar R-P arm), `3.2` (units of
-//! `det(JᵀJ)` per frame, Table 3.2), `3.3` (units of `det(J Jᵀ)`, Table 3.3), `decouple`
-//! (whether `J†` is consistent — a decouple frame — in each frame), `rrrp2` (the
-//! demonstration of eq. 4.42–4.54), `det-poly` (determinants of the redundant arms at
-//! θᵢ = i rad as polynomials in their link parameters, and eq. A.7). Joint values are generic (θ = 0.37, −0.81, 1.23, …) and
-//! link lengths are the catalogue arguments below.
+//! Sections: `joints` (the joint values used), `rules` (the type rules at work on a planar
+//! R-P arm), `3.2` (units of `det(JᵀJ)` per frame, Table 3.2), `3.3` (units of `det(J Jᵀ)`,
+//! Table 3.3), `decouple` (whether `J†` is consistent — a decouple frame — in each frame),
+//! `rrrp2` (the demonstration of eq. 4.42–4.54), `det-poly` (determinants of the redundant
+//! arms at θᵢ = i rad as polynomials in their link parameters, and eq. A.7).
 
 use kinestat::analysis::{
     decouple_set, fit_polynomial, pseudo_inverse_witness, DecoupleSet, LengthPowers,
@@ -22,6 +24,7 @@ use kinestat::decomposition::decompose;
 use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
 use kinestat::frame::{Frame, TwistTransform};
 use kinestat::joint::{JointKind, JointList, Prismatic, Revolute};
+use kinestat::nalgebra::{Matrix4, Rotation3, SMatrix, SVector, Vector3};
 use kinestat::robot::Robot;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
@@ -30,7 +33,6 @@ use kinestat::table::{DhTable, TableError};
 use kinestat::typelevel::{MatrixStorage, VectorStorage};
 use kinestat::units::{cm, m, rad, UnitSystem};
 use kinestat::{Matrix, Metric, Quantity, Shape};
-use nalgebra::{Matrix4, Rotation3, SMatrix, SVector, Vector3};
 
 kinestat::frame!(
     /// A frame in general position (translated and turned from the base).
@@ -59,12 +61,43 @@ struct LengthUnit {
 }
 
 thread_local! {
-    /// The joint values in use (`--joints`).
-    static JOINTS: core::cell::Cell<[f64; 7]> = const { core::cell::Cell::new(CONFIG) };
+    /// What went wrong while building the rows: reported, and the exit status is 1.
+    static PROBLEMS: core::cell::RefCell<Vec<(String, String)>> = const { core::cell::RefCell::new(Vec::new()) };
+    /// Whether `--joints` was given (then its count must be each arm's joint count).
+    static JOINTS_GIVEN: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+    /// The joint values in use (`--joints`), and how many were given.
+    static JOINTS: core::cell::Cell<([f64; 7], usize)> = const { core::cell::Cell::new((CONFIG, 7)) };
     /// The length unit in use (`--units`).
     static LENGTH: core::cell::Cell<LengthUnit> =
         const { core::cell::Cell::new(LengthUnit { si: 1.0, symbol: "m" }) };
 }
+
+/// Records a problem with the arm `name` (`"-"` for none): the report goes on, then exits
+/// with status 1 and says what happened, if the arm is among those selected.
+fn problem(name: &str, message: String) {
+    PROBLEMS.with(|p| p.borrow_mut().push((name.to_string(), message)));
+}
+
+/// A number as the report prints it, to 7 significant digits: fixed point where that is
+/// readable (1e-3 to 1e6), else scientific (`5.748057e10`).
+fn number(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if (1e-3..1e6).contains(&x.abs()) {
+        let decimals = (6 - x.abs().log10().floor() as i32).clamp(0, 9) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.6e}")
+    }
+}
+
+/// What the report's notation means, printed once (and in `--help`).
+const LEGEND: &str =
+    "Notation: U = dimensionless; L^k = the k-th power of length. A determinant whose units are a
+sum such as L^2 + L^4 adds terms of different powers of length, so its value depends on the
+length unit: it is physically inconsistent. Frames: 0, 1, ..., n are the link frames (0 the
+base); general = a frame translated and turned from the base; t = the frame at a decouple point,
+with the base's axes. Joint values: rad for revolute joints, the length unit for prismatic ones.";
 
 fn general_frame<R: Robot>() -> TwistTransform<Base<R>, General> {
     TwistTransform::new(
@@ -87,6 +120,7 @@ fn analyse<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, 
 /// prismatic joint's value in the `--units` length unit.
 fn joint_values(kinds: &[JointKind]) -> Vec<f64> {
     let (values, length) = (JOINTS.with(|j| j.get()), LENGTH.with(|l| l.get()));
+    let values = values.0;
     kinds
         .iter()
         .zip(values)
@@ -97,23 +131,50 @@ fn joint_values(kinds: &[JointKind]) -> Vec<f64> {
         .collect()
 }
 
+/// The `joints` row of an arm: the values its tables use, with their units.
+fn joints_row(rows: &mut Vec<Row>, name: &str, kinds: &[JointKind]) {
+    let length = LENGTH.with(|l| l.get());
+    let values = JOINTS.with(|j| j.get().0);
+    let shown: Vec<String> = kinds
+        .iter()
+        .zip(values)
+        .map(|(kind, v)| match kind {
+            JointKind::Revolute => format!("{v} rad"),
+            JointKind::Prismatic => format!("{v} {}", length.symbol),
+        })
+        .collect();
+    rows.push(Row {
+        section: "joints",
+        manipulator: name.into(),
+        frame: "-".into(),
+        quantity: "joint values".into(),
+        value: shown.join(", "),
+    });
+}
+
 /// Table rows for one catalogue arm.
 fn table<J: Robot>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
-    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&joint_values(
-        <J::Joints as JointList>::KINDS,
-    )));
+    let kinds = <J::Joints as JointList>::KINDS;
+    joints_row(rows, name, kinds);
+    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(&joint_values(kinds)));
     let mut results: Vec<(String, String, bool)> = Vec::new();
     macro_rules! frames {
         ($($i:literal),*) => {
-            $(if let Ok(j) = chain.jacobian::<$i>(&q) {
-                let (u, d) = analyse(&j, redundant);
-                results.push(($i.to_string(), u, d));
+            $(match chain.jacobian::<$i>(&q) {
+                Ok(j) if j.check_finite().is_ok() => {
+                    let (u, d) = analyse(&j, redundant);
+                    results.push(($i.to_string(), u, d));
+                }
+                Ok(_) => problem(name, format!("{name}: the Jacobian in frame {} is not finite (the numbers overflow)", $i)),
+                Err(ChainError::FrameOutOfRange { .. }) => {}
+                Err(e) => problem(name, format!("{name}: {e}")),
             })*
         };
     }
     frames!(0, 1, 2, 3, 4, 5, 6, 7);
-    let Ok(j0) = chain.jacobian::<0>(&q) else {
-        return;
+    let j0 = match chain.jacobian::<0>(&q) {
+        Ok(j0) if j0.check_finite().is_ok() => j0,
+        _ => return,
     };
     let (u, d) = analyse(&j0.expressed_in(&general_frame()), redundant);
     results.push(("general".to_string(), u, d));
@@ -131,9 +192,9 @@ fn table_rows(
 ) {
     let section = if redundant { "3.3" } else { "3.2" };
     let quantity = if redundant {
-        "units of Det[J J^T]"
+        "units of Det[J Jᵀ]"
     } else {
-        "units of Det[J^T J]"
+        "units of Det[JᵀJ]"
     };
     let mut groups: Vec<(Vec<String>, String, bool)> = Vec::new();
     for (frame, units, decouples) in results {
@@ -199,6 +260,7 @@ fn user_arm(rows: &mut Vec<Row>, name: &str, table: &DhTable) -> Result<(), Stri
             "the report analyses arms of up to 7 joints; {name} has {n}"
         ));
     }
+    joints_row(rows, name, &kinds);
     let q = joint_values(&kinds);
     let equivalent: Vec<DhRow> = table
         .rows()
@@ -345,6 +407,16 @@ fn sorted_rows<S: Robot>(
                 .unwrap_or(f64::NAN)
         }))
     }
+    if frames
+        .iter()
+        .any(|(_, columns)| columns.iter().flatten().any(|x| !x.is_finite()))
+    {
+        problem(
+            name,
+            format!("{name}: the Jacobian is not finite at these values (the numbers overflow)"),
+        );
+        return;
+    }
     let results = frames
         .iter()
         .map(|(frame, columns)| {
@@ -369,7 +441,7 @@ fn decouple_rows<J: Robot>(
     let set = match decouple_set(j0) {
         Ok(set) => set,
         Err(e) => {
-            eprintln!("{name}: {e}");
+            problem(name, format!("{name}: decouple set: {e}"));
             return;
         }
     };
@@ -426,9 +498,9 @@ fn decouple_rows<J: Robot>(
         let length = LENGTH.with(|l| l.get());
         let value = units.value_in(Quantity::from_si(length.si));
         let what = if redundant {
-            "Det[J J^T] at a decouple point"
+            "Det[J Jᵀ] at a decouple point"
         } else {
-            "Det[J^T J] at a decouple point"
+            "Det[JᵀJ] at a decouple point"
         };
         rows.push(Row {
             section: "decouple",
@@ -436,9 +508,9 @@ fn decouple_rows<J: Robot>(
             frame: "t".into(),
             quantity: what.into(),
             value: if length.symbol == "m" {
-                format!("{value:.6e} ({units})")
+                format!("{} ({units})", number(value))
             } else {
-                format!("{value:.6e} ({units}, lengths in {})", length.symbol)
+                format!("{} ({units}, lengths in {})", number(value), length.symbol)
             },
         });
     }
@@ -462,11 +534,11 @@ fn det_poly(
                     manipulator: name.into(),
                     frame: frame.into(),
                     quantity: p.monomial(e),
-                    value: format!("{c:.6e}"),
+                    value: number(*c),
                 });
             }
         }
-        Err(e) => eprintln!("{name}: {e}"),
+        Err(e) => problem(name, format!("{name}: determinant polynomial: {e}")),
     }
 }
 
@@ -480,7 +552,7 @@ fn det_of<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
 }
 
 /// The redundant arms at θᵢ = i rad (and dᵢ = i m for a prismatic joint), with the seed's
-/// parameter identifications, and the general RRR's Det[²JᵀJ] of eq. A.7.
+/// parameter identifications, and the general RRR's `Det[²JᵀJ]` of eq. A.7.
 fn det_polynomials(rows: &mut Vec<Row>) {
     let q7 = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
     fn at<R: Robot>(q: &[f64]) -> JointPositions<R> {
@@ -537,6 +609,22 @@ fn det_polynomials(rows: &mut Vec<Row>) {
         let q = JointPositions::<Gp66Plus1>::from_si(VectorStorage::from_slice(&q7));
         Some(det_of(&chain.jacobian::<0>(&q).ok()?, true))
     });
+    // Eq. A.49 in the seed's own variables: a₂ = d₅ = β, and the prismatic joint's d₃ (θ₃ = 3
+    // in the seed's list) left as a variable.
+    det_poly(
+        rows,
+        "GP66 +1 (2R-P-4R), eq. A.49",
+        "-",
+        &["beta", "d3"],
+        6,
+        |x| {
+            let chain = catalogue::gp66_plus_1(x[0] * m, x[0] * m).ok()?;
+            let mut q = q7;
+            q[2] = x[1];
+            let q = JointPositions::<Gp66Plus1>::from_si(VectorStorage::from_slice(&q));
+            Some(det_of(&chain.jacobian::<0>(&q).ok()?, true))
+        },
+    );
     // Eq. A.7: α₁ = π/3, α₂ = π/4, θ₂ = π/5 (the print repeats α₁), in a₁, a₂, d₂.
     det_poly(rows, "General RRR", "2", &["a1", "a2", "d2"], 4, |x| {
         let k = GeneralRrrParameters {
@@ -745,7 +833,10 @@ fn build() -> Vec<Row> {
     each_arm(&mut Tables(&mut rows));
     det_polynomials(&mut rows);
     if rrrp2(&mut rows).is_none() {
-        eprintln!("skipped: the RRRP-2 demonstration failed");
+        problem(
+            "RRRP-2",
+            "the RRRP-2 demonstration (eq. 4.42–4.54) failed".into(),
+        );
     }
     rows
 }
@@ -757,7 +848,7 @@ fn each_arm(visit: &mut impl Visit) {
         ($name:expr, $chain:expr, $redundant:expr) => {
             match $chain {
                 Ok(c) => visit.arm($name, &c, $redundant),
-                Err(e) => eprintln!("skipped {}: {e}", $name),
+                Err(e) => problem($name, format!("{}: {e}", $name)),
             }
         };
     }
@@ -774,6 +865,7 @@ fn each_arm(visit: &mut impl Visit) {
         alpha: [0.6 * rad, 1.1 * rad, -0.4 * rad],
     };
     arm!("General RRR", catalogue::general_rrr(general), false);
+    arm!("Spherical RRR", catalogue::spherical_rrr(), false);
     arm!("PPP Orthogonal", catalogue::ppp(), false);
     arm!("SAR (PRP)", catalogue::sar(), false);
     arm!("RPR", catalogue::rpr(), false);
@@ -841,147 +933,226 @@ fn select_frame(rows: &mut Vec<Row>, frame: &str) {
     });
 }
 
-/// Every value given as `--name VALUE` or `--name=VALUE`.
-fn options(args: &[String], name: &str) -> Vec<String> {
-    let flag = format!("--{name}");
-    let prefix = format!("--{name}=");
-    args.iter()
-        .enumerate()
-        .filter_map(|(i, a)| {
-            if *a == flag {
-                args.get(i + 1).cloned()
-            } else {
-                a.strip_prefix(&prefix).map(str::to_string)
+/// The command line: every option, its value's form, and the legend in `--help`.
+fn command() -> clap::Command {
+    use clap::{Arg, ArgAction, Command};
+    Command::new("kinestat-report")
+        .about("The physical consistency of Jacobian functions (Schwartz 1995): the seed's tables, computed")
+        .after_help(LEGEND)
+        .arg(
+            Arg::new("format")
+                .long("format")
+                .value_name("FORMAT")
+                .value_parser(["table", "tsv"])
+                .default_value("table")
+                .help("table: readable tables; tsv: tab-separated rows (section, manipulator, frame, quantity, value)"),
+        )
+        .arg(
+            Arg::new("manipulator")
+                .long("manipulator")
+                .value_name("NAME")
+                .help("only the manipulators whose name contains NAME (case-insensitive)"),
+        )
+        .arg(
+            Arg::new("frame")
+                .long("frame")
+                .value_name("F")
+                .help("only the rows about frame F: 0, 1, ..., n, general or t"),
+        )
+        .arg(
+            Arg::new("joints")
+                .long("joints")
+                .value_name("q1,q2,...")
+                .help("joint values, one per joint of each selected arm: rad for revolute joints, UNIT for prismatic ones (default: 0.37,-0.81,1.23,0.52,-0.44,0.9,0.3)"),
+        )
+        .arg(
+            Arg::new("units")
+                .long("units")
+                .value_name("UNIT")
+                .help("the length unit of prismatic joint values, decouple-set geometry and determinants (m, cm, mm, um, km, in, ft; default m)"),
+        )
+        .arg(
+            Arg::new("dh")
+                .long("dh")
+                .value_name("FILE")
+                .action(ArgAction::Append)
+                .help("analyse the arm in FILE (a DH table: format in kinestat::table) instead of the catalogue; repeatable"),
+        )
+        .arg(
+            Arg::new("export-dh")
+                .long("export-dh")
+                .value_name("DIR")
+                .help("write the catalogue's arms to DIR as DH table files, one per arm, and stop"),
+        )
+}
+
+/// Why the report cannot run: a usage error (status 2) or a failed analysis (status 1).
+enum Failure {
+    Usage(String),
+    Analysis(Vec<String>),
+}
+
+/// `--joints`: comma-separated finite numbers, at most 7, each at most 1e6 in size (rad or the
+/// length unit): beyond that no angle or length of an arm is meant.
+fn parse_joints(list: &str) -> Result<Vec<f64>, String> {
+    let values = list
+        .split(',')
+        .map(|x| {
+            let x = x.trim();
+            match x.parse::<f64>() {
+                Ok(v) if v.is_finite() && v.abs() <= 1e6 => Ok(v),
+                Ok(_) => Err(format!(
+                    "error: --joints: {x} is not a joint value (finite, at most 1e6 in size)"
+                )),
+                Err(_) => Err(format!("error: --joints: {x:?} is not a number")),
             }
         })
-        .collect()
+        .collect::<Result<Vec<f64>, String>>()?;
+    if values.len() > 7 {
+        return Err(format!(
+            "error: --joints: {} values given; the report's arms have at most 7 joints",
+            values.len()
+        ));
+    }
+    Ok(values)
 }
 
-/// The value after `--name` (or in `--name=value`).
-fn option(args: &[String], name: &str) -> Option<String> {
-    options(args, name).into_iter().next()
-}
-
-const USAGE: &str =
-    "usage: report [--format tsv] [--manipulator NAME] [--frame F] [--joints q1,q2,...]
-              [--units UNIT] [--dh FILE]
-  --format tsv        tab-separated rows: section, manipulator, frame, quantity, value
-  --manipulator NAME  only the manipulators whose name contains NAME (case-insensitive)
-  --frame F           only the rows about frame F (0, 1, ..., general, t)
-  --joints q1,...     joint values in rad (revolute) or in UNIT (prismatic) for the tables,
-                      instead of the generic defaults 0.37,-0.81,1.23,0.52,-0.44,0.9,0.3
-  --units UNIT        the length unit of prismatic joint values, decouple-set geometry and
-                      determinants (m, cm, mm, um, km, in, ft; default m)
-  --dh FILE           analyse the arm in FILE (a DH table, format in kinestat::table) instead
-                      of the catalogue: sections 3.2 or 3.3, and decouple (repeatable)
-  --export-dh DIR     write the catalogue's arms to DIR as DH table files, one per arm";
-
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.iter().any(|a| a == "--help" || a == "-h") {
-        println!("{USAGE}");
-        return;
-    }
-    let tsv = option(&args, "format").is_some_and(|f| f == "tsv");
-    if let Some(list) = option(&args, "joints") {
-        let parsed: Result<Vec<f64>, _> =
-            list.split(',').map(|x| x.trim().parse::<f64>()).collect();
-        match parsed {
-            Ok(values)
-                if !values.is_empty()
-                    && values.len() <= 7
-                    && values.iter().all(|v| v.is_finite()) =>
-            {
-                let mut q = CONFIG;
-                q[..values.len()].copy_from_slice(&values);
-                JOINTS.with(|j| j.set(q));
-            }
-            _ => {
-                eprintln!(
-                    "--joints wants up to 7 comma-separated finite numbers, got {list:?}\n{USAGE}"
-                );
-                std::process::exit(2);
-            }
+/// The report for these arguments (without the program name): its text, or why not.
+fn run<I: IntoIterator<Item = String>>(args: I) -> Result<String, Failure> {
+    use std::fmt::Write;
+    let matches = match command().no_binary_name(true).try_get_matches_from(args) {
+        Ok(matches) => matches,
+        // `--help` is an answer, not an error.
+        Err(e) if e.kind() == clap::error::ErrorKind::DisplayHelp => {
+            return Ok(e.render().to_string())
         }
-    }
-    if let Some(unit) = option(&args, "units") {
-        match unit_size(&unit) {
-            Some(si) => {
-                let symbol: &'static str = Box::leak(unit.trim().to_string().into_boxed_str());
-                LENGTH.with(|l| l.set(LengthUnit { si, symbol }));
-            }
-            None => {
-                eprintln!("--units wants a unit of length (m, mm, in, ...), got {unit:?}\n{USAGE}");
-                std::process::exit(2);
-            }
+        // clap's message in one line: its first, with the pointer to `--help`.
+        Err(e) => {
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("error: bad arguments");
+            return Err(Failure::Usage(format!("{first} (see --help)")));
         }
+    };
+    let get = |name: &str| matches.get_one::<String>(name).cloned();
+    let tsv = get("format").as_deref() == Some("tsv");
+    if let Some(list) = get("joints") {
+        let values = parse_joints(&list).map_err(Failure::Usage)?;
+        let mut q = CONFIG;
+        q[..values.len()].copy_from_slice(&values);
+        JOINTS.with(|j| j.set((q, values.len())));
+        JOINTS_GIVEN.with(|g| g.set(true));
     }
-    let only = option(&args, "manipulator").map(|n| n.to_lowercase());
-    if let Some(dir) = option(&args, "export-dh") {
-        if let Err(e) = export(std::path::Path::new(&dir)) {
-            eprintln!("--export-dh {dir}: {e}");
-            std::process::exit(2);
-        }
-        return;
+    if let Some(unit) = get("units") {
+        let si = unit_size(&unit).ok_or_else(|| {
+            Failure::Usage(format!(
+                "error: --units: {unit:?} is not a unit of length (m, mm, in, ...)"
+            ))
+        })?;
+        let symbol: &'static str = Box::leak(unit.trim().to_string().into_boxed_str());
+        LENGTH.with(|l| l.set(LengthUnit { si, symbol }));
     }
-    let files = options(&args, "dh");
+    if let Some(dir) = get("export-dh") {
+        export(std::path::Path::new(&dir))
+            .map_err(|e| Failure::Analysis(vec![format!("--export-dh {dir}: {e}")]))?;
+        return Ok(format!("wrote the catalogue's DH tables to {dir}\n"));
+    }
+    let files: Vec<String> = matches
+        .get_many::<String>("dh")
+        .map(|v| v.cloned().collect())
+        .unwrap_or_default();
     let mut rows = if files.is_empty() {
         build()
     } else {
         let mut rows = Vec::new();
         for path in files {
-            let fail = |e: String| -> ! {
-                eprintln!("--dh {path}: {e}");
-                std::process::exit(2)
-            };
-            let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(e.to_string()));
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| Failure::Usage(format!("error: --dh {path}: {e}")))?;
             let table: DhTable = text
                 .parse()
-                .unwrap_or_else(|e: TableError| fail(e.to_string()));
+                .map_err(|e: TableError| Failure::Usage(format!("error: --dh {path}: {e}")))?;
             let stem = std::path::Path::new(&path)
                 .file_stem()
                 .map_or(path.clone(), |s| s.to_string_lossy().into_owned());
             let name = format!("{stem} ({})", table.kinds());
-            user_arm(&mut rows, &name, &table).unwrap_or_else(|e| fail(e));
+            user_arm(&mut rows, &name, &table)
+                .map_err(|e| Failure::Usage(format!("error: --dh {path}: {e}")))?;
         }
         rows
     };
-    if let Some(name) = &only {
-        rows.retain(|r| {
-            r.manipulator == "-" || r.manipulator.to_lowercase().contains(name.as_str())
-        });
+    let mut problems = PROBLEMS.with(|p| core::mem::take(&mut *p.borrow_mut()));
+    if let Some(name) = get("manipulator") {
+        let lower = name.to_lowercase();
+        rows.retain(|r| r.manipulator == "-" || r.manipulator.to_lowercase().contains(&lower));
+        problems.retain(|(arm, _)| arm == "-" || arm.to_lowercase().contains(&lower));
+        if rows.iter().all(|r| r.manipulator == "-") {
+            let mut known: Vec<&str> = Vec::new();
+            let mut all = Vec::new();
+            each_arm(&mut Names(&mut all));
+            known.extend(all.iter().map(String::as_str));
+            return Err(Failure::Usage(format!(
+                "error: --manipulator: no manipulator's name contains {name:?}; the catalogue has {}",
+                known.join(", ")
+            )));
+        }
     }
-    if let Some(frame) = option(&args, "frame") {
+    if let Some(frame) = get("frame") {
         select_frame(&mut rows, &frame);
+        if rows.iter().all(|r| r.frame == "-") {
+            return Err(Failure::Usage(format!(
+                "error: --frame: no selected manipulator has a frame {frame:?} (frames are 0 to n, general and t)"
+            )));
+        }
     }
+    if JOINTS_GIVEN.with(|g| g.get()) {
+        let given = JOINTS.with(|j| j.get().1);
+        let other: Vec<String> = rows
+            .iter()
+            .filter(|r| r.section == "joints")
+            .filter_map(|r| {
+                let n = r.value.split(", ").count();
+                (n != given).then(|| format!("{} ({n})", r.manipulator))
+            })
+            .collect();
+        if !other.is_empty() {
+            return Err(Failure::Usage(format!(
+                "error: --joints gives {given} values, but these arms have other numbers of joints: {}; select arms with --manipulator",
+                other.join(", ")
+            )));
+        }
+    }
+    if !problems.is_empty() {
+        return Err(Failure::Analysis(
+            problems.into_iter().map(|(_, message)| message).collect(),
+        ));
+    }
+    let mut out = String::new();
     if tsv {
         // One row per frame (the readable tables group equal frames as the seed does);
         // the `rules` section is for reading only.
-        println!("section\tmanipulator\tframe\tquantity\tvalue");
+        let _ = writeln!(out, "section\tmanipulator\tframe\tquantity\tvalue");
         for r in rows.iter().filter(|r| r.section != "rules") {
             for frame in r.frame.split(',') {
-                println!(
+                let _ = writeln!(
+                    out,
                     "{}\t{}\t{}\t{}\t{}",
                     r.section, r.manipulator, frame, r.quantity, r.value
                 );
             }
         }
-        return;
+        return Ok(out);
     }
-    println!("kinestat report — physical consistency of Jacobian functions (Schwartz 1995)\n");
+    let _ = writeln!(
+        out,
+        "kinestat report — physical consistency of Jacobian functions (Schwartz 1995)\n\n{LEGEND}\n"
+    );
     let titles = [
+        ("joints", "Joint values used by the tables below"),
         (
             "rules",
             "The type rules on a planar R-P arm's Jacobian (each rejection is a compile-fail test)",
         ),
-        (
-            "3.2",
-            "Table 3.2 — units of Det[JᵀJ] for non-redundant manipulators",
-        ),
-        (
-            "3.3",
-            "Table 3.3 — units of Det[J Jᵀ] for redundant manipulators",
-        ),
+        ("3.2", "Table 3.2 — units of Det[JᵀJ] for non-redundant manipulators"),
+        ("3.3", "Table 3.3 — units of Det[J Jᵀ] for redundant manipulators"),
         (
             "decouple",
             "Decouple frames (Definition 1): is J† physically consistent in the frame?",
@@ -990,14 +1161,17 @@ fn main() {
             "rrrp2",
             "RRRP-2, eq. 4.42–4.54: J† V depends on the frame and the units; J# V does not",
         ),
-        ("det-poly", "Determinants as polynomials in the link parameters (θᵢ = i rad; eq. A.7 for the general RRR)"),
+        (
+            "det-poly",
+            "Determinants as polynomials in the link parameters (θᵢ = i rad; eq. A.7 for the general RRR)",
+        ),
     ];
     for (section, title) in titles {
         let selected: Vec<&Row> = rows.iter().filter(|r| r.section == section).collect();
         if selected.is_empty() {
             continue;
         }
-        println!("{title}");
+        let _ = writeln!(out, "{title}");
         // Column widths: the longest entry, or the heading.
         let width = |column: fn(&Row) -> &str, heading: &str| {
             selected
@@ -1008,21 +1182,49 @@ fn main() {
         let w_name = width(|r| &r.manipulator, "manipulator");
         let w_frame = width(|r| &r.frame, "frame");
         let w_quantity = width(|r| &r.quantity, "quantity");
-        println!(
+        let _ = writeln!(
+            out,
             "  {:<w_name$}  {:<w_frame$}  {:<w_quantity$}  value",
             "manipulator", "frame", "quantity"
         );
         for r in selected {
-            println!(
+            let _ = writeln!(
+                out,
                 "  {:<w_name$}  {:<w_frame$}  {:<w_quantity$}  {}",
                 r.manipulator, r.frame, r.quantity, r.value
             );
         }
-        println!();
+        let _ = writeln!(out);
+    }
+    Ok(out)
+}
+
+/// The names of the catalogue's arms (for the message of a `--manipulator` that matches none).
+struct Names<'a>(&'a mut Vec<String>);
+
+impl Visit for Names<'_> {
+    fn arm<J: Robot>(&mut self, name: &str, _: &SerialChain<J>, _: bool) {
+        self.0.push(name.to_string());
     }
 }
 
-/// The report's own checks, run by `cargo test` (the example is built as a test: Cargo.toml).
+fn main() {
+    match run(std::env::args().skip(1)) {
+        Ok(text) => print!("{text}"),
+        Err(Failure::Usage(message)) => {
+            eprintln!("{}", message.trim_end());
+            std::process::exit(2);
+        }
+        Err(Failure::Analysis(problems)) => {
+            for p in problems {
+                eprintln!("error: {p}");
+            }
+            std::process::exit(1);
+        }
+    }
+}
+
+/// The report's own checks, run by `cargo test`.
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1059,7 +1261,7 @@ mod tests {
         let mut catalogue_rows = Vec::new();
         each_arm(&mut Tables(&mut catalogue_rows));
         let expected = by_arm(&catalogue_rows);
-        assert_eq!(expected.len(), 20);
+        assert_eq!(expected.len(), 21);
         let dir = std::env::temp_dir().join(format!("kinestat-report-{}", std::process::id()));
         export(&dir).unwrap();
         let mut user_rows = Vec::new();
@@ -1087,12 +1289,13 @@ mod tests {
             false,
         );
         select_frame(&mut rows, "2");
-        assert!(rows.iter().all(|r| r.frame == "2"));
+        // The rows about no frame (the joint values) stay.
+        assert!(rows.iter().all(|r| r.frame == "2" || r.section == "joints"));
         let value = |q: &str| rows.iter().find(|r| r.quantity == q).unwrap().value.clone();
-        assert_eq!(value("units of Det[J^T J]"), "L^2 + L^4");
+        assert_eq!(value("units of Det[JᵀJ]"), "L^2 + L^4");
         assert_eq!(value("J† consistent (decouple frame)"), "no");
         select_frame(&mut rows, "0");
-        assert!(rows.is_empty());
+        assert!(rows.iter().all(|r| r.section == "joints"));
     }
 
     /// `--units mm`: the determinant at a decouple point, `L^2` for the RRRP-2 (Table 3.2,
