@@ -152,7 +152,10 @@ fn joints_row(rows: &mut Vec<Row>, name: &str, kinds: &[JointKind]) {
     });
 }
 
-/// Table rows for one catalogue arm.
+/// Table rows for one catalogue arm, from its typed chain. The report itself takes every arm
+/// through its DH table ([`user_arm`]), which needs one instantiation per joint list rather
+/// than one per robot; this direct path is the tests' reference for it.
+#[cfg(test)]
 fn table<J: Robot>(rows: &mut Vec<Row>, name: &str, chain: &SerialChain<J>, redundant: bool) {
     let kinds = <J::Joints as JointList>::KINDS;
     joints_row(rows, name, kinds);
@@ -779,7 +782,11 @@ struct Tables<'a>(&'a mut Vec<Row>);
 
 impl Visit for Tables<'_> {
     fn arm<J: Robot>(&mut self, name: &str, chain: &SerialChain<J>, redundant: bool) {
-        table(self.0, name, chain, redundant);
+        // The DH path: one instantiation per joint list, not per robot (see `table`).
+        let _ = redundant;
+        if let Err(e) = user_arm(self.0, name, &DhTable::from(chain)) {
+            problem(name, e);
+        }
     }
 }
 
