@@ -19,9 +19,10 @@ use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vect
 
 use crate::dimension::{Angle, Length, Quantity};
 use crate::frame::Frame;
+use crate::frame::TwistTransform;
 use crate::joint::{JointKind, JointList};
 use crate::matrix::Matrix;
-use crate::robot::{JointPositions, Joints, Link, Robot};
+use crate::robot::{Base, JointPositions, Joints, Link, Robot, Tool, ToolAligned};
 use crate::screw::TwistShape;
 use crate::space::Shape;
 use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
@@ -271,6 +272,8 @@ pub struct SerialChain<R: Robot> {
     rows: Rows<R>,
     /// `(sin α, cos α)` of each row, computed once.
     twist_trig: Trig<R>,
+    /// The pose of the tool frame in the last link frame.
+    tool: Pose,
     robot: PhantomData<fn() -> R>,
 }
 
@@ -285,6 +288,7 @@ impl<R: Robot> Clone for SerialChain<R> {
             convention: self.convention,
             rows: self.rows,
             twist_trig: self.twist_trig,
+            tool: self.tool,
             robot: PhantomData,
         }
     }
@@ -296,6 +300,7 @@ impl<R: Robot> fmt::Debug for SerialChain<R> {
             .field("robot", &R::NAME)
             .field("convention", &self.convention)
             .field("rows", &self.rows.as_ref())
+            .field("tool", &self.tool_transform())
             .finish()
     }
 }
@@ -341,6 +346,7 @@ impl<R: Robot> SerialChain<R> {
             convention,
             rows,
             twist_trig,
+            tool: Pose::IDENTITY,
             robot: PhantomData,
         })
     }
@@ -359,8 +365,86 @@ impl<R: Robot> SerialChain<R> {
             convention: self.convention,
             rows: self.rows,
             twist_trig: self.twist_trig,
+            tool: self.tool,
             robot: PhantomData,
         }
+    }
+
+    /// The chain with a tool: the pose of [`Tool<R>`] (a flange, a gripper's centre point) in
+    /// the last link frame `Link<R, n>`. An error if the pose is not finite.
+    ///
+    /// ```
+    /// use kinestat::{catalogue::{self, Panda}, robot::JointPositions};
+    /// use kinestat::nalgebra::{Isometry3, Vector3};
+    /// // The Panda's flange, 0.107 m along z₇.
+    /// let panda = catalogue::panda().with_tool(Isometry3::translation(0.0, 0.0, 0.107)).unwrap();
+    /// let q = JointPositions::<Panda>::zeros();
+    /// let tip = panda.tool_pose(&q).unwrap().translation.vector;
+    /// let link7 = panda.link_pose(7, &q).unwrap();
+    /// assert!((tip - (link7 * kinestat::nalgebra::Point3::new(0.0, 0.0, 0.107)).coords).norm() < 1e-15);
+    /// ```
+    pub fn with_tool(mut self, pose_in_last_link: Isometry3<f64>) -> Result<Self, ChainError> {
+        let r = *pose_in_last_link.rotation.to_rotation_matrix().matrix();
+        let p = pose_in_last_link.translation.vector;
+        if let Some(value) = r.iter().chain(p.iter()).copied().find(|v| !v.is_finite()) {
+            return Err(ChainError::NotFinite {
+                joint: self.joints(),
+                parameter: "tool pose",
+                value,
+            });
+        }
+        self.tool = Pose { r, p };
+        Ok(self)
+    }
+
+    /// The pose of the tool frame in the last link frame (the identity unless set).
+    pub fn tool_transform(&self) -> Isometry3<f64> {
+        self.tool.isometry()
+    }
+
+    /// The pose `⁰T_tool` of the tool frame in the base frame; an error if a joint value is
+    /// NaN or infinite.
+    pub fn tool_pose(&self, q: &JointPositions<R>) -> Result<Isometry3<f64>, ChainError> {
+        check_joint_values(q)?;
+        let frames = self.frames(q);
+        Ok(Self::frame(&frames, self.joints())
+            .then(&self.tool)
+            .isometry())
+    }
+
+    /// The Jacobian expressed in the tool frame and referenced to its origin (Pinocchio's
+    /// `LOCAL`): `ᵗJ = G ⁰J` with `G` from the base to the tool (eq. 1.4).
+    pub fn jacobian_tool(&self, q: &JointPositions<R>) -> Result<Jacobian<R, Tool<R>>, ChainError> {
+        let pose = self.tool_pose(q)?;
+        self.jacobian_in(q, &pose)
+    }
+
+    /// The Jacobian referenced to the tool point, in the base's axes (Pinocchio's
+    /// `LOCAL_WORLD_ALIGNED`): its twists are the tool point's velocity and the angular
+    /// velocity, both in base coordinates.
+    pub fn jacobian_tool_aligned(
+        &self,
+        q: &JointPositions<R>,
+    ) -> Result<Jacobian<R, ToolAligned<R>>, ChainError> {
+        let tool = self.tool_pose(q)?;
+        self.jacobian_in(
+            q,
+            &Isometry3::from_parts(tool.translation, UnitQuaternion::identity()),
+        )
+    }
+
+    /// The Jacobian expressed in any frame `F` whose pose in the base frame is `pose_in_base`
+    /// (its axes, and its origin as the reference point): `ᶠJ = G ⁰J` with
+    /// `G = TwistTransform::<Base<R>, F>::from_pose(pose_in_base⁻¹)` (eq. 1.4). Use it for a
+    /// point of the arm's last link known only at run time, or a camera that watches it.
+    pub fn jacobian_in<F: Frame>(
+        &self,
+        q: &JointPositions<R>,
+        pose_in_base: &Isometry3<f64>,
+    ) -> Result<Jacobian<R, F>, ChainError> {
+        let j0 = self.jacobian::<0>(q)?;
+        let g = TwistTransform::<Base<R>, F>::from_pose(&pose_in_base.inverse());
+        Ok(j0.expressed_in(&g))
     }
 
     /// The number of joints.

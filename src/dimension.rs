@@ -69,8 +69,12 @@ pub type Volume = Dim<P3, Z0, Z0, Z0, Z0, Z0, Z0>;
 pub type Velocity = Dim<P1, Z0, N1, Z0, Z0, Z0, Z0>;
 /// Acceleration, m/s².
 pub type Acceleration = Dim<P1, Z0, N2, Z0, Z0, Z0, Z0>;
-/// Angular velocity, rad/s (also frequency).
+/// Angular velocity, rad/s.
 pub type AngularVelocity = Dim<Z0, Z0, N1, Z0, Z0, Z0, Z0>;
+/// Frequency, Hz = 1/s: the same dimension as [`AngularVelocity`] (plane angle is
+/// dimensionless), named for what is not a rotation (a sampling rate, a bandwidth, a
+/// coefficient per second).
+pub type Frequency = Dim<Z0, Z0, N1, Z0, Z0, Z0, Z0>;
 /// Angular acceleration, rad/s².
 pub type AngularAcceleration = Dim<Z0, Z0, N2, Z0, Z0, Z0, Z0>;
 /// Force, N.

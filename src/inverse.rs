@@ -42,7 +42,7 @@ use crate::metric::Metric;
 use crate::space::{Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
-use crate::vector::VectorSi;
+use crate::vector::{Vector, VectorSi};
 
 /// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
 pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
@@ -64,14 +64,23 @@ pub type WeightedSingularSquared<K, Ku, Kx> = Quot<Prod<Ku, Prod<K, K>>, Kx>;
 /// with a mass metric on twists and a moment-of-inertia metric on joint rates).
 pub type Damping<K, Ku, Kx> = WeightedSingularSquared<K, Ku, Kx>;
 
-/// The singular values of `A` measured by metrics on both of its spaces.
+/// The weighted singular value decomposition of a `Matrix<K, R, C>` with metrics of scales
+/// `Ku` on its rows and `Kx` on its columns: `A xᵢ = σᵢ yᵢ` with the `xᵢ` orthonormal in
+/// `M_x` and the `yᵢ` orthonormal in `M_u` (ch. 5: the consistent form of the manipulability
+/// ellipsoid). The `σᵢ²` and the directions do not depend on the units or the frame.
 #[derive(Clone)]
-pub struct WeightedSvd<D> {
+pub struct WeightedSvd<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> {
     /// `σᵢ²` in decreasing order, of dimension `Ku k² / Kx`.
-    pub singular_values_squared: Vec<Quantity<D>>,
+    pub singular_values_squared: Vec<Quantity<WeightedSingularSquared<K, Ku, Kx>>>,
+    /// `xᵢ` in SI numbers, of `M_x`-norm 1 in SI.
+    inputs: Vec<VectorSi<C>>,
+    /// `yᵢ` in SI numbers, of `M_u`-norm 1 in SI.
+    outputs: Vec<VectorSi<R>>,
 }
 
-impl<D: Dimension> core::fmt::Debug for WeightedSvd<D> {
+impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> core::fmt::Debug
+    for WeightedSvd<K, Ku, Kx, R, C>
+{
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("WeightedSvd")
             .field("singular_values_squared", &self.singular_values_squared)
@@ -79,16 +88,74 @@ impl<D: Dimension> core::fmt::Debug for WeightedSvd<D> {
     }
 }
 
-impl<D: Dimension> WeightedSvd<D> {
+impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd<K, Ku, Kx, R, C> {
     /// `σᵢ`, where the dimension has a square root (as when both metrics have the same scale).
-    pub fn singular_values(&self) -> Vec<Quantity<Sqrt<D>>>
+    pub fn singular_values(&self) -> Vec<Quantity<Sqrt<WeightedSingularSquared<K, Ku, Kx>>>>
     where
-        D: SquareRoot,
+        WeightedSingularSquared<K, Ku, Kx>: SquareRoot,
     {
         self.singular_values_squared
             .iter()
             .map(|s| Quantity::from_si(s.si().sqrt()))
             .collect()
+    }
+
+    /// The `i`-th principal direction of the column space (joint rates, for a Jacobian) with
+    /// `|x|²_{M_x} = size` — a quantity of the metric's own units (`Kx S²`: twice a kinetic
+    /// energy for a kinetic-energy metric), since "unit length" in a metric is no physical
+    /// size — and what `A` makes of it, `A x = σᵢ yᵢ`, of `M_u`-size `σᵢ² · size`. The
+    /// principal axes of the manipulability ellipsoid `{A x : |x|²_{M_x} ≤ size}` are the
+    /// second vectors (eq. 5.24–5.31 with the metrics made explicit). `None` past the rank
+    /// found (`σᵢ > 0`).
+    pub fn principal_axis<S: Dimension>(
+        &self,
+        i: usize,
+        size: Quantity<Prod<Kx, Prod<S, S>>>,
+    ) -> Option<(Vector<S, C>, Vector<Prod<K, S>, R>)> {
+        let (x, y) = (self.inputs.get(i)?, self.outputs.get(i)?);
+        let sigma = self.singular_values_squared.get(i)?.si().sqrt();
+        let scale = size.si().sqrt();
+        Some((
+            Vector::from_si(*x * scale),
+            Vector::from_si(*y * (scale * sigma)),
+        ))
+    }
+
+    /// The consistent manipulability: the product of the weighted singular values squared,
+    /// `Π σᵢ² = det(B Bᵀ)` (or `det(Bᵀ B)`) with `B = L_uᵀ A L_x⁻ᵀ`, over the `min(rows,
+    /// columns)` values — the volume of the ellipsoid above, squared, in units of
+    /// `(Ku k² / Kx)^min(rows, columns)`. Unlike `det(JᵀJ)` it is the same in every system of
+    /// units and frame, and it says which metrics it depends on. Zero at a singularity.
+    pub fn manipulability_squared(&self) -> WeightedManipulability {
+        let value = self
+            .singular_values_squared
+            .iter()
+            .map(|s| s.si())
+            .product();
+        let factors = self.singular_values_squared.len();
+        let per_factor = WeightedSingularSquared::<K, Ku, Kx>::EXPONENTS;
+        WeightedManipulability {
+            value,
+            exponents: per_factor.map(|e| i32::from(e) * factors as i32),
+        }
+    }
+}
+
+/// `Π σᵢ²` of a weighted SVD ([`WeightedSvd::manipulability_squared`]): its SI value and the
+/// exponents of its units (L, M, T, I, Θ, N, J).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WeightedManipulability {
+    /// The value in SI units.
+    pub value: f64,
+    /// The exponents of its units.
+    pub exponents: [i32; 7],
+}
+
+impl core::fmt::Display for WeightedManipulability {
+    /// `1.5e-3 kg⁰…`: the value and its SI units.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let e = self.exponents.map(|x| x.clamp(-127, 127) as i8);
+        write!(f, "{} {}", self.value, crate::units::symbol(e))
     }
 }
 
@@ -287,7 +354,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         &self,
         mu: &Metric<Ku, Ru>,
         mx: &Metric<Kx, Cx>,
-    ) -> Result<WeightedSvd<WeightedSingularSquared<K, Ku, Kx>>, LinalgError>
+    ) -> Result<WeightedSvd<K, Ku, Kx, R, C>, LinalgError>
     where
         Ru: MetricOn<R>,
         Cx: MetricOn<C>,
@@ -296,13 +363,52 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         let lu: MatrixSi<R, R> = *mu.cholesky_si();
         let lx: MatrixSi<C, C> = *mx.cholesky_si();
         let b = normalised::<R, C>(&self.si_ref(), &lu, &lx);
-        let sigma = singular_values::<R, C>(&b)?;
+        // B = U Σ Vᵀ by one-sided Jacobi on B (or Bᵀ, whichever is tall): the rotated
+        // columns are σⱼ times one family of singular vectors, the rotations the other.
+        let (m, n) = (R::LEN, C::LEN);
+        let mut pairs: Vec<(f64, VectorSi<C>, VectorSi<R>)> = Vec::new();
+        let column = |w: &[f64], rows: usize, j: usize| -> Vec<f64> {
+            w.get(j * rows..(j + 1) * rows).unwrap_or(&[]).to_vec()
+        };
+        if m >= n {
+            let mut w = b;
+            let mut v: MatrixSi<C, C> = C::Len::identity();
+            let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
+            for (j, &s) in sigma.values().iter().enumerate() {
+                let u: Vec<f64> = column(w.as_slice(), m, j).iter().map(|x| x / s).collect();
+                pairs.push((
+                    s,
+                    VectorStorage::from_slice(&column(v.as_slice(), n, j)),
+                    VectorStorage::from_slice(&u),
+                ));
+            }
+        } else {
+            let mut w = b.transpose();
+            let mut v: MatrixSi<R, R> = R::Len::identity();
+            let sigma = jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())?;
+            for (j, &s) in sigma.values().iter().enumerate() {
+                let x: Vec<f64> = column(w.as_slice(), n, j).iter().map(|x| x / s).collect();
+                pairs.push((
+                    s,
+                    VectorStorage::from_slice(&x),
+                    VectorStorage::from_slice(&column(v.as_slice(), m, j)),
+                ));
+            }
+        }
+        pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
+        // Back from the metrics' coordinates: x = L_x⁻ᵀ x̄, y = L_u⁻ᵀ ȳ.
+        let (mut inputs, mut outputs, mut values) = (Vec::new(), Vec::new(), Vec::new());
+        for (s, x, y) in pairs {
+            values.push(Quantity::from_si(s * s));
+            if s > 0.0 && s.is_finite() {
+                inputs.push(C::Len::solve_lower_transpose_vector(&lx, &x));
+                outputs.push(R::Len::solve_lower_transpose_vector(&lu, &y));
+            }
+        }
         Ok(WeightedSvd {
-            singular_values_squared: sigma
-                .sorted()
-                .iter()
-                .map(|s| Quantity::from_si(s * s))
-                .collect(),
+            singular_values_squared: values,
+            inputs,
+            outputs,
         })
     }
 
@@ -558,12 +664,6 @@ impl SingularValues {
     pub(crate) fn max(&self) -> f64 {
         self.values().iter().copied().fold(0.0, f64::max)
     }
-    /// The values in decreasing order.
-    pub(crate) fn sorted(&self) -> Vec<f64> {
-        let mut v = self.values().to_vec();
-        v.sort_by(|a, b| b.total_cmp(a));
-        v
-    }
 }
 
 /// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`
@@ -640,22 +740,6 @@ fn rotate(a: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
         let (x, y) = (a[p * rows + i], a[q * rows + i]);
         a[p * rows + i] = c * x - s * y;
         a[q * rows + i] = s * x + c * y;
-    }
-}
-
-/// Singular values of a storage matrix, by Jacobi.
-pub(crate) fn singular_values<R: Shape, C: Shape>(
-    a: &MatrixSi<R, C>,
-) -> Result<SingularValues, LinalgError> {
-    let (m, n) = (R::LEN, C::LEN);
-    if m >= n {
-        let mut w = *a;
-        let mut v: MatrixSi<C, C> = C::Len::identity();
-        jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())
-    } else {
-        let mut w = a.transpose();
-        let mut v: MatrixSi<R, R> = R::Len::identity();
-        jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())
     }
 }
 

@@ -20,6 +20,76 @@ use crate::vector::{add_exponents, Vector, VectorSi};
 
 /// The storage of a matrix with rows `R` and columns `C`: `SMatrix<f64, M, N>`.
 pub type MatrixSi<R, C> = <<R as Shape>::Len as Length>::Matrix<<C as Shape>::Len>;
+/// The units of entry `(I, J)` of a `Matrix<K, R, C>`: `K · R_I / C_J` (eq. 2.6–2.8).
+pub type EntryDim<K, R, C, const I: usize, const J: usize> =
+    Prod<K, Quot<<R as Component<I>>::Dim, <C as Component<J>>::Dim>>;
+
+/// A matrix from its entries as quantities, row by row, each checked at compile time against
+/// the units of its place, `K · Rᵢ / Cⱼ`; a bare number fits a dimensionless entry, and the
+/// number of rows and columns must be the matrix's.
+///
+/// The two-port of a transistor, `[v_be; i_c] = H [i_b; v_ce]` with the h-parameters
+/// `h_ie = 3.7 kΩ`, `h_re = 1.3e-4`, `h_fe = 120`, `h_oe = 8.7 µS`:
+///
+/// ```
+/// use kinestat::dimension::{Conductance, Dimensionless, Resistance};
+/// use kinestat::units::{kOhm, uS, Ohm, S};
+/// use kinestat::{matrix, shape};
+/// type Inputs = shape![Dimensionless, Resistance];    // (i_b, v_ce): A, V
+/// type Outputs = shape![Dimensionless, Conductance];  // (v_be, i_c): V, A
+/// let h = matrix![Resistance, Outputs, Inputs;
+///     [3.7 * kOhm, 1.3e-4],
+///     [120.0,      8.7 * uS],
+/// ];
+/// assert!((h.get::<0, 0>().value_in(Ohm) - 3700.0).abs() < 1e-9);
+/// assert!((h.get::<1, 1>().value_in(S) - 8.7e-6).abs() < 1e-18);
+/// ```
+///
+/// ```compile_fail
+/// use kinestat::dimension::{Conductance, Dimensionless, Resistance};
+/// use kinestat::units::{kOhm, uS};
+/// type Inputs = kinestat::shape![Dimensionless, Resistance];
+/// type Outputs = kinestat::shape![Dimensionless, Conductance];
+/// let h = kinestat::matrix![Resistance, Outputs, Inputs;
+///     [3.7 * kOhm, 1.3e-4],
+///     [120.0,      8.7 * kOhm], // h_oe in Ω: not the units of entry (1, 1)
+/// ];
+/// ```
+#[macro_export]
+macro_rules! matrix {
+    ($k:ty, $r:ty, $c:ty; $([$($e:expr),* $(,)?]),+ $(,)?) => {{
+        const _: () = {
+            let rows: &[usize] = &[$($crate::matrix!(@count $($e),*)),+];
+            assert!(
+                rows.len() == <$r as $crate::Shape>::LEN,
+                "matrix!: the number of rows is not the matrix's"
+            );
+            let mut i = 0;
+            while i < rows.len() {
+                assert!(
+                    rows[i] == <$c as $crate::Shape>::LEN,
+                    "matrix!: a row's number of entries is not the matrix's number of columns"
+                );
+                i += 1;
+            }
+        };
+        let m = $crate::Matrix::<$k, $r, $c>::zeros();
+        $crate::matrix!(@rows m; [0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15]; $([$($e),*]),+)
+    }};
+    (@count $($e:expr),*) => { <[()]>::len(&[$($crate::matrix!(@unit $e)),*]) };
+    (@unit $e:expr) => { () };
+    (@rows $m:expr; [$i:tt $($is:tt)*]; [$($e:expr),*] $(, $rest:tt)*) => {
+        $crate::matrix!(@rows
+            $crate::matrix!(@columns $m, $i; [0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15]; $($e),*);
+            [$($is)*]; $($rest),*)
+    };
+    (@rows $m:expr; [$($is:tt)*];) => { $m };
+    (@columns $m:expr, $i:tt; [$j:tt $($js:tt)*]; $e:expr $(, $rest:expr)*) => {
+        $crate::matrix!(@columns $m.with_entry::<$i, $j, _>($e), $i; [$($js)*]; $($rest),*)
+    };
+    (@columns $m:expr, $i:tt; [$($js:tt)*];) => { $m };
+}
+
 /// `[[f64; N]; M]`, the SI entries of a matrix row by row.
 pub type RowsSi<R, C> =
     <<R as Shape>::Len as Length>::Array<<<C as Shape>::Len as Length>::Array<f64>>;
@@ -36,8 +106,8 @@ pub type Det<K, R, C> = Quot<
 /// use kinestat::dimension::{Dimensionless, Time};
 /// use kinestat::units::{m, s};
 /// // Polynomial fit y(t) = x₀ + x₁ t + x₂ t² at t = 0, 1, 2 s: F has units 1, s, s².
-/// type Coefficients = shape![Dimensionless, kinestat::dimension::AngularVelocity,
-///                           kinestat::dimension::AngularAcceleration];
+/// use kinestat::dimension::{Frequency, Prod};
+/// type Coefficients = shape![Dimensionless, Frequency, Prod<Frequency, Frequency>];
 /// let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows(
 ///     [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0, 2.0, 4.0]]);
 /// let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
@@ -70,6 +140,22 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
                 .copied()
                 .unwrap_or(f64::NAN)
         }))
+    }
+
+    /// The matrix with entry `(I, J)` set from a value of its units `K · R_I / C_J`; a value of
+    /// other units does not compile. [`matrix!`](crate::matrix!) writes a whole matrix this way.
+    #[inline(always)]
+    pub fn with_entry<const I: usize, const J: usize, Q>(mut self, value: Q) -> Self
+    where
+        K: Dimension,
+        R: Component<I>,
+        C: Component<J>,
+        Q: crate::typelevel::gates::Entry<EntryDim<K, R, C, I, J>>,
+    {
+        if let Some(slot) = self.si.as_mut_slice().get_mut(I + J * R::LEN) {
+            *slot = value.entry_si();
+        }
+        self
     }
 
     /// The zero matrix.

@@ -96,6 +96,12 @@ pub const kOhm: Quantity<Resistance> = Quantity::from_si(1e3);
 pub const S: Quantity<Conductance> = Quantity::from_si(1.0);
 /// Millisiemens.
 pub const mS: Quantity<Conductance> = Quantity::from_si(1e-3);
+/// Microsiemens (µS), as in a transistor's output admittance `h_oe`.
+pub const uS: Quantity<Conductance> = Quantity::from_si(1e-6);
+/// Hertz, 1/s.
+pub const Hz: Quantity<Frequency> = Quantity::from_si(1.0);
+/// Kilohertz.
+pub const kHz: Quantity<Frequency> = Quantity::from_si(1e3);
 
 /// A coherent system of units: one unit for each base dimension. The unit of any
 /// dimension `L^a M^b T^c …` is then `ℓ^a m^b t^c …`.

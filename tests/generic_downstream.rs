@@ -5,8 +5,7 @@
 use kinestat::catalogue::{self, Panda, Scara};
 use kinestat::chain::{Jacobian, JacobianDamping};
 use kinestat::dimension::{
-    AngularAcceleration, AngularVelocity, Conductance, Dimensionless, Mass, MomentOfInertia,
-    Resistance,
+    Conductance, Dimensionless, Frequency, Mass, MomentOfInertia, Resistance,
 };
 use kinestat::dimension::{Quantity, Time};
 use kinestat::frame::Frame;
@@ -101,7 +100,7 @@ where
 
 #[test]
 fn generic_solve_for_the_polynomial_fit() {
-    type Coefficients = shape![Dimensionless, AngularVelocity, AngularAcceleration];
+    type Coefficients = shape![Dimensionless, Frequency, Prod<Frequency, Frequency>];
     let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows([
         [1.0, 0.0, 0.0],
         [1.0, 1.0, 1.0],
@@ -173,7 +172,7 @@ fn a_generic_damped_step_tends_to_the_weighted_inverse_and_shortens_the_step() {
 #[test]
 fn generic_weighted_least_squares_fits_a_line_in_any_units() {
     // y = 3 m + 1 m/s · t, sampled with noise-free data at t = 0, 1, 2 s: F x = y.
-    type Coefficients = shape![Dimensionless, AngularVelocity];
+    type Coefficients = shape![Dimensionless, Frequency];
     let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows([
         [1.0, 0.0],
         [1.0, 1.0],

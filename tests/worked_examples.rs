@@ -1,11 +1,11 @@
 //! Worked examples of the foundations issue, solved with the typed algebra.
 
-use kinestat::dimension::{AngularAcceleration, AngularVelocity, Dimensionless, Resistance, Time};
+use kinestat::dimension::{Dimensionless, Frequency, Resistance, Time};
 use kinestat::units::{kOhm, m, mA, min, mm, s, Ohm, UnitSystem, A, S, V};
-use kinestat::{shape, Matrix, Quantity, UniformShape, Vector};
+use kinestat::{shape, Matrix, Prod, Quantity, UniformShape, Vector};
 
 /// Polynomial coefficients `(x₀, x₁, x₂)` in m, m/s, m/s²: scale m, shape (1, 1/s, 1/s²).
-type Coefficients = shape![Dimensionless, AngularVelocity, AngularAcceleration];
+type Coefficients = shape![Dimensionless, Frequency, Prod<Frequency, Frequency>];
 /// `F = [[1, 0, 0], [1, 1 s, 1 s²], [1, 2 s, 4 s²]]`: uniform rows, columns (1, s, s²)⁻¹ form.
 type Vandermonde = Matrix<Dimensionless, UniformShape<3>, Coefficients>;
 

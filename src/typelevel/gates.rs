@@ -131,3 +131,28 @@ impl<U: Shape> MetricOn<U> for U {}
 pub trait SymmetricEigenUnits<C: Shape>: Shape<Len = C::Len> {}
 #[diagnostic::do_not_recommend]
 impl<U: crate::space::Uniform> SymmetricEigenUnits<U> for U {}
+
+/// A value for an entry of a matrix whose units are `D` (`K · Rᵢ / Cⱼ` for entry `(i, j)` of a
+/// `Matrix<K, R, C>`): a quantity of exactly that dimension, or a bare number where `D` is
+/// dimensionless. Asked by [`matrix!`](crate::matrix!).
+#[diagnostic::on_unimplemented(
+    message = "this entry does not have the units of its place in the matrix",
+    label = "entry of other units",
+    note = "entry (i, j) of a `Matrix<K, R, C>` has the units K · Rᵢ / Cⱼ (eq. 2.6–2.8); a bare number only fits a dimensionless entry"
+)]
+pub trait Entry<D> {
+    /// The value in SI.
+    fn entry_si(self) -> f64;
+}
+impl<D> Entry<D> for crate::dimension::Quantity<D> {
+    #[inline(always)]
+    fn entry_si(self) -> f64 {
+        self.si()
+    }
+}
+impl Entry<crate::dimension::Dimensionless> for f64 {
+    #[inline(always)]
+    fn entry_si(self) -> f64 {
+        self
+    }
+}
