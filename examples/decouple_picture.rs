@@ -60,6 +60,22 @@ fn draw_panel(
         p.into_matrix()
     });
     chart.configure_axes().max_light_lines(2).draw()?;
+    // The base frame's axes, named (the panel's own axis ticks are in metres).
+    for (end, name) in [
+        (Vector3::new(r, 0.0, 0.0), "x₀"),
+        (Vector3::new(0.0, r, 0.0), "y₀"),
+        (Vector3::new(0.0, 0.0, r), "z₀"),
+    ] {
+        chart.draw_series(LineSeries::new(
+            [plot(Vector3::zeros()), plot(end)],
+            RGBColor(120, 120, 120).stroke_width(1),
+        ))?;
+        chart.draw_series(std::iter::once(Text::new(
+            name,
+            plot(end * 1.05),
+            ("sans-serif", 16).into_font().color(&BLACK),
+        )))?;
+    }
 
     let set_colour = RGBColor(230, 120, 0);
     match set {
@@ -79,37 +95,64 @@ fn draw_panel(
                 .iter()
                 .map(|&(a, b): &(f64, f64)| plot(c + 0.9 * (a * u + b * v)))
                 .collect::<Vec<_>>();
-            chart.draw_series(std::iter::once(Polygon::new(corners, set_colour.mix(0.35))))?;
+            chart
+                .draw_series(std::iter::once(Polygon::new(corners, set_colour.mix(0.35))))?
+                .label("decouple set")
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 16, y + 5)], set_colour.mix(0.35).filled())
+                });
         }
         DecoupleSet::Line { point, direction } => {
             let (c, d) = (Vector3::from(point), Vector3::from(direction));
-            chart.draw_series(LineSeries::new(
-                [plot(c - 1.1 * d), plot(c + 1.1 * d)],
-                set_colour.stroke_width(4),
-            ))?;
+            chart
+                .draw_series(LineSeries::new(
+                    [plot(c - 1.1 * d), plot(c + 1.1 * d)],
+                    set_colour.stroke_width(4),
+                ))?
+                .label("decouple set")
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 16, y)], set_colour.stroke_width(4))
+                });
         }
         DecoupleSet::Point(p) => {
-            chart.draw_series(std::iter::once(Circle::new(
-                plot(Vector3::from(p)),
-                8,
-                set_colour.filled(),
-            )))?;
+            chart
+                .draw_series(std::iter::once(Circle::new(
+                    plot(Vector3::from(p)),
+                    8,
+                    set_colour.filled(),
+                )))?
+                .label("decouple set")
+                .legend(move |(x, y)| Circle::new((x + 8, y), 6, set_colour.filled()));
         }
         DecoupleSet::Everywhere | DecoupleSet::Nowhere => {}
     }
 
     // The links as a polyline through the frame origins, and each joint axis.
-    chart.draw_series(LineSeries::new(
-        frames.iter().map(|(o, _)| plot(*o)),
-        BLACK.stroke_width(3),
-    ))?;
-    for (o, z) in frames {
-        chart.draw_series(LineSeries::new(
+    chart
+        .draw_series(LineSeries::new(
+            frames.iter().map(|(o, _)| plot(*o)),
+            BLACK.stroke_width(3),
+        ))?
+        .label("links; dots: link frame origins")
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], BLACK.stroke_width(3)));
+    for (k, (o, z)) in frames.iter().enumerate() {
+        let axis = chart.draw_series(LineSeries::new(
             [plot(o - 0.25 * z), plot(o + 0.25 * z)],
             BLUE.stroke_width(2),
         ))?;
+        if k == 0 {
+            axis.label("joint axes (z of each link frame)")
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], BLUE.stroke_width(2)));
+        }
         chart.draw_series(std::iter::once(Circle::new(plot(*o), 3, BLACK.filled())))?;
     }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 13))
+        .draw()?;
     Ok(())
 }
 

@@ -2,7 +2,7 @@
 //!
 //! Link parameters are arguments (`Quantity<Length>`, so they may be given in any unit); the
 //! seed's worked examples fix some of them, and the real arms carry their published values.
-//! All seed tables use the standard Denavit–Hartenberg convention (ERRATA.md). Joint
+//! All seed tables use the standard Denavit–Hartenberg convention (`docs/design.md`, on reading the seed). Joint
 //! variables that a table writes as `θᵢ` or `dᵢ` are zero offsets here.
 //!
 //! Each arm is a robot type of its own ([`Scara`], [`Rrrp2`], [`Panda`], …), so the SCARA's
@@ -276,7 +276,7 @@ pub fn rrrp3(a2: Quantity<Length>, a3: Quantity<Length>) -> Result<SerialChain<R
     )
 }
 
-/// Tables 3.1 and A.13, the 5R GE P50, with `a₂`, `a₃` as link lengths (ERRATA.md: the
+/// Tables 3.1 and A.13, the 5R GE P50, with `a₂`, `a₃` as link lengths (`docs/design.md`: the
 /// printed tables put them in the `d` column).
 pub fn ge_p50(
     a2: Quantity<Length>,
@@ -361,7 +361,7 @@ pub fn cesar(k: CesarParameters) -> Result<SerialChain<Cesar>, ChainError> {
 }
 
 /// Table A.16, the 7R K-1207 robot research arm with link lengths `a₁ … a₆` and offsets
-/// `d₃`, `d₅` (alternating link twists; ERRATA.md: the printed A.42 belongs to Table A.14).
+/// `d₃`, `d₅` (alternating link twists; `docs/design.md`: the printed A.42 belongs to Table A.14).
 pub fn k1207(
     a: [Quantity<Length>; 6],
     d3: Quantity<Length>,

@@ -319,7 +319,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     }
 
     /// The Moore–Penrose pseudo-inverse `A†` of a matrix of any rank; only where both
-    /// spaces are uniform (DESIGN.md: "general: both").
+    /// spaces are uniform (both shapes uniform for a matrix of any rank).
     pub fn pseudo_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError>
     where
         R: Uniform,

@@ -74,6 +74,36 @@
 //! assert!(mv.norm_squared(&back).si() <= mv.norm_squared(&v).si() * (1.0 + 1e-12));
 //! ```
 //!
+//! **Your own arm.** Declare the robot, then build its chain from a Denavit–Hartenberg table —
+//! in code, or from a table file with units ([`table`]), or from URDF with the `urdf` feature
+//! (module `urdf`) — and give it a tool:
+//!
+//! ```
+//! use kinestat::chain::{Convention, DhRow, SerialChain};
+//! use kinestat::joint::{Prismatic, Revolute};
+//! use kinestat::robot::JointPositions;
+//! use kinestat::table::DhTable;
+//! use kinestat::units::{deg, m, mm};
+//! kinestat::robot!(pub Gantry: (Revolute, Revolute, Prismatic));
+//! let rows = [
+//!     DhRow::revolute(0.4 * m, 350.0 * mm, 0.0 * deg, 0.0 * deg),
+//!     DhRow::revolute(0.0 * m, 250.0 * mm, 0.0 * deg, 180.0 * deg),
+//!     DhRow::prismatic(0.0 * m, 0.0 * m, 0.0 * deg, 0.0 * deg),
+//! ];
+//! let arm = SerialChain::<Gantry>::new(Convention::Standard, rows).unwrap()
+//!     .with_tool(kinestat::nalgebra::Isometry3::translation(0.0, 0.0, 0.12)).unwrap();
+//! // The same arm from text, checked against the robot's joints:
+//! let text = "kind, d [m], a [mm], theta [deg], alpha [deg]
+//!     R, 0.4, 350, 0, 0
+//!     R, 0,   250, 0, 180
+//!     P, 0,   0,   0, 0";
+//! let from_file = text.parse::<DhTable>().unwrap().chain::<Gantry>().unwrap();
+//! let q = JointPositions::<Gantry>::from_si_array([0.3, -0.5, 0.1]);
+//! assert!((arm.link_pose(3, &q).unwrap().translation.vector
+//!     - from_file.link_pose(3, &q).unwrap().translation.vector).norm() < 1e-12);
+//! let _j_tool = arm.jacobian_tool_aligned(&q).unwrap(); // at the tool point, base axes
+//! ```
+//!
 //! **Decouple points.** What depends on values is decided at run time and handed back
 //! typed. The RRRP-2's Jacobian in frame 0 is a decouple frame (eq. 4.39), so its
 //! pseudo-inverse is consistent there and [`analysis::pseudo_inverse_witness`] returns it;

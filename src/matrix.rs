@@ -1,7 +1,7 @@
 //! Typed matrices: Hart's multipliable matrices, `a_ij = k · r_i / c_j` (eq. 2.6–2.8).
 //!
 //! A [`Matrix<K, R, C>`] maps vectors of shape `C` and any scale `s` to vectors of shape `R`
-//! and scale `K · s`. Every operation of DESIGN.md's type-rules table is here, with exactly
+//! and scale `K · s`. Every operation of the type-rules table of `docs/design.md` is here, with exactly
 //! those rules; the ones that are not physically consistent have no impl and fail to
 //! compile with a message that says why.
 

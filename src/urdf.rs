@@ -7,9 +7,11 @@
 //! `i`'s current axis in axis coordinates `[v; ω]` at the base origin (eq. 1.42–1.48), the
 //! same reference as [`SerialChain::jacobian::<0>`](crate::chain::SerialChain::jacobian).
 //!
-//! Fixed joints between the two links carry no variable and are folded into the screws. A
-//! continuous, floating, planar or spherical joint, a joint count or kind other than the
-//! declared list's, and a missing link are typed [`UrdfError`]s naming the joint or link.
+//! Fixed joints between the two links carry no variable and are folded into the screws; a
+//! continuous joint is a revolute joint without limits and is read as one. A floating, planar
+//! or spherical joint, a joint count or kind other than the declared list's, a missing link
+//! and a joint whose parent link does not exist are typed [`UrdfError`]s naming the joint or
+//! link.
 //!
 //! ```
 //! use kinestat::joint::Revolute;
@@ -74,7 +76,7 @@ pub enum UrdfError {
     Unsupported {
         /// The URDF joint's name.
         joint: String,
-        /// Its type (`continuous`, `floating`, `planar`, `spherical`).
+        /// Its type (`floating`, `planar`, `spherical`).
         kind: &'static str,
     },
     /// A joint's axis is zero or its origin is not finite.
@@ -87,6 +89,13 @@ pub enum UrdfError {
     Loop {
         /// A link on the loop.
         link: String,
+    },
+    /// A joint on the path names a parent link that the document does not have.
+    NoParent {
+        /// The joint.
+        joint: String,
+        /// The parent link it names.
+        parent: String,
     },
 }
 
@@ -114,6 +123,9 @@ impl fmt::Display for UrdfError {
                 f,
                 "joint {joint:?} is {kind}: only revolute, prismatic and fixed joints form a typed chain"
             ),
+            UrdfError::NoParent { joint, parent } => {
+                write!(f, "joint {joint:?} names the parent link {parent:?}, which the document does not have")
+            }
             UrdfError::Loop { link } => {
                 write!(f, "the joints through link {link:?} form a loop, not a tree")
             }
@@ -224,6 +236,12 @@ impl<R: Robot> UrdfChain<R> {
                     base: base.into(),
                     tip: tip.into(),
                 })?;
+            if !robot.links.iter().any(|l| l.name == joint.parent.link) {
+                return Err(UrdfError::NoParent {
+                    joint: joint.name.clone(),
+                    parent: joint.parent.link.clone(),
+                });
+            }
             path.push(joint);
             link = &joint.parent.link;
         }
@@ -248,9 +266,11 @@ impl<R: Robot> UrdfChain<R> {
             pose *= origin;
             let kind = match joint.joint_type {
                 urdf_rs::JointType::Fixed => continue,
-                urdf_rs::JointType::Revolute => JointKind::Revolute,
+                // A continuous joint is a revolute joint without limits.
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    JointKind::Revolute
+                }
                 urdf_rs::JointType::Prismatic => JointKind::Prismatic,
-                urdf_rs::JointType::Continuous => return Err(unsupported(joint, "continuous")),
                 urdf_rs::JointType::Floating => return Err(unsupported(joint, "floating")),
                 urdf_rs::JointType::Planar => return Err(unsupported(joint, "planar")),
                 urdf_rs::JointType::Spherical => return Err(unsupported(joint, "spherical")),

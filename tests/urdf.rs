@@ -102,15 +102,39 @@ fn mismatches_are_typed_errors_naming_the_joint() {
         r#"name="elbow_joint" type="continuous""#,
         1,
     );
-    let err = UrdfChain::<Ur5>::from_urdf_str(&continuous, "base_link", "tool0").unwrap_err();
+    // A continuous joint is a revolute joint without limits: the same chain.
+    let as_continuous = UrdfChain::<Ur5>::from_urdf_str(&continuous, "base_link", "tool0").unwrap();
+    let q = JointPositions::<Ur5>::from_si_array([0.3, -0.2, 1.1, 0.4, -0.6, 0.9]);
+    let reference = UrdfChain::<Ur5>::from_urdf_str(UR5, "base_link", "tool0").unwrap();
+    assert_eq!(as_continuous.jacobian(&q), reference.jacobian(&q));
+    // A floating joint has no place in a serial chain.
+    let floating = UR5.replacen(
+        r#"name="elbow_joint" type="revolute""#,
+        r#"name="elbow_joint" type="floating""#,
+        1,
+    );
+    let err = UrdfChain::<Ur5>::from_urdf_str(&floating, "base_link", "tool0").unwrap_err();
     assert_eq!(
         err,
         UrdfError::Unsupported {
             joint: "elbow_joint".into(),
-            kind: "continuous"
+            kind: "floating"
         }
     );
     assert!(err.to_string().contains("elbow_joint"), "{err}");
+    // A joint whose parent link does not exist says so.
+    let orphan = UR5.replacen(
+        r#"<parent link="upper_arm_link"/>"#,
+        r#"<parent link="no_such_link"/>"#,
+        1,
+    );
+    assert_ne!(orphan, UR5);
+    let err = UrdfChain::<Ur5>::from_urdf_str(&orphan, "base_link", "tool0").unwrap_err();
+    assert!(
+        matches!(&err, UrdfError::NoParent { parent, .. } if parent == "no_such_link"),
+        "{err}"
+    );
+    assert!(err.to_string().contains("no_such_link"), "{err}");
     assert_eq!(
         UrdfChain::<Ur5>::from_urdf_str(UR5, "base_link", "tool9").unwrap_err(),
         UrdfError::NoLink("tool9".into())
