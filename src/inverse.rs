@@ -111,7 +111,7 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
         &self,
         i: usize,
         size: Quantity<Prod<Kx, Prod<S, S>>>,
-    ) -> Option<(Vector<S, C>, Vector<Prod<K, S>, R>)> {
+    ) -> Option<PrincipalAxis<K, S, R, C>> {
         let (x, y) = (self.inputs.get(i)?, self.outputs.get(i)?);
         let sigma = self.singular_values_squared.get(i)?.si().sqrt();
         let scale = size.si().sqrt();
@@ -140,6 +140,10 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
         }
     }
 }
+
+/// A principal axis of a weighted SVD: a direction `x` of the column space (scale `S`) and
+/// the `A x` it gives (scale `K S`), [`WeightedSvd::principal_axis`].
+pub type PrincipalAxis<K, S, R, C> = (Vector<S, C>, Vector<Prod<K, S>, R>);
 
 /// `Π σᵢ²` of a weighted SVD ([`WeightedSvd::manipulability_squared`]): its SI value and the
 /// exponents of its units (L, M, T, I, Θ, N, J).
