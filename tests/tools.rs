@@ -44,12 +44,11 @@ fn the_pandas_flange_is_the_tool_and_its_aligned_jacobian_is_the_derivative_of_i
     };
     for k in 0..7 {
         let expected = numeric_column(pose, &Q, k);
-        for r in 0..6 {
+        for (r, want) in expected.iter().enumerate() {
             let got = j.as_si()[(r, k)];
             assert!(
-                (got - expected[r]).abs() < 1e-7,
-                "joint {k} row {r}: {got} vs {}",
-                expected[r]
+                (got - want).abs() < 1e-7,
+                "joint {k} row {r}: {got} vs {want}"
             );
         }
     }
