@@ -38,8 +38,7 @@ use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use crate::chain::Jacobian;
 use crate::joint::{JointKind, JointList};
 use crate::robot::{Base, JointPositions, Robot};
-use crate::space::Shape;
-use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, VectorStorage};
 
 /// What is wrong with a URDF description or its match with the declared joint list.
 #[derive(Clone, Debug, PartialEq)]
@@ -97,6 +96,18 @@ pub enum UrdfError {
         /// The parent link it names.
         parent: String,
     },
+    /// Joint values of another number than the chain's joints.
+    JointValues {
+        /// The chain's joints.
+        expected: usize,
+        /// The values given.
+        found: usize,
+    },
+    /// A joint value is NaN or infinite.
+    NotFinite {
+        /// The joint.
+        joint: String,
+    },
 }
 
 impl fmt::Display for UrdfError {
@@ -123,6 +134,10 @@ impl fmt::Display for UrdfError {
                 f,
                 "joint {joint:?} is {kind}: only revolute, prismatic and fixed joints form a typed chain"
             ),
+            UrdfError::JointValues { expected, found } => {
+                write!(f, "{found} joint values for a chain of {expected} joints")
+            }
+            UrdfError::NotFinite { joint } => write!(f, "the value of joint {joint:?} is not finite"),
             UrdfError::NoParent { joint, parent } => {
                 write!(f, "joint {joint:?} names the parent link {parent:?}, which the document does not have")
             }
@@ -165,37 +180,36 @@ impl Screw {
     }
 }
 
-/// A serial chain of robot `R` read from URDF, as a product of exponentials.
-pub struct UrdfChain<R: Robot> {
+/// A serial chain read from URDF whose joints are known only at run time (whatever arm the file
+/// holds), as a product of exponentials: forward kinematics and the Jacobian on SI numbers,
+/// and the typed [`UrdfChain<R>`] once the robot `R` is named ([`UrdfArm::typed`], checked).
+///
+/// ```
+/// use kinestat::joint::JointKind;
+/// use kinestat::urdf::UrdfArm;
+/// let text = r#"<robot name="two">
+///   <link name="base"/><link name="a"/><link name="b"/>
+///   <joint name="turn" type="continuous"><parent link="base"/><child link="a"/>
+///     <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
+///   <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/>
+///     <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
+///     <limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>"#;
+/// let arm = UrdfArm::from_urdf_str(text, "base", "b").unwrap();
+/// assert_eq!(arm.kinds(), [JointKind::Revolute, JointKind::Prismatic]);
+/// let tip = arm.forward_kinematics(&[0.0, 0.2]).unwrap().translation.vector;
+/// assert!((tip.x - 0.5).abs() < 1e-15 && (tip.z - 0.5).abs() < 1e-15);
+/// kinestat::robot!(Rp: (kinestat::joint::Revolute, kinestat::joint::Prismatic));
+/// let typed = arm.typed::<Rp>().unwrap();
+/// ```
+#[derive(Clone, Debug)]
+pub struct UrdfArm {
     names: Vec<String>,
     screws: Vec<Screw>,
     /// The tip link's pose at the zero configuration.
     home: Isometry3<f64>,
-    robot: PhantomData<fn() -> R>,
 }
 
-impl<R: Robot> Clone for UrdfChain<R> {
-    fn clone(&self) -> Self {
-        UrdfChain {
-            names: self.names.clone(),
-            screws: self.screws.clone(),
-            home: self.home,
-            robot: PhantomData,
-        }
-    }
-}
-
-impl<R: Robot> fmt::Debug for UrdfChain<R> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("UrdfChain")
-            .field("joints", &self.names)
-            .field("screws", &self.screws)
-            .field("home", &self.home)
-            .finish()
-    }
-}
-
-impl<R: Robot> UrdfChain<R> {
+impl UrdfArm {
     /// The chain from URDF text, from link `base` to link `tip`.
     pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
         // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer
@@ -275,16 +289,6 @@ impl<R: Robot> UrdfChain<R> {
                 urdf_rs::JointType::Planar => return Err(unsupported(joint, "planar")),
                 urdf_rs::JointType::Spherical => return Err(unsupported(joint, "spherical")),
             };
-            let index = screws.len();
-            if let Some(&declared) = <R::Joints as JointList>::KINDS.get(index) {
-                if declared != kind {
-                    return Err(UrdfError::JointMismatch {
-                        joint: joint.name.clone(),
-                        declared,
-                        found: kind,
-                    });
-                }
-            }
             let local = Vector3::from(*joint.axis.xyz);
             let axis = (pose.rotation * local)
                 .try_normalize(1e-12)
@@ -297,18 +301,16 @@ impl<R: Robot> UrdfChain<R> {
             });
             names.push(joint.name.clone());
         }
-        if screws.len() != <R::Joints as JointList>::KINDS.len() {
-            return Err(UrdfError::JointCount {
-                declared: <R::Joints as JointList>::KINDS.len(),
-                found: screws.len(),
-            });
-        }
-        Ok(UrdfChain {
+        Ok(UrdfArm {
             names,
             screws,
             home: pose,
-            robot: PhantomData,
         })
+    }
+
+    /// The kinds of the movable joints, base to tip.
+    pub fn kinds(&self) -> Vec<JointKind> {
+        self.screws.iter().map(|s| s.kind).collect()
     }
 
     /// The names of the movable joints, base to tip.
@@ -316,9 +318,60 @@ impl<R: Robot> UrdfChain<R> {
         &self.names
     }
 
-    /// The tip link's pose in the base link's frame: `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`.
-    pub fn forward_kinematics(&self, q: &JointPositions<R>) -> Isometry3<f64> {
-        let q = q.as_si().as_slice();
+    /// The number of movable joints.
+    pub fn joints(&self) -> usize {
+        self.screws.len()
+    }
+
+    /// The typed chain of robot `R`; an error naming the first joint whose kind differs from
+    /// `R`'s joint list, or the counts if they differ.
+    pub fn typed<R: Robot>(&self) -> Result<UrdfChain<R>, UrdfError> {
+        let declared = <R::Joints as JointList>::KINDS;
+        for ((name, screw), &kind) in self.names.iter().zip(&self.screws).zip(declared) {
+            if screw.kind != kind {
+                return Err(UrdfError::JointMismatch {
+                    joint: name.clone(),
+                    declared: kind,
+                    found: screw.kind,
+                });
+            }
+        }
+        if declared.len() != self.screws.len() {
+            return Err(UrdfError::JointCount {
+                declared: declared.len(),
+                found: self.screws.len(),
+            });
+        }
+        Ok(UrdfChain {
+            arm: self.clone(),
+            robot: PhantomData,
+        })
+    }
+
+    /// Checks joint values: one per joint, finite (rad or m in SI).
+    fn check(&self, q: &[f64]) -> Result<(), UrdfError> {
+        if q.len() != self.screws.len() {
+            return Err(UrdfError::JointValues {
+                expected: self.screws.len(),
+                found: q.len(),
+            });
+        }
+        match q.iter().position(|v| !v.is_finite()) {
+            Some(k) => Err(UrdfError::NotFinite {
+                joint: self.names.get(k).cloned().unwrap_or_default(),
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// The tip link's pose in the base link's frame, `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`, for joint values
+    /// in SI (rad, m); an error if their number is not the joint count or one is not finite.
+    pub fn forward_kinematics(&self, q: &[f64]) -> Result<Isometry3<f64>, UrdfError> {
+        self.check(q)?;
+        Ok(self.pose(q))
+    }
+
+    fn pose(&self, q: &[f64]) -> Isometry3<f64> {
         let motion = self
             .screws
             .iter()
@@ -327,16 +380,20 @@ impl<R: Robot> UrdfChain<R> {
         motion * self.home
     }
 
-    /// The Jacobian in the base link's frame, referenced to its origin (the space Jacobian of
-    /// the product of exponentials, in axis coordinates `[v; ω]`).
-    pub fn jacobian(&self, q: &JointPositions<R>) -> Jacobian<R, Base<R>> {
-        let q = q.as_si().as_slice();
+    /// The columns of the Jacobian in the base link's frame, referenced to its origin, in SI
+    /// (`[v; ω]`, eq. 1.42–1.48): the run-time form of [`UrdfChain::jacobian`]. Errors as
+    /// [`UrdfArm::forward_kinematics`].
+    pub fn jacobian_columns(&self, q: &[f64]) -> Result<Vec<[f64; 6]>, UrdfError> {
+        self.check(q)?;
+        Ok(self.columns(q))
+    }
+
+    fn columns(&self, q: &[f64]) -> Vec<[f64; 6]> {
         let mut motion = Isometry3::identity();
-        let columns =
-            <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|i| {
-                let (Some(screw), Some(&qi)) = (self.screws.get(i), q.get(i)) else {
-                    return [0.0; 6];
-                };
+        self.screws
+            .iter()
+            .zip(q)
+            .map(|(screw, &qi)| {
                 let axis = motion.rotation * screw.axis;
                 let (v, w) = match screw.kind {
                     // The velocity of the point at the base origin: ω × (0 − p).
@@ -348,8 +405,66 @@ impl<R: Robot> UrdfChain<R> {
                 };
                 motion *= screw.exp(qi);
                 [v.x, v.y, v.z, w.x, w.y, w.z]
-            });
-        let columns = columns.as_ref();
+            })
+            .collect()
+    }
+}
+
+/// A serial chain of robot `R` read from URDF, as a product of exponentials: a [`UrdfArm`]
+/// whose joints are checked against `R`'s.
+pub struct UrdfChain<R: Robot> {
+    arm: UrdfArm,
+    robot: PhantomData<fn() -> R>,
+}
+
+impl<R: Robot> Clone for UrdfChain<R> {
+    fn clone(&self) -> Self {
+        UrdfChain {
+            arm: self.arm.clone(),
+            robot: PhantomData,
+        }
+    }
+}
+
+impl<R: Robot> fmt::Debug for UrdfChain<R> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("UrdfChain")
+            .field("robot", &R::NAME)
+            .field("arm", &self.arm)
+            .finish()
+    }
+}
+
+impl<R: Robot> UrdfChain<R> {
+    /// The chain from URDF text, from link `base` to link `tip`, checked against `R`.
+    pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        UrdfArm::from_urdf_str(text, base, tip)?.typed()
+    }
+
+    /// The chain from a parsed [`urdf_rs::Robot`], from link `base` to link `tip`.
+    pub fn from_robot(robot: &urdf_rs::Robot, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        UrdfArm::from_robot(robot, base, tip)?.typed()
+    }
+
+    /// The run-time form.
+    pub fn arm(&self) -> &UrdfArm {
+        &self.arm
+    }
+
+    /// The names of the movable joints, base to tip.
+    pub fn joint_names(&self) -> &[String] {
+        self.arm.joint_names()
+    }
+
+    /// The tip link's pose in the base link's frame: `e^[S₁]q₁ ⋯ e^[Sₙ]qₙ M`.
+    pub fn forward_kinematics(&self, q: &JointPositions<R>) -> Isometry3<f64> {
+        self.arm.pose(q.as_si().as_slice())
+    }
+
+    /// The Jacobian in the base link's frame, referenced to its origin (the space Jacobian of
+    /// the product of exponentials, in axis coordinates `[v; ω]`).
+    pub fn jacobian(&self, q: &JointPositions<R>) -> Jacobian<R, Base<R>> {
+        let columns = self.arm.columns(q.as_si().as_slice());
         Jacobian::<R, Base<R>>::from_si(MatrixStorage::from_fn(|r, c| {
             columns
                 .get(c)
