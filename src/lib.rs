@@ -135,7 +135,8 @@
 //! and are checked against a joint list ([`table`]); with the `serde` feature, quantities, vectors,
 //! matrices, metrics and DH tables are written with their units and checked on reading; with
 //! the `uom` feature they convert to and from `uom` quantities of the same dimension; with
-//! the `urdf` feature, serial chains load from URDF.
+//! the `urdf` feature, serial chains load from URDF; with the `runtime` feature, arms whose
+//! joints are known only at run time are analysed (`runtime`).
 //!
 //! ## What is rejected at compile time
 //!
@@ -222,6 +223,8 @@ pub mod matrix;
 pub mod metric;
 pub mod parse;
 pub mod robot;
+#[cfg(feature = "runtime")]
+pub mod runtime;
 pub mod screw;
 #[cfg(feature = "serde")]
 pub mod serialize;

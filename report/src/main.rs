@@ -14,25 +14,33 @@
 //! `rrrp2` (the demonstration of eq. 4.42–4.54), `det-poly` (determinants of the redundant
 //! arms at θᵢ = i rad as polynomials in their link parameters, and eq. A.7).
 
-use kinestat::analysis::{
-    decouple_set, fit_polynomial, pseudo_inverse_witness, DecoupleSet, LengthPowers,
-};
+use kinestat::analysis::{fit_polynomial, DecoupleSet, LengthPowers};
 use kinestat::catalogue::{self, CesarParameters, GeneralRrrParameters};
 use kinestat::catalogue::{GeneralRrr, Gp66Plus1, Rrrp2};
-use kinestat::chain::{ChainError, DhRow, Jacobian, SerialChain};
-use kinestat::decomposition::decompose;
-use kinestat::dimension::{Dimension, Mass, MomentOfInertia};
+use kinestat::chain::{Jacobian, SerialChain};
+use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::{Frame, TwistTransform};
-use kinestat::joint::{JointKind, JointList, Prismatic, Revolute};
-use kinestat::nalgebra::{Matrix4, Rotation3, SMatrix, SVector, Vector3};
+use kinestat::joint::JointKind;
+use kinestat::nalgebra::{Matrix4, SMatrix, SVector};
 use kinestat::robot::Robot;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
+use kinestat::runtime::RuntimeError;
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::table::{DhTable, TableError};
-use kinestat::typelevel::{MatrixStorage, VectorStorage};
+use kinestat::typelevel::VectorStorage;
 use kinestat::units::{cm, m, rad, UnitSystem};
-use kinestat::{Matrix, Metric, Quantity, Shape};
+use kinestat::{Metric, Quantity};
+
+// The tests' reference path: the typed analysis of each catalogue chain.
+#[cfg(test)]
+use kinestat::{
+    analysis::{decouple_set, pseudo_inverse_witness},
+    chain::ChainError,
+    decomposition::decompose,
+    joint::JointList,
+    nalgebra::{Rotation3, Vector3},
+};
 
 kinestat::frame!(
     /// A frame in general position (translated and turned from the base).
@@ -99,6 +107,7 @@ length unit: it is physically inconsistent. Frames: 0, 1, ..., n are the link fr
 base); general = a frame translated and turned from the base; t = the frame at a decouple point,
 with the base's axes. Joint values: rad for revolute joints, the length unit for prismatic ones.";
 
+#[cfg(test)]
 fn general_frame<R: Robot>() -> TwistTransform<Base<R>, General> {
     TwistTransform::new(
         Rotation3::from_euler_angles(0.3, -0.2, 0.5),
@@ -107,6 +116,7 @@ fn general_frame<R: Robot>() -> TwistTransform<Base<R>, General> {
 }
 
 /// Units of det(JᵀJ) (or det(J Jᵀ)) and decoupling for one Jacobian.
+#[cfg(test)]
 fn analyse<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, bool) {
     let units = if redundant {
         LengthPowers::of_det_jjt(j)
@@ -240,201 +250,56 @@ fn table_rows(
     }
 }
 
-kinestat::frame!(
-    /// The link frame a row of a user's arm is about (its number is in the row).
-    Expressing
-);
-
-/// A user's arm from a DH table file (`--dh FILE`): sections 3.2/3.3 and `decouple`, as for
-/// the catalogue.
-///
-/// Its joint kinds are known only at run time and each joint list is a type, so the arm's
-/// Jacobians come from the typed chain of its *revolute equivalent* — the same link frames at
-/// these joint values, each prismatic value folded into `d` — with the column of a prismatic
-/// joint replaced by `[z; 0]` (`z`, the revolute column's angular part, is the joint axis).
-/// Columns are then ordered revolute first: `det(JᵀJ)`, `det(J Jᵀ)`, the decouple set and
-/// whether `J†` is consistent do not change when columns are permuted (`(JP)† = Pᵀ J†`), and
-/// it leaves n + 1 joint lists per n to instantiate instead of 2ⁿ.
+/// A user's arm from a DH table file (`--dh FILE`), and every catalogue arm through its DH
+/// table: sections 3.2/3.3 and `decouple`, by the library's analysis of arms known only at
+/// run time (`kinestat::runtime`: the revolute equivalent, columns ordered revolute first).
 fn user_arm(rows: &mut Vec<Row>, name: &str, table: &DhTable) -> Result<(), String> {
     let kinds: Vec<JointKind> = table.rows().iter().map(|r| r.kind).collect();
-    let n = kinds.len();
-    if n > 7 {
-        return Err(format!(
-            "the report analyses arms of up to 7 joints; {name} has {n}"
-        ));
-    }
     joints_row(rows, name, &kinds);
     let q = joint_values(&kinds);
-    let equivalent: Vec<DhRow> = table
-        .rows()
-        .iter()
-        .zip(&q)
-        .map(|(row, qk)| match row.kind {
-            JointKind::Revolute => *row,
-            JointKind::Prismatic => DhRow::revolute(row.d + *qk * m, row.a, row.theta, row.alpha),
-        })
-        .collect();
-    let angles: Vec<f64> = kinds
-        .iter()
-        .zip(&q)
-        .map(|(k, qk)| if *k == JointKind::Revolute { *qk } else { 0.0 })
-        .collect();
-    let equivalent = DhTable::new(table.convention(), equivalent).map_err(|e| e.to_string())?;
-    type R = Revolute;
-    type P = Prismatic;
-    let frames = match n {
-        1 => revolute_jacobians::<Dh<(R,)>>(&equivalent, &angles),
-        2 => revolute_jacobians::<Dh<(R, R)>>(&equivalent, &angles),
-        3 => revolute_jacobians::<Dh<(R, R, R)>>(&equivalent, &angles),
-        4 => revolute_jacobians::<Dh<(R, R, R, R)>>(&equivalent, &angles),
-        5 => revolute_jacobians::<Dh<(R, R, R, R, R)>>(&equivalent, &angles),
-        6 => revolute_jacobians::<Dh<(R, R, R, R, R, R)>>(&equivalent, &angles),
-        _ => revolute_jacobians::<Dh<(R, R, R, R, R, R, R)>>(&equivalent, &angles),
-    }
-    .map_err(|e| format!("{name}: {e}"))?;
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by_key(|&k| kinds.get(k) == Some(&JointKind::Prismatic));
-    let frames: Vec<FrameColumns> = frames
-        .into_iter()
-        .map(|(frame, columns)| {
-            let sorted = order
-                .iter()
-                .filter_map(|&k| {
-                    let c = *columns.get(k)?;
-                    Some(match kinds.get(k) {
-                        Some(JointKind::Prismatic) => [c[3], c[4], c[5], 0.0, 0.0, 0.0],
-                        _ => c,
-                    })
-                })
-                .collect();
-            (frame, sorted)
-        })
-        .collect();
-    let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
-    let redundant = n > 6;
-    let go = match (revolute, n - revolute) {
-        (1, 0) => sorted_rows::<Dh<(R,)>>,
-        (0, 1) => sorted_rows::<Dh<(P,)>>,
-        (2, 0) => sorted_rows::<Dh<(R, R)>>,
-        (1, 1) => sorted_rows::<Dh<(R, P)>>,
-        (0, 2) => sorted_rows::<Dh<(P, P)>>,
-        (3, 0) => sorted_rows::<Dh<(R, R, R)>>,
-        (2, 1) => sorted_rows::<Dh<(R, R, P)>>,
-        (1, 2) => sorted_rows::<Dh<(R, P, P)>>,
-        (0, 3) => sorted_rows::<Dh<(P, P, P)>>,
-        (4, 0) => sorted_rows::<Dh<(R, R, R, R)>>,
-        (3, 1) => sorted_rows::<Dh<(R, R, R, P)>>,
-        (2, 2) => sorted_rows::<Dh<(R, R, P, P)>>,
-        (1, 3) => sorted_rows::<Dh<(R, P, P, P)>>,
-        (0, 4) => sorted_rows::<Dh<(P, P, P, P)>>,
-        (5, 0) => sorted_rows::<Dh<(R, R, R, R, R)>>,
-        (4, 1) => sorted_rows::<Dh<(R, R, R, R, P)>>,
-        (3, 2) => sorted_rows::<Dh<(R, R, R, P, P)>>,
-        (2, 3) => sorted_rows::<Dh<(R, R, P, P, P)>>,
-        (1, 4) => sorted_rows::<Dh<(R, P, P, P, P)>>,
-        (0, 5) => sorted_rows::<Dh<(P, P, P, P, P)>>,
-        (6, 0) => sorted_rows::<Dh<(R, R, R, R, R, R)>>,
-        (5, 1) => sorted_rows::<Dh<(R, R, R, R, R, P)>>,
-        (4, 2) => sorted_rows::<Dh<(R, R, R, R, P, P)>>,
-        (3, 3) => sorted_rows::<Dh<(R, R, R, P, P, P)>>,
-        (2, 4) => sorted_rows::<Dh<(R, R, P, P, P, P)>>,
-        (1, 5) => sorted_rows::<Dh<(R, P, P, P, P, P)>>,
-        (0, 6) => sorted_rows::<Dh<(P, P, P, P, P, P)>>,
-        (7, 0) => sorted_rows::<Dh<(R, R, R, R, R, R, R)>>,
-        (6, 1) => sorted_rows::<Dh<(R, R, R, R, R, R, P)>>,
-        (5, 2) => sorted_rows::<Dh<(R, R, R, R, R, P, P)>>,
-        (4, 3) => sorted_rows::<Dh<(R, R, R, R, P, P, P)>>,
-        (3, 4) => sorted_rows::<Dh<(R, R, R, P, P, P, P)>>,
-        (2, 5) => sorted_rows::<Dh<(R, R, P, P, P, P, P)>>,
-        (1, 6) => sorted_rows::<Dh<(R, P, P, P, P, P, P)>>,
-        _ => sorted_rows::<Dh<(P, P, P, P, P, P, P)>>,
+    let analysis = match kinestat::runtime::analyse_table(table, &q) {
+        Ok(analysis) => analysis,
+        Err(RuntimeError::TooManyJoints(n)) => {
+            return Err(format!(
+                "the report analyses arms of up to 7 joints; {name} has {n}"
+            ))
+        }
+        Err(e) => {
+            problem(name, format!("{name}: {e}"));
+            return Ok(());
+        }
     };
-    go(rows, name, &frames, redundant);
+    let redundant = kinds.len() > 6;
+    let d = analysis.decompositions;
+    decouple_rows_from(
+        rows,
+        name,
+        &analysis.decouple_set,
+        (
+            d.inaccessible_twists,
+            d.driving_wrenches,
+            d.radical_dimension,
+        ),
+        analysis.det_at_decouple_point.as_ref(),
+        redundant,
+    );
+    let results = analysis
+        .frames
+        .iter()
+        .map(|f| {
+            (
+                f.frame.to_string(),
+                f.det_units.to_string(),
+                f.pseudo_inverse_consistent,
+            )
+        })
+        .collect();
+    table_rows(rows, name, results, redundant);
     Ok(())
 }
 
-/// The robot of a DH table read at run time, with the joint list `J` its kinds dispatch to.
-struct Dh<J>(core::marker::PhantomData<J>);
-impl<J: JointList> Robot for Dh<J> {
-    type Joints = J;
-    const NAME: &'static str = "DH table";
-}
-
-/// A frame's name and the Jacobian's columns (SI) in it.
-type FrameColumns = (String, Vec<[f64; 6]>);
-
-/// The Jacobian's columns (SI) in frames `0..=n` and in the general frame.
-fn revolute_jacobians<J: Robot>(
-    table: &DhTable,
-    angles: &[f64],
-) -> Result<Vec<FrameColumns>, ChainError> {
-    fn columns<K: Dimension, F: Frame, C: Shape>(j: &Matrix<K, TwistShape<F>, C>) -> Vec<[f64; 6]> {
-        (0..C::LEN)
-            .map(|c| core::array::from_fn(|r| j.get_si(r, c).unwrap_or(f64::NAN)))
-            .collect()
-    }
-    let chain = table.chain::<J>()?;
-    let q = JointPositions::<J>::from_si(VectorStorage::from_slice(angles));
-    let mut out = Vec::new();
-    macro_rules! frames {
-        ($($i:literal),*) => {
-            $(match chain.jacobian::<$i>(&q) {
-                Ok(j) => out.push(($i.to_string(), columns(&j))),
-                Err(ChainError::FrameOutOfRange { .. }) => {}
-                Err(e) => return Err(e),
-            })*
-        };
-    }
-    frames!(0, 1, 2, 3, 4, 5, 6, 7);
-    let j0 = chain.jacobian::<0>(&q)?;
-    out.push((
-        "general".into(),
-        columns(&j0.expressed_in(&general_frame())),
-    ));
-    Ok(out)
-}
-
-/// Sections 3.2/3.3 and `decouple` for Jacobians with the joint list `S`, from their columns.
-fn sorted_rows<S: Robot>(
-    rows: &mut Vec<Row>,
-    name: &str,
-    frames: &[FrameColumns],
-    redundant: bool,
-) {
-    fn typed<S: Robot, F: Frame>(columns: &[[f64; 6]]) -> Jacobian<S, F> {
-        Jacobian::from_si(MatrixStorage::from_fn(|r, c| {
-            columns
-                .get(c)
-                .and_then(|col| col.get(r))
-                .copied()
-                .unwrap_or(f64::NAN)
-        }))
-    }
-    if frames
-        .iter()
-        .any(|(_, columns)| columns.iter().flatten().any(|x| !x.is_finite()))
-    {
-        problem(
-            name,
-            format!("{name}: the Jacobian is not finite at these values (the numbers overflow)"),
-        );
-        return;
-    }
-    let results = frames
-        .iter()
-        .map(|(frame, columns)| {
-            let (units, decouples) = analyse(&typed::<S, Expressing>(columns), redundant);
-            (frame.clone(), units, decouples)
-        })
-        .collect();
-    if let Some((_, columns)) = frames.first() {
-        decouple_rows(rows, name, &typed::<S, Base<S>>(columns), redundant);
-    }
-    table_rows(rows, name, results, redundant);
-}
-
-/// Section `decouple`: the decouple set in the base frame and, at a point of it, the
-/// manipulability measure, which is consistent there.
+/// Section `decouple` from a typed base-frame Jacobian (the tests' reference path).
+#[cfg(test)]
 fn decouple_rows<J: Robot>(
     rows: &mut Vec<Row>,
     name: &str,
@@ -448,41 +313,7 @@ fn decouple_rows<J: Robot>(
             return;
         }
     };
-    // Ch. 6.2–6.5 in frame 0: which of the decompositions exist.
-    if let Ok(d) = decompose(j0) {
-        let split = match (d.inaccessible_twists(), d.driving_wrenches()) {
-            (Some(_), Some(_)) => "V = V_f ⊕ V_i and W = W_d ⊕ W_c",
-            (Some(_), None) => "V = V_f ⊕ V_i; W_nc is no subspace",
-            (None, Some(_)) => "W = W_d ⊕ W_c; V_nf is no subspace",
-            (None, None) => "none: V_nf and W_nc are no subspaces",
-        };
-        let radical = match d.radical().len() {
-            0 => "{0}: the defect is empty".to_string(),
-            k => format!("dimension {k}: the defect is not empty (no subspace)"),
-        };
-        for (quantity, value) in [
-            ("inaccessible twists, driving wrenches", split.to_string()),
-            ("radical ΔV_f ∩ W_c", radical),
-        ] {
-            rows.push(Row {
-                section: "decouple",
-                manipulator: name.into(),
-                frame: "0".into(),
-                quantity: quantity.into(),
-                value,
-            });
-        }
-    }
-    rows.push(Row {
-        section: "decouple",
-        manipulator: name.into(),
-        frame: "0".into(),
-        quantity: "decouple set".into(),
-        value: LENGTH.with(|l| match set.display_in(l.get().symbol) {
-            Ok(shown) => shown.to_string(),
-            Err(_) => set.to_string(),
-        }),
-    });
+    let Ok(d) = decompose(j0) else { return };
     let point = match set {
         DecoupleSet::Everywhere => Some([0.0; 3]),
         DecoupleSet::Point(p)
@@ -490,14 +321,68 @@ fn decouple_rows<J: Robot>(
         | DecoupleSet::Plane { point: p, .. } => Some(p),
         DecoupleSet::Nowhere => None,
     };
-    if let Some(p) = point {
+    let at_point = point.map(|p| {
         let g = TwistTransform::<Base<J>, General>::new(Rotation3::identity(), -Vector3::from(p));
         let jt = j0.expressed_in(&g);
-        let units = if redundant {
+        if redundant {
             LengthPowers::of_det_jjt(&jt)
         } else {
             LengthPowers::of_det_jtj(&jt)
-        };
+        }
+    });
+    decouple_rows_from(
+        rows,
+        name,
+        &set,
+        (
+            d.inaccessible_twists().is_some(),
+            d.driving_wrenches().is_some(),
+            d.radical().len(),
+        ),
+        at_point.as_ref(),
+        redundant,
+    );
+}
+
+/// Section `decouple`: the decouple set in the base frame, which decompositions of ch. 6.2–6.5
+/// exist there (inaccessible twists, driving wrenches, the radical's dimension) and, at a
+/// point of the set, the manipulability measure, which is consistent there.
+fn decouple_rows_from(
+    rows: &mut Vec<Row>,
+    name: &str,
+    set: &DecoupleSet,
+    (inaccessible, driving, radical): (bool, bool, usize),
+    at_point: Option<&LengthPowers>,
+    redundant: bool,
+) {
+    let split = match (inaccessible, driving) {
+        (true, true) => "V = V_f ⊕ V_i and W = W_d ⊕ W_c",
+        (true, false) => "V = V_f ⊕ V_i; W_nc is no subspace",
+        (false, true) => "W = W_d ⊕ W_c; V_nf is no subspace",
+        (false, false) => "none: V_nf and W_nc are no subspaces",
+    };
+    let radical = match radical {
+        0 => "{0}: the defect is empty".to_string(),
+        k => format!("dimension {k}: the defect is not empty (no subspace)"),
+    };
+    let shown = LENGTH.with(|l| match set.display_in(l.get().symbol) {
+        Ok(shown) => shown.to_string(),
+        Err(_) => set.to_string(),
+    });
+    for (quantity, value) in [
+        ("inaccessible twists, driving wrenches", split.to_string()),
+        ("radical ΔV_f ∩ W_c", radical),
+        ("decouple set", shown),
+    ] {
+        rows.push(Row {
+            section: "decouple",
+            manipulator: name.into(),
+            frame: "0".into(),
+            quantity: quantity.into(),
+            value,
+        });
+    }
+    if let Some(units) = at_point {
         let length = LENGTH.with(|l| l.get());
         let value = units.value_in(Quantity::from_si(length.si));
         let what = if redundant {
