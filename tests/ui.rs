@@ -5,10 +5,14 @@
 //! Regenerate the snapshots after a deliberate change of message with
 //! `TRYBUILD=overwrite cargo test --test ui`, and read the diff.
 
-/// The snapshots are taken without optional features: with a feature on, rustc shortens
-/// the typenum paths it prints, so the messages differ only in spelling. The default test
-/// run checks them.
-#[cfg(not(any(feature = "serde", feature = "uom", feature = "urdf")))]
+/// The snapshots are taken as the README's test command builds the crate: the workspace
+/// turns on `runtime` (the report needs it) and no other optional feature. rustc shortens or
+/// spells out the paths it prints depending on the items the build has, so the same errors
+/// differ in spelling between feature sets; this test runs in that one set only.
+#[cfg(all(
+    feature = "runtime",
+    not(any(feature = "serde", feature = "uom", feature = "urdf"))
+))]
 #[test]
 fn inconsistent_operations_do_not_compile() {
     let t = trybuild::TestCases::new();
