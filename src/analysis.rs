@@ -508,6 +508,18 @@ impl DecoupleSet {
         }
     }
 
+    /// A point of the set (the base origin where every point decouples), in metres; `None`
+    /// if the arm decouples nowhere.
+    pub fn point(&self) -> Option<[f64; 3]> {
+        match *self {
+            DecoupleSet::Everywhere => Some([0.0; 3]),
+            DecoupleSet::Point(p)
+            | DecoupleSet::Line { point: p, .. }
+            | DecoupleSet::Plane { point: p, .. } => Some(p),
+            DecoupleSet::Nowhere => None,
+        }
+    }
+
     /// The name of the class: `every point`, `plane`, `line`, `point`, `none`.
     pub fn class(&self) -> &'static str {
         match self {

@@ -284,13 +284,7 @@ type Frames<R> = <JointCount<R> as Len>::Array<Pose>;
 
 impl<R: Robot> Clone for SerialChain<R> {
     fn clone(&self) -> Self {
-        SerialChain {
-            convention: self.convention,
-            rows: self.rows,
-            twist_trig: self.twist_trig,
-            tool: self.tool,
-            robot: PhantomData,
-        }
+        self.as_robot()
     }
 }
 

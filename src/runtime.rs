@@ -441,13 +441,7 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
         driving_wrenches: d.driving_wrenches().is_some(),
         radical_dimension: d.radical().len(),
     };
-    let point = match set {
-        DecoupleSet::Everywhere => Some([0.0; 3]),
-        DecoupleSet::Point(p)
-        | DecoupleSet::Line { point: p, .. }
-        | DecoupleSet::Plane { point: p, .. } => Some(p),
-        DecoupleSet::Nowhere => None,
-    };
+    let point = set.point();
     let det_at_decouple_point = point.map(|p| {
         let g = TwistTransform::<Base<S>, Expressing>::new(
             nalgebra::Rotation3::identity(),

@@ -314,13 +314,7 @@ fn decouple_rows<J: Robot>(
         }
     };
     let Ok(d) = decompose(j0) else { return };
-    let point = match set {
-        DecoupleSet::Everywhere => Some([0.0; 3]),
-        DecoupleSet::Point(p)
-        | DecoupleSet::Line { point: p, .. }
-        | DecoupleSet::Plane { point: p, .. } => Some(p),
-        DecoupleSet::Nowhere => None,
-    };
+    let point = set.point();
     let at_point = point.map(|p| {
         let g = TwistTransform::<Base<J>, General>::new(Rotation3::identity(), -Vector3::from(p));
         let jt = j0.expressed_in(&g);
