@@ -119,6 +119,7 @@ impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
     }
 }
 
+#[diagnostic::do_not_recommend]
 impl<T: Tag, U: Uniform> Uniform for Tagged<T, U> {}
 
 /// Hart's *uniform* class: every component in the same units (shape `(1, 1, …, 1)`), so
@@ -130,6 +131,7 @@ impl<T: Tag, U: Uniform> Uniform for Tagged<T, U> {}
 )]
 pub trait Uniform: Shape<Dual = Self> {}
 
+#[diagnostic::do_not_recommend]
 impl<T: AllDimensionless> Uniform for Cons<Dimensionless, T> where T::Len: Next {}
 
 /// The dual shape `u*` of `U` (wrenches for twists, joint forces for joint rates).

@@ -72,6 +72,7 @@ where
 )]
 pub trait AllDimensionless: List<Inv = Self> {}
 impl AllDimensionless for Nil {}
+#[diagnostic::do_not_recommend]
 impl<T: AllDimensionless> AllDimensionless for Cons<Dimensionless, T> where T::Len: Next {}
 
 /// Entry `I` of a list (or of a units space).
