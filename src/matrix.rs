@@ -26,7 +26,8 @@ pub type EntryDim<K, R, C, const I: usize, const J: usize> =
 
 /// A matrix from its entries as quantities, row by row, each checked at compile time against
 /// the units of its place, `K · Rᵢ / Cⱼ`; a bare number fits a dimensionless entry, and the
-/// number of rows and columns must be the matrix's.
+/// number of rows and columns must be the matrix's (checked in a `const` item, so the three
+/// types must be concrete; in generic code, chain [`Matrix::with_entry`] instead).
 ///
 /// The two-port of a transistor, `[v_be; i_c] = H [i_b; v_ce]` with the h-parameters
 /// `h_ie = 3.7 kΩ`, `h_re = 1.3e-4`, `h_fe = 120`, `h_oe = 8.7 µS`:
