@@ -91,34 +91,39 @@ impl<R: Robot, const I: usize> Frame for Link<R, I> {}
 /// The base frame of robot `R`, `Link<R, 0>`.
 pub type Base<R> = Link<R, 0>;
 
-/// The tool frame of robot `R` (its flange or tool centre point): fixed to the last link by
-/// the chain's tool transform ([`SerialChain::with_tool`](crate::chain::SerialChain::with_tool)).
-pub struct Tool<R> {
-    _robot: PhantomData<fn() -> R>,
-    _never: Infallible,
+/// A frame of robot `R` besides its link frames: a phantom type named after the robot.
+macro_rules! robot_frame {
+    ($(#[$meta:meta])* $name:ident, $suffix:literal) => {
+        $(#[$meta])*
+        pub struct $name<R> {
+            _robot: PhantomData<fn() -> R>,
+            _never: Infallible,
+        }
+
+        impl<R: Robot> Tag for $name<R> {
+            fn name() -> String {
+                format!(concat!("{} ", $suffix), R::NAME)
+            }
+        }
+        impl<R: Robot> Frame for $name<R> {}
+    };
 }
 
-impl<R: Robot> Tag for Tool<R> {
-    fn name() -> String {
-        format!("{} tool", R::NAME)
-    }
-}
-impl<R: Robot> Frame for Tool<R> {}
+robot_frame!(
+    /// The tool frame of robot `R` (its flange or tool centre point): fixed to the last link
+    /// by the chain's tool transform
+    /// ([`SerialChain::with_tool`](crate::chain::SerialChain::with_tool)).
+    Tool,
+    "tool"
+);
 
-/// The frame at robot `R`'s tool point with the base's axes — the reference of most Cartesian
-/// controllers (Pinocchio's `LOCAL_WORLD_ALIGNED`): a twist in it is the tool point's velocity
-/// and the angular velocity, both in base coordinates.
-pub struct ToolAligned<R> {
-    _robot: PhantomData<fn() -> R>,
-    _never: Infallible,
-}
-
-impl<R: Robot> Tag for ToolAligned<R> {
-    fn name() -> String {
-        format!("{} tool, base axes", R::NAME)
-    }
-}
-impl<R: Robot> Frame for ToolAligned<R> {}
+robot_frame!(
+    /// The frame at robot `R`'s tool point with the base's axes — the reference of most
+    /// Cartesian controllers (Pinocchio's `LOCAL_WORLD_ALIGNED`): a twist in it is the tool
+    /// point's velocity and the angular velocity, both in base coordinates.
+    ToolAligned,
+    "tool, base axes"
+);
 
 /// The shape of robot `R`'s joint space: its joint list's units, tagged with the robot.
 pub type Joints<R> = Tagged<R, <<R as Robot>::Joints as JointList>::Shape>;

@@ -281,20 +281,24 @@ fn order(kinds: &[JointKind]) -> (Vec<usize>, usize, usize) {
     (order, revolute, kinds.len() - revolute)
 }
 
+/// Checks an arm of `n` joints against what the dispatch handles (n ≤ 7) and the number of
+/// per-joint values given with it.
+fn check_counts(n: usize, found: usize) -> Result<(), RuntimeError> {
+    if n > 7 {
+        return Err(RuntimeError::TooManyJoints(n));
+    }
+    if found != n {
+        return Err(RuntimeError::JointValues { expected: n, found });
+    }
+    Ok(())
+}
+
 /// The analysis of an arm from a Denavit–Hartenberg table at joint values `q` (SI: rad for
 /// revolute joints, m for prismatic ones): every link frame and a general one.
 pub fn analyse_table(table: &DhTable, q: &[f64]) -> Result<ArmAnalysis, RuntimeError> {
     let kinds: Vec<JointKind> = table.rows().iter().map(|r| r.kind).collect();
     let n = kinds.len();
-    if n > 7 {
-        return Err(RuntimeError::TooManyJoints(n));
-    }
-    if q.len() != n {
-        return Err(RuntimeError::JointValues {
-            expected: n,
-            found: q.len(),
-        });
-    }
+    check_counts(n, q.len())?;
     let equivalent: Vec<DhRow> = table
         .rows()
         .iter()
@@ -342,16 +346,7 @@ pub fn analyse_base_columns(
     kinds: &[JointKind],
     columns: &[[f64; 6]],
 ) -> Result<ArmAnalysis, RuntimeError> {
-    let n = kinds.len();
-    if n > 7 {
-        return Err(RuntimeError::TooManyJoints(n));
-    }
-    if columns.len() != n {
-        return Err(RuntimeError::JointValues {
-            expected: n,
-            found: columns.len(),
-        });
-    }
+    check_counts(kinds.len(), columns.len())?;
     analyse_frames(kinds, vec![(FrameName::Link(0), columns.to_vec())])
 }
 
@@ -470,15 +465,9 @@ pub fn weighted_inverse(
     m_q: &[f64],
 ) -> Result<RuntimeInverse, RuntimeError> {
     let n = kinds.len();
-    if n > 7 {
-        return Err(RuntimeError::TooManyJoints(n));
-    }
-    if columns.len() != n || m_q.len() != n {
-        return Err(RuntimeError::JointValues {
-            expected: n,
-            found: columns.len().min(m_q.len()),
-        });
-    }
+    // The columns and the joint metric's diagonal, each one per joint.
+    check_counts(n, columns.len())?;
+    check_counts(n, m_q.len())?;
     if columns.iter().flatten().any(|x| !x.is_finite()) {
         return Err(RuntimeError::NotFinite);
     }
