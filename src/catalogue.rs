@@ -13,7 +13,8 @@
 use core::f64::consts::FRAC_PI_2;
 
 use crate::chain::{ChainError, Convention, DhRow, SerialChain};
-use crate::dimension::{Angle, Length, Quantity};
+use crate::dimension::{Angle, Length, Mass, MomentOfInertia, Quantity};
+use crate::inertia::RigidBody;
 use crate::joint::{Prismatic, Prp, Revolute, Rr, Rrr, Rrrp, R5, R6, R7};
 
 const ZERO: Quantity<Length> = Quantity::from_si(0.0);
@@ -516,4 +517,180 @@ fn finite<R: crate::robot::Robot>(chain: Result<SerialChain<R>, ChainError>) -> 
         // Unreachable: the tables above are finite constants of the declared joint kinds.
         Err(e) => unreachable!("built-in table is invalid: {e}"),
     }
+}
+
+/// `(mass kg, centre of mass m, [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] kg·m² about it)`, in the frame
+/// the parameters are published in.
+type Inertial = (f64, [f64; 3], [f64; 6]);
+
+fn body((mass, c, [ixx, iyy, izz, ixy, ixz, iyz]): Inertial) -> RigidBody {
+    let i = |v: f64| Quantity::<MomentOfInertia>::from_si(v);
+    RigidBody::from_inertia_tensor(
+        Quantity::<Mass>::from_si(mass),
+        c.map(Quantity::<Length>::from_si),
+        [
+            [i(ixx), i(ixy), i(ixz)],
+            [i(ixy), i(iyy), i(iyz)],
+            [i(ixz), i(iyz), i(izz)],
+        ],
+    )
+}
+
+/// The links of the [`puma560`] as Corke's Robotics Toolbox gives them (`mdl_puma560`,
+/// after Armstrong, Khatib & Burdick 1986): masses 0, 17.4, 4.8, 0.82, 0.34, 0.09 kg, centres
+/// of mass and inertia tensors in the standard DH link frames. Link 1 is massless with
+/// `I_yy = 0.35 kg·m²`, its inertia about the first joint's axis. Motor inertias, gear ratios
+/// and friction, which the toolbox adds in its own `rne`, are not rigid-body parameters and
+/// are left out.
+pub fn puma560_bodies() -> [RigidBody; 6] {
+    [
+        (0.0, [0.0, 0.0, 0.0], [0.0, 0.35, 0.0, 0.0, 0.0, 0.0]),
+        (
+            17.4,
+            [-0.3638, 0.006, 0.2275],
+            [0.13, 0.524, 0.539, 0.0, 0.0, 0.0],
+        ),
+        (
+            4.8,
+            [-0.0203, -0.0141, 0.070],
+            [0.066, 0.086, 0.0125, 0.0, 0.0, 0.0],
+        ),
+        (
+            0.82,
+            [0.0, 0.019, 0.0],
+            [1.8e-3, 1.3e-3, 1.8e-3, 0.0, 0.0, 0.0],
+        ),
+        (
+            0.34,
+            [0.0, 0.0, 0.0],
+            [0.3e-3, 0.4e-3, 0.3e-3, 0.0, 0.0, 0.0],
+        ),
+        (
+            0.09,
+            [0.0, 0.0, 0.032],
+            [0.15e-3, 0.15e-3, 0.04e-3, 0.0, 0.0, 0.0],
+        ),
+    ]
+    .map(body)
+}
+
+/// The links 1–7 of the [`panda`] without its hand, from the `<inertial>` elements of
+/// `panda_description/urdf/panda.urdf` in example-robot-data 6.0 (Franka's kinematics with
+/// identified inertial parameters). Franka's URDF link frames are the modified DH frames of
+/// [`panda`], so the values are the URDF's, unchanged. A hand or a payload is one more body
+/// on link 7.
+pub fn panda_bodies() -> [RigidBody; 7] {
+    [
+        (
+            4.970684,
+            [0.003875, 0.002081, -0.04762],
+            [0.70337, 0.70661, 0.009117, -0.000139, 0.006772, 0.019169],
+        ),
+        (
+            0.646926,
+            [-0.003141, -0.02872, 0.003495],
+            [0.007962, 0.02811, 0.025995, -0.003925, 0.010254, 0.000704],
+        ),
+        (
+            3.228604,
+            [0.027518, 0.039252, -0.066502],
+            [0.037242, 0.036155, 0.01083, -0.004761, -0.011396, -0.012805],
+        ),
+        (
+            3.587895,
+            [-0.05317, 0.104419, 0.027454],
+            [0.025853, 0.019552, 0.028323, 0.007796, -0.001332, 0.008641],
+        ),
+        (
+            1.225946,
+            [-0.011953, 0.041065, -0.038437],
+            [0.035549, 0.029474, 0.008627, -0.002117, -0.004037, 0.000229],
+        ),
+        (
+            1.666555,
+            [0.060149, -0.014117, -0.010517],
+            [0.001964, 0.004354, 0.005433, 0.000109, -0.001158, 0.000341],
+        ),
+        (
+            0.735522,
+            [0.010517, -0.004252, 0.061597],
+            [
+                0.012516, 0.010027, 0.004815, -0.000428, -0.001196, -0.000741,
+            ],
+        ),
+    ]
+    .map(body)
+}
+
+/// The links of the [`ur5`] from the `<inertial>` elements of ROS-Industrial's
+/// `ur_description/urdf/ur5_robot.urdf` (as example-robot-data 6.0 ships it): masses 3.7,
+/// 8.393, 2.275, 1.219, 1.219, 0.1879 kg. That URDF's link frames are not the DH frames of
+/// [`ur5`]; each body is moved from its URDF link frame into DH frame `k` by the constant pose
+/// of the one in the other (found by `tests/data/scripts/dynamics_reference.py` and checked
+/// constant over random configurations; the URDF's `base_link` is the DH base turned by π
+/// about `z`, which gravity along `z` does not see).
+pub fn ur5_bodies() -> [RigidBody; 6] {
+    use core::f64::consts::PI;
+    let urdf: [(Inertial, [f64; 3], [f64; 3]); 6] = [
+        (
+            (
+                3.7,
+                [0.0, 0.0, 0.0],
+                [0.010267495893, 0.010267495893, 0.00666, 0.0, 0.0, 0.0],
+            ),
+            [0.0, 0.0, 0.0],
+            [FRAC_PI_2, 0.0, -PI],
+        ),
+        (
+            (
+                8.393,
+                [0.0, 0.0, 0.28],
+                [0.22689067591, 0.22689067591, 0.0151074, 0.0, 0.0, 0.0],
+            ),
+            [0.425, 0.0, 0.13585],
+            [FRAC_PI_2, 0.0, -FRAC_PI_2],
+        ),
+        (
+            (
+                2.275,
+                [0.0, 0.0, 0.25],
+                [0.049443313556, 0.049443313556, 0.004095, 0.0, 0.0, 0.0],
+            ),
+            [0.39225, 0.0, 0.01615],
+            [FRAC_PI_2, 0.0, -FRAC_PI_2],
+        ),
+        (
+            (
+                1.219,
+                [0.0, 0.0, 0.0],
+                [0.111172755531, 0.111172755531, 0.21942, 0.0, 0.0, 0.0],
+            ),
+            [0.0, -0.093, 0.0],
+            [0.0, 0.0, 0.0],
+        ),
+        (
+            (
+                1.219,
+                [0.0, 0.0, 0.0],
+                [0.111172755531, 0.111172755531, 0.21942, 0.0, 0.0, 0.0],
+            ),
+            [0.0, 0.09465, 0.0],
+            [FRAC_PI_2, 0.0, 0.0],
+        ),
+        (
+            (
+                0.1879,
+                [0.0, 0.0, 0.0],
+                [0.0171364731454, 0.0171364731454, 0.033822, 0.0, 0.0, 0.0],
+            ),
+            [0.0, 0.0, -0.0823],
+            [FRAC_PI_2, 0.0, 0.0],
+        ),
+    ];
+    urdf.map(|(inertial, [x, y, z], [roll, pitch, yaw])| {
+        body(inertial).moved(&nalgebra::Isometry3::from_parts(
+            nalgebra::Translation3::new(x, y, z),
+            nalgebra::UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+        ))
+    })
 }

@@ -277,6 +277,18 @@ pub struct SerialChain<R: Robot> {
     robot: PhantomData<fn() -> R>,
 }
 
+/// Where link `k` is and how joint `k` moves it, in the base frame: the pose of link frame
+/// `k` and joint `k`'s unit screw `[v; ω]` at the base origin (a column of `⁰J`). What the
+/// dynamics needs of a chain.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LinkState {
+    pub(crate) rotation: Matrix3<f64>,
+    pub(crate) origin: Vector3<f64>,
+    pub(crate) screw: (Vector3<f64>, Vector3<f64>),
+}
+/// The states of links `1..=N`.
+pub(crate) type LinkStates<R> = <JointCount<R> as Len>::Array<LinkState>;
+
 /// `[(sin α, cos α); N]`.
 type Trig<R> = <JointCount<R> as Len>::Array<(f64, f64)>;
 /// The poses of link frames `1..=N`.
@@ -468,6 +480,30 @@ impl<R: Robot> SerialChain<R> {
                 pose = pose.then(&row.transform(self.convention, qk, *t));
             }
             pose
+        })
+    }
+
+    /// The pose of each link frame and its joint's screw, in the base frame (unchecked).
+    #[inline]
+    pub(crate) fn link_states(&self, q: &JointPositions<R>) -> LinkStates<R> {
+        let frames = self.frames(q);
+        let rows = self.rows.as_ref();
+        <JointCount<R> as Len>::array_from_fn(|k| {
+            let link = Self::frame(&frames, k + 1);
+            let axis = match self.convention {
+                Convention::Standard => Self::frame(&frames, k),
+                Convention::Modified => link,
+            };
+            let z = axis.r.column(2).into_owned();
+            let screw = match rows.get(k).map(|row| row.kind) {
+                Some(JointKind::Revolute) => (axis.p.cross(&z), z),
+                _ => (z, Vector3::zeros()),
+            };
+            LinkState {
+                rotation: link.r,
+                origin: link.p,
+                screw,
+            }
         })
     }
 

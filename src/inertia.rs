@@ -3,17 +3,19 @@
 //! the kinetic-energy joint metric (eq. 5.16, 5.31): with it, `J#` is the dynamically
 //! consistent inverse of operational-space control.
 
-use nalgebra::{Isometry3, Matrix3, Matrix6, SMatrix, Vector3};
+use core::fmt;
+use core::marker::PhantomData;
 
-use crate::chain::SerialChain;
-use crate::dimension::{Length, Mass, MomentOfInertia, Quantity};
+use nalgebra::{Isometry3, Matrix3, Matrix6, Vector3};
+
+use crate::dimension::{Dimension, Energy, Length, Mass, MomentOfInertia, Prod, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
 use crate::joint::JointList;
 use crate::metric::{Congruent, Metric};
-use crate::robot::{Base, JointPositions, Joints, Robot};
-use crate::screw::TwistShape;
-use crate::typelevel::storage::{Length as Len, MatrixStorage};
+use crate::robot::{Joints, Robot};
+use crate::screw::{CoScrew, Screw, Twist, TwistShape};
+use crate::typelevel::storage::Length as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
@@ -31,17 +33,58 @@ pub type Bodies<R> = <JointCount<R> as Len>::Array<RigidBody>;
 /// The twist metric of a rigid body expressed in frame `F`: `|V|²_M = 2 × kinetic energy`.
 pub type TwistInertia<F> = Metric<Mass, TwistShape<F>>;
 
-/// The inertial parameters of a rigid body: mass, centre of mass and principal moments.
+/// The inertial parameters of a rigid body: mass, centre of mass and the inertia tensor
+/// about the centre of mass, all in the frame of the link that carries it (for a
+/// Denavit–Hartenberg chain: DH frame `k` for the body moved by joint `k`).
+///
+/// ```
+/// use kinestat::inertia::RigidBody;
+/// use kinestat::units::{kg, m};
+/// // A 2 kg rod of 0.5 m along x, its centre of mass 0.25 m from the joint.
+/// let rod = RigidBody::new(2.0 * kg, [0.25 * m, 0.0 * m, 0.0 * m],
+///                          [0.0, 2.0 * 0.25 / 12.0, 2.0 * 0.25 / 12.0].map(|i| i * kg * m * m));
+/// assert!(rod.check().is_ok());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RigidBody {
-    /// Mass.
-    pub mass: Quantity<Mass>,
-    /// Principal moments of inertia at the centre of mass.
-    pub principal_inertia: [Quantity<MomentOfInertia>; 3],
-    /// The principal frame (origin at the centre of mass, axes along the principal axes),
-    /// as a pose in the frame the body's twists are expressed in (for a link: its DH frame).
-    pub principal_frame: Isometry3<f64>,
+    mass: f64,
+    centre_of_mass: Vector3<f64>,
+    /// About the centre of mass, in the link frame's axes.
+    inertia: Matrix3<f64>,
 }
+
+/// What is wrong with a body's inertial parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum InertiaError {
+    /// A parameter is NaN or infinite.
+    NotFinite,
+    /// The mass is negative (its value in kg).
+    NegativeMass(f64),
+    /// The inertia tensor is not symmetric.
+    NotSymmetric,
+    /// The inertia tensor has a negative principal moment (its value in kg·m²): no
+    /// distribution of mass has it.
+    NegativeMoment(f64),
+}
+
+impl fmt::Display for InertiaError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InertiaError::NotFinite => write!(f, "an inertial parameter is not finite"),
+            InertiaError::NegativeMass(m) => write!(f, "the mass is negative ({m} kg)"),
+            InertiaError::NotSymmetric => write!(f, "the inertia tensor is not symmetric"),
+            InertiaError::NegativeMoment(i) => {
+                write!(
+                    f,
+                    "the inertia tensor has a negative principal moment ({i} kg·m²)"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for InertiaError {}
 
 enum Principal {}
 impl crate::space::Tag for Principal {
@@ -51,107 +94,360 @@ impl crate::space::Tag for Principal {
 }
 impl Frame for Principal {}
 
+fn vector(p: &[Quantity<Length>; 3]) -> Vector3<f64> {
+    Vector3::new(p[0].si(), p[1].si(), p[2].si())
+}
+
 impl RigidBody {
-    /// A body with its principal frame at `centre_of_mass` (metres, in the link frame) and
-    /// principal axes along the link frame's axes.
+    /// A body with its centre of mass at `centre_of_mass` (in the link frame) and principal
+    /// axes along the link frame's axes.
     pub fn new(
         mass: Quantity<Mass>,
         centre_of_mass: [Quantity<Length>; 3],
         principal_inertia: [Quantity<MomentOfInertia>; 3],
     ) -> Self {
-        let c = Vector3::new(
-            centre_of_mass[0].si(),
-            centre_of_mass[1].si(),
-            centre_of_mass[2].si(),
-        );
+        let [a, b, c] = principal_inertia.map(Quantity::si);
         RigidBody {
-            mass,
-            principal_inertia,
-            principal_frame: Isometry3::translation(c.x, c.y, c.z),
+            mass: mass.si(),
+            centre_of_mass: vector(&centre_of_mass),
+            inertia: Matrix3::from_diagonal(&Vector3::new(a, b, c)),
         }
+    }
+
+    /// A body from its full inertia tensor about the centre of mass, in the link frame's
+    /// axes (`[[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]`, the products of inertia
+    /// with the sign of URDF and of the tensor, `Ixy = −∫ x y dm`).
+    pub fn from_inertia_tensor(
+        mass: Quantity<Mass>,
+        centre_of_mass: [Quantity<Length>; 3],
+        tensor: [[Quantity<MomentOfInertia>; 3]; 3],
+    ) -> Self {
+        RigidBody {
+            mass: mass.si(),
+            centre_of_mass: vector(&centre_of_mass),
+            inertia: Matrix3::from_fn(|i, j| tensor[i][j].si()),
+        }
+    }
+
+    /// A body given in a frame of its own — its principal frame, or a URDF `<inertial>`
+    /// frame — whose pose in the link frame is `frame`: the centre of mass and the tensor are
+    /// moved into the link frame (`c' = R c + p`, `I' = R I Rᵀ`).
+    ///
+    /// ```
+    /// use kinestat::inertia::RigidBody;
+    /// use kinestat::units::{kg, m};
+    /// use kinestat::nalgebra::{Isometry3, Vector3};
+    /// // URDF: <origin xyz="0 0 0.28"/> <mass value="8.393"/> <inertia ixx="0.2269" iyy="0.2269" izz="0.0151"/>
+    /// let origin = Isometry3::translation(0.0, 0.0, 0.28);
+    /// let zero = 0.0 * kg * m * m;
+    /// let body = RigidBody::from_inertia_tensor(8.393 * kg, [0.0 * m; 3],
+    ///     [[0.2269 * kg * m * m, zero, zero], [zero, 0.2269 * kg * m * m, zero], [zero, zero, 0.0151 * kg * m * m]])
+    ///     .moved(&origin);
+    /// assert!((body.centre_of_mass()[2].value_in(m) - 0.28).abs() < 1e-15);
+    /// ```
+    pub fn moved(&self, frame: &Isometry3<f64>) -> Self {
+        let r = *frame.rotation.to_rotation_matrix().matrix();
+        RigidBody {
+            mass: self.mass,
+            centre_of_mass: r * self.centre_of_mass + frame.translation.vector,
+            inertia: r * self.inertia * r.transpose(),
+        }
+    }
+
+    /// The mass.
+    pub fn mass(&self) -> Quantity<Mass> {
+        Quantity::from_si(self.mass)
+    }
+
+    /// The centre of mass in the link frame.
+    pub fn centre_of_mass(&self) -> [Quantity<Length>; 3] {
+        let c = self.centre_of_mass;
+        [c.x, c.y, c.z].map(Quantity::from_si)
+    }
+
+    /// The inertia tensor about the centre of mass, in the link frame's axes.
+    pub fn inertia_tensor(&self) -> [[Quantity<MomentOfInertia>; 3]; 3] {
+        core::array::from_fn(|i| core::array::from_fn(|j| Quantity::from_si(self.inertia[(i, j)])))
+    }
+
+    /// Whether the parameters are those of some distribution of mass: finite, a mass of at
+    /// least zero, a symmetric tensor with no negative principal moment. A massless body
+    /// with rotational inertia passes (Corke's PUMA 560 link 1 is one: a rotor's inertia
+    /// about a fixed axis); the triangle inequality of the principal moments is not asked,
+    /// for the same reason.
+    pub fn check(&self) -> Result<(), InertiaError> {
+        let all = self
+            .inertia
+            .iter()
+            .chain(self.centre_of_mass.iter())
+            .chain(core::iter::once(&self.mass));
+        if all.clone().any(|x| !x.is_finite()) {
+            return Err(InertiaError::NotFinite);
+        }
+        if self.mass < 0.0 {
+            return Err(InertiaError::NegativeMass(self.mass));
+        }
+        let scale = self.inertia.amax().max(f64::MIN_POSITIVE);
+        if (self.inertia - self.inertia.transpose()).amax() > 1e-12 * scale {
+            return Err(InertiaError::NotSymmetric);
+        }
+        let smallest = self.inertia.symmetric_eigenvalues().min();
+        if smallest < -1e-12 * scale {
+            return Err(InertiaError::NegativeMoment(smallest));
+        }
+        Ok(())
+    }
+
+    /// The spatial inertia of the body, in the link frame `F` it is given in.
+    pub fn spatial_inertia<F: Frame>(&self) -> SpatialInertia<F> {
+        SpatialInertia::from_raw(RawInertia::of(self))
     }
 
     /// The twist inertia matrix in frame `F` (eq. 3.5): the principal mass-inertia matrix
     /// `M_KE = diag(m I₃, I_b)` (eq. 3.4) moved by congruence `G_vᵀ M_KE G_v`, where `G_v`
-    /// takes twists in `F` to the principal frame. An error if the mass or a moment is not
-    /// positive and finite.
+    /// takes twists in `F` to the principal frame. An error if the mass or a principal moment
+    /// is not positive and finite (a [`Metric`] is positive definite; a massless body's
+    /// [`SpatialInertia`] is only semidefinite).
     pub fn twist_inertia<F: Frame>(&self) -> Result<TwistInertia<F>, LinalgError> {
-        let m = self.mass.si();
-        let [a, b, c] = self.principal_inertia.map(Quantity::si);
+        let eigen = nalgebra::SymmetricEigen::new(self.inertia);
+        let [a, b, c] = [0, 1, 2].map(|i| eigen.eigenvalues[i]);
+        let mut axes = eigen.eigenvectors;
+        if axes.determinant() < 0.0 {
+            axes.column_mut(2).neg_mut();
+        }
+        let m = self.mass;
         let principal =
             Metric::<Mass, TwistShape<Principal>>::from_diagonal_si([m, m, m, a, b, c])?;
-        let g = TwistTransform::<F, Principal>::from_pose(&self.principal_frame.inverse());
+        let pose = Isometry3::from_parts(
+            nalgebra::Translation3::from(self.centre_of_mass),
+            nalgebra::UnitQuaternion::from_rotation_matrix(
+                &nalgebra::Rotation3::from_matrix_unchecked(axes),
+            ),
+        );
+        let g = TwistTransform::<F, Principal>::from_pose(&pose.inverse());
         principal.congruence(&g)
+    }
+}
+
+/// The spatial inertia of a body (or of several: they add) in frame `F`: the linear map
+/// from the body's [`Twist<F>`] to its momentum, a force screw in `F` (eq. 3.3–3.5),
+///
+/// `I V = [m v − h × ω; Iₒ ω + h × v]`, with `h = m c` the first moment of mass and `Iₒ`
+/// the rotational inertia about the frame's origin.
+///
+/// A twist goes in and a force screw comes out, so it is not a metric on wrenches, and
+/// `I * wrench` does not compile. Applied to a [`SpatialAcceleration<F>`] it gives a
+/// [`Wrench<F>`]: `I A + V ×* (I V)` is the wrench a body needs (Newton–Euler, eq. 5.16).
+///
+/// ```
+/// use kinestat::inertia::RigidBody;
+/// use kinestat::screw::Twist;
+/// use kinestat::units::{kg, m, s, rad, J};
+/// kinestat::frame!(Body);
+/// let body = RigidBody::new(2.0 * kg, [0.5 * m, 0.0 * m, 0.0 * m], [0.1, 0.2, 0.3].map(|i| i * kg * m * m));
+/// let inertia = body.spatial_inertia::<Body>();
+/// let spin = Twist::<Body>::new([0.0 * m / s; 3], [0.0 * rad / s, 0.0 * rad / s, 1.0 * rad / s]);
+/// // ½ (m |ω × c|² + I_zz ω²) = ½ (2 · 0.25 + 0.3)
+/// assert!((inertia.kinetic_energy(&spin).value_in(J) - 0.4).abs() < 1e-15);
+/// let _momentum = inertia * spin; // N·s and N·m·s, in Body
+/// ```
+///
+/// ```compile_fail
+/// use kinestat::inertia::RigidBody;
+/// use kinestat::screw::Wrench;
+/// use kinestat::units::{kg, m};
+/// kinestat::frame!(Body);
+/// let inertia = RigidBody::new(2.0 * kg, [0.0 * m; 3], [0.1 * kg * m * m; 3]).spatial_inertia::<Body>();
+/// let _ = inertia * Wrench::<Body>::zeros(); // an inertia takes twists, not wrenches
+/// ```
+pub struct SpatialInertia<F> {
+    raw: RawInertia,
+    frame: PhantomData<fn() -> F>,
+}
+
+/// A spatial inertia on bare numbers: mass, first moment `h = m c`, rotational inertia
+/// about the origin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct RawInertia {
+    pub(crate) mass: f64,
+    pub(crate) first_moment: Vector3<f64>,
+    pub(crate) rotational: Matrix3<f64>,
+}
+
+/// `[a×]ᵀ[b×] + [b×]ᵀ[a×] = 2 (a·b) I − a bᵀ − b aᵀ`: the cross term of a parallel-axis shift.
+#[inline(always)]
+fn shift(a: &Vector3<f64>, b: &Vector3<f64>) -> Matrix3<f64> {
+    let ab = a.dot(b);
+    let mut out = a * b.transpose();
+    out += out.transpose();
+    Matrix3::from_diagonal_element(2.0 * ab) - out
+}
+
+impl RawInertia {
+    pub(crate) const ZERO: RawInertia = RawInertia {
+        mass: 0.0,
+        first_moment: Vector3::new(0.0, 0.0, 0.0),
+        rotational: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
+    fn of(body: &RigidBody) -> Self {
+        let (m, c) = (body.mass, body.centre_of_mass);
+        // Parallel axes (eq. 3.5): Iₒ = I_c + m [c×]ᵀ[c×].
+        RawInertia {
+            mass: m,
+            first_moment: m * c,
+            rotational: body.inertia + shift(&c, &c) * (0.5 * m),
+        }
+    }
+
+    /// The inertia of the same body in a frame where this frame's origin is at `p` and its
+    /// axes are turned by `r`.
+    #[inline(always)]
+    pub(crate) fn moved(&self, r: &Matrix3<f64>, p: &Vector3<f64>) -> Self {
+        let h = r * self.first_moment;
+        RawInertia {
+            mass: self.mass,
+            first_moment: h + p * self.mass,
+            rotational: r * self.rotational * r.transpose()
+                + shift(p, p) * (0.5 * self.mass)
+                + shift(&h, p),
+        }
+    }
+
+    /// `I X` for a screw `X = [x; x_ω]`: `[m x − h × x_ω; Iₒ x_ω + h × x]`.
+    #[inline(always)]
+    pub(crate) fn apply(
+        &self,
+        x: &Vector3<f64>,
+        xw: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let h = &self.first_moment;
+        (
+            x * self.mass - h.cross(xw),
+            self.rotational * xw + h.cross(x),
+        )
+    }
+
+    #[inline(always)]
+    pub(crate) fn add(&self, other: &RawInertia) -> RawInertia {
+        RawInertia {
+            mass: self.mass + other.mass,
+            first_moment: self.first_moment + other.first_moment,
+            rotational: self.rotational + other.rotational,
+        }
+    }
+
+    fn matrix(&self) -> Matrix6<f64> {
+        let hx = skew(&self.first_moment);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&Matrix3::from_diagonal_element(self.mass));
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-hx));
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&hx);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.rotational);
+        m
+    }
+}
+
+impl<F> Clone for SpatialInertia<F> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<F> Copy for SpatialInertia<F> {}
+impl<F> PartialEq for SpatialInertia<F> {
+    fn eq(&self, other: &Self) -> bool {
+        self.raw == other.raw
+    }
+}
+impl<F: Frame> fmt::Debug for SpatialInertia<F> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("SpatialInertia")
+            .field("frame", &F::name())
+            .field("mass", &self.raw.mass)
+            .field("first_moment", &self.raw.first_moment)
+            .field("rotational", &self.raw.rotational)
+            .finish()
+    }
+}
+
+impl<F: Frame> SpatialInertia<F> {
+    #[inline(always)]
+    pub(crate) fn from_raw(raw: RawInertia) -> Self {
+        SpatialInertia {
+            raw,
+            frame: PhantomData,
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn raw(&self) -> &RawInertia {
+        &self.raw
+    }
+
+    /// The inertia of nothing (the start of a sum).
+    pub fn zero() -> Self {
+        Self::from_raw(RawInertia::ZERO)
+    }
+
+    /// The mass.
+    pub fn mass(&self) -> Quantity<Mass> {
+        Quantity::from_si(self.raw.mass)
+    }
+
+    /// The centre of mass in `F`; `None` for a massless body.
+    pub fn centre_of_mass(&self) -> Option<[Quantity<Length>; 3]> {
+        (self.raw.mass > 0.0).then(|| {
+            let c = self.raw.first_moment / self.raw.mass;
+            [c.x, c.y, c.z].map(Quantity::from_si)
+        })
+    }
+
+    /// The kinetic energy `½ Vᵀ I V` of the body moving with twist `V` (eq. 3.3).
+    pub fn kinetic_energy(&self, twist: &Twist<F>) -> Quantity<Energy> {
+        (*self * *twist).pair(twist) * 0.5
+    }
+
+    /// The same inertia expressed in frame `To`, by the twist transformation `G` from `F` to
+    /// `To`: `I' = Aᵀ… = G⁻ᵀ I G⁻¹` (a congruence, eq. 1.84), so that `I' (G V) = A (I V)`.
+    pub fn expressed_in<To: Frame>(&self, g: &TwistTransform<F, To>) -> SpatialInertia<To> {
+        let g = g.as_si();
+        let r = g.fixed_view::<3, 3>(0, 0).into_owned();
+        // Top-right block [b×] R: b from its skew part.
+        let bx = g.fixed_view::<3, 3>(0, 3) * r.transpose();
+        let b = Vector3::new(bx[(2, 1)], bx[(0, 2)], bx[(1, 0)]);
+        SpatialInertia::from_raw(self.raw.moved(&r, &b))
+    }
+
+    /// The twist inertia as a [`Metric`] on twists (eq. 3.5): an error if it is not positive
+    /// definite (a massless body, or one with a zero principal moment).
+    pub fn metric(&self) -> Result<TwistInertia<F>, LinalgError> {
+        TwistInertia::<F>::from_si(self.raw.matrix())
+    }
+}
+
+impl<F: Frame> core::ops::Add for SpatialInertia<F> {
+    type Output = SpatialInertia<F>;
+    /// Bodies in one frame add: the inertia of the composite body.
+    fn add(self, other: Self) -> Self {
+        Self::from_raw(self.raw.add(&other.raw))
+    }
+}
+
+impl<S: Dimension, F: Frame> core::ops::Mul<Screw<S, F>> for SpatialInertia<F> {
+    type Output = CoScrew<Prod<Mass, S>, F>;
+    /// `I X`: of a twist, the momentum; of a spatial acceleration, a wrench.
+    #[inline(always)]
+    fn mul(self, x: Screw<S, F>) -> Self::Output {
+        let a = x.to_si_array();
+        let (f, n) = self.raw.apply(
+            &Vector3::new(a[0], a[1], a[2]),
+            &Vector3::new(a[3], a[4], a[5]),
+        );
+        CoScrew::from_si_array([f.x, f.y, f.z, n.x, n.y, n.z])
     }
 }
 
 fn skew(b: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -b.z, b.y, b.z, 0.0, -b.x, -b.y, b.x, 0.0)
-}
-
-/// The 6×6 twist inertia of a body, expressed in the base frame and referenced to the base
-/// origin, from its twist inertia in its link frame and the link's pose `⁰Tₖ`.
-fn to_base(m_link: &Matrix6<f64>, pose: &Isometry3<f64>) -> Matrix6<f64> {
-    // ᵏV = G ⁰V with G the twist transform base → link; M₀ = Gᵀ M_k G (eq. 1.84).
-    let inv = pose.inverse();
-    let r = *inv.rotation.to_rotation_matrix().matrix();
-    let b = inv.translation.vector;
-    let mut g = Matrix6::zeros();
-    g.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-    g.fixed_view_mut::<3, 3>(0, 3).copy_from(&(skew(&b) * r));
-    g.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
-    g.transpose() * m_link * g
-}
-
-impl<R: Robot> SerialChain<R> {
-    /// The joint-space inertia matrix `M(q)` by the composite-rigid-body algorithm, from the
-    /// bodies carried by links `1..=n` (body `k` moves with DH frame `k`; its principal frame
-    /// is given in that frame; one body per joint, checked by the type). An error if a body's
-    /// inertia is not positive definite, or if `M(q)` is not (a massless distal chain).
-    ///
-    /// In the base frame, with `Sⱼ` the unit screw of joint `j` (column `j` of `⁰J`) and
-    /// `Iᶜᵢ = Σ_{k ≥ i} Iₖ` the composite inertia of links `i..n`,
-    /// `Mᵢⱼ = Sᵢᵀ Iᶜ_{max(i,j)} Sⱼ`.
-    #[allow(clippy::indexing_slicing)] // Indices run over 0..n for arrays and matrices of n = the joint count.
-    pub fn joint_inertia(
-        &self,
-        q: &JointPositions<R>,
-        bodies: &Bodies<R>,
-    ) -> Result<JointInertia<R>, LinalgError> {
-        let bodies = bodies.as_ref();
-        let n = self.joints();
-        let jac = self.jacobian_base(q);
-        let s = |j: usize| -> nalgebra::Vector6<f64> {
-            nalgebra::Vector6::from_fn(|r, _| jac.get(r, j).unwrap_or(0.0))
-        };
-        let mut composite = [Matrix6::<f64>::zeros(); 17];
-        for k in (0..n.min(16)).rev() {
-            let Some(body) = bodies.get(k) else { continue };
-            let mk = body.twist_inertia::<Base<R>>()?;
-            let pose = self
-                .link_pose(k + 1, q)
-                .unwrap_or_else(|_| Isometry3::identity());
-            let mut local = Matrix6::zeros();
-            local.copy_from_slice(mk.matrix().as_si().as_slice());
-            composite[k] = composite[k + 1] + to_base(&local, &pose);
-        }
-        let mut m: SMatrix<f64, 16, 16> = SMatrix::zeros();
-        for i in 0..n.min(16) {
-            for j in 0..=i {
-                let v = (s(i).transpose() * composite[i] * s(j))[(0, 0)];
-                m[(i, j)] = v;
-                m[(j, i)] = v;
-            }
-        }
-        let storage = MatrixStorage::from_fn(|i, j| m[(i, j)]);
-        JointInertia::<R>::from_si(storage)
-    }
-
-    /// The base-frame Jacobian as raw storage (a helper for the dynamics).
-    fn jacobian_base(&self, q: &JointPositions<R>) -> <JointCount<R> as Len>::Rows<6> {
-        match self.jacobian::<0>(q) {
-            Ok(j) => j.into_si(),
-            Err(_) => MatrixStorage::zeros(),
-        }
-    }
 }

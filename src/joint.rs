@@ -32,13 +32,15 @@
 //!     const KIND: kinestat::joint::JointKind = kinestat::joint::JointKind::Prismatic;
 //!     type Dim = Length;
 //!     type Rate = AngularVelocity;
+//!     type Acceleration = kinestat::dimension::AngularAcceleration;
 //!     type Force = Force;
 //!     type JacobianScale = Dimensionless;
 //! }
 //! ```
 
 use crate::dimension::{
-    AngularVelocity, Dimension, Dimensionless, Force, Length, Power, Time, Torque, Velocity,
+    Acceleration, AngularAcceleration, AngularVelocity, Dimension, Dimensionless, Force, Length,
+    Power, Time, Torque, Velocity,
 };
 use crate::space::{Normalize, Shape};
 use crate::typelevel::list::{Cons, Nil};
@@ -82,7 +84,13 @@ pub trait Joint: 'static + sealed::Sealed {
     /// The dimension of the joint variable: an angle (1) or a length (m).
     type Dim: Dimension<Div<Time> = Self::Rate>;
     /// The dimension of its rate: rad/s or m/s.
-    type Rate: Dimension<Mul<Time> = Self::Dim, Mul<Self::Force> = Power>;
+    type Rate: Dimension<
+        Mul<Time> = Self::Dim,
+        Mul<Self::Force> = Power,
+        Div<Time> = Self::Acceleration,
+    >;
+    /// The dimension of its acceleration: rad/s² or m/s².
+    type Acceleration: Dimension<Mul<Time> = Self::Rate>;
     /// The dimension of its force: N·m or N.
     type Force: Dimension;
     /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
@@ -96,6 +104,7 @@ impl Joint for Revolute {
     const KIND: JointKind = JointKind::Revolute;
     type Dim = Dimensionless;
     type Rate = AngularVelocity;
+    type Acceleration = AngularAcceleration;
     type Force = Torque;
     type JacobianScale = Length;
 }
@@ -105,6 +114,7 @@ impl Joint for Prismatic {
     const KIND: JointKind = JointKind::Prismatic;
     type Dim = Length;
     type Rate = Velocity;
+    type Acceleration = Acceleration;
     type Force = Force;
     type JacobianScale = Dimensionless;
 }
@@ -118,7 +128,13 @@ pub trait JointList: 'static + sealed::Sealed {
     /// The dimension of the first joint's variable: the scale of the joint space.
     type Scale: Dimension<Div<Time> = Self::Rate>;
     /// The scale of joint rates (the first joint's rate).
-    type Rate: Dimension<Mul<Time> = Self::Scale, Mul<Self::Force> = Power>;
+    type Rate: Dimension<
+        Mul<Time> = Self::Scale,
+        Mul<Self::Force> = Power,
+        Div<Time> = Self::Acceleration,
+    >;
+    /// The scale of joint accelerations (the first joint's acceleration).
+    type Acceleration: Dimension<Mul<Time> = Self::Rate>;
     /// The scale of joint forces (the first joint's force).
     type Force: Dimension;
     /// The scale of the arm's Jacobians (see [`Joint::JacobianScale`]).
@@ -142,6 +158,7 @@ macro_rules! joint_list {
         {
             type Scale = $first::Dim;
             type Rate = $first::Rate;
+            type Acceleration = $first::Acceleration;
             type Force = $first::Force;
             type JacobianScale = $first::JacobianScale;
             type Shape = <joint_list!(@list $first $(, $j)*) as Normalize>::Shape;

@@ -211,6 +211,7 @@ pub mod catalogue;
 pub mod chain;
 pub mod decomposition;
 pub mod dimension;
+pub mod dynamics;
 pub mod error;
 pub mod filter;
 pub mod frame;

@@ -131,6 +131,9 @@ pub type Joints<R> = Tagged<R, <<R as Robot>::Joints as JointList>::Shape>;
 pub type JointPositions<R> = Vector<<<R as Robot>::Joints as JointList>::Scale, Joints<R>>;
 /// Joint rates: rad/s and m/s.
 pub type JointRates<R> = Vector<<<R as Robot>::Joints as JointList>::Rate, Joints<R>>;
+/// Joint accelerations: rad/s² and m/s².
+pub type JointAccelerations<R> =
+    Vector<<<R as Robot>::Joints as JointList>::Acceleration, Joints<R>>;
 /// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
 /// `q̇ᵀ τ` is a power.
 pub type JointForces<R> = Vector<<<R as Robot>::Joints as JointList>::Force, Dual<Joints<R>>>;

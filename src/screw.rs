@@ -27,8 +27,8 @@
 use nalgebra::Vector3;
 
 use crate::dimension::{
-    AngularVelocity, Dimension, Dimensionless, Force, InverseLength, Length, Prod, Quantity,
-    Torque, Velocity,
+    Acceleration, AngularVelocity, Dimension, Dimensionless, Force, InverseLength, Length, Prod,
+    Quantity, Quot, Time, Torque, Velocity,
 };
 use crate::frame::Frame;
 use crate::shape;
@@ -61,6 +61,50 @@ pub type Twist<F> = Vector<Velocity, TwistShape<F>>;
 pub type Wrench<F> = Vector<Force, WrenchShape<F>>;
 /// A screw displacement or a twist of any scale `S` (e.g. a unit twist of scale 1/s).
 pub type Screw<S, F> = Vector<S, TwistShape<F>>;
+/// The spatial acceleration `[a; α]` in frame `F`, the time derivative of a [`Twist<F>`]
+/// (eq. 5.19): m/s² and rad/s². Like a twist it is referenced to the frame's origin, so
+/// `a` is the derivative of the velocity of the body point passing through it, not the
+/// acceleration of a material point (Featherstone's spatial acceleration).
+pub type SpatialAcceleration<F> = Screw<Acceleration, F>;
+/// A screw of forces of any scale `S` in frame `F`: a momentum (scale N·s), a wrench per
+/// unit of something, a [`Wrench<F>`] when `S` is force.
+pub type CoScrew<S, F> = Vector<S, WrenchShape<F>>;
+
+impl<F: Frame> Twist<F> {
+    /// The motion cross product `V × X` (Featherstone's `crm`): the rate of change of a
+    /// screw `X` carried by a body moving with twist `V`, `[ω × x + v × x_ω; ω × x_ω]`.
+    /// For `X` a joint screw it is the screw's derivative; for `X = V` it is zero.
+    #[inline]
+    pub fn cross_motion<S: Dimension>(&self, x: &Screw<S, F>) -> Screw<Quot<S, Time>, F> {
+        let (v, w) = parts(&self.to_si_array());
+        let (xv, xw) = parts(&x.to_si_array());
+        Vector::from_si_array(join(w.cross(&xv) + v.cross(&xw), w.cross(&xw)))
+    }
+
+    /// The force cross product `V ×* H` (Featherstone's `crf`): the rate of change of a
+    /// force screw `H` carried by a body moving with twist `V`, `[ω × f; ω × n + v × f]` —
+    /// for `H` the body's momentum, the wrench it takes to keep the momentum constant in
+    /// direction (the gyroscopic and Coriolis terms of eq. 5.16).
+    #[inline]
+    pub fn cross_force<S: Dimension>(&self, h: &CoScrew<S, F>) -> CoScrew<Quot<S, Time>, F> {
+        let (v, w) = parts(&self.to_si_array());
+        let (f, n) = parts(&h.to_si_array());
+        Vector::from_si_array(join(w.cross(&f), w.cross(&n) + v.cross(&f)))
+    }
+}
+
+#[inline(always)]
+fn parts(a: &[f64; 6]) -> (Vector3<f64>, Vector3<f64>) {
+    (
+        Vector3::new(a[0], a[1], a[2]),
+        Vector3::new(a[3], a[4], a[5]),
+    )
+}
+
+#[inline(always)]
+fn join(a: Vector3<f64>, b: Vector3<f64>) -> [f64; 6] {
+    [a.x, a.y, a.z, b.x, b.y, b.z]
+}
 
 impl<F: Frame> Twist<F> {
     /// A twist from its linear and angular parts, in any named units.

@@ -82,17 +82,16 @@ fn crba_matches_the_planar_2r_arm_of_spong() {
 fn panda_bodies() -> [RigidBody; 7] {
     core::array::from_fn(|k| {
         let f = k as f64;
-        let mut b = RigidBody::new(
+        // Given in its principal frame, whose axes are turned away from the link frame.
+        RigidBody::new(
             (3.0 - 0.3 * f) * kg,
-            [0.01 * f * m, -0.02 * m, 0.03 * (f - 3.0) * m],
+            [0.0 * m; 3],
             [0.02 + 0.003 * f, 0.03, 0.015 + 0.002 * f].map(|v| v * kg * m * m),
-        );
-        // Principal axes turned away from the link frame.
-        b.principal_frame = Isometry3::new(
-            b.principal_frame.translation.vector,
+        )
+        .moved(&Isometry3::new(
+            Vector3::new(0.01 * f, -0.02, 0.03 * (f - 3.0)),
             Vector3::new(0.1 * f, -0.2, 0.3),
-        );
-        b
+        ))
     })
 }
 

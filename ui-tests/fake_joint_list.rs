@@ -1,6 +1,6 @@
 // A joint list of the user's own could declare a revolute-prismatic arm with uniform units:
 // `JointList` is sealed (joint lists are tuples of kinestat's joints).
-use kinestat::dimension::{AngularVelocity, Dimensionless, Length, Torque};
+use kinestat::dimension::{AngularAcceleration, AngularVelocity, Dimensionless, Length, Torque};
 use kinestat::joint::{JointKind, JointList};
 use kinestat::UniformShape;
 
@@ -9,6 +9,7 @@ enum RevolutePrismatic {}
 impl JointList for RevolutePrismatic {
     type Scale = Dimensionless;
     type Rate = AngularVelocity;
+    type Acceleration = AngularAcceleration;
     type Force = Torque;
     type JacobianScale = Length;
     type Shape = UniformShape<2>;

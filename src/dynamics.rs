@@ -1,0 +1,707 @@
+//! Rigid-body dynamics in the typed screw algebra: inverse dynamics by the recursive
+//! Newton–Euler algorithm, the joint-space inertia `M(q)` by the composite-rigid-body
+//! algorithm, forward dynamics, and the operational-space inertia.
+//!
+//! The equation of motion is eq. 5.16, `τ = M(q) q̈ + h(q, q̇) + g(q)`. Every step is one of
+//! the seed's objects: link twists add joint twists outward (`Vₖ = Vₖ₋₁ + Sₖ q̇ₖ`, all in
+//! the base frame, eq. 1.42–1.48), each link's [`SpatialInertia`] maps its twist to its
+//! momentum and its [`SpatialAcceleration`] to a [`Wrench`] (eq. 3.3–3.5), wrenches add
+//! inward, and joint `k`'s force is the pairing of joint `k`'s screw with the wrench it
+//! carries — a torque in N·m for a revolute joint, a force in N for a prismatic one, typed
+//! [`JointForces<R>`].
+//!
+//! ```
+//! use kinestat::catalogue::{self, Puma560};
+//! use kinestat::dynamics::{Dynamics, Gravity};
+//! use kinestat::robot::{JointAccelerations, JointPositions, JointRates};
+//! use kinestat::units::{m, s, N};
+//!
+//! let puma = Dynamics::new(catalogue::puma560(), &catalogue::puma560_bodies(), Gravity::down(9.81 * m / s / s)).unwrap();
+//! let q = JointPositions::<Puma560>::from_si_array([0.0, -0.5, 0.3, 0.0, 0.4, 0.0]);
+//! let q_dot = JointRates::<Puma560>::from_si_array([0.2, -0.1, 0.3, 0.0, 0.1, 0.5]);
+//! let q_ddot = JointAccelerations::<Puma560>::from_si_array([1.0, 0.0, -1.0, 0.5, 0.0, 0.0]);
+//! let tau = puma.inverse_dynamics(&q, &q_dot, &q_ddot).unwrap();   // N·m at each joint
+//! let back = puma.forward_dynamics(&q, &q_dot, &tau).unwrap();     // FD(ID(q̈)) = q̈
+//! let worst = (0..6).map(|k| (back.as_si()[k] - q_ddot.as_si()[k]).abs()).fold(0.0, f64::max);
+//! assert!(worst < 1e-9);
+//! // The power the joints put in, in watts: q̇ᵀτ.
+//! let _power = q_dot.pair(&tau);
+//! # let _ = N;
+//! ```
+//!
+//! Forward dynamics is `M(q)⁻¹ (τ − h − g)` by the composite-rigid-body algorithm and a
+//! Cholesky factor rather than the articulated-body algorithm: for arms of up to a dozen
+//! joints the `O(n²)` CRBA and an `n × n` Cholesky cost less than ABA's `O(n)` passes with
+//! 6 × 6 articulated inertias (Featherstone, *Rigid Body Dynamics Algorithms*, §6.3 and §7.4),
+//! and `M(q)` is what operational-space control needs anyway.
+//!
+//! The operational-space inertia `Λ = (J M⁻¹ Jᵀ)⁻¹` ([`Dynamics::task_inertia`]) is the
+//! kinetic-energy metric of the tool's twists, a [`Metric`] on twists; it equals the dynamic
+//! manipulability form `(J#)ᵀ M J#` of eq. 5.31 with Khatib's dynamically consistent inverse
+//! `J# = J.weighted_right_inverse(&M)`. A metric is consistent; its Euclidean eigensystem is
+//! not (the seed, after eq. 5.31), and does not compile:
+//!
+//! ```compile_fail
+//! use kinestat::catalogue::{self, Panda};
+//! use kinestat::dynamics::{Dynamics, Gravity};
+//! use kinestat::robot::JointPositions;
+//! let panda = Dynamics::new(catalogue::panda(), &catalogue::panda_bodies(), Gravity::standard()).unwrap();
+//! let q = JointPositions::<Panda>::from_si_array([0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8]);
+//! let j = panda.kinematics().jacobian_tool(&q).unwrap();
+//! let lambda = panda.task_inertia(&q, &j).unwrap();
+//! let _ = lambda.matrix().symmetric_eigen(); // kg, kg·m and kg·m² entries: no eigensystem
+//! ```
+
+use core::fmt;
+use core::marker::PhantomData;
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::chain::{ChainError, Jacobian, LinkStates, SerialChain};
+use crate::dimension::{Acceleration, Energy, Mass, Quantity};
+use crate::error::LinalgError;
+use crate::frame::{Frame, TwistTransform};
+use crate::inertia::{Bodies, InertiaError, JointInertia, RawInertia, SpatialInertia};
+use crate::joint::JointList;
+use crate::metric::Metric;
+use crate::robot::{Base, JointAccelerations, JointForces, JointPositions, JointRates, Robot};
+use crate::screw::{SpatialAcceleration, Twist, TwistShape, Wrench, WrenchShape};
+use crate::space::Shape;
+use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
+use crate::vector::VectorSi;
+
+/// The length of robot `R`'s joint space, as a type.
+type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as Shape>::Len;
+
+/// One wrench per link of robot `R`, in the base frame about its origin: the wrenches the
+/// environment exerts on links `1..=n` (a contact, a payload's weight, a hand on the arm).
+/// A wrench known in a link frame comes here through that frame's `A = G⁻ᵀ` (eq. 1.16).
+pub type LinkWrenches<R> = <JointCount<R> as Len>::Array<Wrench<Base<R>>>;
+
+/// The acceleration of gravity, expressed in frame `F` (m/s²).
+pub struct Gravity<F> {
+    acceleration: Vector3<f64>,
+    frame: PhantomData<fn() -> F>,
+}
+
+impl<F> Clone for Gravity<F> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<F> Copy for Gravity<F> {}
+impl<F: Frame> fmt::Debug for Gravity<F> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Gravity<{}>({:?} m/s²)", F::name(), self.acceleration)
+    }
+}
+
+impl<F: Frame> Gravity<F> {
+    /// Standard gravity, 9.806 65 m/s² (CGPM 1901), along `−z`.
+    pub fn standard() -> Self {
+        Self::down(Quantity::from_si(9.806_65))
+    }
+
+    /// Gravity of magnitude `g` along `−z` of `F`.
+    pub fn down(g: Quantity<Acceleration>) -> Self {
+        Self::new([Quantity::from_si(0.0), Quantity::from_si(0.0), -g])
+    }
+
+    /// Gravity along any direction of `F`.
+    pub fn new(acceleration: [Quantity<Acceleration>; 3]) -> Self {
+        Gravity {
+            acceleration: Vector3::new(
+                acceleration[0].si(),
+                acceleration[1].si(),
+                acceleration[2].si(),
+            ),
+            frame: PhantomData,
+        }
+    }
+
+    /// No gravity (space, or a horizontal planar arm).
+    pub fn none() -> Self {
+        Self::new([Quantity::from_si(0.0); 3])
+    }
+
+    /// The acceleration of gravity in `F`.
+    pub fn acceleration(&self) -> [Quantity<Acceleration>; 3] {
+        let a = self.acceleration;
+        [a.x, a.y, a.z].map(Quantity::from_si)
+    }
+
+    /// The same gravity in frame `To` (only the rotation of `G` acts on a free vector).
+    pub fn expressed_in<To: Frame>(&self, g: &TwistTransform<F, To>) -> Gravity<To> {
+        let r = g.as_si().fixed_view::<3, 3>(0, 0).into_owned();
+        Gravity {
+            acceleration: r * self.acceleration,
+            frame: PhantomData,
+        }
+    }
+}
+
+/// What went wrong in a dynamics computation.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum DynamicsError {
+    /// The inertial parameters of link `link` (1-based) are not those of a body.
+    Body {
+        /// The link.
+        link: usize,
+        /// What is wrong.
+        error: InertiaError,
+    },
+    /// Gravity is not finite.
+    Gravity,
+    /// A joint value, rate, acceleration or force is NaN or infinite.
+    NotFinite {
+        /// Which input.
+        input: &'static str,
+        /// The joint (0-based).
+        joint: usize,
+        /// Its value in SI.
+        value: f64,
+    },
+    /// An external wrench is NaN or infinite.
+    Wrench {
+        /// The link (1-based).
+        link: usize,
+    },
+    /// `M(q)` is not positive definite: a joint moves no mass (a massless distal chain)
+    /// and its acceleration is undetermined.
+    SingularInertia,
+    /// A linear-algebra failure (the task-space inertia of a Jacobian without full row
+    /// rank).
+    Linalg(LinalgError),
+    /// The chain refused the request.
+    Chain(ChainError),
+}
+
+impl fmt::Display for DynamicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DynamicsError::Body { link, error } => write!(f, "link {link}: {error}"),
+            DynamicsError::Gravity => write!(f, "gravity is not finite"),
+            DynamicsError::NotFinite {
+                input,
+                joint,
+                value,
+            } => write!(
+                f,
+                "joint {}: the {input} is not finite ({value})",
+                joint + 1
+            ),
+            DynamicsError::Wrench { link } => {
+                write!(f, "the external wrench on link {link} is not finite")
+            }
+            DynamicsError::SingularInertia => write!(
+                f,
+                "the joint-space inertia is not positive definite: a joint moves no mass"
+            ),
+            DynamicsError::Linalg(e) => write!(f, "{e}"),
+            DynamicsError::Chain(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for DynamicsError {}
+
+impl From<LinalgError> for DynamicsError {
+    fn from(e: LinalgError) -> Self {
+        DynamicsError::Linalg(e)
+    }
+}
+impl From<ChainError> for DynamicsError {
+    fn from(e: ChainError) -> Self {
+        DynamicsError::Chain(e)
+    }
+}
+
+// The link states are crate-private; the trait that hands them over is sealed, so no user
+// ever sees them.
+#[allow(private_interfaces)]
+mod sealed {
+    /// Where the dynamics gets its link poses and joint screws from.
+    pub trait States<R: crate::robot::Robot> {
+        fn states(&self, q: &crate::robot::JointPositions<R>) -> crate::chain::LinkStates<R>;
+    }
+}
+
+/// A chain the dynamics can run on: [`SerialChain<R>`], and `UrdfChain<R>` with the `urdf`
+/// feature. Sealed.
+pub trait Kinematics<R: Robot>: sealed::States<R> {}
+
+#[allow(private_interfaces)]
+impl<R: Robot> sealed::States<R> for SerialChain<R> {
+    #[inline(always)]
+    fn states(&self, q: &JointPositions<R>) -> LinkStates<R> {
+        self.link_states(q)
+    }
+}
+impl<R: Robot> Kinematics<R> for SerialChain<R> {}
+
+/// The body of each link in its own link frame, on bare numbers.
+type LinkInertias<R> = <JointCount<R> as Len>::Array<RawInertia>;
+
+/// The dynamics of robot `R`: its kinematics (a [`SerialChain<R>`] unless said otherwise),
+/// the rigid body each link carries, and gravity in its base frame.
+pub struct Dynamics<R: Robot, K = SerialChain<R>> {
+    kinematics: K,
+    bodies: Bodies<R>,
+    inertias: LinkInertias<R>,
+    gravity: Gravity<Base<R>>,
+}
+
+impl<R: Robot, K: Clone> Clone for Dynamics<R, K> {
+    fn clone(&self) -> Self {
+        Dynamics {
+            kinematics: self.kinematics.clone(),
+            bodies: self.bodies,
+            inertias: self.inertias,
+            gravity: self.gravity,
+        }
+    }
+}
+
+impl<R: Robot, K> fmt::Debug for Dynamics<R, K> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Dynamics")
+            .field("robot", &R::NAME)
+            .field("bodies", &self.bodies.as_ref())
+            .field("gravity", &self.gravity)
+            .finish()
+    }
+}
+
+/// An error naming the first value that is NaN or infinite.
+fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
+    match values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        None => Ok(()),
+        Some((joint, &value)) => Err(DynamicsError::NotFinite {
+            input,
+            joint,
+            value,
+        }),
+    }
+}
+
+/// `S x` for a joint screw `S` and a joint variable's rate or acceleration `x` on bare
+/// numbers. The units are right for either kind: a revolute screw is in m (per rad) and its
+/// rate in rad/s, a prismatic screw is dimensionless and its rate in m/s; both make m/s and
+/// rad/s (and m/s², rad/s² for accelerations).
+#[inline(always)]
+fn times((v, w): &(Vector3<f64>, Vector3<f64>), x: f64) -> [f64; 6] {
+    [v.x * x, v.y * x, v.z * x, w.x * x, w.y * x, w.z * x]
+}
+
+/// `Sᵀ W` on bare numbers: the pairing of a joint screw with a wrench, N·m or N.
+#[inline(always)]
+fn pair((v, w): &(Vector3<f64>, Vector3<f64>), f: &[f64; 6]) -> f64 {
+    v.x * f[0] + v.y * f[1] + v.z * f[2] + w.x * f[3] + w.y * f[4] + w.z * f[5]
+}
+
+impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
+    /// The dynamics of a chain whose link `k` carries `bodies[k − 1]` (given in link frame
+    /// `k`), under `gravity` in the base frame. An error names a body whose parameters are
+    /// not those of a distribution of mass ([`RigidBody::check`](crate::inertia::RigidBody::check)),
+    /// or gravity that is not finite.
+    pub fn new(
+        kinematics: K,
+        bodies: &Bodies<R>,
+        gravity: Gravity<Base<R>>,
+    ) -> Result<Self, DynamicsError> {
+        for (k, body) in bodies.as_ref().iter().enumerate() {
+            body.check()
+                .map_err(|error| DynamicsError::Body { link: k + 1, error })?;
+        }
+        if !gravity.acceleration.iter().all(|a| a.is_finite()) {
+            return Err(DynamicsError::Gravity);
+        }
+        let list = bodies.as_ref();
+        let inertias = <JointCount<R> as Len>::array_from_fn(|k| {
+            list.get(k)
+                .map_or(RawInertia::ZERO, |b| *b.spatial_inertia::<Base<R>>().raw())
+        });
+        Ok(Dynamics {
+            kinematics,
+            bodies: *bodies,
+            inertias,
+            gravity,
+        })
+    }
+
+    /// The chain.
+    pub fn kinematics(&self) -> &K {
+        &self.kinematics
+    }
+
+    /// The bodies, link 1 first.
+    pub fn bodies(&self) -> &[crate::inertia::RigidBody] {
+        self.bodies.as_ref()
+    }
+
+    /// Gravity in the base frame.
+    pub fn gravity(&self) -> Gravity<Base<R>> {
+        self.gravity
+    }
+
+    /// The same arm under other gravity (a base mounted on a wall, the Moon).
+    pub fn with_gravity(mut self, gravity: Gravity<Base<R>>) -> Result<Self, DynamicsError> {
+        if !gravity.acceleration.iter().all(|a| a.is_finite()) {
+            return Err(DynamicsError::Gravity);
+        }
+        self.gravity = gravity;
+        Ok(self)
+    }
+
+    /// Inverse dynamics, eq. 5.16: the joint forces `τ = M(q) q̈ + h(q, q̇) + g(q)` that give
+    /// the accelerations `q̈` at `(q, q̇)`, by the recursive Newton–Euler algorithm. An error
+    /// if an input is NaN or infinite.
+    pub fn inverse_dynamics(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+        q_ddot: &JointAccelerations<R>,
+    ) -> Result<JointForces<R>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        check(q_ddot.as_si().as_slice(), "joint acceleration")?;
+        let states = self.kinematics.states(q);
+        Ok(JointForces::from_si(self.newton_euler(
+            &states,
+            q_dot.as_si().as_slice(),
+            Some(q_ddot.as_si().as_slice()),
+            true,
+            None,
+        )))
+    }
+
+    /// Inverse dynamics with wrenches the environment exerts on the links
+    /// ([`LinkWrenches<R>`]): the joint forces that give `q̈` while the links are pushed.
+    pub fn inverse_dynamics_with(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+        q_ddot: &JointAccelerations<R>,
+        external: &LinkWrenches<R>,
+    ) -> Result<JointForces<R>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        check(q_ddot.as_si().as_slice(), "joint acceleration")?;
+        check_wrenches::<R>(external)?;
+        let states = self.kinematics.states(q);
+        Ok(JointForces::from_si(self.newton_euler(
+            &states,
+            q_dot.as_si().as_slice(),
+            Some(q_ddot.as_si().as_slice()),
+            true,
+            Some(external),
+        )))
+    }
+
+    /// The gravity forces `g(q)`: what the joints must exert to hold the arm still.
+    pub fn gravity_forces(&self, q: &JointPositions<R>) -> Result<JointForces<R>, DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        let states = self.kinematics.states(q);
+        let zero = VectorSi::<crate::robot::Joints<R>>::zeros();
+        Ok(JointForces::from_si(self.newton_euler(
+            &states,
+            zero.as_slice(),
+            None,
+            true,
+            None,
+        )))
+    }
+
+    /// The Coriolis and centrifugal forces `h(q, q̇)` (no gravity), which are quadratic in
+    /// `q̇`.
+    pub fn coriolis_forces(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+    ) -> Result<JointForces<R>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        let states = self.kinematics.states(q);
+        Ok(JointForces::from_si(self.newton_euler(
+            &states,
+            q_dot.as_si().as_slice(),
+            None,
+            false,
+            None,
+        )))
+    }
+
+    /// The bias forces `h(q, q̇) + g(q)`: inverse dynamics at `q̈ = 0`.
+    pub fn bias_forces(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+    ) -> Result<JointForces<R>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        let states = self.kinematics.states(q);
+        Ok(JointForces::from_si(self.newton_euler(
+            &states,
+            q_dot.as_si().as_slice(),
+            None,
+            true,
+            None,
+        )))
+    }
+
+    /// The joint-space inertia `M(q)`, the kinetic-energy metric of the joint space
+    /// (eq. 5.16, 5.31), by the composite-rigid-body algorithm: with `Sᵢ` joint `i`'s screw
+    /// and `Iᶜₖ` the inertia of links `k..n` together, both in the base frame,
+    /// `Mᵢₖ = Sᵢᵀ Iᶜₖ Sₖ` for `i ≤ k`. An error if it is not positive definite (a joint that
+    /// moves no mass).
+    pub fn joint_inertia(&self, q: &JointPositions<R>) -> Result<JointInertia<R>, DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        let states = self.kinematics.states(q);
+        JointInertia::<R>::from_si(self.composite(&states)).map_err(|e| match e {
+            LinalgError::NotPositiveDefinite { .. } => DynamicsError::SingularInertia,
+            e => DynamicsError::Linalg(e),
+        })
+    }
+
+    /// Forward dynamics: the accelerations `q̈ = M(q)⁻¹ (τ − h(q, q̇) − g(q))` the joint
+    /// forces `τ` give at `(q, q̇)`. An error if an input is not finite or `M(q)` is not
+    /// positive definite.
+    pub fn forward_dynamics(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+        tau: &JointForces<R>,
+    ) -> Result<JointAccelerations<R>, DynamicsError> {
+        self.forward(q, q_dot, tau, None)
+    }
+
+    /// Forward dynamics with wrenches the environment exerts on the links.
+    pub fn forward_dynamics_with(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+        tau: &JointForces<R>,
+        external: &LinkWrenches<R>,
+    ) -> Result<JointAccelerations<R>, DynamicsError> {
+        check_wrenches::<R>(external)?;
+        self.forward(q, q_dot, tau, Some(external))
+    }
+
+    /// The kinetic energy `½ q̇ᵀ M(q) q̇`, summed over the links as `½ Vₖᵀ Iₖ Vₖ`.
+    pub fn kinetic_energy(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+    ) -> Result<Quantity<Energy>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        let states = self.kinematics.states(q);
+        let mut twist = Twist::<Base<R>>::zeros();
+        let mut energy = Quantity::from_si(0.0);
+        for ((state, inertia), rate) in states
+            .as_ref()
+            .iter()
+            .zip(self.inertias.as_ref())
+            .zip(q_dot.as_si().as_slice())
+        {
+            twist += Twist::from_si_array(times(&state.screw, *rate));
+            energy += self
+                .placed(inertia, &state.rotation, &state.origin)
+                .kinetic_energy(&twist);
+        }
+        Ok(energy)
+    }
+
+    /// The potential energy of gravity, `U = −Σ mₖ gᵀ cₖ` (zero with every centre of mass at
+    /// the base origin's height), so that `g(q) = ∂U/∂q`.
+    pub fn potential_energy(
+        &self,
+        q: &JointPositions<R>,
+    ) -> Result<Quantity<Energy>, DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        let states = self.kinematics.states(q);
+        let u: f64 = states
+            .as_ref()
+            .iter()
+            .zip(self.inertias.as_ref())
+            .map(|(state, inertia)| {
+                let placed = inertia.moved(&state.rotation, &state.origin);
+                -self.gravity.acceleration.dot(&placed.first_moment)
+            })
+            .sum();
+        Ok(Quantity::from_si(u))
+    }
+
+    /// The operational-space inertia `Λ = (J M⁻¹ Jᵀ)⁻¹` at `q` for a Jacobian `J` of the arm
+    /// in frame `F` (the tool frame, usually): the kinetic-energy metric of the twists of
+    /// `F`, so that `|V|²_Λ` is twice the least kinetic energy of the arm moving `F` with
+    /// twist `V` (Khatib 1987). It equals `(J#)ᵀ M J#` for Khatib's dynamically consistent
+    /// inverse `J# = J.weighted_right_inverse(&M)` (eq. 5.31). An error if `J` does not have
+    /// full row rank (fewer than six joints, or a singular configuration).
+    pub fn task_inertia<F: Frame>(
+        &self,
+        q: &JointPositions<R>,
+        jacobian: &Jacobian<R, F>,
+    ) -> Result<Metric<Mass, TwistShape<F>>, DynamicsError> {
+        jacobian.check_finite()?;
+        let m = self.joint_inertia(q)?;
+        // J M⁻¹ Jᵀ = (L⁻¹ Jᵀ)ᵀ (L⁻¹ Jᵀ) with M = L Lᵀ.
+        let jt = jacobian.as_si().transpose();
+        let y = <JointCount<R> as Len>::solve_lower(m.cholesky_si(), &jt);
+        let mobility =
+            Metric::<crate::dimension::Inv<Mass>, WrenchShape<F>>::from_si(y.tr_mul_matrix(&y))?;
+        Ok(mobility.inverse())
+    }
+
+    fn check_inputs(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+    ) -> Result<(), DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        check(q_dot.as_si().as_slice(), "joint rate")
+    }
+
+    /// A link's inertia, placed in the base frame by its link frame's pose.
+    #[inline(always)]
+    fn placed(
+        &self,
+        inertia: &RawInertia,
+        rotation: &Matrix3<f64>,
+        origin: &Vector3<f64>,
+    ) -> SpatialInertia<Base<R>> {
+        SpatialInertia::from_raw(inertia.moved(rotation, origin))
+    }
+
+    /// The recursive Newton–Euler algorithm in the base frame (Featherstone, *Rigid Body
+    /// Dynamics Algorithms*, §5.3, with every vector in base coordinates): joint forces for
+    /// rates `q̇`, accelerations `q̈` (zero if `None`), with or without gravity.
+    #[inline]
+    fn newton_euler(
+        &self,
+        states: &LinkStates<R>,
+        q_dot: &[f64],
+        q_ddot: Option<&[f64]>,
+        gravity: bool,
+        external: Option<&LinkWrenches<R>>,
+    ) -> VectorSi<crate::robot::Joints<R>> {
+        // Gravity as an upward acceleration of the base: every link then feels it.
+        let g = if gravity {
+            -self.gravity.acceleration
+        } else {
+            Vector3::zeros()
+        };
+        let mut twist = Twist::<Base<R>>::zeros();
+        let mut acceleration =
+            SpatialAcceleration::<Base<R>>::from_si_array([g.x, g.y, g.z, 0.0, 0.0, 0.0]);
+        let (states, inertias) = (states.as_ref(), self.inertias.as_ref());
+        // Outward: each link's twist, acceleration and the wrench it needs (eq. 5.16).
+        let wrenches = <JointCount<R> as Len>::array_from_fn(|k| {
+            let (Some(state), Some(inertia)) = (states.get(k), inertias.get(k)) else {
+                return Wrench::<Base<R>>::zeros();
+            };
+            let rate = q_dot.get(k).copied().unwrap_or(0.0);
+            let joint_twist = Twist::<Base<R>>::from_si_array(times(&state.screw, rate));
+            twist += joint_twist;
+            acceleration += twist.cross_motion(&joint_twist);
+            if let Some(q_ddot) = q_ddot {
+                let a = q_ddot.get(k).copied().unwrap_or(0.0);
+                acceleration += SpatialAcceleration::from_si_array(times(&state.screw, a));
+            }
+            let body = self.placed(inertia, &state.rotation, &state.origin);
+            let needed: Wrench<Base<R>> = body * acceleration + twist.cross_force(&(body * twist));
+            match external.and_then(|w| w.as_ref().get(k)) {
+                Some(pushed) => needed - *pushed,
+                None => needed,
+            }
+        });
+        // Inward: link k carries the wrenches of links k..n; joint k exerts its share.
+        let mut tau = VectorSi::<crate::robot::Joints<R>>::zeros();
+        let mut carried = Wrench::<Base<R>>::zeros();
+        for ((tau_k, wrench), state) in tau
+            .as_mut_slice()
+            .iter_mut()
+            .zip(wrenches.as_ref())
+            .zip(states)
+            .rev()
+        {
+            carried += *wrench;
+            *tau_k = pair(&state.screw, &carried.to_si_array());
+        }
+        tau
+    }
+
+    /// `M(q)` on bare numbers by the composite-rigid-body algorithm.
+    #[inline]
+    fn composite(
+        &self,
+        states: &LinkStates<R>,
+    ) -> crate::matrix::MatrixSi<crate::robot::Joints<R>, crate::robot::Joints<R>> {
+        let n = <JointCount<R> as Len>::N;
+        let (states, inertias) = (states.as_ref(), self.inertias.as_ref());
+        let mut m = <crate::matrix::MatrixSi<crate::robot::Joints<R>, crate::robot::Joints<R>> as MatrixStorage<_, _>>::zeros();
+        let mut composite = RawInertia::ZERO;
+        for k in (0..n).rev() {
+            let (Some(state), Some(inertia)) = (states.get(k), inertias.get(k)) else {
+                continue;
+            };
+            composite = composite.add(&inertia.moved(&state.rotation, &state.origin));
+            let (f, t) = composite.apply(&state.screw.0, &state.screw.1);
+            let wrench = [f.x, f.y, f.z, t.x, t.y, t.z];
+            let entries = m.as_mut_slice();
+            for (i, other) in states.iter().enumerate().take(k + 1) {
+                let v = pair(&other.screw, &wrench);
+                // Column-major n × n.
+                if let Some(e) = entries.get_mut(k * n + i) {
+                    *e = v;
+                }
+                if let Some(e) = entries.get_mut(i * n + k) {
+                    *e = v;
+                }
+            }
+        }
+        m
+    }
+
+    fn forward(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &JointRates<R>,
+        tau: &JointForces<R>,
+        external: Option<&LinkWrenches<R>>,
+    ) -> Result<JointAccelerations<R>, DynamicsError> {
+        self.check_inputs(q, q_dot)?;
+        check(tau.as_si().as_slice(), "joint force")?;
+        let states = self.kinematics.states(q);
+        let bias = self.newton_euler(&states, q_dot.as_si().as_slice(), None, true, external);
+        let m = self.composite(&states);
+        let l = <JointCount<R> as Len>::cholesky(&m).ok_or(DynamicsError::SingularInertia)?;
+        let mut rhs = *tau.as_si();
+        for (r, b) in rhs.as_mut_slice().iter_mut().zip(bias.as_slice()) {
+            *r -= b;
+        }
+        let y = <JointCount<R> as Len>::solve_lower_vector(&l, &rhs);
+        let x = <JointCount<R> as Len>::solve_lower_transpose_vector(&l, &y);
+        if !x.as_slice().iter().all(|v| v.is_finite()) {
+            return Err(DynamicsError::SingularInertia);
+        }
+        Ok(JointAccelerations::from_si(x))
+    }
+}
+
+fn check_wrenches<R: Robot>(external: &LinkWrenches<R>) -> Result<(), DynamicsError> {
+    match external.as_ref().iter().position(|w| !w.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(DynamicsError::Wrench { link: k + 1 }),
+    }
+}
+
+impl<R: Robot> SerialChain<R> {
+    /// The joint-space inertia matrix `M(q)` for the bodies carried by links `1..=n` (body
+    /// `k` moves with DH frame `k` and is given in it): [`Dynamics::joint_inertia`] without
+    /// keeping the dynamics. An error if a body is not one, or if `M(q)` is not positive
+    /// definite (a massless distal chain).
+    pub fn joint_inertia(
+        &self,
+        q: &JointPositions<R>,
+        bodies: &Bodies<R>,
+    ) -> Result<JointInertia<R>, DynamicsError> {
+        Dynamics::new(self.as_robot::<R>(), bodies, Gravity::none())?.joint_inertia(q)
+    }
+}
