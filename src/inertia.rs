@@ -159,6 +159,34 @@ impl RigidBody {
         Quantity::from_si(self.mass)
     }
 
+    /// The two bodies, given in one link frame, as one body: a hand or a payload fixed to
+    /// the last link. The centre of mass is the mass-weighted mean; the tensor is moved to it
+    /// by parallel axes (eq. 3.5). Two massless bodies give a massless body with the sum of
+    /// their tensors.
+    ///
+    /// ```
+    /// use kinestat::inertia::RigidBody;
+    /// use kinestat::units::{kg, m};
+    /// let point = |x: f64| RigidBody::new(1.0 * kg, [x * m, 0.0 * m, 0.0 * m], [0.0 * kg * m * m; 3]);
+    /// let dumbbell = point(-0.5).combined(&point(0.5));
+    /// assert_eq!(dumbbell.centre_of_mass()[0].value_in(m), 0.0);
+    /// // I_zz = 2 · 1 kg · (0.5 m)²
+    /// assert!((dumbbell.inertia_tensor()[2][2].si() - 0.5).abs() < 1e-15);
+    /// ```
+    pub fn combined(&self, other: &RigidBody) -> RigidBody {
+        let sum = RawInertia::of(self).add(&RawInertia::of(other));
+        let c = if sum.mass > 0.0 {
+            sum.first_moment / sum.mass
+        } else {
+            Vector3::zeros()
+        };
+        RigidBody {
+            mass: sum.mass,
+            centre_of_mass: c,
+            inertia: sum.rotational - shift(&c, &c) * (0.5 * sum.mass),
+        }
+    }
+
     /// The centre of mass in the link frame.
     pub fn centre_of_mass(&self) -> [Quantity<Length>; 3] {
         let c = self.centre_of_mass;
