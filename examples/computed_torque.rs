@@ -22,7 +22,11 @@ use kinestat::Quantity;
 /// The reference: each joint swings about a home pose, `qₖ(t) = q₀ₖ + Aₖ sin(ω t + φₖ)`.
 fn reference(
     t: Quantity<kinestat::dimension::Time>,
-) -> (JointPositions<Panda>, JointRates<Panda>, JointAccelerations<Panda>) {
+) -> (
+    JointPositions<Panda>,
+    JointRates<Panda>,
+    JointAccelerations<Panda>,
+) {
     let home = [0.0, -0.4, 0.0, -2.0, 0.0, 1.8, 0.8];
     let omega = 2.0 * rad / s;
     let amplitude = 0.3 * rad;
@@ -68,7 +72,9 @@ fn main() {
     // Operational space: the tool wrench that gives the tool a commanded acceleration, and
     // the joint torques that exert it, `τ = Jᵀ Λ A` (Khatib), at the final configuration.
     let j = model.kinematics().jacobian_tool(&q).expect("finite q");
-    let lambda = model.task_inertia(&q, &j).expect("the Panda is not singular here");
+    let lambda = model
+        .task_inertia(&q, &j)
+        .expect("the Panda is not singular here");
     let a = SpatialAcceleration::<Tool<Panda>>::from_si_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     let wrench: Wrench<Tool<Panda>> = *lambda.matrix() * a;
     let tau_task: JointForces<Panda> = j.transpose() * wrench;
@@ -107,8 +113,9 @@ fn track(
             peak_torque = peak_torque.max(Quantity::from_si(tau.as_si()[k].abs()));
         }
         // The plant, semi-implicit Euler.
-        let q_ddot: JointAccelerations<Panda> =
-            plant.forward_dynamics(&q, &q_dot, &tau).expect("finite state");
+        let q_ddot: JointAccelerations<Panda> = plant
+            .forward_dynamics(&q, &q_dot, &tau)
+            .expect("finite state");
         q_dot += q_ddot * dt;
         q += q_dot * dt;
         if step >= 500 {

@@ -103,9 +103,17 @@ impl DhRow {
     /// The link transform for joint value `q` (rad or m), in closed form, given `sin α`
     /// and `cos α`.
     #[inline(always)]
-    fn transform(&self, convention: Convention, q: f64, (sa, ca): (f64, f64)) -> Pose {
+    /// `kind` is the row's kind, passed in so that a caller who knows it from the joint list
+    /// (a constant of the robot's type) lets the compiler drop the other branch.
+    fn transform(
+        &self,
+        kind: JointKind,
+        convention: Convention,
+        q: f64,
+        (sa, ca): (f64, f64),
+    ) -> Pose {
         let (mut theta, mut d) = (self.theta.si(), self.d.si());
-        match self.kind {
+        match kind {
             JointKind::Revolute => theta += q,
             JointKind::Prismatic => d += q,
         }
@@ -286,8 +294,45 @@ pub(crate) struct LinkState {
     pub(crate) origin: Vector3<f64>,
     pub(crate) screw: (Vector3<f64>, Vector3<f64>),
 }
-/// The states of links `1..=N`.
-pub(crate) type LinkStates<R> = <JointCount<R> as Len>::Array<LinkState>;
+/// The links of a chain at a configuration, outward: a [`LinkState`] per link, each from
+/// the last by one closed-form DH transform.
+pub(crate) struct Walk<'a, R: Robot> {
+    chain: &'a SerialChain<R>,
+    values: &'a [f64],
+    k: usize,
+    pose: Pose,
+}
+
+impl<R: Robot> Iterator for Walk<'_, R> {
+    type Item = LinkState;
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<LinkState> {
+        let k = self.k;
+        let row = self.chain.rows.as_ref().get(k)?;
+        let trig = self.chain.twist_trig.as_ref().get(k)?;
+        let qk = self.values.get(k).copied().unwrap_or(0.0);
+        let before = self.pose;
+        let kind = SerialChain::<R>::kind(k, row);
+        self.pose = before.then(&row.transform(kind, self.chain.convention, qk, *trig));
+        self.k += 1;
+        // Standard DH: joint k turns about z of frame k − 1; modified: about its own z.
+        let axis = match self.chain.convention {
+            Convention::Standard => before,
+            Convention::Modified => self.pose,
+        };
+        let z = axis.r.column(2).into_owned();
+        let screw = match kind {
+            JointKind::Revolute => (axis.p.cross(&z), z),
+            JointKind::Prismatic => (z, Vector3::zeros()),
+        };
+        Some(LinkState {
+            rotation: self.pose.r,
+            origin: self.pose.p,
+            screw,
+        })
+    }
+}
 
 /// `[(sin α, cos α); N]`.
 type Trig<R> = <JointCount<R> as Len>::Array<(f64, f64)>;
@@ -468,6 +513,17 @@ impl<R: Robot> SerialChain<R> {
         self.rows.as_ref()
     }
 
+    /// Joint `k`'s kind from the joint list, a constant of the robot's type, so that the
+    /// compiler drops the other kind's branch (the table agrees: checked by
+    /// [`SerialChain::new`]).
+    #[inline(always)]
+    fn kind(k: usize, row: &DhRow) -> JointKind {
+        <R::Joints as JointList>::KINDS
+            .get(k)
+            .copied()
+            .unwrap_or(row.kind)
+    }
+
     /// The poses `⁰Tₖ` of the link frames `k = 1..=n` (no allocation).
     #[inline]
     fn frames(&self, q: &JointPositions<R>) -> Frames<R> {
@@ -477,34 +533,22 @@ impl<R: Robot> SerialChain<R> {
         <JointCount<R> as Len>::array_from_fn(|k| {
             if let (Some(row), Some(t)) = (rows.get(k), trig.get(k)) {
                 let qk = values.get(k).copied().unwrap_or(0.0);
-                pose = pose.then(&row.transform(self.convention, qk, *t));
+                pose = pose.then(&row.transform(Self::kind(k, row), self.convention, qk, *t));
             }
             pose
         })
     }
 
-    /// The pose of each link frame and its joint's screw, in the base frame (unchecked).
-    #[inline]
-    pub(crate) fn link_states(&self, q: &JointPositions<R>) -> LinkStates<R> {
-        let frames = self.frames(q);
-        let rows = self.rows.as_ref();
-        <JointCount<R> as Len>::array_from_fn(|k| {
-            let link = Self::frame(&frames, k + 1);
-            let axis = match self.convention {
-                Convention::Standard => Self::frame(&frames, k),
-                Convention::Modified => link,
-            };
-            let z = axis.r.column(2).into_owned();
-            let screw = match rows.get(k).map(|row| row.kind) {
-                Some(JointKind::Revolute) => (axis.p.cross(&z), z),
-                _ => (z, Vector3::zeros()),
-            };
-            LinkState {
-                rotation: link.r,
-                origin: link.p,
-                screw,
-            }
-        })
+    /// The pose of each link frame and its joint's screw, in the base frame, link 1 first,
+    /// computed as they are asked for (unchecked).
+    #[inline(always)]
+    pub(crate) fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> Walk<'a, R> {
+        Walk {
+            chain: self,
+            values: q.as_si().as_slice(),
+            k: 0,
+            pose: Pose::IDENTITY,
+        }
     }
 
     /// Link frame `k` (0 is the base) among the computed frames.
@@ -539,14 +583,15 @@ impl<R: Robot> SerialChain<R> {
     pub fn forward_kinematics_matrix(&self, q: &JointPositions<R>) -> (Matrix3<f64>, Vector3<f64>) {
         let values = q.as_si().as_slice();
         let mut pose = Pose::IDENTITY;
-        for ((row, t), qk) in self
+        for (k, ((row, t), qk)) in self
             .rows
             .as_ref()
             .iter()
             .zip(self.twist_trig.as_ref())
             .zip(values)
+            .enumerate()
         {
-            pose = pose.then(&row.transform(self.convention, *qk, *t));
+            pose = pose.then(&row.transform(Self::kind(k, row), self.convention, *qk, *t));
         }
         (pose.r, pose.p)
     }
@@ -584,7 +629,7 @@ impl<R: Robot> SerialChain<R> {
                 Convention::Modified => Self::frame(&frames, j + 1),
             };
             let z = axis.r.column(2).into_owned();
-            let (v, w) = match rows.get(j).map(|row| row.kind) {
+            let (v, w) = match rows.get(j).map(|row| Self::kind(j, row)) {
                 Some(JointKind::Revolute) => (z.cross(&(o_i - axis.p)), z),
                 _ => (z, Vector3::zeros()),
             };

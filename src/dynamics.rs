@@ -57,14 +57,19 @@ use core::marker::PhantomData;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::chain::{ChainError, Jacobian, LinkStates, SerialChain};
+use crate::chain::{ChainError, Jacobian, LinkState, SerialChain};
 use crate::dimension::{Acceleration, Energy, Mass, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
-use crate::inertia::{Bodies, InertiaError, JointInertia, RawInertia, SpatialInertia};
+use crate::inertia::{
+    Bodies, InertiaError, JointInertia, JointInertiaMatrix, RawInertia, SpatialInertia,
+};
 use crate::joint::JointList;
+use crate::matrix::MatrixSi;
 use crate::metric::Metric;
-use crate::robot::{Base, JointAccelerations, JointForces, JointPositions, JointRates, Robot};
+use crate::robot::{
+    Base, JointAccelerations, JointForces, JointPositions, JointRates, Joints, Robot,
+};
 use crate::screw::{SpatialAcceleration, Twist, TwistShape, Wrench, WrenchShape};
 use crate::space::Shape;
 use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
@@ -219,11 +224,15 @@ impl From<ChainError> for DynamicsError {
 
 // The link states are crate-private; the trait that hands them over is sealed, so no user
 // ever sees them.
-#[allow(private_interfaces)]
+#[allow(private_interfaces, private_bounds)]
 mod sealed {
     /// Where the dynamics gets its link poses and joint screws from.
     pub trait States<R: crate::robot::Robot> {
-        fn states(&self, q: &crate::robot::JointPositions<R>) -> crate::chain::LinkStates<R>;
+        /// Link 1 to n, outward.
+        fn walk<'a>(
+            &'a self,
+            q: &'a crate::robot::JointPositions<R>,
+        ) -> impl Iterator<Item = crate::chain::LinkState> + 'a;
     }
 }
 
@@ -234,11 +243,14 @@ pub trait Kinematics<R: Robot>: sealed::States<R> {}
 #[allow(private_interfaces)]
 impl<R: Robot> sealed::States<R> for SerialChain<R> {
     #[inline(always)]
-    fn states(&self, q: &JointPositions<R>) -> LinkStates<R> {
-        self.link_states(q)
+    fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
+        SerialChain::walk(self, q)
     }
 }
 impl<R: Robot> Kinematics<R> for SerialChain<R> {}
+
+/// Joint forces and `M(q)` on bare numbers.
+type Sweep<R> = (VectorSi<Joints<R>>, MatrixSi<Joints<R>, Joints<R>>);
 
 /// The body of each link in its own link frame, on bare numbers.
 type LinkInertias<R> = <JointCount<R> as Len>::Array<RawInertia>;
@@ -274,7 +286,13 @@ impl<R: Robot, K> fmt::Debug for Dynamics<R, K> {
 }
 
 /// An error naming the first value that is NaN or infinite.
+#[inline(always)]
 fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
+    // The common case in one branch-free pass: `x · 0` is 0 for a finite `x` and NaN for an
+    // infinite or NaN one, so the sum is 0 exactly when every value is finite.
+    if values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0 {
+        return Ok(());
+    }
     match values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         None => Ok(()),
         Some((joint, &value)) => Err(DynamicsError::NotFinite {
@@ -365,9 +383,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     ) -> Result<JointForces<R>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
         check(q_ddot.as_si().as_slice(), "joint acceleration")?;
-        let states = self.kinematics.states(q);
         Ok(JointForces::from_si(self.newton_euler(
-            &states,
+            q,
             q_dot.as_si().as_slice(),
             Some(q_ddot.as_si().as_slice()),
             true,
@@ -387,9 +404,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         self.check_inputs(q, q_dot)?;
         check(q_ddot.as_si().as_slice(), "joint acceleration")?;
         check_wrenches::<R>(external)?;
-        let states = self.kinematics.states(q);
         Ok(JointForces::from_si(self.newton_euler(
-            &states,
+            q,
             q_dot.as_si().as_slice(),
             Some(q_ddot.as_si().as_slice()),
             true,
@@ -400,10 +416,9 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// The gravity forces `g(q)`: what the joints must exert to hold the arm still.
     pub fn gravity_forces(&self, q: &JointPositions<R>) -> Result<JointForces<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
-        let states = self.kinematics.states(q);
-        let zero = VectorSi::<crate::robot::Joints<R>>::zeros();
+        let zero = VectorSi::<Joints<R>>::zeros();
         Ok(JointForces::from_si(self.newton_euler(
-            &states,
+            q,
             zero.as_slice(),
             None,
             true,
@@ -419,9 +434,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q_dot: &JointRates<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
-        let states = self.kinematics.states(q);
         Ok(JointForces::from_si(self.newton_euler(
-            &states,
+            q,
             q_dot.as_si().as_slice(),
             None,
             false,
@@ -436,9 +450,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q_dot: &JointRates<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
-        let states = self.kinematics.states(q);
         Ok(JointForces::from_si(self.newton_euler(
-            &states,
+            q,
             q_dot.as_si().as_slice(),
             None,
             true,
@@ -453,11 +466,20 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// moves no mass).
     pub fn joint_inertia(&self, q: &JointPositions<R>) -> Result<JointInertia<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
-        let states = self.kinematics.states(q);
-        JointInertia::<R>::from_si(self.composite(&states)).map_err(|e| match e {
+        JointInertia::<R>::from_si(self.composite(q)).map_err(|e| match e {
             LinalgError::NotPositiveDefinite { .. } => DynamicsError::SingularInertia,
             e => DynamicsError::Linalg(e),
         })
+    }
+
+    /// `M(q)` as a typed matrix only, without the Cholesky factor and inverse that a
+    /// [`Metric`] keeps (and without its positive-definiteness check): what `M q̈` needs.
+    pub fn joint_inertia_matrix(
+        &self,
+        q: &JointPositions<R>,
+    ) -> Result<JointInertiaMatrix<R>, DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        Ok(crate::Matrix::from_si(self.composite(q)))
     }
 
     /// Forward dynamics: the accelerations `q̈ = M(q)⁻¹ (τ − h(q, q̇) − g(q))` the joint
@@ -491,12 +513,11 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q_dot: &JointRates<R>,
     ) -> Result<Quantity<Energy>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
-        let states = self.kinematics.states(q);
         let mut twist = Twist::<Base<R>>::zeros();
         let mut energy = Quantity::from_si(0.0);
-        for ((state, inertia), rate) in states
-            .as_ref()
-            .iter()
+        for ((state, inertia), rate) in self
+            .kinematics
+            .walk(q)
             .zip(self.inertias.as_ref())
             .zip(q_dot.as_si().as_slice())
         {
@@ -515,10 +536,9 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q: &JointPositions<R>,
     ) -> Result<Quantity<Energy>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
-        let states = self.kinematics.states(q);
-        let u: f64 = states
-            .as_ref()
-            .iter()
+        let u: f64 = self
+            .kinematics
+            .walk(q)
             .zip(self.inertias.as_ref())
             .map(|(state, inertia)| {
                 let placed = inertia.moved(&state.rotation, &state.origin);
@@ -572,91 +592,127 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// The recursive Newton–Euler algorithm in the base frame (Featherstone, *Rigid Body
     /// Dynamics Algorithms*, §5.3, with every vector in base coordinates): joint forces for
     /// rates `q̇`, accelerations `q̈` (zero if `None`), with or without gravity.
-    #[inline]
+    #[inline(always)]
     fn newton_euler(
         &self,
-        states: &LinkStates<R>,
+        q: &JointPositions<R>,
         q_dot: &[f64],
         q_ddot: Option<&[f64]>,
         gravity: bool,
         external: Option<&LinkWrenches<R>>,
-    ) -> VectorSi<crate::robot::Joints<R>> {
-        // Gravity as an upward acceleration of the base: every link then feels it.
+    ) -> VectorSi<Joints<R>> {
+        self.sweep(q, q_dot, q_ddot, gravity, external, false).0
+    }
+
+    /// `M(q)` on bare numbers by the composite-rigid-body algorithm.
+    #[inline(always)]
+    fn composite(&self, q: &JointPositions<R>) -> MatrixSi<Joints<R>, Joints<R>> {
+        self.sweep(q, &[], None, false, None, true).1
+    }
+
+    /// One pass outward and one inward over the links, for the joint forces of a motion
+    /// (RNEA) and, if `inertia`, `M(q)` (CRBA) from the same link poses.
+    ///
+    /// Outward, link `k` adds its joint's twist `Sₖ q̇ₖ` to its parent's twist, and its
+    /// acceleration `Sₖ q̈ₖ + Vₖ × Sₖ q̇ₖ` (eq. 5.19: the joint screw turns with the parent);
+    /// gravity enters as an upward acceleration of the base, which every link then feels. Each
+    /// link needs the wrench `Iₖ Aₖ + Vₖ ×* (Iₖ Vₖ)` less what the environment exerts on it.
+    /// Inward, link `k` carries the wrenches of links `k..n` and joint `k` exerts its
+    /// pairing with `Sₖ`; the composite inertia `Iᶜₖ` of links `k..n` gives
+    /// `Mᵢₖ = Sᵢᵀ Iᶜₖ Sₖ` (`i ≤ k`).
+    #[inline(always)]
+    fn sweep(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: &[f64],
+        q_ddot: Option<&[f64]>,
+        gravity: bool,
+        external: Option<&LinkWrenches<R>>,
+        inertia: bool,
+    ) -> Sweep<R> {
         let g = if gravity {
             -self.gravity.acceleration
         } else {
             Vector3::zeros()
         };
+        let motion = !q_dot.is_empty();
         let mut twist = Twist::<Base<R>>::zeros();
         let mut acceleration =
             SpatialAcceleration::<Base<R>>::from_si_array([g.x, g.y, g.z, 0.0, 0.0, 0.0]);
-        let (states, inertias) = (states.as_ref(), self.inertias.as_ref());
-        // Outward: each link's twist, acceleration and the wrench it needs (eq. 5.16).
-        let wrenches = <JointCount<R> as Len>::array_from_fn(|k| {
-            let (Some(state), Some(inertia)) = (states.get(k), inertias.get(k)) else {
-                return Wrench::<Base<R>>::zeros();
-            };
-            let rate = q_dot.get(k).copied().unwrap_or(0.0);
-            let joint_twist = Twist::<Base<R>>::from_si_array(times(&state.screw, rate));
-            twist += joint_twist;
-            acceleration += twist.cross_motion(&joint_twist);
-            if let Some(q_ddot) = q_ddot {
-                let a = q_ddot.get(k).copied().unwrap_or(0.0);
-                acceleration += SpatialAcceleration::from_si_array(times(&state.screw, a));
+        let (bodies, inertias) = (self.bodies.as_ref(), self.inertias.as_ref());
+        // What the inward pass needs of each link, on bare numbers (the arrays must not
+        // depend on the robot's frame type): its screw, the wrench it needs, its inertia.
+        let mut screws = <JointCount<R> as Len>::array_filled((Vector3::zeros(), Vector3::zeros()));
+        let mut wrenches = <JointCount<R> as Len>::array_filled([0.0; 6]);
+        let mut placed = <JointCount<R> as Len>::array_filled(RawInertia::ZERO);
+        let mut walk = self.kinematics.walk(q);
+        for (k, ((screw, wrench), (body, local))) in screws
+            .as_mut()
+            .iter_mut()
+            .zip(wrenches.as_mut())
+            .zip(bodies.iter().zip(inertias))
+            .enumerate()
+        {
+            let Some(state) = walk.next() else { break };
+            *screw = state.screw;
+            if motion {
+                let rate = q_dot.get(k).copied().unwrap_or(0.0);
+                let joint_twist = Twist::<Base<R>>::from_si_array(times(&state.screw, rate));
+                twist += joint_twist;
+                acceleration += twist.cross_motion(&joint_twist);
+                if let Some(q_ddot) = q_ddot {
+                    let a = q_ddot.get(k).copied().unwrap_or(0.0);
+                    acceleration += SpatialAcceleration::from_si_array(times(&state.screw, a));
+                }
+                let needed = body.wrench_for(&state.rotation, &state.origin, &twist, &acceleration);
+                *wrench = match external.and_then(|w| w.as_ref().get(k)) {
+                    Some(pushed) => needed - *pushed,
+                    None => needed,
+                }
+                .to_si_array();
             }
-            let body = self.placed(inertia, &state.rotation, &state.origin);
-            let needed: Wrench<Base<R>> = body * acceleration + twist.cross_force(&(body * twist));
-            match external.and_then(|w| w.as_ref().get(k)) {
-                Some(pushed) => needed - *pushed,
-                None => needed,
+            if inertia {
+                if let Some(p) = placed.as_mut().get_mut(k) {
+                    *p = local.moved(&state.rotation, &state.origin);
+                }
             }
-        });
-        // Inward: link k carries the wrenches of links k..n; joint k exerts its share.
-        let mut tau = VectorSi::<crate::robot::Joints<R>>::zeros();
+        }
+        let mut tau = VectorSi::<Joints<R>>::zeros();
+        let mut m = <MatrixSi<Joints<R>, Joints<R>> as MatrixStorage<_, _>>::zeros();
         let mut carried = Wrench::<Base<R>>::zeros();
-        for ((tau_k, wrench), state) in tau
+        let mut composite = RawInertia::ZERO;
+        let screws = screws.as_ref();
+        let n = screws.len();
+        for (k, ((tau_k, screw), (wrench, inertia_k))) in tau
             .as_mut_slice()
             .iter_mut()
-            .zip(wrenches.as_ref())
-            .zip(states)
+            .zip(screws)
+            .zip(wrenches.as_ref().iter().zip(placed.as_ref()))
+            .enumerate()
             .rev()
         {
-            carried += *wrench;
-            *tau_k = pair(&state.screw, &carried.to_si_array());
-        }
-        tau
-    }
-
-    /// `M(q)` on bare numbers by the composite-rigid-body algorithm.
-    #[inline]
-    fn composite(
-        &self,
-        states: &LinkStates<R>,
-    ) -> crate::matrix::MatrixSi<crate::robot::Joints<R>, crate::robot::Joints<R>> {
-        let n = <JointCount<R> as Len>::N;
-        let (states, inertias) = (states.as_ref(), self.inertias.as_ref());
-        let mut m = <crate::matrix::MatrixSi<crate::robot::Joints<R>, crate::robot::Joints<R>> as MatrixStorage<_, _>>::zeros();
-        let mut composite = RawInertia::ZERO;
-        for k in (0..n).rev() {
-            let (Some(state), Some(inertia)) = (states.get(k), inertias.get(k)) else {
-                continue;
-            };
-            composite = composite.add(&inertia.moved(&state.rotation, &state.origin));
-            let (f, t) = composite.apply(&state.screw.0, &state.screw.1);
-            let wrench = [f.x, f.y, f.z, t.x, t.y, t.z];
-            let entries = m.as_mut_slice();
-            for (i, other) in states.iter().enumerate().take(k + 1) {
-                let v = pair(&other.screw, &wrench);
-                // Column-major n × n.
-                if let Some(e) = entries.get_mut(k * n + i) {
-                    *e = v;
-                }
-                if let Some(e) = entries.get_mut(i * n + k) {
-                    *e = v;
+            if motion {
+                carried += Wrench::from_si_array(*wrench);
+                *tau_k = pair(screw, &carried.to_si_array());
+            }
+            if inertia {
+                composite = composite.add(inertia_k);
+                let (f, t) = composite.apply(&screw.0, &screw.1);
+                let column = [f.x, f.y, f.z, t.x, t.y, t.z];
+                let entries = m.as_mut_slice();
+                for (i, other) in screws.iter().enumerate().take(k + 1) {
+                    let v = pair(other, &column);
+                    // Column-major n × n.
+                    if let Some(e) = entries.get_mut(k * n + i) {
+                        *e = v;
+                    }
+                    if let Some(e) = entries.get_mut(i * n + k) {
+                        *e = v;
+                    }
                 }
             }
         }
-        m
+        (tau, m)
     }
 
     fn forward(
@@ -668,9 +724,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     ) -> Result<JointAccelerations<R>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
         check(tau.as_si().as_slice(), "joint force")?;
-        let states = self.kinematics.states(q);
-        let bias = self.newton_euler(&states, q_dot.as_si().as_slice(), None, true, external);
-        let m = self.composite(&states);
+        let (bias, m) = self.sweep(q, q_dot.as_si().as_slice(), None, true, external, true);
         let l = <JointCount<R> as Len>::cholesky(&m).ok_or(DynamicsError::SingularInertia)?;
         let mut rhs = *tau.as_si();
         for (r, b) in rhs.as_mut_slice().iter_mut().zip(bias.as_slice()) {

@@ -21,6 +21,10 @@ use crate::typelevel::storage::Length as Len;
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
 pub type JointInertiaScale<R> = Congruent<Mass, <<R as Robot>::Joints as JointList>::JacobianScale>;
 
+/// `M(q)` as a plain typed matrix from joint rates to joint momenta (no factor kept).
+pub type JointInertiaMatrix<R> =
+    crate::Matrix<JointInertiaScale<R>, crate::space::Dual<Joints<R>>, Joints<R>>;
+
 /// The kinetic-energy metric of a robot's joint space, `M(q)`.
 pub type JointInertia<R> = Metric<JointInertiaScale<R>, Joints<R>>;
 
@@ -125,7 +129,7 @@ impl RigidBody {
         RigidBody {
             mass: mass.si(),
             centre_of_mass: vector(&centre_of_mass),
-            inertia: Matrix3::from_fn(|i, j| tensor[i][j].si()),
+            inertia: Matrix3::from_row_iterator(tensor.iter().flatten().map(|x| x.si())),
         }
     }
 
@@ -195,7 +199,13 @@ impl RigidBody {
 
     /// The inertia tensor about the centre of mass, in the link frame's axes.
     pub fn inertia_tensor(&self) -> [[Quantity<MomentOfInertia>; 3]; 3] {
-        core::array::from_fn(|i| core::array::from_fn(|j| Quantity::from_si(self.inertia[(i, j)])))
+        let i = &self.inertia;
+        [
+            [i.m11, i.m12, i.m13],
+            [i.m21, i.m22, i.m23],
+            [i.m31, i.m32, i.m33],
+        ]
+        .map(|row| row.map(Quantity::from_si))
     }
 
     /// Whether the parameters are those of some distribution of mass: finite, a mass of at
@@ -226,6 +236,35 @@ impl RigidBody {
         Ok(())
     }
 
+    /// The wrench `I A + V ×* (I V)` (Newton–Euler, eq. 5.16) that gives this body, whose link
+    /// frame has rotation `r` and origin `p` in frame `F`, the twist `V` and the spatial
+    /// acceleration `A` in `F`. Computed about the centre of mass, where it is cheapest:
+    /// `f = m a_c` with `a_c = a + α × c + ω × (v + ω × c)` the acceleration of the centre of
+    /// mass, `n_c = I_c α + ω × (I_c ω)` in the link's axes, and the moment moved to `F`'s
+    /// origin, `n = n_c + c × f` — the same wrench as the spatial form, in half the operations
+    /// and without turning the tensor into `F`.
+    #[inline(always)]
+    pub(crate) fn wrench_for<F: Frame>(
+        &self,
+        r: &Matrix3<f64>,
+        p: &Vector3<f64>,
+        twist: &Twist<F>,
+        acceleration: &crate::screw::SpatialAcceleration<F>,
+    ) -> crate::screw::Wrench<F> {
+        let [vx, vy, vz, wx, wy, wz] = twist.to_si_array();
+        let [ax, ay, az, bx, by, bz] = acceleration.to_si_array();
+        let (v, w) = (Vector3::new(vx, vy, vz), Vector3::new(wx, wy, wz));
+        let (a, alpha) = (Vector3::new(ax, ay, az), Vector3::new(bx, by, bz));
+        let c = r * self.centre_of_mass + p;
+        let v_c = v + w.cross(&c);
+        let a_c = a + alpha.cross(&c) + w.cross(&v_c);
+        let f = a_c * self.mass;
+        let (w_l, alpha_l) = (r.tr_mul(&w), r.tr_mul(&alpha));
+        let n_l = self.inertia * alpha_l + w_l.cross(&(self.inertia * w_l));
+        let n = r * n_l + c.cross(&f);
+        crate::screw::Wrench::from_si_array([f.x, f.y, f.z, n.x, n.y, n.z])
+    }
+
     /// The spatial inertia of the body, in the link frame `F` it is given in.
     pub fn spatial_inertia<F: Frame>(&self) -> SpatialInertia<F> {
         SpatialInertia::from_raw(RawInertia::of(self))
@@ -238,7 +277,11 @@ impl RigidBody {
     /// [`SpatialInertia`] is only semidefinite).
     pub fn twist_inertia<F: Frame>(&self) -> Result<TwistInertia<F>, LinalgError> {
         let eigen = nalgebra::SymmetricEigen::new(self.inertia);
-        let [a, b, c] = [0, 1, 2].map(|i| eigen.eigenvalues[i]);
+        let (a, b, c) = (
+            eigen.eigenvalues.x,
+            eigen.eigenvalues.y,
+            eigen.eigenvalues.z,
+        );
         let mut axes = eigen.eigenvectors;
         if axes.determinant() < 0.0 {
             axes.column_mut(2).neg_mut();
@@ -443,7 +486,7 @@ impl<F: Frame> SpatialInertia<F> {
         let r = g.fixed_view::<3, 3>(0, 0).into_owned();
         // Top-right block [b×] R: b from its skew part.
         let bx = g.fixed_view::<3, 3>(0, 3) * r.transpose();
-        let b = Vector3::new(bx[(2, 1)], bx[(0, 2)], bx[(1, 0)]);
+        let b = Vector3::new(bx.m32, bx.m13, bx.m21);
         SpatialInertia::from_raw(self.raw.moved(&r, &b))
     }
 

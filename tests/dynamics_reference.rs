@@ -71,7 +71,7 @@ fn against_pinocchio<R: Robot>(arm: &Dynamics<R>, name: &str) {
             .as_array()
             .unwrap()
             .iter()
-            .flat_map(|row| numbers(row))
+            .flat_map(numbers)
             .collect();
         let n = kinestat::robot::joint_count::<R>();
         let ours: Vec<f64> = (0..n * n)
@@ -379,8 +379,8 @@ fn joint_forces_do_not_depend_on_the_base_frame() {
     // Turn the base by 0.9 rad about z and lift it by 0.25 m: gravity (along −z) is the same
     // in the new base; the first modified-DH row absorbs the offset.
     let mut rows = arm.kinematics().rows().to_vec();
-    rows[0].theta = rows[0].theta + 0.9 * rad;
-    rows[0].d = rows[0].d + 0.25 * m;
+    rows[0].theta += 0.9 * rad;
+    rows[0].d += 0.25 * m;
     let rows: [DhRow; 7] = rows.try_into().unwrap();
     let turned = Dynamics::new(
         SerialChain::<Turned>::new(Convention::Modified, rows).unwrap(),

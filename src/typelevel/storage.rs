@@ -14,11 +14,13 @@ pub trait Length: Copy + 'static + Send + Sync {
     /// The number of components.
     const N: usize;
     /// `[T; N]`.
-    type Array<T: Copy>: Copy + AsRef<[T]>;
+    type Array<T: Copy>: Copy + AsRef<[T]> + AsMut<[T]>;
     /// `SVector<f64, N>`.
     type Vector: VectorStorage<Self>;
     /// `[f(0), f(1), …, f(N − 1)]`, calling `f` in order.
     fn array_from_fn<T: Copy>(f: impl FnMut(usize) -> T) -> Self::Array<T>;
+    /// `[value; N]`, built in place (no closure, no move of the finished array).
+    fn array_filled<T: Copy>(value: T) -> Self::Array<T>;
     /// `SMatrix<f64, N, C::N>`, the storage of a matrix with `N` rows and `C` columns.
     type Matrix<C: Length>: MatrixStorage<Self, C>;
     /// `SMatrix<f64, M, N>`: the storage of a matrix with this many *columns*.
@@ -168,6 +170,11 @@ impl<const N: usize> Length for Const<N> {
     #[inline(always)]
     fn array_from_fn<T: Copy>(f: impl FnMut(usize) -> T) -> [T; N] {
         core::array::from_fn(f)
+    }
+
+    #[inline(always)]
+    fn array_filled<T: Copy>(value: T) -> [T; N] {
+        [value; N]
     }
 
     #[inline(always)]

@@ -1,0 +1,339 @@
+//! kinestat's side of the peer comparison with Pinocchio (`benches/peers/run.sh`).
+//!
+//! - `cargo bench --bench peers -- --export FILE` writes the PUMA 560, UR5 and Panda (DH rows,
+//!   link inertias in the DH link frames, a configuration) for `pinocchio_bench.cpp`;
+//! - `cargo bench --bench peers -- --compare FILE` reads what Pinocchio printed, checks that
+//!   its pose, WORLD Jacobian, `rnea`, `crba` and `aba` equal kinestat's, times kinestat's calls
+//!   the same way (median over 15 batches of 20 000 calls, after a warm-up), and the `k`
+//!   crate's forward kinematics and Jacobian, and prints the table with the ratios.
+//!
+//! Without either (as `cargo test --all-targets` runs it) it checks that the export parses.
+
+use kinestat::catalogue::{self, Panda, Puma560, Ur5};
+use kinestat::chain::{Convention, SerialChain};
+use kinestat::dynamics::{Dynamics, Gravity};
+use kinestat::inertia::RigidBody;
+use kinestat::robot::{JointAccelerations, JointForces, JointPositions, JointRates, Robot};
+use kinestat::typelevel::{MatrixStorage, VectorStorage};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::Instant;
+
+fn median_ns(mut f: impl FnMut()) -> f64 {
+    let batch = 20_000;
+    for _ in 0..3 * batch {
+        f();
+    }
+    let mut times: Vec<f64> = (0..15)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..batch {
+                f();
+            }
+            start.elapsed().as_nanos() as f64 / batch as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// One arm and its benchmark state.
+struct Case<R: Robot> {
+    name: &'static str,
+    dynamics: Dynamics<R>,
+    q: JointPositions<R>,
+    v: JointRates<R>,
+    a: JointAccelerations<R>,
+    tau: JointForces<R>,
+}
+
+fn case<R: Robot>(
+    name: &'static str,
+    chain: SerialChain<R>,
+    bodies: &kinestat::inertia::Bodies<R>,
+) -> Case<R> {
+    let n = kinestat::robot::joint_count::<R>();
+    let _ = n;
+    Case {
+        name,
+        dynamics: Dynamics::new(chain, bodies, Gravity::standard()).expect("published bodies"),
+        q: JointPositions::from_si_fn(|k| 0.3 - 0.2 * k as f64),
+        v: JointRates::from_si_fn(|k| 0.5 * (k as f64).cos()),
+        a: JointAccelerations::from_si_fn(|k| 1.0 - 0.3 * k as f64),
+        tau: JointForces::from_si_fn(|k| 5.0 - 1.5 * k as f64),
+    }
+}
+
+fn export<R: Robot>(c: &Case<R>, out: &mut String) {
+    let chain = c.dynamics.kinematics();
+    let convention = match chain.convention() {
+        Convention::Standard => "standard",
+        Convention::Modified => "modified",
+    };
+    let _ = writeln!(out, "arm {} {convention}", c.name);
+    for row in chain.rows() {
+        let _ = writeln!(
+            out,
+            "row {:e} {:e} {:e} {:e}",
+            row.d.si(),
+            row.a.si(),
+            row.theta.si(),
+            row.alpha.si()
+        );
+    }
+    for body in c.dynamics.bodies() {
+        let cm = body.centre_of_mass().map(|x| x.si());
+        let i = body.inertia_tensor();
+        let _ = writeln!(
+            out,
+            "body {:e} {:e} {:e} {:e} {:e} {:e} {:e} {:e} {:e} {:e}",
+            body.mass().si(),
+            cm[0],
+            cm[1],
+            cm[2],
+            i[0][0].si(),
+            i[0][1].si(),
+            i[0][2].si(),
+            i[1][1].si(),
+            i[1][2].si(),
+            i[2][2].si()
+        );
+    }
+    let line = |tag: &str, x: &[f64], out: &mut String| {
+        let _ = writeln!(
+            out,
+            "{tag} {}",
+            x.iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    };
+    line("q", c.q.as_si().as_slice(), out);
+    line("v", c.v.as_si().as_slice(), out);
+    line("a", c.a.as_si().as_slice(), out);
+    line("tau", c.tau.as_si().as_slice(), out);
+}
+
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+fn agree(what: &str, ours: &[f64], theirs: &[f64], tolerance: f64) {
+    assert_eq!(ours.len(), theirs.len(), "{what}: lengths");
+    let scale = theirs.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+    let worst = ours
+        .iter()
+        .zip(theirs)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= tolerance * scale,
+        "{what}: kinestat and Pinocchio differ by {worst:e}"
+    );
+}
+
+/// The `k` chain of the same DH table (as in `benches/kinematics.rs`).
+fn k_chain<R: Robot>(chain: &SerialChain<R>) -> k::SerialChain<f64> {
+    use k::nalgebra as kna;
+    let iso = |t: [f64; 3], axis: kna::Vector3<f64>, angle: f64| {
+        kna::Isometry3::from_parts(
+            kna::Translation3::new(t[0], t[1], t[2]),
+            kna::UnitQuaternion::from_axis_angle(&kna::Unit::new_normalize(axis), angle),
+        )
+    };
+    let x = kna::Vector3::x();
+    let mut origins = Vec::new();
+    let mut pending = kna::Isometry3::identity();
+    for row in chain.rows() {
+        let (d, a, alpha, theta) = (row.d.si(), row.a.si(), row.alpha.si(), row.theta.si());
+        match chain.convention() {
+            Convention::Standard => {
+                origins.push(pending * iso([0.0; 3], kna::Vector3::z(), theta));
+                pending = iso([a, 0.0, d], x, alpha);
+            }
+            Convention::Modified => {
+                origins.push(
+                    pending
+                        * iso([0.0; 3], x, alpha)
+                        * iso([a, 0.0, 0.0], x, 0.0)
+                        * iso([0.0; 3], kna::Vector3::z(), theta),
+                );
+                pending = iso([0.0, 0.0, d], x, 0.0);
+            }
+        }
+    }
+    let mut nodes: Vec<k::Node<f64>> = origins
+        .into_iter()
+        .enumerate()
+        .map(|(i, origin)| {
+            k::NodeBuilder::new()
+                .name(&format!("joint{i}"))
+                .joint_type(k::JointType::Rotational {
+                    axis: kna::Vector3::z_axis(),
+                })
+                .origin(origin)
+                .into_node()
+        })
+        .collect();
+    nodes.push(
+        k::NodeBuilder::new()
+            .name("end")
+            .origin(pending)
+            .into_node(),
+    );
+    for pair in nodes.windows(2) {
+        pair[1].set_parent(&pair[0]);
+    }
+    k::SerialChain::new_unchecked(k::Chain::from_nodes(nodes))
+}
+
+fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String) {
+    let d = &c.dynamics;
+    let chain = d.kinematics();
+    let n = kinestat::robot::joint_count::<R>();
+    // The same numbers first.
+    let (r, p) = chain.forward_kinematics_matrix(&c.q);
+    let pose: Vec<f64> = (0..3)
+        .flat_map(|i| (0..4).map(move |j| (i, j)))
+        .map(|(i, j)| if j < 3 { r[(i, j)] } else { p[i] })
+        .collect();
+    agree("pose", &pose, &numbers(&theirs["pose"]), 1e-12);
+    let j = chain.jacobian::<0>(&c.q).expect("finite");
+    let jac: Vec<f64> = (0..6)
+        .flat_map(|i| (0..n).map(move |k| (i, k)))
+        .map(|(i, k)| j.as_si().get(i, k).unwrap_or(f64::NAN))
+        .collect();
+    agree("jacobian", &jac, &numbers(&theirs["jacobian"]), 1e-12);
+    let tau = d.inverse_dynamics(&c.q, &c.v, &c.a).expect("finite");
+    agree(
+        "rnea",
+        tau.as_si().as_slice(),
+        &numbers(&theirs["rnea"]),
+        1e-10,
+    );
+    let m = d.joint_inertia_matrix(&c.q).expect("finite");
+    let flat: Vec<f64> = (0..n * n)
+        .map(|k| m.as_si().get(k / n, k % n).unwrap_or(f64::NAN))
+        .collect();
+    agree("crba", &flat, &numbers(&theirs["crba"]), 1e-10);
+    let qdd = d
+        .forward_dynamics(&c.q, &c.v, &c.tau)
+        .expect("M(q) positive definite");
+    agree(
+        "aba",
+        qdd.as_si().as_slice(),
+        &numbers(&theirs["aba"]),
+        1e-8,
+    );
+    let kc = k_chain(chain);
+    kc.set_joint_positions_clamped(c.q.as_si().as_slice());
+    let k_end = kc.end_transform();
+    assert!(
+        (k_end.translation.vector[0] - p[0]).abs() < 1e-12,
+        "k's pose differs"
+    );
+
+    // Then the times.
+    let fk = median_ns(|| {
+        black_box(chain.forward_kinematics_matrix(black_box(&c.q)));
+    });
+    let jt = median_ns(|| {
+        let _ = black_box(chain.jacobian::<0>(black_box(&c.q)));
+    });
+    let rn = median_ns(|| {
+        let _ = black_box(d.inverse_dynamics(black_box(&c.q), black_box(&c.v), black_box(&c.a)));
+    });
+    let cr = median_ns(|| {
+        let _ = black_box(d.joint_inertia_matrix(black_box(&c.q)));
+    });
+    let cr_metric = median_ns(|| {
+        let _ = black_box(d.joint_inertia(black_box(&c.q)));
+    });
+    let ab = median_ns(|| {
+        let _ = black_box(d.forward_dynamics(black_box(&c.q), black_box(&c.v), black_box(&c.tau)));
+    });
+    let q = c.q.as_si().as_slice().to_vec();
+    let k_fk = median_ns(|| {
+        kc.set_joint_positions_unchecked(black_box(&q));
+        black_box(kc.end_transform());
+    });
+    let k_jac = median_ns(|| {
+        kc.set_joint_positions_unchecked(black_box(&q));
+        black_box(k::jacobian(&kc));
+    });
+    let ns = &theirs["ns"];
+    let pin = |key: &str| ns[key].as_f64().unwrap_or(f64::NAN);
+    let row = |table: &mut String, what: &str, ours: f64, key: &str| {
+        let _ = writeln!(
+            table,
+            "| {} | {what} | {ours:.1} ns | {:.1} ns | {:.2} |",
+            c.name,
+            pin(key),
+            ours / pin(key)
+        );
+    };
+    row(table, "forward kinematics", fk, "forward_kinematics");
+    row(table, "Jacobian (base frame)", jt, "jacobian");
+    row(table, "inverse dynamics (RNEA)", rn, "rnea");
+    row(table, "M(q) (CRBA)", cr, "crba");
+    row(
+        table,
+        "M(q) as a `Metric` (CRBA + Cholesky + inverse)",
+        cr_metric,
+        "crba",
+    );
+    row(
+        table,
+        "forward dynamics (kinestat CRBA + Cholesky, Pinocchio ABA)",
+        ab,
+        "aba",
+    );
+    let _ = writeln!(table, "| {} | `k` 0.32: forward kinematics / Jacobian | {k_fk:.1} / {k_jac:.1} ns | | kinestat / k: {:.2} / {:.2} |", c.name, fk / k_fk, jt / k_jac);
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let flag = |name: &str| {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|i| args.get(i + 1))
+    };
+    let puma = case::<Puma560>(
+        "puma560",
+        catalogue::puma560(),
+        &catalogue::puma560_bodies(),
+    );
+    let ur5 = case::<Ur5>("ur5", catalogue::ur5(), &catalogue::ur5_bodies());
+    let panda = case::<Panda>("panda", catalogue::panda(), &catalogue::panda_bodies());
+    let mut text = String::new();
+    export(&puma, &mut text);
+    export(&ur5, &mut text);
+    export(&panda, &mut text);
+    if let Some(path) = flag("--export") {
+        std::fs::write(path, &text).expect("writable export path");
+        return;
+    }
+    if let Some(path) = flag("--compare") {
+        let theirs: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).expect("Pinocchio's output"))
+                .expect("Pinocchio's output is JSON");
+        let mut table = String::from(
+            "| arm | what | kinestat | Pinocchio | kinestat / Pinocchio |\n|---|---|---|---|---|\n",
+        );
+        compare(&puma, &theirs["arms"]["puma560"], &mut table);
+        compare(&ur5, &theirs["arms"]["ur5"], &mut table);
+        compare(&panda, &theirs["arms"]["panda"], &mut table);
+        println!("Pinocchio {}; results agree (pose and Jacobian to 1e-12, rnea and crba to 1e-10, aba to 1e-8).\n", theirs["pinocchio"]);
+        print!("{table}");
+        return;
+    }
+    // As a test target: the export has every arm and its bodies.
+    assert_eq!(text.matches("arm ").count(), 3);
+    assert_eq!(text.matches("body ").count(), 6 + 6 + 7);
+    let _: Vec<RigidBody> = catalogue::panda_bodies().to_vec();
+}
