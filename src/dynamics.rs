@@ -180,6 +180,8 @@ pub enum DynamicsError {
     Linalg(LinalgError),
     /// The chain refused the request.
     Chain(ChainError),
+    /// A table without the inertial columns was asked for its dynamics.
+    NoBodies,
 }
 
 impl fmt::Display for DynamicsError {
@@ -205,6 +207,10 @@ impl fmt::Display for DynamicsError {
             ),
             DynamicsError::Linalg(e) => write!(f, "{e}"),
             DynamicsError::Chain(e) => write!(f, "{e}"),
+            DynamicsError::NoBodies => write!(
+                f,
+                "the table has no inertial columns (mass, cx, cy, cz, ixx, iyy, izz, ixy, ixz, iyz)"
+            ),
         }
     }
 }
@@ -248,6 +254,17 @@ impl<R: Robot> sealed::States<R> for SerialChain<R> {
     }
 }
 impl<R: Robot> Kinematics<R> for SerialChain<R> {}
+
+#[cfg(feature = "urdf")]
+#[allow(private_interfaces)]
+impl<R: Robot> sealed::States<R> for crate::urdf::UrdfChain<R> {
+    #[inline(always)]
+    fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
+        crate::urdf::UrdfChain::walk(self, q)
+    }
+}
+#[cfg(feature = "urdf")]
+impl<R: Robot> Kinematics<R> for crate::urdf::UrdfChain<R> {}
 
 /// Joint forces and `M(q)` on bare numbers.
 type Sweep<R> = (VectorSi<Joints<R>>, MatrixSi<Joints<R>, Joints<R>>);

@@ -20,6 +20,28 @@
 //! `1.5708 rad`); a number with no unit in a column without one is an error, not metres by
 //! default. Kinds are `R`/`revolute` and `P`/`prismatic`.
 //!
+//! Ten more columns, all or none, give the body each joint moves, in its DH link frame, for
+//! [`crate::dynamics`]: `mass`, the centre of mass `cx, cy, cz`, and the inertia tensor about
+//! it `ixx, iyy, izz, ixy, ixz, iyz` (the tensor's entries, URDF's sign):
+//!
+//! ```
+//! use kinestat::dynamics::Gravity;
+//! use kinestat::joint::Rr;
+//! use kinestat::robot::JointPositions;
+//! use kinestat::table::DhTable;
+//! kinestat::robot!(pub Planar: Rr);
+//! let table: DhTable = "kind, d [m], a [m], theta [deg], alpha [deg], mass [kg], cx [mm], cy [mm], cz [mm], \
+//!                       ixx [kg m^2], iyy [kg m^2], izz [kg m^2], ixy [kg m^2], ixz [kg m^2], iyz [kg m^2]
+//!     R, 0, 1.0, 0, 0, 3, -400, 0, 0, 0.01, 0.01, 0.25, 0, 0, 0
+//!     R, 0, 0.8, 0, 0, 2, -500, 0, 0, 0.01, 0.01, 0.1, 0, 0, 0"
+//!     .replace("\\\n", "")
+//!     .parse()
+//!     .unwrap();
+//! let arm = table.dynamics::<Planar>(Gravity::standard()).unwrap();
+//! assert_eq!(arm.bodies()[0].mass().si(), 3.0);
+//! let _ = arm.gravity_forces(&JointPositions::from_si_array([0.3, 0.2])).unwrap();
+//! ```
+//!
 //! ```
 //! use kinestat::catalogue::Scara;
 //! use kinestat::robot::JointPositions;
@@ -47,9 +69,12 @@ use core::fmt;
 use core::str::FromStr;
 
 use crate::chain::{ChainError, Convention, DhRow, Rows, SerialChain};
-use crate::dimension::{Angle, Dimension, Length, Quantity};
+use crate::dimension::{Angle, Dimension, Length, Mass, MomentOfInertia, Quantity};
+use crate::dynamics::{Dynamics, DynamicsError, Gravity};
+use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{JointKind, JointList};
 use crate::parse::{parse_unit, ParseError};
+use crate::robot::Base;
 use crate::robot::Robot;
 use crate::space::Shape;
 use crate::typelevel::storage::Length as Len;
@@ -59,6 +84,8 @@ use crate::typelevel::storage::Length as Len;
 pub struct DhTable {
     convention: Convention,
     rows: Vec<DhRow>,
+    /// The body of each link, when the table has the inertial columns.
+    bodies: Option<Vec<RigidBody>>,
 }
 
 /// The most joints a table may have (the longest joint list kinestat types).
@@ -109,6 +136,13 @@ pub enum TableError {
         /// Why.
         error: ParseError,
     },
+    /// Another number of bodies than rows.
+    Bodies {
+        /// Rows in the table.
+        rows: usize,
+        /// Bodies given.
+        bodies: usize,
+    },
     /// A bare number in a column whose header gives no unit.
     MissingUnit {
         /// The line (1-based).
@@ -134,7 +168,10 @@ impl fmt::Display for TableError {
                 "line {line}: convention {found:?} is neither \"standard\" nor \"modified\""
             ),
             TableError::Cells { line, found } => {
-                write!(f, "line {line}: {found} cells, the header has 5")
+                write!(f, "line {line}: {found} cells, not as many as the header's")
+            }
+            TableError::Bodies { rows, bodies } => {
+                write!(f, "{bodies} bodies for a table of {rows} rows")
             }
             TableError::Kind { line, found } => write!(
                 f,
@@ -162,7 +199,11 @@ impl DhTable {
         match rows.len() {
             0 => Err(TableError::NoJoints),
             n if n > MAX_JOINTS => Err(TableError::TooManyJoints(n)),
-            _ => Ok(DhTable { convention, rows }),
+            _ => Ok(DhTable {
+                convention,
+                rows,
+                bodies: None,
+            }),
         }
     }
 
@@ -174,6 +215,45 @@ impl DhTable {
     /// The rows.
     pub fn rows(&self) -> &[DhRow] {
         &self.rows
+    }
+
+    /// The table with the body each link carries (in its DH link frame); an error if their
+    /// number is not the table's.
+    pub fn with_bodies(mut self, bodies: Vec<RigidBody>) -> Result<Self, TableError> {
+        if bodies.len() != self.rows.len() {
+            return Err(TableError::Bodies {
+                rows: self.rows.len(),
+                bodies: bodies.len(),
+            });
+        }
+        self.bodies = Some(bodies);
+        Ok(self)
+    }
+
+    /// The bodies of the links, if the table has the inertial columns.
+    pub fn bodies(&self) -> Option<&[RigidBody]> {
+        self.bodies.as_deref()
+    }
+
+    /// The dynamics of the table's arm as robot `R` under `gravity`: an error if the table has
+    /// no inertial columns ([`DynamicsError::NoBodies`]), does not have `R`'s joints, or a
+    /// body is not one.
+    pub fn dynamics<R: Robot>(
+        &self,
+        gravity: Gravity<Base<R>>,
+    ) -> Result<Dynamics<R>, DynamicsError> {
+        let chain = self.chain::<R>()?;
+        let list = self.bodies.as_deref().ok_or(DynamicsError::NoBodies)?;
+        let bodies: Bodies<R> =
+            <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|k| {
+                // In range: `chain` checked the count, and there is a body per row.
+                list.get(k).copied().unwrap_or(RigidBody::new(
+                    Quantity::from_si(0.0),
+                    [Quantity::from_si(0.0); 3],
+                    [Quantity::from_si(0.0); 3],
+                ))
+            });
+        Dynamics::new(chain, &bodies, gravity)
     }
 
     /// The joint kinds as the seed writes an arm's name: `"RRRP"`.
@@ -211,8 +291,14 @@ impl DhTable {
     }
 }
 
-/// The five columns, in the order [`DhTable`]'s `Display` writes them.
-const COLUMNS: [&str; 5] = ["kind", "d", "a", "theta", "alpha"];
+/// The columns, in the order [`DhTable`]'s `Display` writes them: five of the chain, then ten
+/// of the bodies (all or none).
+const COLUMNS: [&str; 15] = [
+    "kind", "d", "a", "theta", "alpha", "mass", "cx", "cy", "cz", "ixx", "iyy", "izz", "ixy",
+    "ixz", "iyz",
+];
+/// The chain's columns.
+const CHAIN: usize = 5;
 
 /// One column of the header: its place and its unit (SI factor), if given.
 #[derive(Clone)]
@@ -246,16 +332,29 @@ fn cell<D: Dimension>(
     })
 }
 
-/// The header's columns, or why it is not one.
-fn header(cells: &[&str], line: usize) -> Result<[Column; 5], TableError> {
+/// The dimension of column `slot`, and its name for messages; `None` for the kind.
+fn column_dimension(slot: usize) -> Option<([i8; 7], &'static str)> {
+    match slot {
+        0 => None,
+        1 | 2 | 6..=8 => Some((Length::EXPONENTS, "length")),
+        3 | 4 => Some((Angle::EXPONENTS, "angle")),
+        5 => Some((Mass::EXPONENTS, "mass")),
+        _ => Some((MomentOfInertia::EXPONENTS, "moment of inertia")),
+    }
+}
+
+/// The header's columns (the chain's five, and the bodies' ten if given), or why it is not
+/// one.
+fn header(cells: &[&str], line: usize) -> Result<Vec<Column>, TableError> {
     let problem = |p: String| TableError::Header { line, problem: p };
-    if cells.len() != 5 {
+    if cells.len() != CHAIN && cells.len() != COLUMNS.len() {
         return Err(problem(format!(
-            "{} columns, expected kind, d, a, theta, alpha",
+            "{} columns, expected kind, d, a, theta, alpha (and, for the bodies, mass, cx, cy, cz, \
+             ixx, iyy, izz, ixy, ixz, iyz)",
             cells.len()
         )));
     }
-    let mut columns: [Option<Column>; 5] = Default::default();
+    let mut columns: Vec<Option<Column>> = vec![None; COLUMNS.len()];
     for (index, text) in cells.iter().enumerate() {
         let (name, unit) = match text.split_once('[') {
             Some((name, rest)) => {
@@ -271,21 +370,13 @@ fn header(cells: &[&str], line: usize) -> Result<[Column; 5], TableError> {
             .iter()
             .position(|c| *c == name)
             .ok_or_else(|| problem(format!("unknown column {name:?}")))?;
-        let expected = match slot {
-            0 => None,
-            1 | 2 => Some(Length::EXPONENTS),
-            _ => Some(Angle::EXPONENTS),
-        };
-        let unit = match (unit, expected) {
+        let unit = match (unit, column_dimension(slot)) {
             (None, _) => None,
             (Some(u), None) => return Err(problem(format!("the kind column has no unit ({u:?})"))),
-            (Some(u), Some(exponents)) => {
+            (Some(u), Some((exponents, what))) => {
                 let (_, found) = parse_unit(u).map_err(|e| problem(e.to_string()))?;
                 if found != exponents {
-                    return Err(problem(format!(
-                        "{u:?} is not a unit of {}",
-                        if slot < 3 { "length" } else { "angle" }
-                    )));
+                    return Err(problem(format!("{u:?} is not a unit of {what}")));
                 }
                 Some(u.to_string())
             }
@@ -295,10 +386,17 @@ fn header(cells: &[&str], line: usize) -> Result<[Column; 5], TableError> {
             _ => return Err(problem(format!("column {name:?} appears twice"))),
         }
     }
-    let [Some(k), Some(d), Some(a), Some(t), Some(al)] = columns else {
-        return Err(problem("a column is missing".into()));
-    };
-    Ok([k, d, a, t, al])
+    let wanted = cells.len();
+    let found: Vec<Column> = columns.into_iter().take(wanted).flatten().collect();
+    if found.len() != wanted {
+        return Err(problem(if wanted == CHAIN {
+            "a column is missing".into()
+        } else {
+            "the body columns are mass, cx, cy, cz, ixx, iyy, izz, ixy, ixz, iyz, all or none"
+                .into()
+        }));
+    }
+    Ok(found)
 }
 
 impl FromStr for DhTable {
@@ -307,8 +405,9 @@ impl FromStr for DhTable {
     /// Reads the format described in the [module documentation](self).
     fn from_str(text: &str) -> Result<Self, TableError> {
         let mut convention = Convention::Standard;
-        let mut columns: Option<[Column; 5]> = None;
+        let mut columns: Option<Vec<Column>> = None;
         let mut rows = Vec::new();
+        let mut bodies = Vec::new();
         for (i, raw) in text.lines().enumerate() {
             let line = i + 1;
             let content = raw.split('#').next().unwrap_or("").trim();
@@ -332,7 +431,7 @@ impl FromStr for DhTable {
                 columns = Some(header(&cells, line)?);
                 continue;
             };
-            if cells.len() != 5 {
+            if cells.len() != cols.len() {
                 return Err(TableError::Cells {
                     line,
                     found: cells.len(),
@@ -341,8 +440,19 @@ impl FromStr for DhTable {
             if rows.len() == MAX_JOINTS {
                 return Err(TableError::TooManyJoints(MAX_JOINTS + 1));
             }
-            let [k, d, a, t, al] = cols;
             let get = |c: &Column| cells.get(c.index).copied().unwrap_or("");
+            let [k, d, a, t, al] = match cols.get(..CHAIN) {
+                Some([k, d, a, t, al]) => [k, d, a, t, al],
+                _ => {
+                    return Err(TableError::Cells {
+                        line,
+                        found: cells.len(),
+                    })
+                }
+            };
+            if let Some(body) = cols.get(CHAIN..).filter(|b| !b.is_empty()) {
+                bodies.push(body_cells(body, &get, line)?);
+            }
             let kind = match get(k).to_lowercase().as_str() {
                 "r" | "revolute" => JointKind::Revolute,
                 "p" | "prismatic" => JointKind::Prismatic,
@@ -367,8 +477,48 @@ impl FromStr for DhTable {
                 problem: "no header (kind, d, a, theta, alpha)".into(),
             });
         }
-        DhTable::new(convention, rows)
+        let table = DhTable::new(convention, rows)?;
+        if bodies.is_empty() {
+            Ok(table)
+        } else {
+            table.with_bodies(bodies)
+        }
     }
+}
+
+/// A body from the ten body columns of a row.
+fn body_cells<'a>(
+    columns: &[Column],
+    get: &impl Fn(&Column) -> &'a str,
+    line: usize,
+) -> Result<RigidBody, TableError> {
+    let value = |slot: usize| -> Result<f64, TableError> {
+        let (Some(column), Some(name)) = (columns.get(slot - CHAIN), COLUMNS.get(slot)) else {
+            return Err(TableError::Cells { line, found: 0 });
+        };
+        let unit = column.unit.as_deref();
+        let text = get(column);
+        Ok(match slot {
+            5 => cell::<Mass>(text, name, unit, line)?.si(),
+            6..=8 => cell::<Length>(text, name, unit, line)?.si(),
+            _ => cell::<MomentOfInertia>(text, name, unit, line)?.si(),
+        })
+    };
+    let mut v = [0.0; 10];
+    for (slot, x) in (CHAIN..COLUMNS.len()).zip(v.iter_mut()) {
+        *x = value(slot)?;
+    }
+    let [mass, cx, cy, cz, ixx, iyy, izz, ixy, ixz, iyz] = v;
+    let i = Quantity::<MomentOfInertia>::from_si;
+    Ok(RigidBody::from_inertia_tensor(
+        Quantity::from_si(mass),
+        [cx, cy, cz].map(Quantity::from_si),
+        [
+            [i(ixx), i(ixy), i(ixz)],
+            [i(ixy), i(iyy), i(iyz)],
+            [i(ixz), i(iyz), i(izz)],
+        ],
+    ))
 }
 
 impl fmt::Display for DhTable {
@@ -380,14 +530,42 @@ impl fmt::Display for DhTable {
             Convention::Modified => "modified",
         };
         writeln!(f, "convention, {convention}")?;
-        writeln!(f, "kind, d [m], a [m], theta [rad], alpha [rad]")?;
-        for r in &self.rows {
+        write!(f, "kind, d [m], a [m], theta [rad], alpha [rad]")?;
+        if self.bodies.is_some() {
+            write!(
+                f,
+                ", mass [kg], cx [m], cy [m], cz [m], ixx [kg m^2], iyy [kg m^2], izz [kg m^2], \
+                 ixy [kg m^2], ixz [kg m^2], iyz [kg m^2]"
+            )?;
+        }
+        writeln!(f)?;
+        for (k, r) in self.rows.iter().enumerate() {
             let kind = match r.kind {
                 JointKind::Revolute => 'R',
                 JointKind::Prismatic => 'P',
             };
             let [d, a, theta, alpha] = [r.d.si(), r.a.si(), r.theta.si(), r.alpha.si()].map(exact);
-            writeln!(f, "{kind}, {d}, {a}, {theta}, {alpha}")?;
+            write!(f, "{kind}, {d}, {a}, {theta}, {alpha}")?;
+            if let Some(body) = self.bodies.as_ref().and_then(|b| b.get(k)) {
+                let c = body.centre_of_mass().map(|x| x.si());
+                let t = body.inertia_tensor().map(|row| row.map(|x| x.si()));
+                let [r0, r1, r2] = t;
+                let numbers = [
+                    body.mass().si(),
+                    c[0],
+                    c[1],
+                    c[2],
+                    r0[0],
+                    r1[1],
+                    r2[2],
+                    r0[1],
+                    r0[2],
+                    r1[2],
+                ]
+                .map(exact);
+                write!(f, ", {}", numbers.join(", "))?;
+            }
+            writeln!(f)?;
         }
         Ok(())
     }
@@ -408,6 +586,7 @@ impl<R: Robot> From<&SerialChain<R>> for DhTable {
         DhTable {
             convention: chain.convention(),
             rows: chain.rows().to_vec(),
+            bodies: None,
         }
     }
 }

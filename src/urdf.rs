@@ -35,10 +35,15 @@ use core::marker::PhantomData;
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use crate::chain::Jacobian;
+use crate::chain::{Jacobian, LinkState};
+use crate::dimension::{Mass, MomentOfInertia, Quantity};
+use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{JointKind, JointList};
 use crate::robot::{Base, JointPositions, Robot};
-use crate::typelevel::storage::{MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{Length as Len, MatrixStorage, VectorStorage};
+
+/// The length of robot `R`'s joint space, as a type.
+type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as crate::Shape>::Len;
 
 /// What is wrong with a URDF description or its match with the declared joint list.
 #[derive(Clone, Debug, PartialEq)]
@@ -207,6 +212,39 @@ pub struct UrdfArm {
     screws: Vec<Screw>,
     /// The tip link's pose at the zero configuration.
     home: Isometry3<f64>,
+    /// The pose of each movable joint's child link at the zero configuration.
+    links: Vec<Isometry3<f64>>,
+    /// The body each movable joint moves, in its child link's frame: that link's
+    /// `<inertial>` and those of the links fixed to it on the path.
+    bodies: Vec<RigidBody>,
+}
+
+/// A link's `<inertial>` as a body in the link's frame (a missing one is massless).
+fn inertial(link: Option<&urdf_rs::Link>) -> RigidBody {
+    let zero = RigidBody::new(
+        Quantity::from_si(0.0),
+        [Quantity::from_si(0.0); 3],
+        [Quantity::from_si(0.0); 3],
+    );
+    let Some(link) = link else { return zero };
+    let i = &link.inertial;
+    let t = &i.inertia;
+    let moment = |v: f64| Quantity::<MomentOfInertia>::from_si(v);
+    let (xyz, rpy) = (*i.origin.xyz, *i.origin.rpy);
+    let frame = Isometry3::from_parts(
+        Translation3::from(Vector3::from(xyz)),
+        UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+    );
+    RigidBody::from_inertia_tensor(
+        Quantity::<Mass>::from_si(i.mass.value),
+        [Quantity::from_si(0.0); 3],
+        [
+            [moment(t.ixx), moment(t.ixy), moment(t.ixz)],
+            [moment(t.ixy), moment(t.iyy), moment(t.iyz)],
+            [moment(t.ixz), moment(t.iyz), moment(t.izz)],
+        ],
+    )
+    .moved(&frame)
 }
 
 impl UrdfArm {
@@ -263,6 +301,11 @@ impl UrdfArm {
 
         let mut names = Vec::new();
         let mut screws = Vec::new();
+        let mut links = Vec::new();
+        let mut bodies: Vec<RigidBody> = Vec::new();
+        // The current link's pose in the frame of the last movable joint's child link.
+        let mut fixed_to_last = Isometry3::identity();
+        let link_named = |name: &str| robot.links.iter().find(|l| l.name == name);
         let mut pose = Isometry3::identity();
         for joint in path {
             let bad = || UrdfError::BadGeometry {
@@ -278,8 +321,17 @@ impl UrdfArm {
                 UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
             );
             pose *= origin;
+            let child = inertial(link_named(&joint.child.link));
             let kind = match joint.joint_type {
-                urdf_rs::JointType::Fixed => continue,
+                urdf_rs::JointType::Fixed => {
+                    // A link fixed to the last moving one moves with it (links fixed to the
+                    // base before the first movable joint do not move).
+                    fixed_to_last *= origin;
+                    if let Some(last) = bodies.last_mut() {
+                        *last = last.combined(&child.moved(&fixed_to_last));
+                    }
+                    continue;
+                }
                 // A continuous joint is a revolute joint without limits.
                 urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
                     JointKind::Revolute
@@ -300,11 +352,16 @@ impl UrdfArm {
                 point: pose.translation.vector,
             });
             names.push(joint.name.clone());
+            links.push(pose);
+            bodies.push(child);
+            fixed_to_last = Isometry3::identity();
         }
         Ok(UrdfArm {
             names,
             screws,
             home: pose,
+            links,
+            bodies,
         })
     }
 
@@ -321,6 +378,14 @@ impl UrdfArm {
     /// The number of movable joints.
     pub fn joints(&self) -> usize {
         self.screws.len()
+    }
+
+    /// The body each movable joint moves, base to tip, in its child link's frame: that link's
+    /// `<inertial>` (origin, mass, inertia) and those of the links fixed to it along the path
+    /// to the tip (a flange, a hand), combined. A link without `<inertial>` is massless.
+    /// Branches off the path (fingers) are not part of the chain.
+    pub fn bodies(&self) -> &[RigidBody] {
+        &self.bodies
     }
 
     /// The typed chain of robot `R`; an error naming the first joint whose kind differs from
@@ -461,6 +526,48 @@ impl<R: Robot> UrdfChain<R> {
         self.arm.pose(q.as_si().as_slice())
     }
 
+    /// The bodies of the links, as [`Dynamics::new`](crate::dynamics::Dynamics::new) takes
+    /// them ([`UrdfArm::bodies`]).
+    ///
+    /// ```
+    /// use kinestat::dynamics::{Dynamics, Gravity};
+    /// use kinestat::joint::Revolute;
+    /// use kinestat::robot::{JointPositions, JointForces};
+    /// use kinestat::urdf::UrdfChain;
+    /// kinestat::robot!(pub Pendulum: (Revolute,));
+    /// let text = r#"<robot name="pendulum">
+    ///   <link name="base"/>
+    ///   <link name="rod"><inertial><origin xyz="0.5 0 0" rpy="0 0 0"/><mass value="2"/>
+    ///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+    ///   <joint name="hinge" type="continuous"><parent link="base"/><child link="rod"/>
+    ///     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/></joint></robot>"#;
+    /// let chain = UrdfChain::<Pendulum>::from_urdf_str(text, "base", "rod").unwrap();
+    /// let bodies = chain.bodies();
+    /// let pendulum = Dynamics::new(chain, &bodies, Gravity::down(kinestat::Quantity::from_si(9.81))).unwrap();
+    /// // Held horizontal: 2 kg at 0.5 m, 9.81 N·m about the hinge.
+    /// let g = pendulum.gravity_forces(&JointPositions::from_si_array([0.0])).unwrap();
+    /// assert!((g.as_si()[0].abs() - 9.81).abs() < 1e-12);
+    /// ```
+    pub fn bodies(&self) -> Bodies<R> {
+        let list = &self.arm.bodies;
+        let zero = RigidBody::new(
+            Quantity::from_si(0.0),
+            [Quantity::from_si(0.0); 3],
+            [Quantity::from_si(0.0); 3],
+        );
+        <JointCount<R> as Len>::array_from_fn(|k| list.get(k).copied().unwrap_or(zero))
+    }
+
+    /// Each link's pose and joint's screw at `q`, base to tip (unchecked).
+    pub(crate) fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> UrdfWalk<'a> {
+        UrdfWalk {
+            arm: &self.arm,
+            values: q.as_si().as_slice(),
+            k: 0,
+            motion: Isometry3::identity(),
+        }
+    }
+
     /// The Jacobian in the base link's frame, referenced to its origin (the space Jacobian of
     /// the product of exponentials, in axis coordinates `[v; ω]`).
     pub fn jacobian(&self, q: &JointPositions<R>) -> Jacobian<R, Base<R>> {
@@ -472,6 +579,41 @@ impl<R: Robot> UrdfChain<R> {
                 .copied()
                 .unwrap_or(0.0)
         }))
+    }
+}
+
+/// The links of a URDF chain at a configuration, outward (for the dynamics).
+pub(crate) struct UrdfWalk<'a> {
+    arm: &'a UrdfArm,
+    values: &'a [f64],
+    k: usize,
+    /// `e^[S₁]q₁ ⋯ e^[Sₖ₋₁]qₖ₋₁`.
+    motion: Isometry3<f64>,
+}
+
+impl Iterator for UrdfWalk<'_> {
+    type Item = LinkState;
+
+    fn next(&mut self) -> Option<LinkState> {
+        let screw = self.arm.screws.get(self.k)?;
+        let home = self.arm.links.get(self.k)?;
+        let qk = self.values.get(self.k).copied().unwrap_or(0.0);
+        let axis = self.motion.rotation * screw.axis;
+        let twist = match screw.kind {
+            JointKind::Revolute => (
+                axis.cross(&-(self.motion * nalgebra::Point3::from(screw.point)).coords),
+                axis,
+            ),
+            JointKind::Prismatic => (axis, Vector3::zeros()),
+        };
+        self.motion *= screw.exp(qk);
+        self.k += 1;
+        let pose = self.motion * home;
+        Some(LinkState {
+            rotation: *pose.rotation.to_rotation_matrix().matrix(),
+            origin: pose.translation.vector,
+            screw: twist,
+        })
     }
 }
 

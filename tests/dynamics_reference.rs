@@ -49,7 +49,10 @@ fn close(a: &[f64], b: &[f64], tolerance: f64, what: &str) {
     }
 }
 
-fn against_pinocchio<R: Robot>(arm: &Dynamics<R>, name: &str) {
+fn against_pinocchio<R: Robot, K: kinestat::dynamics::Kinematics<R>>(
+    arm: &Dynamics<R, K>,
+    name: &str,
+) {
     let data = reference();
     let cases = data["arms"][name].as_array().unwrap();
     assert!(cases.len() >= 4);
@@ -120,6 +123,46 @@ fn ur5_urdf_inertials_in_dh_frames_match_pinocchio_rnea_crba_aba() {
     )
     .unwrap();
     against_pinocchio(&arm, "ur5");
+}
+
+/// The URDF reader's `<inertial>` elements and its product-of-exponentials chain, against
+/// Pinocchio's own URDF reader on the same files (`tests/data/*_inertial.urdf`, the URDFs of
+/// example-robot-data without meshes).
+#[cfg(feature = "urdf")]
+#[test]
+fn urdf_inertials_of_the_ur5_and_panda_match_pinocchio_on_the_same_urdfs() {
+    use kinestat::urdf::UrdfChain;
+    kinestat::robot!(Ur5Urdf: kinestat::joint::R6);
+    kinestat::robot!(PandaUrdf: kinestat::joint::R7);
+    let ur5 = UrdfChain::<Ur5Urdf>::from_urdf_str(
+        include_str!("data/ur5_inertial.urdf"),
+        "base_link",
+        "ee_link",
+    )
+    .unwrap();
+    let bodies = ur5.bodies();
+    assert_eq!(bodies[1].mass().value_in(kg), 8.393);
+    let ur5 = Dynamics::new(ur5, &bodies, pinocchio_gravity::<Ur5Urdf>()).unwrap();
+    against_pinocchio(&ur5, "ur5");
+    // The Panda to link 8 (link 7's flange, massless): the hand is off the reference too.
+    let panda = UrdfChain::<PandaUrdf>::from_urdf_str(
+        include_str!("data/panda_inertial.urdf"),
+        "panda_link0",
+        "panda_link8",
+    )
+    .unwrap();
+    let bodies = panda.bodies();
+    let panda = Dynamics::new(panda, &bodies, pinocchio_gravity::<PandaUrdf>()).unwrap();
+    against_pinocchio(&panda, "panda");
+    // To the hand, its 0.73 kg is folded into link 7's body.
+    let with_hand = UrdfChain::<PandaUrdf>::from_urdf_str(
+        include_str!("data/panda_inertial.urdf"),
+        "panda_link0",
+        "panda_hand",
+    )
+    .unwrap();
+    let heavier = with_hand.bodies()[6].mass() - bodies[6].mass();
+    assert!((heavier.value_in(kg) - 0.73).abs() < 1e-12);
 }
 
 kinestat::robot!(Planar2r: Rr);

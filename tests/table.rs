@@ -172,3 +172,58 @@ fn the_joint_list_is_checked() {
         })
     ));
 }
+
+/// The inertial columns: the PUMA 560 file (`examples/data/puma560.csv`, lengths in mm) gives
+/// the same dynamics as the catalogue's Corke parameters in SI, and prints and reads back.
+#[test]
+fn a_table_with_inertial_columns_gives_the_catalogue_dynamics() {
+    use kinestat::catalogue::Puma560;
+    use kinestat::dynamics::{Dynamics, Gravity};
+    use kinestat::robot::{JointAccelerations, JointRates};
+    let table: DhTable = include_str!("../examples/data/puma560.csv")
+        .parse()
+        .unwrap();
+    let from_file = table.dynamics::<Puma560>(Gravity::standard()).unwrap();
+    let catalogue = Dynamics::new(
+        kinestat::catalogue::puma560(),
+        &kinestat::catalogue::puma560_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let q = JointPositions::<Puma560>::from_si_array([0.2, -0.6, 0.4, 0.1, 0.9, -0.3]);
+    let v = JointRates::<Puma560>::from_si_array([0.5, 0.2, -0.4, 1.0, 0.3, -0.7]);
+    let a = JointAccelerations::<Puma560>::from_si_array([1.0, -1.0, 0.5, 0.0, 2.0, 0.3]);
+    let t1 = from_file.inverse_dynamics(&q, &v, &a).unwrap();
+    let t2 = catalogue.inverse_dynamics(&q, &v, &a).unwrap();
+    assert!((t1 - t2).as_si().norm() < 1e-12 * t2.as_si().norm());
+    // Display writes the bodies too, in SI, and they read back exactly.
+    let again: DhTable = table.to_string().parse().unwrap();
+    assert_eq!(again, table);
+    assert_eq!(again.bodies().unwrap().len(), 6);
+    // A table without them has no dynamics; half of them is a header error.
+    let plain: DhTable = include_str!("../examples/data/scara.csv").parse().unwrap();
+    kinestat::robot!(ScaraTable: kinestat::joint::Rrrp);
+    assert_eq!(
+        plain
+            .dynamics::<ScaraTable>(Gravity::standard())
+            .unwrap_err(),
+        kinestat::dynamics::DynamicsError::NoBodies
+    );
+    let partial = "kind, d [m], a [m], theta [rad], alpha [rad], mass [kg], cx [m], cy [m], cz [m], \
+                   ixx [kg m^2], iyy [kg m^2], izz [kg m^2], ixy [kg m^2], ixz [kg m^2], mass [kg]\n\
+                   R, 0, 1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0, 0, 1";
+    let err = partial.parse::<DhTable>().unwrap_err();
+    assert!(err.to_string().contains("appears twice"), "{err}");
+    let wrong_unit = "kind, d [m], a [m], theta [rad], alpha [rad], mass [m], cx [m], cy [m], cz [m], \
+                      ixx [kg m^2], iyy [kg m^2], izz [kg m^2], ixy [kg m^2], ixz [kg m^2], iyz [kg m^2]\n\
+                      R, 0, 1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0";
+    let err = wrong_unit.parse::<DhTable>().unwrap_err();
+    assert!(err.to_string().contains("not a unit of mass"), "{err}");
+    // A negative mass in a file is the dynamics' typed error, naming the link.
+    let negative = table.to_string().replacen("17.4", "-17.4", 1);
+    let bad: DhTable = negative.parse().unwrap();
+    assert!(matches!(
+        bad.dynamics::<Puma560>(Gravity::standard()),
+        Err(kinestat::dynamics::DynamicsError::Body { link: 2, .. })
+    ));
+}

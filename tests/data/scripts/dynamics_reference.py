@@ -162,7 +162,35 @@ def cases(model, count, seed):
     return out
 
 
+def stripped(source, target, note):
+    """The URDF without meshes (visual and collision elements), for the URDF reader's tests."""
+    tree = ET.parse(source)
+    root = tree.getroot()
+    for link in root.iter("link"):
+        for tag in ("visual", "collision"):
+            for element in link.findall(tag):
+                link.remove(element)
+    for tag in ("transmission", "gazebo"):
+        for element in root.findall(tag):
+            root.remove(element)
+    root.insert(0, ET.Comment(note))
+    ET.indent(tree)
+    tree.write(target, encoding="unicode")
+
+
 def main():
+    stripped(
+        os.path.join(MODELS, "panda_description/urdf/panda.urdf"),
+        "tests/data/panda_inertial.urdf",
+        " example-robot-data 6.0.0, panda_description/urdf/panda.urdf (Apache-2.0), without "
+        "its visual and collision elements: written by tests/data/scripts/dynamics_reference.py ",
+    )
+    stripped(
+        os.path.join(MODELS, "ur_description/urdf/ur5_robot.urdf"),
+        "tests/data/ur5_inertial.urdf",
+        " example-robot-data 6.0.0, ur_description/urdf/ur5_robot.urdf (ROS-Industrial, BSD), "
+        "without its visual and collision elements: written by tests/data/scripts/dynamics_reference.py ",
+    )
     puma, panda, ur5 = puma_model(), panda_model(), ur5_model()
     turn, offsets = ur5_frames_in_dh(ur5)
     print(f"UR5: URDF base_link = DH base turned by {turn:+.6f} rad about z")
