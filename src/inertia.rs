@@ -1,7 +1,8 @@
-//! Kinetic-energy metrics: the twist inertia of a rigid body (eq. 3.3–3.5) and the
-//! joint-space inertia matrix `M(q)` of a chain (composite-rigid-body algorithm), which is
-//! the kinetic-energy joint metric (eq. 5.16, 5.31): with it, `J#` is the dynamically
-//! consistent inverse of operational-space control.
+//! Rigid bodies: their inertial parameters ([`RigidBody`]: mass, centre of mass, inertia
+//! tensor, typed), their [`SpatialInertia<F>`] from twists to momenta (eq. 3.3–3.5), and the
+//! twist-inertia [`Metric`] whose squared norm is twice the kinetic energy. The joint-space
+//! inertia `M(q)` of a chain, the kinetic-energy joint metric (eq. 5.16, 5.31) with which `J#`
+//! is the dynamically consistent inverse, is computed in [`crate::dynamics`].
 
 use core::fmt;
 use core::marker::PhantomData;

@@ -574,7 +574,8 @@ pub(crate) fn definite_cholesky<U: Shape>(
 ) -> Result<MatrixSi<U, U>, LinalgError> {
     crate::inverse::check_finite_si(m.as_slice(), U::LEN)?;
     check_symmetric(m.as_slice(), U::LEN)?;
-    let l = U::Len::cholesky(m).ok_or(LinalgError::NotPositiveDefinite {
+    // The failing pivot is looked for only on failure (its search allocates).
+    let l = U::Len::cholesky(m).ok_or_else(|| LinalgError::NotPositiveDefinite {
         pivot: first_bad_pivot(m.as_slice(), U::LEN),
     })?;
     for i in 0..U::LEN {

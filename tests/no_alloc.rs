@@ -16,9 +16,15 @@ struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// This thread's allocations: the tests run on threads of their own, side by side.
+    static HERE: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        HERE.with(|n| n.set(n.get() + 1));
         // SAFETY: forwarded unchanged to the system allocator.
         unsafe { System.alloc(layout) }
     }
@@ -31,12 +37,13 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// The number of allocations `f` makes.
+/// The number of allocations `f` makes (on this thread).
 fn allocations<T>(f: impl FnOnce() -> T) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = HERE.with(|n| n.get());
     let out = f();
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = HERE.with(|n| n.get());
     std::hint::black_box(out);
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) >= after - before);
     after - before
 }
 
@@ -83,4 +90,55 @@ fn hot_paths_do_not_allocate() {
         Metric::<Mass, TwistShape<Base<Puma560>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.1, 0.1, 0.1])
             .unwrap();
     assert_eq!(allocations(|| j6.weighted_inverse(&mv6, &mq6)), 0);
+}
+
+#[test]
+fn dynamics_do_not_allocate() {
+    use kinestat::dynamics::{Dynamics, Gravity, LinkWrenches};
+    use kinestat::robot::{JointAccelerations, JointForces};
+    let puma = Dynamics::new(
+        catalogue::puma560(),
+        &catalogue::puma560_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let ur5 = Dynamics::new(
+        catalogue::ur5(),
+        &catalogue::ur5_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let panda = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let v6 = JointRates::<Puma560>::from_si_array([0.1, 0.2, -0.3, 0.4, 0.5, -0.6]);
+    let a6 = JointAccelerations::<Puma560>::from_si_array([1.0; 6]);
+    let q6u = JointPositions::<Ur5>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let v6u = JointRates::<Ur5>::from_si_array([0.1, 0.2, -0.3, 0.4, 0.5, -0.6]);
+    let t6u = JointForces::<Ur5>::from_si_array([1.0; 6]);
+    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let v7 = JointRates::<Panda>::from_si_array([0.1; 7]);
+    let a7 = JointAccelerations::<Panda>::from_si_array([0.5; 7]);
+    let t7 = JointForces::<Panda>::from_si_array([2.0; 7]);
+    let external: LinkWrenches<Panda> =
+        [Wrench::<Base<Panda>>::from_si_array([0.0, 0.0, -5.0, 0.0, 0.0, 0.0]); 7];
+    let j7 = panda.kinematics().jacobian_tool(&q7).unwrap();
+    assert_eq!(allocations(|| puma.inverse_dynamics(&q6, &v6, &a6)), 0);
+    assert_eq!(allocations(|| ur5.forward_dynamics(&q6u, &v6u, &t6u)), 0);
+    assert_eq!(allocations(|| panda.inverse_dynamics(&q7, &v7, &a7)), 0);
+    assert_eq!(
+        allocations(|| panda.inverse_dynamics_with(&q7, &v7, &a7, &external)),
+        0
+    );
+    assert_eq!(allocations(|| panda.forward_dynamics(&q7, &v7, &t7)), 0);
+    assert_eq!(allocations(|| panda.gravity_forces(&q7)), 0);
+    assert_eq!(allocations(|| panda.bias_forces(&q7, &v7)), 0);
+    assert_eq!(allocations(|| panda.joint_inertia(&q7)), 0);
+    assert_eq!(allocations(|| panda.joint_inertia_matrix(&q7)), 0);
+    assert_eq!(allocations(|| panda.task_inertia(&q7, &j7)), 0);
+    assert_eq!(allocations(|| panda.kinetic_energy(&q7, &v7)), 0);
 }
