@@ -308,8 +308,8 @@ impl RigidBody {
 /// the rotational inertia about the frame's origin.
 ///
 /// A twist goes in and a force screw comes out, so it is not a metric on wrenches, and
-/// `I * wrench` does not compile. Applied to a [`SpatialAcceleration<F>`] it gives a
-/// [`Wrench<F>`]: `I A + V ×* (I V)` is the wrench a body needs (Newton–Euler, eq. 5.16).
+/// `I * wrench` does not compile. Applied to a [`SpatialAcceleration<F>`](crate::screw::SpatialAcceleration) it gives a
+/// [`Wrench<F>`](crate::screw::Wrench): `I A + V ×* (I V)` is the wrench a body needs (Newton–Euler, eq. 5.16).
 ///
 /// ```
 /// use kinestat::inertia::RigidBody;
