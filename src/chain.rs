@@ -619,11 +619,25 @@ impl<R: Robot> SerialChain<R> {
     /// the caller identifies with it.
     #[inline]
     fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<R>) -> Jacobian<R, F> {
+        let mut storage =
+            <crate::matrix::MatrixSi<TwistShape<F>, Joints<R>> as MatrixStorage<_, _>>::zeros();
+        // Column-major 6 × n: column j is joint j's screw, written in place (building the
+        // columns first and copying them made the AVX builds twice as slow: small scalar
+        // stores read back by wide loads).
+        let columns = storage.as_mut_slice().chunks_exact_mut(6);
+        if i == 0 {
+            // In the base frame the columns are the screws of one outward walk.
+            for (column, link) in columns.zip(self.walk(q)) {
+                let (v, w) = link.screw;
+                column.copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+            }
+            return Jacobian::<R, F>::from_si(storage);
+        }
         let frames = self.frames(q);
         let target = Self::frame(&frames, i);
         let (r_t, o_i) = (target.r.transpose(), target.p);
         let rows = self.rows.as_ref();
-        let columns = <JointCount<R> as Len>::array_from_fn(|j| {
+        for (j, column) in columns.enumerate() {
             let axis = match self.convention {
                 Convention::Standard => Self::frame(&frames, j),
                 Convention::Modified => Self::frame(&frames, j + 1),
@@ -633,18 +647,9 @@ impl<R: Robot> SerialChain<R> {
                 Some(JointKind::Revolute) => (z.cross(&(o_i - axis.p)), z),
                 _ => (z, Vector3::zeros()),
             };
-            // The base frame needs no rotation (the common case in control loops).
-            if i == 0 {
-                (v, w)
-            } else {
-                (r_t * v, r_t * w)
-            }
-        });
-        let columns = columns.as_ref();
-        Jacobian::<R, F>::from_si(MatrixStorage::from_fn(|r, c| {
-            columns
-                .get(c)
-                .map_or(0.0, |(v, w)| if r < 3 { v[r] } else { w[r - 3] })
-        }))
+            let (v, w) = (r_t * v, r_t * w);
+            column.copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+        }
+        Jacobian::<R, F>::from_si(storage)
     }
 }

@@ -316,8 +316,15 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         if let Err(e) = self.check_finite() {
             return e;
         }
+        let rank = self.rank().unwrap_or(0);
+        if rank >= required {
+            // Of full rank, but the inverse's entries are beyond `f64` (an `A` of 1e-308).
+            return LinalgError::Overflow {
+                algorithm: "weighted inverse (its entries are outside the range of f64)",
+            };
+        }
         LinalgError::RankDeficient {
-            rank: self.rank().unwrap_or(0).min(required.saturating_sub(1)),
+            rank: rank.min(required.saturating_sub(1)),
             required,
         }
     }
@@ -497,23 +504,77 @@ pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
         return Ok(p);
     }
     check_finite_si(a.as_slice(), R::LEN)?;
+    // In the range of the factorisation, as the fast path (`binary_scaled`).
+    let (a, e) = binary_scaled::<R, C>(a);
     // Bᵀ = L_x⁻¹ (L_uᵀ A)ᵀ = L_x⁻¹ Aᵀ L_u.
     let bt = C::Len::solve_lower::<R::Len>(x.l, &a.tr_mul_matrix::<R::Len>(u.l));
     let b_pinv = svd_pinv::<R, C>(&bt.transpose(), tolerance)?;
     let y = C::Len::solve_lower_transpose::<R::Len>(x.l, &b_pinv);
     let result = y.mul_matrix::<R::Len>(&u.l.transpose());
-    // Finite input with a finite answer too large for `f64` (entries near 1e±300).
-    if result.as_slice().iter().any(|v| !v.is_finite()) {
-        return Err(LinalgError::Overflow {
+    // Finite input with an answer outside `f64` (entries beyond 1e±308) is an error, not ∞
+    // or 0; the zero matrix's inverse is zero.
+    let zero = a.as_slice().iter().all(|v| *v == 0.0);
+    match unscaled::<C, R>(result, e) {
+        Some(result) => Ok(result),
+        None if zero && result.as_slice().iter().all(|v| *v == 0.0) => Ok(result),
+        None => Err(LinalgError::Overflow {
             algorithm: "weighted generalized inverse",
-        });
+        }),
     }
-    Ok(result)
 }
 
 /// Eq. 4.7, `M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, if the Gram matrix passes `limit`.
 #[inline(always)]
 fn right_inverse<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    mx_inv: &MatrixSi<C, C>,
+    limit: f64,
+) -> Option<MatrixSi<C, R>> {
+    let (a, e) = binary_scaled::<R, C>(a);
+    let x = right_inverse_scaled::<R, C>(&a, mx_inv, limit)?;
+    unscaled::<C, R>(x, e)
+}
+
+/// `A = 2ᵉ A'` with the largest entry of `A'` between ½ and 1: `A'` in place of `A`
+/// keeps the Gram matrix `A' M⁻¹ A'ᵀ` far from overflow and underflow for any finite `A`
+/// (`A` of 1e±200 would square out of range), and a power of two scales without rounding.
+#[inline(always)]
+fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> (MatrixSi<R, C>, i32) {
+    let largest = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if !(largest > 0.0) || !largest.is_finite() || (0.25..=4.0).contains(&largest) {
+        // Zero, NaN or ∞ (refused later), or already in range: unchanged.
+        return (*a, 0);
+    }
+    let e = largest.log2().ceil() as i32;
+    let mut scaled = *a;
+    for v in scaled.as_mut_slice() {
+        *v = times_power_of_two(*v, -e);
+    }
+    (scaled, e)
+}
+
+/// `x 2ⁿ`, in two steps where `2ⁿ` alone would not be a normal `f64`.
+#[inline(always)]
+fn times_power_of_two(x: f64, n: i32) -> f64 {
+    let half = n / 2;
+    x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
+}
+
+/// The inverse of `2ᵉ A'` from that of `A'`: `2⁻ᵉ A'#`, if it is finite and not below the
+/// normal range (an answer that does not fit an `f64` is not returned as ∞ or 0).
+#[inline(always)]
+fn unscaled<C: Shape, R: Shape>(mut x: MatrixSi<C, R>, e: i32) -> Option<MatrixSi<C, R>> {
+    if e != 0 {
+        for v in x.as_mut_slice() {
+            *v = times_power_of_two(*v, -e);
+        }
+    }
+    let largest = x.as_slice().iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    (largest.is_finite() && largest >= f64::MIN_POSITIVE).then_some(x)
+}
+
+#[inline(always)]
+fn right_inverse_scaled<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
     mx_inv: &MatrixSi<C, C>,
     limit: f64,
@@ -537,6 +598,17 @@ fn identity<U: Shape>() -> MatrixSi<U, U> {
 /// Eq. 4.8, `(Aᵀ M_u A)⁻¹ Aᵀ M_u`, if the Gram matrix passes `limit`.
 #[inline(always)]
 fn left_inverse<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    mu: &MatrixSi<R, R>,
+    limit: f64,
+) -> Option<MatrixSi<C, R>> {
+    let (a, e) = binary_scaled::<R, C>(a);
+    let x = left_inverse_scaled::<R, C>(&a, mu, limit)?;
+    unscaled::<C, R>(x, e)
+}
+
+#[inline(always)]
+fn left_inverse_scaled<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
     mu: &MatrixSi<R, R>,
     limit: f64,

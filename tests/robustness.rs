@@ -232,3 +232,64 @@ fn a_rank_one_metric_is_refused_even_when_rounding_lets_cholesky_through() {
         .err();
     assert!(matches!(err, Some(LinalgError::NotPositiveDefinite { .. })));
 }
+
+/// `J#` over the whole range of `f64` (issue 14, goal 3): a finite Jacobian scaled by `s`
+/// from 1e-300 to 1e300, metrics fixed, gives `J#(J) / s` to 1e-8 relative wherever that is
+/// a normal `f64`, or a typed error — never `Ok` with NaN, ∞ or zeros. The law checked is
+/// `(s J)# = J# / s`, which holds for every weighted inverse.
+#[test]
+fn weighted_inverse_over_the_whole_range_of_f64() {
+    use kinestat::catalogue::Panda;
+    use kinestat::chain::Jacobian;
+    use kinestat::dimension::MomentOfInertia;
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let j = catalogue::panda().jacobian::<0>(&q).unwrap();
+    let mv = twist_metric::<Panda>();
+    let mq = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([
+        1.0, 0.8, 0.6, 0.5, 0.3, 0.2, 0.1,
+    ])
+    .unwrap();
+    let reference = *j.weighted_inverse(&mv, &mq).unwrap().as_si();
+    let right = *j.weighted_right_inverse(&mq).unwrap().as_si();
+    let largest = reference.amax();
+    let mut answered = 0;
+    for k in -30..=30 {
+        let s = 10f64.powi(10 * k);
+        let scaled = Jacobian::<Panda, Base<Panda>>::from_si(j.as_si() * s);
+        for (what, result, base) in [
+            ("J#", scaled.weighted_inverse(&mv, &mq), reference),
+            ("right J#", scaled.weighted_right_inverse(&mq), right),
+        ] {
+            match result {
+                Ok(x) => {
+                    let x = x.as_si();
+                    assert!(
+                        x.iter().all(|v| v.is_finite()),
+                        "{what} s = {s:e}: not finite"
+                    );
+                    let expected = base / s;
+                    let error = (x - expected).amax() / (largest / s);
+                    assert!(error < 1e-8, "{what} s = {s:e}: relative error {error:e}");
+                    answered += 1;
+                }
+                Err(e) => {
+                    // Only where J#/s is not a normal f64 may the answer be an error.
+                    let out_of_range =
+                        largest / s > f64::MAX / 10.0 || largest / s < f64::MIN_POSITIVE * 1e16;
+                    assert!(out_of_range, "{what} s = {s:e}: {e}");
+                }
+            }
+        }
+    }
+    assert!(answered >= 2 * 59, "answered {answered}");
+    // One huge entry: an answer that is right (Penrose: J J# J = J) or a typed error.
+    let mut one_huge = *j.as_si();
+    one_huge[(2, 3)] = 1e300;
+    let one_huge = Jacobian::<Panda, Base<Panda>>::from_si(one_huge);
+    if let Ok(x) = one_huge.weighted_inverse(&mv, &mq) {
+        let x = x.as_si();
+        assert!(x.iter().all(|v| v.is_finite()) && x.amax() > 0.0);
+        let back = one_huge.as_si() * x * one_huge.as_si();
+        assert!((back - one_huge.as_si()).amax() <= 1e-8 * one_huge.as_si().amax());
+    }
+}
