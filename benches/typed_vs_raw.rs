@@ -13,7 +13,7 @@ use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::{Matrix, Metric};
-use nalgebra::{Cholesky, Matrix6, Rotation3, SMatrix, SVector, Vector3};
+use nalgebra::{Cholesky, Rotation3, SMatrix, SVector, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -106,13 +106,19 @@ fn products(c: &mut Criterion) {
     });
     grp.finish();
 
+    // The raw side as one writes it by hand: v₁·ω₂ + ω₁·v₂ on the halves (no 6 × 6 Δ).
     let mut grp = c.benchmark_group("V1 o V2 (Klein)");
-    let delta = Matrix6::from_fn(|i, k| if (i + 3) % 6 == k { 1.0 } else { 0.0 });
     grp.bench_function("typed", |b| {
         b.iter(|| black_box(black_box(v).reciprocal(&black_box(v))))
     });
     grp.bench_function("raw", |b| {
-        b.iter(|| black_box(black_box(v_raw).dot(&(delta * black_box(v_raw)))))
+        b.iter(|| {
+            let (a, b) = (black_box(v_raw), black_box(v_raw));
+            black_box(
+                a.fixed_rows::<3>(0).dot(&b.fixed_rows::<3>(3))
+                    + a.fixed_rows::<3>(3).dot(&b.fixed_rows::<3>(0)),
+            )
+        })
     });
     grp.finish();
 
@@ -150,12 +156,24 @@ fn metric_norm(c: &mut Criterion) {
     g.bench_function("typed", |b| {
         b.iter(|| black_box(black_box(&metric).norm_squared(black_box(&v))))
     });
-    g.bench_function("raw |L^T v|^2", |b| {
-        b.iter(|| black_box((black_box(l_raw).tr_mul(&black_box(v_raw))).norm_squared()))
+    // The raw side as one writes it by hand with the factor kept: |Lᵀ v|² over the lower
+    // triangle only (the typed code does the same); the dense products are not the same
+    // arithmetic and are no longer in the zero-cost table.
+    g.bench_function("raw |L^T v|^2 (triangle)", |b| {
+        b.iter(|| {
+            let (l, x) = (black_box(&l_raw), black_box(&v_raw));
+            let mut sum = 0.0;
+            for j in 0..6 {
+                let mut t = 0.0;
+                for i in j..6 {
+                    t += l[(i, j)] * x[i];
+                }
+                sum += t * t;
+            }
+            black_box(sum)
+        })
     });
-    g.bench_function("raw v^T (M v)", |b| {
-        b.iter(|| black_box(black_box(v_raw).dot(&(black_box(m_raw) * black_box(v_raw)))))
-    });
+    let _ = m_raw;
     g.finish();
 }
 

@@ -207,6 +207,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod analysis;
+#[cfg(feature = "rayon")]
+pub mod batch;
 pub mod catalogue;
 pub mod chain;
 pub mod decomposition;
