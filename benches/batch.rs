@@ -23,7 +23,7 @@ fn sweep(c: &mut Criterion) {
     ])
     .unwrap();
     let grid: Vec<JointPositions<Panda>> = (0..4096)
-        .map(|k| JointPositions::from_si_fn(|j| ((k * (j + 3)) % 628) as f64 * 0.01 - 3.14))
+        .map(|k| JointPositions::from_si_fn(|j| ((k * (j + 3)) % 628) as f64 * 0.01 - 3.0))
         .collect();
     let one = |q: &JointPositions<Panda>| {
         panda
