@@ -710,7 +710,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         {
             if motion {
                 carried += Wrench::from_si_array(*wrench);
-                *tau_k = pair(screw, &carried.to_si_array());
+                let (f, n) = crate::screw::halves(carried.as_si());
+                *tau_k = screw.0.dot(&f) + screw.1.dot(&n);
             }
             if inertia {
                 composite = composite.add(inertia_k);

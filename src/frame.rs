@@ -72,10 +72,12 @@ pub type TwistTransform<From, To> = Matrix<Dimensionless, TwistShape<To>, TwistS
 /// `A = G⁻ᵀ = [[R, 0], [[b×]R, R]]`.
 pub type WrenchTransform<From, To> = Matrix<Dimensionless, WrenchShape<To>, WrenchShape<From>>;
 
+#[inline(always)]
 fn skew(b: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -b.z, b.y, b.z, 0.0, -b.x, -b.y, b.x, 0.0)
 }
 
+#[inline(always)]
 fn blocks(tl: Matrix3<f64>, tr: Matrix3<f64>, bl: Matrix3<f64>, br: Matrix3<f64>) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
     m.fixed_view_mut::<3, 3>(0, 0).copy_from(&tl);

@@ -252,10 +252,8 @@ impl RigidBody {
         twist: &Twist<F>,
         acceleration: &crate::screw::SpatialAcceleration<F>,
     ) -> crate::screw::Wrench<F> {
-        let [vx, vy, vz, wx, wy, wz] = twist.to_si_array();
-        let [ax, ay, az, bx, by, bz] = acceleration.to_si_array();
-        let (v, w) = (Vector3::new(vx, vy, vz), Vector3::new(wx, wy, wz));
-        let (a, alpha) = (Vector3::new(ax, ay, az), Vector3::new(bx, by, bz));
+        let (v, w) = crate::screw::halves(twist.as_si());
+        let (a, alpha) = crate::screw::halves(acceleration.as_si());
         let c = r * self.centre_of_mass + p;
         let v_c = v + w.cross(&c);
         let a_c = a + alpha.cross(&c) + w.cross(&v_c);
@@ -263,7 +261,7 @@ impl RigidBody {
         let (w_l, alpha_l) = (r.tr_mul(&w), r.tr_mul(&alpha));
         let n_l = self.inertia * alpha_l + w_l.cross(&(self.inertia * w_l));
         let n = r * n_l + c.cross(&f);
-        crate::screw::Wrench::from_si_array([f.x, f.y, f.z, n.x, n.y, n.z])
+        crate::screw::Wrench::from_si(crate::screw::joined(&f, &n))
     }
 
     /// The spatial inertia of the body, in the link frame `F` it is given in.

@@ -505,7 +505,7 @@ pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     }
     check_finite_si(a.as_slice(), R::LEN)?;
     // In the range of the factorisation, as the fast path (`binary_scaled`).
-    let (a, e) = binary_scaled::<R, C>(a);
+    let (a, e) = binary_scaled::<R, C>(a).unwrap_or((*a, 0));
     // Bᵀ = L_x⁻¹ (L_uᵀ A)ᵀ = L_x⁻¹ Aᵀ L_u.
     let bt = C::Len::solve_lower::<R::Len>(x.l, &a.tr_mul_matrix::<R::Len>(u.l));
     let b_pinv = svd_pinv::<R, C>(&bt.transpose(), tolerance)?;
@@ -530,27 +530,32 @@ fn right_inverse<R: Shape, C: Shape>(
     mx_inv: &MatrixSi<C, C>,
     limit: f64,
 ) -> Option<MatrixSi<C, R>> {
-    let (a, e) = binary_scaled::<R, C>(a);
-    let x = right_inverse_scaled::<R, C>(&a, mx_inv, limit)?;
-    unscaled::<C, R>(x, e)
+    let scaled = binary_scaled::<R, C>(a);
+    let x = right_inverse_scaled::<R, C>(scaled.as_ref().map_or(a, |(s, _)| s), mx_inv, limit)?;
+    match scaled {
+        // In range: the inverse of a matrix with entries within 1e±3 and a Gram condition
+        // within `limit` is within range too.
+        None => Some(x),
+        Some((_, e)) => unscaled::<C, R>(x, e),
+    }
 }
 
 /// `A = 2ᵉ A'` with the largest entry of `A'` between ½ and 1: `A'` in place of `A`
 /// keeps the Gram matrix `A' M⁻¹ A'ᵀ` far from overflow and underflow for any finite `A`
 /// (`A` of 1e±200 would square out of range), and a power of two scales without rounding.
+/// `None` (no copy) when `A` is in range already, or zero, NaN or ∞ (refused later).
 #[inline(always)]
-fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> (MatrixSi<R, C>, i32) {
+fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> Option<(MatrixSi<R, C>, i32)> {
     let largest = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if !(largest > 0.0) || !largest.is_finite() || (0.25..=4.0).contains(&largest) {
-        // Zero, NaN or ∞ (refused later), or already in range: unchanged.
-        return (*a, 0);
+    if !(largest > 0.0) || !largest.is_finite() || (1e-3..=1e3).contains(&largest) {
+        return None;
     }
     let e = largest.log2().ceil() as i32;
     let mut scaled = *a;
     for v in scaled.as_mut_slice() {
         *v = times_power_of_two(*v, -e);
     }
-    (scaled, e)
+    Some((scaled, e))
 }
 
 /// `x 2ⁿ`, in two steps where `2ⁿ` alone would not be a normal `f64`.
@@ -602,9 +607,12 @@ fn left_inverse<R: Shape, C: Shape>(
     mu: &MatrixSi<R, R>,
     limit: f64,
 ) -> Option<MatrixSi<C, R>> {
-    let (a, e) = binary_scaled::<R, C>(a);
-    let x = left_inverse_scaled::<R, C>(&a, mu, limit)?;
-    unscaled::<C, R>(x, e)
+    let scaled = binary_scaled::<R, C>(a);
+    let x = left_inverse_scaled::<R, C>(scaled.as_ref().map_or(a, |(s, _)| s), mu, limit)?;
+    match scaled {
+        None => Some(x),
+        Some((_, e)) => unscaled::<C, R>(x, e),
+    }
 }
 
 #[inline(always)]

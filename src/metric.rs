@@ -125,16 +125,19 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         V: MetricOn<U>,
     {
         // |x|² = |Lᵀ x|²; cheaper than forming M x and exact for the stored factor.
-        let mut sum = 0.0;
+        // Column j of L (column-major) against x, from the diagonal down.
         let n = U::LEN;
         let xs = x.as_si().as_slice();
-        for j in 0..n {
-            let mut t = 0.0;
-            for (i, xi) in xs.iter().enumerate().skip(j) {
-                t += self.l.get(i, j).unwrap_or(0.0) * xi;
-            }
-            sum += t * t;
-        }
+        let sum = self
+            .l
+            .as_slice()
+            .chunks_exact(n.max(1))
+            .enumerate()
+            .map(|(j, column)| {
+                let t: f64 = column.iter().zip(xs).skip(j).map(|(l, xi)| l * xi).sum();
+                t * t
+            })
+            .sum();
         Quantity::from_si(sum)
     }
 

@@ -76,9 +76,9 @@ impl<F: Frame> Twist<F> {
     /// For `X` a joint screw it is the screw's derivative; for `X = V` it is zero.
     #[inline]
     pub fn cross_motion<S: Dimension>(&self, x: &Screw<S, F>) -> Screw<Quot<S, Time>, F> {
-        let (v, w) = parts(&self.to_si_array());
-        let (xv, xw) = parts(&x.to_si_array());
-        Vector::from_si_array(join(w.cross(&xv) + v.cross(&xw), w.cross(&xw)))
+        let (v, w) = halves(self.as_si());
+        let (xv, xw) = halves(x.as_si());
+        Vector::from_si(joined(&(w.cross(&xv) + v.cross(&xw)), &w.cross(&xw)))
     }
 
     /// The force cross product `V ×* H` (Featherstone's `crf`): the rate of change of a
@@ -87,23 +87,27 @@ impl<F: Frame> Twist<F> {
     /// direction (the gyroscopic and Coriolis terms of eq. 5.16).
     #[inline]
     pub fn cross_force<S: Dimension>(&self, h: &CoScrew<S, F>) -> CoScrew<Quot<S, Time>, F> {
-        let (v, w) = parts(&self.to_si_array());
-        let (f, n) = parts(&h.to_si_array());
-        Vector::from_si_array(join(w.cross(&f), w.cross(&n) + v.cross(&f)))
+        let (v, w) = halves(self.as_si());
+        let (f, n) = halves(h.as_si());
+        Vector::from_si(joined(&w.cross(&f), &(w.cross(&n) + v.cross(&f))))
     }
 }
 
+/// The two halves of a screw's numbers, read in place. (Copying the six numbers to an array
+/// first and reading them back cost ten times the arithmetic of a Klein product: the copy
+/// and the narrower loads after it do not forward.)
 #[inline(always)]
-fn parts(a: &[f64; 6]) -> (Vector3<f64>, Vector3<f64>) {
+pub(crate) fn halves(a: &nalgebra::Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (
-        Vector3::new(a[0], a[1], a[2]),
-        Vector3::new(a[3], a[4], a[5]),
+        a.fixed_rows::<3>(0).into_owned(),
+        a.fixed_rows::<3>(3).into_owned(),
     )
 }
 
+/// A screw's numbers from its halves, built in place.
 #[inline(always)]
-fn join(a: Vector3<f64>, b: Vector3<f64>) -> [f64; 6] {
-    [a.x, a.y, a.z, b.x, b.y, b.z]
+pub(crate) fn joined(a: &Vector3<f64>, b: &Vector3<f64>) -> nalgebra::Vector6<f64> {
+    nalgebra::Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
 impl<F: Frame> Twist<F> {
@@ -152,12 +156,17 @@ impl<S: Dimension, F: Frame> Screw<S, F> {
 
     /// The reciprocal (Klein) product of two twists `V₁ ∘ V₂ = V₁ᵀ Δ V₂ = v₁·ω₂ + ω₁·v₂`
     /// (eq. 1.33), invariant under a change of frame (Theorem 1).
-    #[inline]
+    #[inline(always)]
     pub fn reciprocal<S2: Dimension>(
         &self,
         other: &Screw<S2, F>,
     ) -> Quantity<Prod<Prod<S, S2>, InverseLength>> {
-        Quantity::from_si(klein_si(&self.to_si_array(), &other.to_si_array()))
+        // On the stored vectors' halves, as one writes it by hand (no copies to arrays).
+        let (a, b) = (self.as_si(), other.as_si());
+        Quantity::from_si(
+            a.fixed_rows::<3>(0).dot(&b.fixed_rows::<3>(3))
+                + a.fixed_rows::<3>(3).dot(&b.fixed_rows::<3>(0)),
+        )
     }
 
     /// The pitch `h = (ω · v) / (ω · ω)` (eq. 1.26), in metres; `None` for an infinite pitch
@@ -306,6 +315,7 @@ impl<F: Frame> Line<F> {
 
 /// The Klein form `aᵀ Δ b` on bare numbers (eq. 1.33): the first three of each against the
 /// last three of the other — the same for axis and for ray coordinates.
+#[inline(always)]
 pub(crate) fn klein_si(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2]
 }
