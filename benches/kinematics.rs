@@ -6,65 +6,16 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use k::nalgebra as kna;
 use kinestat::catalogue;
-use kinestat::chain::{Convention, SerialChain};
+use kinestat::chain::SerialChain;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
 use kinestat::typelevel::VectorStorage;
 use std::hint::black_box;
 use std::time::Duration;
 
-/// The same chain for `k`: one rotational node per joint whose origin carries the fixed part
-/// of the Denavit–Hartenberg transforms before it, and a fixed end node for the last one.
-fn k_chain<J: Robot>(chain: &SerialChain<J>) -> k::SerialChain<f64> {
-    let iso = |t: [f64; 3], axis: kna::Vector3<f64>, angle: f64| {
-        kna::Isometry3::from_parts(
-            kna::Translation3::new(t[0], t[1], t[2]),
-            kna::UnitQuaternion::from_axis_angle(&kna::Unit::new_normalize(axis), angle),
-        )
-    };
-    let x = kna::Vector3::x();
-    let mut origins = Vec::new();
-    let mut pending = kna::Isometry3::identity();
-    for row in chain.rows() {
-        let (d, a, alpha) = (row.d.si(), row.a.si(), row.alpha.si());
-        match chain.convention() {
-            Convention::Standard => {
-                origins.push(pending);
-                // Trans_z(d) Trans_x(a) Rot_x(α), applied after this joint's rotation.
-                pending = iso([a, 0.0, d], x, alpha);
-            }
-            Convention::Modified => {
-                // Trans_z(d_{i−1}) Rot_x(α_{i−1}) Trans_x(a_{i−1}) before the rotation.
-                origins.push(pending * iso([0.0; 3], x, alpha) * iso([a, 0.0, 0.0], x, 0.0));
-                pending = iso([0.0, 0.0, d], x, 0.0);
-            }
-        }
-    }
-    let mut nodes: Vec<k::Node<f64>> = origins
-        .into_iter()
-        .enumerate()
-        .map(|(i, origin)| {
-            k::NodeBuilder::new()
-                .name(&format!("joint{i}"))
-                .joint_type(k::JointType::Rotational {
-                    axis: kna::Vector3::z_axis(),
-                })
-                .origin(origin)
-                .into_node()
-        })
-        .collect();
-    nodes.push(
-        k::NodeBuilder::new()
-            .name("end")
-            .origin(pending)
-            .into_node(),
-    );
-    for pair in nodes.windows(2) {
-        pair[1].set_parent(&pair[0]);
-    }
-    let end = nodes.last().expect("at least one node");
-    k::SerialChain::from_end(end)
-}
+#[path = "common/k_chain.rs"]
+mod k_chain;
+use k_chain::k_chain;
 
 fn compare<J: Robot>(c: &mut Criterion, name: &str, chain: &SerialChain<J>, q: &[f64]) {
     let q_typed = JointPositions::<J>::from_si(VectorStorage::from_slice(q));

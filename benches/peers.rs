@@ -16,6 +16,10 @@ use kinestat::inertia::RigidBody;
 use kinestat::robot::{JointAccelerations, JointForces, JointPositions, JointRates, Robot};
 use kinestat::typelevel::{MatrixStorage, VectorStorage};
 use std::fmt::Write as _;
+
+#[path = "common/k_chain.rs"]
+mod k_chain;
+use k_chain::k_chain;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -135,61 +139,6 @@ fn agree(what: &str, ours: &[f64], theirs: &[f64], tolerance: f64) {
         worst <= tolerance * scale,
         "{what}: kinestat and Pinocchio differ by {worst:e}"
     );
-}
-
-/// The `k` chain of the same DH table (as in `benches/kinematics.rs`).
-fn k_chain<R: Robot>(chain: &SerialChain<R>) -> k::SerialChain<f64> {
-    use k::nalgebra as kna;
-    let iso = |t: [f64; 3], axis: kna::Vector3<f64>, angle: f64| {
-        kna::Isometry3::from_parts(
-            kna::Translation3::new(t[0], t[1], t[2]),
-            kna::UnitQuaternion::from_axis_angle(&kna::Unit::new_normalize(axis), angle),
-        )
-    };
-    let x = kna::Vector3::x();
-    let mut origins = Vec::new();
-    let mut pending = kna::Isometry3::identity();
-    for row in chain.rows() {
-        let (d, a, alpha, theta) = (row.d.si(), row.a.si(), row.alpha.si(), row.theta.si());
-        match chain.convention() {
-            Convention::Standard => {
-                origins.push(pending * iso([0.0; 3], kna::Vector3::z(), theta));
-                pending = iso([a, 0.0, d], x, alpha);
-            }
-            Convention::Modified => {
-                origins.push(
-                    pending
-                        * iso([0.0; 3], x, alpha)
-                        * iso([a, 0.0, 0.0], x, 0.0)
-                        * iso([0.0; 3], kna::Vector3::z(), theta),
-                );
-                pending = iso([0.0, 0.0, d], x, 0.0);
-            }
-        }
-    }
-    let mut nodes: Vec<k::Node<f64>> = origins
-        .into_iter()
-        .enumerate()
-        .map(|(i, origin)| {
-            k::NodeBuilder::new()
-                .name(&format!("joint{i}"))
-                .joint_type(k::JointType::Rotational {
-                    axis: kna::Vector3::z_axis(),
-                })
-                .origin(origin)
-                .into_node()
-        })
-        .collect();
-    nodes.push(
-        k::NodeBuilder::new()
-            .name("end")
-            .origin(pending)
-            .into_node(),
-    );
-    for pair in nodes.windows(2) {
-        pair[1].set_parent(&pair[0]);
-    }
-    k::SerialChain::new_unchecked(k::Chain::from_nodes(nodes))
 }
 
 fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String) {

@@ -398,15 +398,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q_dot: &JointRates<R>,
         q_ddot: &JointAccelerations<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
-        self.check_inputs(q, q_dot)?;
-        check(q_ddot.as_si().as_slice(), "joint acceleration")?;
-        Ok(JointForces::from_si(self.newton_euler(
-            q,
-            q_dot.as_si().as_slice(),
-            Some(q_ddot.as_si().as_slice()),
-            true,
-            None,
-        )))
+        self.forces(q, Some(q_dot), Some(q_ddot), true, None)
     }
 
     /// Inverse dynamics with wrenches the environment exerts on the links
@@ -418,29 +410,12 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q_ddot: &JointAccelerations<R>,
         external: &LinkWrenches<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
-        self.check_inputs(q, q_dot)?;
-        check(q_ddot.as_si().as_slice(), "joint acceleration")?;
-        check_wrenches::<R>(external)?;
-        Ok(JointForces::from_si(self.newton_euler(
-            q,
-            q_dot.as_si().as_slice(),
-            Some(q_ddot.as_si().as_slice()),
-            true,
-            Some(external),
-        )))
+        self.forces(q, Some(q_dot), Some(q_ddot), true, Some(external))
     }
 
     /// The gravity forces `g(q)`: what the joints must exert to hold the arm still.
     pub fn gravity_forces(&self, q: &JointPositions<R>) -> Result<JointForces<R>, DynamicsError> {
-        check(q.as_si().as_slice(), "joint value")?;
-        let zero = VectorSi::<Joints<R>>::zeros();
-        Ok(JointForces::from_si(self.newton_euler(
-            q,
-            zero.as_slice(),
-            None,
-            true,
-            None,
-        )))
+        self.forces(q, None, None, true, None)
     }
 
     /// The Coriolis and centrifugal forces `h(q, q̇)` (no gravity), which are quadratic in
@@ -450,14 +425,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q: &JointPositions<R>,
         q_dot: &JointRates<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
-        self.check_inputs(q, q_dot)?;
-        Ok(JointForces::from_si(self.newton_euler(
-            q,
-            q_dot.as_si().as_slice(),
-            None,
-            false,
-            None,
-        )))
+        self.forces(q, Some(q_dot), None, false, None)
     }
 
     /// The bias forces `h(q, q̇) + g(q)`: inverse dynamics at `q̈ = 0`.
@@ -466,13 +434,41 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q: &JointPositions<R>,
         q_dot: &JointRates<R>,
     ) -> Result<JointForces<R>, DynamicsError> {
-        self.check_inputs(q, q_dot)?;
+        self.forces(q, Some(q_dot), None, true, None)
+    }
+
+    /// The joint forces of a motion, its inputs checked: the one entry to the RNEA of the
+    /// methods above (a missing rate or acceleration is zero).
+    #[inline(always)]
+    fn forces(
+        &self,
+        q: &JointPositions<R>,
+        q_dot: Option<&JointRates<R>>,
+        q_ddot: Option<&JointAccelerations<R>>,
+        gravity: bool,
+        external: Option<&LinkWrenches<R>>,
+    ) -> Result<JointForces<R>, DynamicsError> {
+        check(q.as_si().as_slice(), "joint value")?;
+        let zero = VectorSi::<Joints<R>>::zeros();
+        let rates = match q_dot {
+            Some(v) => {
+                check(v.as_si().as_slice(), "joint rate")?;
+                v.as_si().as_slice()
+            }
+            None => zero.as_slice(),
+        };
+        if let Some(a) = q_ddot {
+            check(a.as_si().as_slice(), "joint acceleration")?;
+        }
+        if let Some(w) = external {
+            check_wrenches::<R>(w)?;
+        }
         Ok(JointForces::from_si(self.newton_euler(
             q,
-            q_dot.as_si().as_slice(),
-            None,
-            true,
-            None,
+            rates,
+            q_ddot.map(|a| a.as_si().as_slice()),
+            gravity,
+            external,
         )))
     }
 
