@@ -11,10 +11,15 @@
 
 use kinestat::catalogue::{self, Panda, Puma560, Ur5};
 use kinestat::chain::{Convention, SerialChain};
+use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::dynamics::{Dynamics, Gravity};
 use kinestat::inertia::RigidBody;
-use kinestat::robot::{JointAccelerations, JointForces, JointPositions, JointRates, Robot};
+use kinestat::robot::{
+    Base, JointAccelerations, JointForces, JointPositions, JointRates, Joints, Robot,
+};
+use kinestat::screw::TwistShape;
 use kinestat::typelevel::{MatrixStorage, VectorStorage};
+use kinestat::Metric;
 use std::fmt::Write as _;
 
 #[path = "common/k_chain.rs"]
@@ -243,6 +248,55 @@ fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String
         "aba",
     );
     let _ = writeln!(table, "| {} | `k` 0.32: forward kinematics / Jacobian | {k_fk:.1} / {k_jac:.1} ns | | kinestat / k: {:.2} / {:.2} |", c.name, fk / k_fk, jt / k_jac);
+
+    // J# with identity metrics (numerically; in kg and kg·m² here), against Eigen's LLT of
+    // eq. 4.7 with one Newton step.
+    let mv = Metric::<Mass, TwistShape<Base<R>>>::from_diagonal_si_fn(|_| 1.0).expect("identity");
+    let mq = Metric::<MomentOfInertia, Joints<R>>::from_diagonal_si_fn(|_| 1.0).expect("identity");
+    let x = j.weighted_inverse(&mv, &mq).expect("full rank here");
+    let ours: Vec<f64> = (0..n)
+        .flat_map(|i| (0..6).map(move |k| (i, k)))
+        .map(|(i, k)| x.as_si().get(i, k).unwrap_or(f64::NAN))
+        .collect();
+    agree("J#", &ours, &numbers(&theirs["jsharp"]), 1e-10);
+    let js = median_ns(|| {
+        let _ = black_box(black_box(&j).weighted_inverse(black_box(&mv), black_box(&mq)));
+    });
+    row(
+        table,
+        "J# (identity metrics; Pinocchio side: Eigen LLT of eq. 4.7 + one Newton step)",
+        js,
+        "jsharp",
+    );
+}
+
+/// The nalgebra-only rows of the Panda's J# with identity metrics: the same equation by hand
+/// (Cholesky of `J Jᵀ`, two triangular solves, no Newton step), and damped least squares
+/// `Jᵀ (J Jᵀ + λ² I)⁻¹` with λ = 1e-3.
+fn panda_nalgebra_rows(c: &Case<Panda>, table: &mut String) {
+    let j = *c
+        .dynamics
+        .kinematics()
+        .jacobian::<0>(&c.q)
+        .expect("finite")
+        .as_si();
+    let cholesky = |j: &nalgebra::SMatrix<f64, 6, 7>| -> Option<nalgebra::SMatrix<f64, 7, 6>> {
+        let g = j * j.transpose();
+        let chol = nalgebra::Cholesky::new(g)?;
+        Some(chol.solve(j).transpose())
+    };
+    let damped = |j: &nalgebra::SMatrix<f64, 6, 7>| -> Option<nalgebra::SMatrix<f64, 7, 6>> {
+        let g = j * j.transpose() + nalgebra::Matrix6::identity() * 1e-6;
+        let chol = nalgebra::Cholesky::new(g)?;
+        Some(chol.solve(j).transpose())
+    };
+    let t_chol = median_ns(|| {
+        black_box(cholesky(black_box(&j)));
+    });
+    let t_dls = median_ns(|| {
+        black_box(damped(black_box(&j)));
+    });
+    let _ = writeln!(table, "| panda | nalgebra only: Cholesky of eq. 4.7 by hand / damped least squares | {t_chol:.1} / {t_dls:.1} ns | | |");
 }
 
 fn main() {
@@ -277,6 +331,7 @@ fn main() {
         compare(&puma, &theirs["arms"]["puma560"], &mut table);
         compare(&ur5, &theirs["arms"]["ur5"], &mut table);
         compare(&panda, &theirs["arms"]["panda"], &mut table);
+        panda_nalgebra_rows(&panda, &mut table);
         println!("Pinocchio {}; results agree (pose and Jacobian to 1e-12, rnea and crba to 1e-10, aba to 1e-8).\n", theirs["pinocchio"]);
         print!("{table}");
         return;

@@ -68,6 +68,14 @@ static Model build(const Arm &arm) {
   return model;
 }
 
+template <int N> static Eigen::Matrix<double, N, 6> pinv(const Eigen::Matrix<double, 6, N> &j) {
+  Eigen::Matrix<double, 6, 6> g = j * j.transpose();
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(g);
+  Eigen::Matrix<double, N, 6> x = llt.solve(j).transpose();
+  Eigen::Matrix<double, 6, 6> e = Eigen::Matrix<double, 6, 6>::Identity() - j * x;
+  return x + x * e;
+}
+
 template <class F> static double median_ns(F &&f, int batch = 20000, int batches = 15) {
   std::vector<double> t;
   for (int i = 0; i < 3 * batch; ++i) f();
@@ -144,8 +152,23 @@ int main(int argc, char **argv) {
     double rn = median_ns([&] { sink = rnea(model, data, arm.q, arm.v, arm.a)[0]; });
     double cr = median_ns([&] { sink = crba(model, data, arm.q, Convention::WORLD)(0, 0); });
     double ab = median_ns([&] { sink = aba(model, data, arm.q, arm.v, arm.tau, Convention::WORLD)[0]; });
+    // J# of the WORLD Jacobian with identity metrics, eq. 4.7 by Eigen's LLT with one
+    // Newton step (what kinestat's fast path computes), X = Jᵀ (J Jᵀ)⁻¹, X += X (I − J X),
+    // on fixed-size matrices as a careful user writes it (6 × 6 and 6 × 7 here).
+    Eigen::MatrixXd jsharp;
+    double js = 0;
+    if (n == 6) {
+      Eigen::Matrix<double, 6, 6> j6 = jac;
+      jsharp = pinv(j6);
+      js = median_ns([&] { sink = pinv(j6)(0, 0); });
+    } else if (n == 7) {
+      Eigen::Matrix<double, 6, 7> j7 = jac;
+      jsharp = pinv(j7);
+      js = median_ns([&] { sink = pinv(j7)(0, 0); });
+    }
     (void)sink;
-    std::printf("\"ns\": {\"forward_kinematics\": %.1f, \"jacobian\": %.1f, \"rnea\": %.1f, \"crba\": %.1f, \"aba\": %.1f}}", fk, jt, rn, cr, ab);
+    print_vector("jsharp", jsharp); std::printf(", ");
+    std::printf("\"ns\": {\"forward_kinematics\": %.1f, \"jacobian\": %.1f, \"rnea\": %.1f, \"crba\": %.1f, \"aba\": %.1f, \"jsharp\": %.1f}}", fk, jt, rn, cr, ab, js);
   }
   std::printf("}}\n");
   return 0;
