@@ -15,7 +15,7 @@ use crate::frame::{Frame, TwistTransform};
 use crate::joint::JointList;
 use crate::metric::{Congruent, Metric};
 use crate::robot::{Joints, Robot};
-use crate::screw::{CoScrew, Screw, Twist, TwistShape};
+use crate::screw::{CoScrew, Twist, TwistShape};
 use crate::typelevel::storage::Length as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
@@ -104,6 +104,13 @@ fn vector(p: &[Quantity<Length>; 3]) -> Vector3<f64> {
 }
 
 impl RigidBody {
+    /// A body without mass or inertia (a link a file leaves out, the start of a sum).
+    pub const MASSLESS: RigidBody = RigidBody {
+        mass: 0.0,
+        centre_of_mass: Vector3::new(0.0, 0.0, 0.0),
+        inertia: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
     /// A body with its centre of mass at `centre_of_mass` (in the link frame) and principal
     /// axes along the link frame's axes.
     pub fn new(
@@ -504,17 +511,22 @@ impl<F: Frame> core::ops::Add for SpatialInertia<F> {
     }
 }
 
-impl<S: Dimension, F: Frame> core::ops::Mul<Screw<S, F>> for SpatialInertia<F> {
+impl<S: Dimension, U, F: Frame> core::ops::Mul<crate::Vector<S, U>> for SpatialInertia<F>
+where
+    U: crate::typelevel::gates::MotionOf<TwistShape<F>>,
+{
     type Output = CoScrew<Prod<Mass, S>, F>;
-    /// `I X`: of a twist, the momentum; of a spatial acceleration, a wrench.
+    /// `I X`: of a twist, the momentum; of a spatial acceleration, a wrench. (Generic over the
+    /// operand's shape so that a wrench is refused with a message, not a type mismatch.)
     #[inline(always)]
-    fn mul(self, x: Screw<S, F>) -> Self::Output {
-        let a = x.to_si_array();
+    fn mul(self, x: crate::Vector<S, U>) -> Self::Output {
+        let a = x.as_si().as_slice();
+        let at = |i: usize| a.get(i).copied().unwrap_or(0.0);
         let (f, n) = self.raw.apply(
-            &Vector3::new(a[0], a[1], a[2]),
-            &Vector3::new(a[3], a[4], a[5]),
+            &Vector3::new(at(0), at(1), at(2)),
+            &Vector3::new(at(3), at(4), at(5)),
         );
-        CoScrew::from_si_array([f.x, f.y, f.z, n.x, n.y, n.z])
+        CoScrew::from_si(crate::screw::joined(&f, &n))
     }
 }
 

@@ -530,14 +530,7 @@ fn right_inverse<R: Shape, C: Shape>(
     mx_inv: &MatrixSi<C, C>,
     limit: f64,
 ) -> Option<MatrixSi<C, R>> {
-    let scaled = binary_scaled::<R, C>(a);
-    let x = right_inverse_scaled::<R, C>(scaled.as_ref().map_or(a, |(s, _)| s), mx_inv, limit)?;
-    match scaled {
-        // In range: the inverse of a matrix with entries within 1e±3 and a Gram condition
-        // within `limit` is within range too.
-        None => Some(x),
-        Some((_, e)) => unscaled::<C, R>(x, e),
-    }
+    in_range::<R, C>(a, |a| right_inverse_scaled::<R, C>(a, mx_inv, limit))
 }
 
 /// `A = 2ᵉ A'` with the largest entry of `A'` between ½ and 1: `A'` in place of `A`
@@ -556,6 +549,21 @@ fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> Option<(MatrixSi<R, 
         *v = times_power_of_two(*v, -e);
     }
     Some((scaled, e))
+}
+
+/// An inverse `kernel` of `A` computed on `A` scaled into range ([`binary_scaled`]) and
+/// scaled back ([`unscaled`]): the one place both normal-equation forms get their range.
+#[inline(always)]
+fn in_range<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    kernel: impl FnOnce(&MatrixSi<R, C>) -> Option<MatrixSi<C, R>>,
+) -> Option<MatrixSi<C, R>> {
+    match binary_scaled::<R, C>(a) {
+        // In range: the inverse of a matrix with entries within 1e±3 and a Gram condition
+        // within the rank limit is within range too.
+        None => kernel(a),
+        Some((scaled, e)) => unscaled::<C, R>(kernel(&scaled)?, e),
+    }
 }
 
 /// `x 2ⁿ`, in two steps where `2ⁿ` alone would not be a normal `f64`.
@@ -607,12 +615,7 @@ fn left_inverse<R: Shape, C: Shape>(
     mu: &MatrixSi<R, R>,
     limit: f64,
 ) -> Option<MatrixSi<C, R>> {
-    let scaled = binary_scaled::<R, C>(a);
-    let x = left_inverse_scaled::<R, C>(scaled.as_ref().map_or(a, |(s, _)| s), mu, limit)?;
-    match scaled {
-        None => Some(x),
-        Some((_, e)) => unscaled::<C, R>(x, e),
-    }
+    in_range::<R, C>(a, |a| left_inverse_scaled::<R, C>(a, mu, limit))
 }
 
 #[inline(always)]

@@ -247,11 +247,7 @@ impl DhTable {
         let bodies: Bodies<R> =
             <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|k| {
                 // In range: `chain` checked the count, and there is a body per row.
-                list.get(k).copied().unwrap_or(RigidBody::new(
-                    Quantity::from_si(0.0),
-                    [Quantity::from_si(0.0); 3],
-                    [Quantity::from_si(0.0); 3],
-                ))
+                list.get(k).copied().unwrap_or(RigidBody::MASSLESS)
             });
         Dynamics::new(chain, &bodies, gravity)
     }

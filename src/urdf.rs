@@ -221,12 +221,9 @@ pub struct UrdfArm {
 
 /// A link's `<inertial>` as a body in the link's frame (a missing one is massless).
 fn inertial(link: Option<&urdf_rs::Link>) -> RigidBody {
-    let zero = RigidBody::new(
-        Quantity::from_si(0.0),
-        [Quantity::from_si(0.0); 3],
-        [Quantity::from_si(0.0); 3],
-    );
-    let Some(link) = link else { return zero };
+    let Some(link) = link else {
+        return RigidBody::MASSLESS;
+    };
     let i = &link.inertial;
     let t = &i.inertia;
     let moment = |v: f64| Quantity::<MomentOfInertia>::from_si(v);
@@ -550,12 +547,9 @@ impl<R: Robot> UrdfChain<R> {
     /// ```
     pub fn bodies(&self) -> Bodies<R> {
         let list = &self.arm.bodies;
-        let zero = RigidBody::new(
-            Quantity::from_si(0.0),
-            [Quantity::from_si(0.0); 3],
-            [Quantity::from_si(0.0); 3],
-        );
-        <JointCount<R> as Len>::array_from_fn(|k| list.get(k).copied().unwrap_or(zero))
+        <JointCount<R> as Len>::array_from_fn(|k| {
+            list.get(k).copied().unwrap_or(RigidBody::MASSLESS)
+        })
     }
 
     /// Each link's pose and joint's screw at `q`, base to tip (unchecked).

@@ -45,6 +45,16 @@ impl<V> SameSpace<V> for V {
 pub trait SameShape<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> SameShape<U> for U {}
 
+/// What a spatial inertia of frame `F` acts on: screws of motion (twists, spatial
+/// accelerations) in `F`, for `I * x`.
+#[diagnostic::on_unimplemented(
+    message = "a spatial inertia acts on twists and spatial accelerations of its own frame, not on this vector",
+    label = "not a twist in the inertia's frame",
+    note = "`I V` is a momentum and `I A` a wrench (eq. 3.3–3.5); a wrench is already a force, and a twist of another frame needs `G` first (or the inertia `expressed_in` that frame)"
+)]
+pub trait MotionOf<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> MotionOf<U> for U {}
+
 /// Matrices of the same type, for `+` and `-`.
 #[diagnostic::on_unimplemented(
     message = "cannot add or subtract matrices with different units, frames or robots",
