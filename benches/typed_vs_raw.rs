@@ -13,7 +13,7 @@ use kinestat::robot::Base;
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape, Wrench};
 use kinestat::{Matrix, Metric};
-use nalgebra::{Cholesky, Rotation3, SMatrix, SVector, Vector3};
+use nalgebra::{Rotation3, SMatrix, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -22,29 +22,9 @@ fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
     b * b.transpose() + SMatrix::identity() * 0.5
 }
 
-/// Eq. 4.7 on raw nalgebra, as `weighted_inverse` computes it for wide or square `A`:
-/// `W = M_x⁻¹ Aᵀ`, `G = A W`, `G` scaled to unit diagonal and inverted by Cholesky with the
-/// same condition check, `X = W G⁻¹`, then one Newton–Schulz step `A# = X + X (I − A X)`.
-fn raw_right_inverse<const M: usize, const N: usize>(
-    a: &SMatrix<f64, M, N>,
-    mx_inv: &SMatrix<f64, N, N>,
-) -> Option<SMatrix<f64, N, M>> {
-    let w = mx_inv * a.transpose();
-    let g = a * w;
-    if (0..M).any(|i| !(g[(i, i)] > 0.0)) {
-        return None;
-    }
-    let d = SVector::<f64, M>::from_fn(|i, _| 1.0 / g[(i, i)].sqrt());
-    let scaled = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * g[(i, j)] * d[j]);
-    let inv = Cholesky::new(scaled)?.inverse();
-    if scaled.norm() * inv.norm() > 1e8 {
-        return None;
-    }
-    let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
-    let x = w * g_inv;
-    let e = SMatrix::<f64, M, M>::identity() - a * x;
-    Some(x + x * e)
-}
+#[path = "common/raw_inverse.rs"]
+mod raw_inverse;
+use raw_inverse::{cholesky_right_inverse, equilibrated_right_inverse as raw_right_inverse};
 
 fn config() -> Criterion {
     Criterion::default()
@@ -195,6 +175,9 @@ fn weighted_inverses(c: &mut Criterion) {
     g.bench_function("raw", |b| {
         b.iter(|| black_box(raw_right_inverse(&black_box(a), &inv)))
     });
+    g.bench_function("hand-written Cholesky solve", |b| {
+        b.iter(|| black_box(cholesky_right_inverse(&black_box(a), &inv)))
+    });
     g.finish();
 
     let mut g = c.benchmark_group("J# (6x7, Panda)");
@@ -204,6 +187,9 @@ fn weighted_inverses(c: &mut Criterion) {
     });
     g.bench_function("raw", |b| {
         b.iter(|| black_box(raw_right_inverse(&black_box(a), &inv)))
+    });
+    g.bench_function("hand-written Cholesky solve", |b| {
+        b.iter(|| black_box(cholesky_right_inverse(&black_box(a), &inv)))
     });
     g.bench_function("nalgebra SVD pseudo-inverse", |b| {
         b.iter(|| black_box(black_box(a).pseudo_inverse(1e-12)))

@@ -8,9 +8,12 @@
 //!   wide or square, and eq. 4.8, `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u`, when it is tall — each needs
 //!   only one of the metrics (the metric keeps its inverse and Cholesky factor). It is taken
 //!   when the Gram matrix `H`, scaled to unit diagonal (which removes any choice of units),
-//!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`]. One Newton–Schulz step
-//!   (`X + X(I − AX)`, or `X + (I − XA)X` when tall) follows, since the normal equations
-//!   alone leave residuals of order `κ²ε`.
+//!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`]. `Ĥ⁻¹` comes from its
+//!   Cholesky factor by a fixed-size kernel. Where that condition is above 500, one
+//!   Newton–Schulz step (`X + X(I − AX)`, or `X + (I − XA)X` when tall) follows, since the
+//!   normal equations alone leave residuals that grow like `κ(Ĥ) ε`, up to `κ²ε`; below it
+//!   they are within the accuracy statement already (the worst over `tests/accuracy.rs`
+//!   is 10 κε) and the step, two of the five matrix products, is skipped.
 //! * Otherwise, with Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the
 //!   metric-normalised matrix `B = L_uᵀ A L_x⁻ᵀ` — the same for every choice of units and
 //!   frames once the metrics are transformed with them — gives `A# = L_x⁻ᵀ B† L_uᵀ`, and the
@@ -592,10 +595,16 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
     mx_inv: &MatrixSi<C, C>,
     limit: f64,
 ) -> Option<MatrixSi<C, R>> {
-    let w = mx_inv.mul_matrix::<R::Len>(&a.transpose());
-    let g = a.mul_matrix::<R::Len>(&w);
-    let g_inv = equilibrated_inverse::<R>(&g, limit)?;
+    // G = A W as the column dot products of Aᵀ and W (G is symmetric; only its lower half
+    // is read).
+    let at = a.transpose();
+    let w = mx_inv.mul_matrix::<R::Len>(&at);
+    let g = at.tr_mul_matrix::<R::Len>(&w);
+    let (g_inv, cond) = equilibrated_inverse::<R>(&g, limit)?;
     let x = w.mul_matrix::<R::Len>(&g_inv);
+    if cond <= NEWTON_CONDITION {
+        return Some(x);
+    }
     // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
     // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
     let e = identity::<R>() - a.mul_matrix::<R::Len>(&x);
@@ -626,12 +635,22 @@ fn left_inverse_scaled<R: Shape, C: Shape>(
 ) -> Option<MatrixSi<C, R>> {
     let v = a.tr_mul_matrix::<R::Len>(mu);
     let h = v.mul_matrix::<C::Len>(a);
-    let h_inv = equilibrated_inverse::<C>(&h, limit)?;
+    let (h_inv, cond) = equilibrated_inverse::<C>(&h, limit)?;
     let x = h_inv.mul_matrix::<R::Len>(&v);
+    if cond <= NEWTON_CONDITION {
+        return Some(x);
+    }
     // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
     let e = identity::<C>() - x.mul_matrix::<C::Len>(a);
     Some(x + e.mul_matrix::<R::Len>(&x))
 }
+
+/// The largest Frobenius condition of the equilibrated Gram matrix at which the normal
+/// equations are accurate enough without the Newton–Schulz step. Their residuals grow like
+/// `κ(Ĝ) ε` and the accuracy statement allows `32 κ ε` (`tests/accuracy.rs`): over that
+/// suite the worst residual is 10 κε with this limit (2.8 κε with the step always taken),
+/// 24 κε with 1 000, and 42 κε — a failure — with 10 000.
+const NEWTON_CONDITION: f64 = 500.0;
 
 /// The largest Frobenius condition of an equilibrated Gram matrix that a full-rank formula
 /// accepts as of full rank: `n / τ²` (singular values above `τ σ_max`).
@@ -640,22 +659,12 @@ fn rank_limit(n: usize) -> f64 {
 }
 
 /// `H⁻¹` of a Gram matrix by Cholesky, judged after scaling `H` to unit diagonal — which
-/// removes any choice of units — by its Frobenius condition `‖Ĥ‖ ‖Ĥ⁻¹‖ ≤ limit`.
+/// removes any choice of units — by its Frobenius condition `‖Ĥ‖ ‖Ĥ⁻¹‖ ≤ limit`, and that
+/// condition.
 #[inline(always)]
-fn equilibrated_inverse<U: Shape>(h: &MatrixSi<U, U>, limit: f64) -> Option<MatrixSi<U, U>> {
-    let mut d: VectorSi<U> = VectorStorage::zeros();
-    for (i, di) in d.as_mut_slice().iter_mut().enumerate() {
-        let hii = h.get(i, i).unwrap_or(0.0);
-        if !(hii > 0.0) {
-            return None;
-        }
-        *di = 1.0 / hii.sqrt();
-    }
-    let scaled = h.scale_rows_columns(&d, &d);
+fn equilibrated_inverse<U: Shape>(h: &MatrixSi<U, U>, limit: f64) -> Option<(MatrixSi<U, U>, f64)> {
     // A NaN or overflowed inverse gives a NaN or infinite condition and is refused.
-    let inv = U::Len::cholesky_inverse(&scaled)?;
-    let cond = scaled.frobenius_norm() * inv.frobenius_norm();
-    (cond <= limit).then(|| inv.scale_rows_columns(&d, &d))
+    U::Len::equilibrated_inverse(h).filter(|(_, cond)| *cond <= limit)
 }
 
 /// The first non-finite entry of a column-major matrix with `rows` rows, as an error.

@@ -222,6 +222,7 @@ pub mod inertia;
 pub mod interop_uom;
 pub mod inverse;
 pub mod joint;
+mod kernels;
 pub mod matrix;
 pub mod metric;
 pub mod parse;

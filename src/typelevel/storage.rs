@@ -54,6 +54,10 @@ pub trait Length: Copy + 'static + Send + Sync {
     ) -> <Const<K> as Length>::Matrix<Self>;
     /// `M⁻¹` by Cholesky; `None` if not positive definite.
     fn cholesky_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
+    /// A Gram matrix's inverse and the Frobenius condition of its unit-diagonal scaling
+    /// (`kernels::equilibrated_inverse`).
+    #[doc(hidden)]
+    fn equilibrated_inverse(m: &Self::Matrix<Self>) -> Option<(Self::Matrix<Self>, f64)>;
 
     /// Inverse by LU decomposition; `None` if exactly singular.
     fn try_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
@@ -253,7 +257,11 @@ impl<const N: usize> Length for Const<N> {
     }
     #[inline]
     fn cholesky_inverse(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
-        nalgebra::Cholesky::new(*m).map(|c| c.inverse())
+        crate::kernels::spd_inverse(m)
+    }
+    #[inline(always)]
+    fn equilibrated_inverse(m: &SMatrix<f64, N, N>) -> Option<(SMatrix<f64, N, N>, f64)> {
+        crate::kernels::equilibrated_inverse(m)
     }
     #[inline(always)]
     fn solve_lower<C: Length>(

@@ -1,0 +1,83 @@
+//! The weighted right inverse (eq. 4.7) written by hand on raw nalgebra: what
+//! `benches/typed_vs_raw.rs` and `benches/peers.rs` compare kinestat's `J#` with.
+
+// `!(x > 0.0)` is deliberate: it also rejects NaN, as the library does.
+#![allow(clippy::neg_cmp_op_on_partial_ord, dead_code)]
+
+use nalgebra::{Cholesky, SMatrix};
+
+/// The same arithmetic as kinestat's fast path, on bare numbers: `W = M_x⁻¹ Aᵀ`,
+/// `G = A W`, `G` scaled to unit diagonal `Ĝ = D G D`, `Ĝ⁻¹` from its Cholesky factor by
+/// forward substitution, the Frobenius condition `‖Ĝ‖ ‖Ĝ⁻¹‖` checked against 1e8,
+/// `X = W D Ĝ⁻¹ D`, and one Newton–Schulz step `X + X (I − A X)` only where that
+/// condition is above 500 (the typed call's rule).
+pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
+    a: &SMatrix<f64, M, N>,
+    mx_inv: &SMatrix<f64, N, N>,
+) -> Option<SMatrix<f64, N, M>> {
+    let at = a.transpose();
+    let w = mx_inv * at;
+    let g = at.tr_mul(&w);
+    let mut d = [0.0; M];
+    for i in 0..M {
+        if !(g[(i, i)] > 0.0) {
+            return None;
+        }
+        d[i] = 1.0 / g[(i, i)].sqrt();
+    }
+    let scaled = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * g[(i, j)] * d[j]);
+    // Cholesky L Lᵀ = Ĝ, then Y = L⁻¹ and Ĝ⁻¹ = Yᵀ Y.
+    let mut l = SMatrix::<f64, M, M>::zeros();
+    for j in 0..M {
+        let mut s = scaled[(j, j)];
+        for k in 0..j {
+            s -= l[(j, k)] * l[(j, k)];
+        }
+        if !(s > 0.0) {
+            return None;
+        }
+        l[(j, j)] = s.sqrt();
+        for i in j + 1..M {
+            let mut s = scaled[(i, j)];
+            for k in 0..j {
+                s -= l[(i, k)] * l[(j, k)];
+            }
+            l[(i, j)] = s / l[(j, j)];
+        }
+    }
+    let mut y = SMatrix::<f64, M, M>::zeros();
+    for j in 0..M {
+        y[(j, j)] = 1.0 / l[(j, j)];
+        for i in j + 1..M {
+            let mut s = 0.0;
+            for k in j..i {
+                s -= l[(i, k)] * y[(k, j)];
+            }
+            y[(i, j)] = s / l[(i, i)];
+        }
+    }
+    let inv = y.tr_mul(&y);
+    let cond = scaled.norm() * inv.norm();
+    if !(cond <= 1e8) {
+        return None;
+    }
+    let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
+    let x = w * g_inv;
+    if cond <= 500.0 {
+        return Some(x);
+    }
+    let e = SMatrix::<f64, M, M>::identity() - a * x;
+    Some(x + x * e)
+}
+
+/// Eq. 4.7 the short way a careful user writes it with nalgebra: `W = M_x⁻¹ Aᵀ`,
+/// `G = A W`, nalgebra's Cholesky of `G`, and `X = (G⁻¹ Wᵀ)ᵀ` by its two triangular
+/// solves — no equilibration, condition check or Newton step.
+pub fn cholesky_right_inverse<const M: usize, const N: usize>(
+    a: &SMatrix<f64, M, N>,
+    mx_inv: &SMatrix<f64, N, N>,
+) -> Option<SMatrix<f64, N, M>> {
+    let w = mx_inv * a.transpose();
+    let g = a * w;
+    Some(Cholesky::new(g)?.solve(&w.transpose()).transpose())
+}
