@@ -225,3 +225,87 @@ fn delta_conjugates_the_twist_transform_into_the_wrench_transform() {
         assert!((delta * g * delta - a).norm() < 1e-12);
     }
 }
+
+/// The law behind the balancing length: the decomposition is right in SI whatever the size
+/// of the arm. RRRP-2 arms with links from 1 µm to 10 km and 1e-4 to 1e4 apart, checked
+/// against the test's own arithmetic (lengths in units of the longer link, an SVD of its
+/// own): `V_f` has the rank of `J` and lies in `Range J`; every wrench of constraint does
+/// no work on any joint's twist (its power, the same in every unit system, is zero against
+/// the sizes of both in that unit); `J q̇` is a twist of freedom and a twist that does work
+/// against a wrench of constraint is not.
+#[test]
+fn decomposition_of_badly_scaled_arms_is_right_in_si() {
+    use kinestat::catalogue::Rrrp2;
+    use kinestat::robot::JointRates;
+    use nalgebra::{DMatrix, DVector};
+    let norm3 =
+        |x: &[f64], k: usize| (x[k] * x[k] + x[k + 1] * x[k + 1] + x[k + 2] * x[k + 2]).sqrt();
+    for (a1, a2) in [
+        (1e-4, 1.0),
+        (1.0, 1e4),
+        (1e-6, 2e-6),
+        (1e4, 0.5),
+        (3e-3, 1e-7),
+    ] {
+        let arm = catalogue::rrrp2(a1 * m, a2 * m).unwrap();
+        let q = JointPositions::<Rrrp2>::from_si_array([0.4, 0.7, -0.3, 0.6 * a2]);
+        let j = arm.jacobian::<0>(&q).unwrap();
+        let d = decompose(&j).unwrap();
+        let ell = a1.max(a2);
+        let balanced = |v: [f64; 6]| {
+            DVector::from_iterator(6, (0..6).map(|k| if k < 3 { v[k] / ell } else { v[k] }))
+        };
+        let column = |k: usize| -> [f64; 6] { core::array::from_fn(|r| j.get_si(r, k).unwrap()) };
+        let jb = DMatrix::from_columns(&(0..4).map(|k| balanced(column(k))).collect::<Vec<_>>());
+        let svd = jb.clone().svd(true, true);
+        let rank = svd
+            .singular_values
+            .iter()
+            .filter(|value| **value > 1e-9 * svd.singular_values.max())
+            .count();
+        assert_eq!(rank, 4, "a1 = {a1}, a2 = {a2}");
+        assert_eq!(d.twists_of_freedom().len(), rank, "a1 = {a1}, a2 = {a2}");
+        assert_eq!(
+            d.wrenches_of_constraint().len(),
+            6 - rank,
+            "a1 = {a1}, a2 = {a2}"
+        );
+        for v in d.twists_of_freedom() {
+            let b = balanced(v.to_si_array());
+            let x = svd.solve(&b, 1e-12).unwrap();
+            assert!(
+                (&jb * x - &b).norm() <= 1e-8 * b.norm(),
+                "a1 = {a1}, a2 = {a2}: {v:?} is not in Range J"
+            );
+        }
+        for w in d.wrenches_of_constraint() {
+            let w = w.to_si_array();
+            for k in 0..4 {
+                let c = column(k);
+                let power: f64 = (0..6).map(|i| w[i] * c[i]).sum();
+                // |W| |V| in the test's length unit: (f, n/ℓ) and (v/ℓ, ω) are one size.
+                let size = (norm3(&w, 0).powi(2) + (norm3(&w, 3) / ell).powi(2)).sqrt()
+                    * ((norm3(&c, 0) / ell).powi(2) + norm3(&c, 3).powi(2)).sqrt();
+                assert!(
+                    power.abs() <= 1e-9 * size,
+                    "a1 = {a1}, a2 = {a2}: {w:?} works on joint {k}"
+                );
+            }
+            // (f ℓ², n) does work f·f ℓ² + n·n against (f, n): a twist of nonfreedom.
+            let off = Twist::<Base<Rrrp2>>::from_si_array([
+                w[0] * ell * ell,
+                w[1] * ell * ell,
+                w[2] * ell * ell,
+                w[3],
+                w[4],
+                w[5],
+            ]);
+            assert!(!d.is_twist_of_freedom(&off), "a1 = {a1}, a2 = {a2}");
+        }
+        let rates = JointRates::<Rrrp2>::from_si_array([0.3, -0.2, 0.5, 0.1 * a2]);
+        assert!(d.is_twist_of_freedom(&(j * rates)), "a1 = {a1}, a2 = {a2}");
+        for v in d.twists_of_freedom() {
+            assert!(d.is_twist_of_freedom(v));
+        }
+    }
+}

@@ -83,3 +83,91 @@ fn puma_260_plus_1_det_jjt_polynomial_eq_a45() {
         );
     }
 }
+
+/// The 2 × 2 minor of rows `r`, `s` of a 3 × 2 matrix.
+fn minor(a: &[[f64; 2]; 3], r: usize, s: usize) -> f64 {
+    a[r][0] * a[s][1] - a[r][1] * a[s][0]
+}
+
+/// A 3 × 2 matrix whose rows carry `L⁻¹`, `1` and `L` (a shape starts dimensionless; the
+/// matrix's own dimension `L⁻¹` scales every entry).
+type MixedRows = kinestat::Matrix<
+    kinestat::dimension::InverseLength,
+    kinestat::shape![
+        kinestat::dimension::Dimensionless,
+        kinestat::dimension::Length,
+        kinestat::dimension::Area
+    ],
+    kinestat::shape![
+        kinestat::dimension::Dimensionless,
+        kinestat::dimension::Dimensionless
+    ],
+>;
+
+/// `det(NᵀN)` of the numbers of `a` in the length unit `unit`, by Cauchy–Binet (the sum of
+/// the squared 2 × 2 minors), which keeps its accuracy when the rows differ by 1e12.
+fn det_in(a: &MixedRows, unit: kinestat::Quantity<kinestat::dimension::Length>) -> f64 {
+    let n = a.numbers_in(&kinestat::units::UnitSystem::si().with_length(unit));
+    let rows: [[f64; 2]; 3] = core::array::from_fn(|i| core::array::from_fn(|j| n[(i, j)]));
+    minor(&rows, 0, 1).powi(2) + minor(&rows, 0, 2).powi(2) + minor(&rows, 1, 2).powi(2)
+}
+
+/// `det(AᵀA)` of a 3 × 2 matrix whose rows carry `L⁻¹`, `1`, `L`: by Cauchy–Binet it is the
+/// sum of the squared 2 × 2 minors, so its length powers are −2 (rows 0, 1), 0 (rows 0, 2)
+/// and 2 (rows 1, 2), each with its minor squared as coefficient — negative powers, which
+/// the transform must fold back from the top of its bins. And in every length unit, the
+/// determinant of the numbers in that unit is `Σ c_p / uᵖ` (the law `value_in` states).
+#[test]
+fn det_with_negative_powers_of_length_cauchy_binet() {
+    use kinestat::units::{km, mm, um};
+    let numbers = [[0.7, -1.3], [0.4, 2.1], [1.9, 0.6]];
+    let a = MixedRows::from_si_rows(numbers);
+    let powers = LengthPowers::of_det_jtj(&a);
+    assert_eq!(powers.powers(), vec![-2, 0, 2], "{powers}");
+    for ((p, c), (rows, expected)) in
+        powers
+            .terms
+            .iter()
+            .zip([((0, 1), -2), ((0, 2), 0), ((1, 2), 2)])
+    {
+        assert_eq!(*p, expected);
+        let exact = minor(&numbers, rows.0, rows.1).powi(2);
+        assert!(
+            (c - exact).abs() <= 1e-12 * exact,
+            "c_{p} = {c}, Cauchy–Binet {exact}"
+        );
+    }
+    assert!(!powers.is_consistent());
+    for unit in [um, mm, m, km] {
+        let det = det_in(&a, unit);
+        let value = powers.value_in(unit);
+        assert!(
+            (value - det).abs() <= 1e-9 * det.abs(),
+            "in {unit:?}: {value} against {det}"
+        );
+    }
+}
+
+/// A genuine term far below the others but above round-off is kept: with the rows 1, 2
+/// nearly dependent the `L²` coefficient is 1e-7 of the largest, and in micrometres it is
+/// the whole determinant. Dropping it (a threshold on the wrong side) would make the
+/// determinant in µm wrong by twelve orders of magnitude.
+#[test]
+fn det_keeps_a_small_genuine_term_near_the_threshold() {
+    use kinestat::units::um;
+    // Rows 1 and 2 parallel but for 4e-4: minor(1, 2) = 4e-4, squared 1.6e-7, 2e-8 of the
+    // largest term (minor(0, 1)² ≈ 7.7).
+    let numbers = [[0.7, -1.3], [1.0, 2.1], [1.0, 2.1 + 4e-4]];
+    let a = MixedRows::from_si_rows(numbers);
+    let powers = LengthPowers::of_det_jtj(&a);
+    assert_eq!(powers.powers(), vec![-2, 0, 2], "{powers}");
+    let largest = powers
+        .terms
+        .iter()
+        .map(|(_, c)| c.abs())
+        .fold(0.0, f64::max);
+    let small = minor(&numbers, 1, 2).powi(2);
+    assert!(small < 1e-6 * largest && small > 1e-9 * largest);
+    let det = det_in(&a, um);
+    assert!((powers.value_in(um) - det).abs() <= 1e-6 * det.abs());
+}
