@@ -70,3 +70,40 @@ fn scara_and_puma_are_not_self_reciprocal() {
     let q = JointPositions::<GeneralRrr>::from_si_array([Q[0], Q[1], Q[2]]);
     assert!(!is_self_reciprocal(&general.jacobian::<2>(&q).unwrap()));
 }
+
+/// The tolerance of Definition 7 is relative to the sizes of the screws, so the verdict does
+/// not depend on the unit system or the size of the arm: a revolute axis along `z` through
+/// the origin and a second through `p` (1 km, 1 m or 1 mm away) tilted by `δ` from `z` have
+/// the reciprocal product `z · (p × d) = p_x sin δ` against screws of size `|p|` —
+/// self-reciprocal at `δ = 0` (parallel axes), not at `δ = 1e-8` (above the 1e-10
+/// tolerance), whatever the size.
+#[test]
+fn self_reciprocity_is_judged_relative_to_the_screws_at_any_size() {
+    use kinestat::chain::Jacobian;
+    use kinestat::typelevel::MatrixStorage;
+    use nalgebra::{SMatrix, Vector3};
+    kinestat::robot!(TwoAxes: kinestat::joint::Rr);
+    let jacobian = |size: f64, delta: f64| {
+        let p = Vector3::new(1.0, -0.7, 0.4) * size;
+        let (z, d) = (Vector3::z(), Vector3::new(0.0, delta.sin(), delta.cos()));
+        // A revolute joint's twist: (p × ω, ω) for an axis through p.
+        let (v1, v2) = (Vector3::zeros(), p.cross(&d));
+        let columns = SMatrix::<f64, 6, 2>::from_columns(&[
+            nalgebra::Vector6::new(v1.x, v1.y, v1.z, z.x, z.y, z.z),
+            nalgebra::Vector6::new(v2.x, v2.y, v2.z, d.x, d.y, d.z),
+        ]);
+        Jacobian::<TwoAxes, kinestat::robot::Base<TwoAxes>>::from_si(
+            MatrixStorage::from_column_slice(columns.as_slice()),
+        )
+    };
+    for size in [1e3, 1.0, 1e-3] {
+        assert!(
+            is_self_reciprocal(&jacobian(size, 0.0)),
+            "parallel axes, size {size} m"
+        );
+        assert!(
+            !is_self_reciprocal(&jacobian(size, 1e-8)),
+            "tilted by 1e-8, size {size} m"
+        );
+    }
+}

@@ -53,6 +53,14 @@ fn class_of<J: Robot>(chain: &SerialChain<J>, q: &[f64]) -> DecoupleSet {
     if let Some(p) = on {
         assert!(decouples_at(p), "{set}: J† should be consistent at {p}");
     }
+    // The point the set offers as its representative is one of its points.
+    if let Some(p) = set.point() {
+        assert!(set.contains(p, 1e-9), "{set}: its point {p:?} is not in it");
+        assert!(
+            decouples_at(Vector3::from(p)),
+            "{set}: J† should be consistent at its point"
+        );
+    }
     if !matches!(set, DecoupleSet::Everywhere) && !set.contains(probe.into(), 1e-6) {
         assert!(
             !decouples_at(probe),
@@ -150,4 +158,37 @@ fn redundant_arms_decouple_everywhere_unless_their_joints_are_mixed() {
         &catalogue::gp66_plus_1(0.4 * m, 0.3 * m).unwrap(),
         "none",
     );
+}
+
+/// A set shown in another length unit shows its points' coordinates in that unit, and its
+/// directions and normals (numbers without a unit) unchanged.
+#[test]
+fn decouple_sets_are_shown_in_the_unit_asked_for() {
+    let point = DecoupleSet::Point([0.25, 0.0, -0.5]);
+    assert_eq!(
+        point.display_in("mm").unwrap().to_string(),
+        "the point (250.0000, 0.0000, -500.0000) mm"
+    );
+    let line = DecoupleSet::Line {
+        point: [1500.0, -250.0, 0.0],
+        direction: [0.0, 0.6, 0.8],
+    };
+    assert_eq!(
+        line.display_in("km").unwrap().to_string(),
+        "the line through (1.5000, -0.2500, 0.0000) km along (0.0000, 0.6000, 0.8000)"
+    );
+    let plane = DecoupleSet::Plane {
+        point: [0.0, 0.0, 0.3],
+        normal: [0.0, 0.0, 1.0],
+    };
+    assert_eq!(
+        plane.to_string(),
+        plane.display_in("m").unwrap().to_string()
+    );
+    assert!(plane
+        .display_in("cm")
+        .unwrap()
+        .to_string()
+        .contains("30.0000) cm"));
+    assert!(point.display_in("rad").is_err());
 }

@@ -171,3 +171,26 @@ fn det_keeps_a_small_genuine_term_near_the_threshold() {
     let det = det_in(&a, um);
     assert!((powers.value_in(um) - det).abs() <= 1e-6 * det.abs());
 }
+
+/// The smallest fits: a line in one variable (two unknowns) and a plane in two (three), given
+/// exactly by their coefficients — the fit must have at least as many samples as unknowns
+/// however few those are.
+#[test]
+fn fit_polynomial_recovers_a_line_and_a_plane() {
+    let line = fit_polynomial(&["x"], 1, |x| 2.0 + 3.0 * x[0]).unwrap();
+    assert!((coefficient(&line, &[0]) - 2.0).abs() < 1e-12);
+    assert!((coefficient(&line, &[1]) - 3.0).abs() < 1e-12);
+    let plane = fit_polynomial(&["x", "y"], 1, |x| -1.0 + 0.5 * x[0] + 4.0 * x[1]).unwrap();
+    assert!((coefficient(&plane, &[0, 0]) + 1.0).abs() < 1e-12);
+    assert!((coefficient(&plane, &[1, 0]) - 0.5).abs() < 1e-12);
+    assert!((coefficient(&plane, &[0, 1]) - 4.0).abs() < 1e-12);
+}
+
+/// A function that is not a polynomial of the degree asked for is refused, not fitted:
+/// `exp` is no quadratic, and a cubic is no quadratic either.
+#[test]
+fn fit_polynomial_refuses_what_is_not_a_polynomial_of_that_degree() {
+    assert!(fit_polynomial(&["x"], 2, |x| x[0].exp()).is_err());
+    assert!(fit_polynomial(&["x", "y"], 2, |x| x[0] * x[0] * x[1]).is_err());
+    assert!(fit_polynomial(&["x", "y"], 3, |x| x[0] * x[0] * x[1]).is_ok());
+}

@@ -629,3 +629,81 @@ fn bad_inputs_are_typed_errors() {
         DynamicsError::Gravity
     );
 }
+
+/// The catalogue's Panda bodies are example-robot-data's `panda.urdf` inertials unchanged
+/// (its link frames are the modified DH frames): read here from the committed URDF with a
+/// scan of its attributes, independent of the crate's URDF reader. This also checks the
+/// parameters the joint forces cannot see, such as link 1's centre of mass along its own
+/// axis (it changes only the potential energy, by a constant).
+#[test]
+fn panda_bodies_are_the_urdf_inertials() {
+    let urdf = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/panda_inertial.urdf"
+    ))
+    .unwrap();
+    let attribute = |text: &str, name: &str| -> Vec<f64> {
+        let start = text.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        let end = start + text[start..].find('"').unwrap();
+        text[start..end]
+            .split_whitespace()
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    for (k, body) in catalogue::panda_bodies().iter().enumerate() {
+        let open = format!("<link name=\"panda_link{}\">", k + 1);
+        let start = urdf.find(&open).unwrap();
+        let link = &urdf[start..start + urdf[start..].find("</link>").unwrap()];
+        assert_eq!(attribute(link, "rpy"), vec![0.0; 3], "link {}", k + 1);
+        let mass = attribute(link, "value")[0];
+        assert_eq!(body.mass().si(), mass, "link {} mass", k + 1);
+        let com: Vec<f64> = body.centre_of_mass().iter().map(|c| c.si()).collect();
+        assert_eq!(com, attribute(link, "xyz"), "link {} centre of mass", k + 1);
+        let tensor = body.inertia_tensor();
+        let i = |r: usize, c: usize| tensor[r][c].si();
+        let urdf_tensor = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"].map(|n| attribute(link, n)[0]);
+        let ours = [i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)];
+        for (a, b) in ours.iter().zip(urdf_tensor) {
+            assert!(
+                (a - b).abs() <= 1e-15 * b.abs().max(1e-3),
+                "link {}: {ours:?} against {urdf_tensor:?}",
+                k + 1
+            );
+        }
+    }
+}
+
+/// Bodies without mass (a motor's rotor alone, as Corke's PUMA link 1) combine: no centre of
+/// mass to average, the moments add, and the result passes the checks.
+#[test]
+fn massless_bodies_combine_by_adding_their_moments() {
+    let rotor = RigidBody::new(
+        0.0 * kg,
+        [0.0 * m; 3],
+        [
+            Quantity::from_si(0.0),
+            Quantity::from_si(0.35),
+            Quantity::from_si(0.0),
+        ],
+    );
+    let both = rotor.combined(&rotor);
+    assert_eq!(both.mass().si(), 0.0);
+    assert!(both.centre_of_mass().iter().all(|c| c.si() == 0.0));
+    assert_eq!(both.inertia_tensor()[1][1].si(), 0.7);
+    assert!(both.check().is_ok());
+}
+
+/// Each inertia error says what was wrong, with the offending value where there is one.
+#[test]
+fn inertia_errors_say_what_was_wrong() {
+    assert!(InertiaError::NegativeMass(-1.5)
+        .to_string()
+        .contains("-1.5 kg"));
+    assert!(InertiaError::NegativeMoment(-0.2)
+        .to_string()
+        .contains("negative principal moment (-0.2"));
+    assert!(InertiaError::NotSymmetric
+        .to_string()
+        .contains("not symmetric"));
+    assert!(InertiaError::NotFinite.to_string().contains("not finite"));
+}

@@ -211,3 +211,37 @@ fn metric_inverse_is_the_dual_metric() {
     let twist = Vector::from_components((1.0 * m / s, 2.0 * rad / s));
     assert!((mv.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
 }
+
+/// The helpers on one quantity do to its SI number what `f64` does, and the dimension follows
+/// (`|−2 m| = 2 m`, `min`/`max` ignore NaN as `f64::min`/`max` do, `(3 m)² = 9 m²`,
+/// `√(9 m²) = 3 m`, `1/(4 s) = 0.25 Hz`; finite only if neither infinite nor NaN).
+#[test]
+fn quantity_helpers_follow_f64() {
+    use kinestat::dimension::{Area, Frequency, Length};
+    let (a, b) = (-2.0 * m, 0.5 * m);
+    assert_eq!(a.abs().value_in(m), 2.0);
+    assert_eq!(a.min(b).value_in(m), -2.0);
+    assert_eq!(a.max(b).value_in(m), 0.5);
+    let nan = Quantity::<Length>::from_si(f64::NAN);
+    assert_eq!(nan.max(b).value_in(m), 0.5);
+    assert_eq!(b.min(nan).value_in(m), 0.5);
+    assert!(a.is_finite());
+    assert!(!nan.is_finite());
+    assert!(!Quantity::<Length>::from_si(f64::INFINITY).is_finite());
+    let area: Quantity<Area> = (3.0 * m).squared();
+    assert_eq!(area.si(), 9.0);
+    assert_eq!(area.sqrt().value_in(m), 3.0);
+    let f: Quantity<Frequency> = (4.0 * s).recip();
+    assert_eq!(f.si(), 0.25);
+    assert_eq!(Quantity::<Length>::zero().si(), 0.0);
+    assert_eq!((1500.0 * mm).value_in(m), 1.5);
+    let mut x = 2.0 * m;
+    x *= 3.0;
+    assert_eq!(x.value_in(m), 6.0);
+    x /= 4.0;
+    assert_eq!(x.value_in(m), 1.5);
+    x += 500.0 * mm;
+    assert_eq!(x.value_in(m), 2.0);
+    x -= 0.5 * m;
+    assert_eq!(x.value_in(m), 1.5);
+}
