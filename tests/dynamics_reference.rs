@@ -707,3 +707,39 @@ fn inertia_errors_say_what_was_wrong() {
         .contains("not symmetric"));
     assert!(InertiaError::NotFinite.to_string().contains("not finite"));
 }
+
+/// A spatial inertia knows its body's centre of mass, and carries it along when expressed in
+/// another frame: 2 kg at (0.1, −0.2, 0.3) m in a frame whose origin is at (1, 0, 0) m in
+/// the lab, axes parallel, is at (1.1, −0.2, 0.3) m in the lab. A massless body has none.
+#[test]
+fn spatial_inertia_centre_of_mass_moves_with_the_frame() {
+    use kinestat::frame::TwistTransform;
+    use nalgebra::{Rotation3, Vector3};
+    kinestat::frame!(Link);
+    kinestat::frame!(Lab);
+    let body = RigidBody::new(
+        2.0 * kg,
+        [0.1 * m, -0.2 * m, 0.3 * m],
+        [Quantity::from_si(0.01); 3],
+    );
+    let inertia = body.spatial_inertia::<Link>();
+    let c = inertia.centre_of_mass().unwrap().map(|x| x.si());
+    assert!((c[0] - 0.1).abs() < 1e-15 && (c[1] + 0.2).abs() < 1e-15 && (c[2] - 0.3).abs() < 1e-15);
+    // G takes twists in Link to twists in Lab; Link's origin is at (1, 0, 0) in Lab.
+    let g = TwistTransform::<Link, Lab>::new(Rotation3::identity(), Vector3::new(1.0, 0.0, 0.0));
+    let moved = inertia
+        .expressed_in(&g)
+        .centre_of_mass()
+        .unwrap()
+        .map(|x| x.si());
+    assert!(
+        (moved[0] - 1.1).abs() < 1e-12
+            && (moved[1] + 0.2).abs() < 1e-12
+            && (moved[2] - 0.3).abs() < 1e-12,
+        "{moved:?}"
+    );
+    assert!(RigidBody::MASSLESS
+        .spatial_inertia::<Link>()
+        .centre_of_mass()
+        .is_none());
+}

@@ -245,3 +245,30 @@ fn quantity_helpers_follow_f64() {
     x -= 0.5 * m;
     assert_eq!(x.value_in(m), 1.5);
 }
+
+/// The weighted singular values are those of `L_uᵀ A L_x⁻ᵀ` (eq. 1.80 with Cholesky factors):
+/// for `A = diag(3, 4)`, `M_u = diag(4, 1)` and `M_x = I` that is `diag(6, 4)`, so `σ = 6, 4`,
+/// and `singular_values` are the square roots of `singular_values_squared`.
+#[test]
+fn weighted_singular_values_of_a_diagonal_matrix() {
+    use kinestat::dimension::{Dimensionless, Mass};
+    type Plane = shape![Dimensionless, Dimensionless];
+    let a = Matrix::<Dimensionless, Plane, Plane>::from_si_rows([[3.0, 0.0], [0.0, 4.0]]);
+    let mu = Metric::<Mass, Plane>::from_diagonal_si([4.0, 1.0]).unwrap();
+    let mx = Metric::<Mass, Plane>::from_diagonal_si([1.0, 1.0]).unwrap();
+    let svd = a.weighted_svd(&mu, &mx).unwrap();
+    let mut sigma: Vec<f64> = svd.singular_values().iter().map(|value| value.si()).collect();
+    sigma.sort_by(|x, y| y.total_cmp(x));
+    assert_eq!(sigma.len(), 2);
+    assert!(
+        (sigma[0] - 6.0).abs() < 1e-12 && (sigma[1] - 4.0).abs() < 1e-12,
+        "{sigma:?}"
+    );
+    for (value, squared) in svd
+        .singular_values()
+        .iter()
+        .zip(&svd.singular_values_squared)
+    {
+        assert!((value.si() * value.si() - squared.si()).abs() < 1e-12);
+    }
+}
