@@ -141,4 +141,25 @@ mod tests {
         nan[(1, 2)] = f64::NAN;
         assert!(spd_inverse(&nan).is_none());
     }
+
+    /// The condition is `‖Ĝ‖_F ‖Ĝ⁻¹‖_F` of the unit-diagonal scaling, computed here with
+    /// nalgebra's norms and LU inverse, and the inverse is `G⁻¹`.
+    #[test]
+    fn equilibrated_inverse_and_its_condition() {
+        let b = SMatrix::<f64, 5, 5>::from_fn(|i, j| ((i * 5 + j * 2) as f64 * 0.61).cos());
+        let g = b * b.transpose() + SMatrix::identity() * 0.1;
+        let (inv, cond) = equilibrated_inverse(&g).unwrap();
+        assert!((g * inv - SMatrix::<f64, 5, 5>::identity()).norm() < 1e-10);
+        let d =
+            SMatrix::<f64, 5, 5>::from_fn(|i, j| if i == j { 1.0 / g[(i, i)].sqrt() } else { 0.0 });
+        let scaled = d * g * d;
+        let expected = scaled.norm() * scaled.try_inverse().unwrap().norm();
+        assert!(
+            (cond - expected).abs() < 1e-9 * expected,
+            "{cond} against {expected}"
+        );
+        let mut zero_diagonal = g;
+        zero_diagonal[(4, 4)] = 0.0;
+        assert!(equilibrated_inverse(&zero_diagonal).is_none());
+    }
 }

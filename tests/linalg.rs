@@ -257,7 +257,11 @@ fn weighted_singular_values_of_a_diagonal_matrix() {
     let mu = Metric::<Mass, Plane>::from_diagonal_si([4.0, 1.0]).unwrap();
     let mx = Metric::<Mass, Plane>::from_diagonal_si([1.0, 1.0]).unwrap();
     let svd = a.weighted_svd(&mu, &mx).unwrap();
-    let mut sigma: Vec<f64> = svd.singular_values().iter().map(|value| value.si()).collect();
+    let mut sigma: Vec<f64> = svd
+        .singular_values()
+        .iter()
+        .map(|value| value.si())
+        .collect();
     sigma.sort_by(|x, y| y.total_cmp(x));
     assert_eq!(sigma.len(), 2);
     assert!(
@@ -271,4 +275,55 @@ fn weighted_singular_values_of_a_diagonal_matrix() {
     {
         assert!((value.si() * value.si() - squared.si()).abs() < 1e-12);
     }
+}
+
+/// The error of a matrix that is not positive definite names the first pivot at which the
+/// Cholesky factorisation `A = L Lᵀ` fails, worked by hand: `[[4, 4, 6], [4, 5, 1],
+/// [6, 1, 10]]` has `L` columns `(2, 2, 3)`, `(1, −5)` and a last pivot `10 − 9 − 25 < 0`:
+/// pivot 2. A negative first entry fails at pivot 0; `[[1, 1], [1, 1]]` (semi-definite)
+/// at pivot 1, where the pivot is exactly zero.
+#[test]
+fn not_positive_definite_names_the_failing_pivot() {
+    type Space = UniformShape<3>;
+    let third = Matrix::<Mass, Dual<Space>, Space>::from_si_rows([
+        [4.0, 4.0, 6.0],
+        [4.0, 5.0, 1.0],
+        [6.0, 1.0, 10.0],
+    ]);
+    assert_eq!(
+        Metric::new(third).unwrap_err(),
+        LinalgError::NotPositiveDefinite { pivot: 2 }
+    );
+    let first = Matrix::<Mass, Dual<Space>, Space>::from_si_rows([
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ]);
+    assert_eq!(
+        Metric::new(first).unwrap_err(),
+        LinalgError::NotPositiveDefinite { pivot: 0 }
+    );
+    type Two = UniformShape<2>;
+    let semi = Matrix::<Mass, Dual<Two>, Two>::from_si_rows([[1.0, 1.0], [1.0, 1.0]]);
+    assert_eq!(
+        Metric::new(semi).unwrap_err(),
+        LinalgError::NotPositiveDefinite { pivot: 1 }
+    );
+}
+
+/// Matrices compare by their values; eigenvalues print as `re + im·i` with their units.
+#[test]
+fn matrices_compare_and_eigenvalues_print() {
+    type Two = UniformShape<2>;
+    let a = Matrix::<Length, Two, Two>::from_si_rows([[0.0, -1.0], [1.0, 0.0]]);
+    let b = Matrix::<Length, Two, Two>::from_si_rows([[0.0, -1.0], [1.0, 1e-9]]);
+    assert!(a == a);
+    assert!(a != b);
+    let eigenvalues = a.eigenvalues().unwrap();
+    assert_eq!(eigenvalues.len(), 2);
+    let shown = format!("{:?}", eigenvalues[0]);
+    assert!(shown.contains("·i") && shown.contains('m'), "{shown}");
+    assert!(eigenvalues
+        .iter()
+        .all(|e| e.re.si().abs() < 1e-12 && (e.im.si().abs() - 1.0).abs() < 1e-12));
 }
