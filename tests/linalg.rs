@@ -327,3 +327,46 @@ fn matrices_compare_and_eigenvalues_print() {
         .iter()
         .all(|e| e.re.si().abs() < 1e-12 && (e.im.si().abs() - 1.0).abs() < 1e-12));
 }
+
+/// A matrix times or over a number or a quantity scales every entry and the dimension
+/// follows (`A / (2 s)` of metres is in m/s); sums and differences are entrywise.
+#[test]
+fn matrix_scaling_and_sums_are_entrywise() {
+    type Two = UniformShape<2>;
+    let a = Matrix::<Length, Two, Two>::from_si_rows([[1.0, -2.0], [3.0, 4.0]]);
+    let b = Matrix::<Length, Two, Two>::from_si_rows([[0.5, 0.5], [-1.0, 2.0]]);
+    let entries = |x: &[f64]| x.to_vec();
+    let numbers = |r: [[f64; 2]; 2]| vec![r[0][0], r[1][0], r[0][1], r[1][1]];
+    assert_eq!(
+        entries((a * 2.0).as_si().as_slice()),
+        numbers([[2.0, -4.0], [6.0, 8.0]])
+    );
+    assert_eq!(
+        entries((2.0 * a).as_si().as_slice()),
+        numbers([[2.0, -4.0], [6.0, 8.0]])
+    );
+    assert_eq!(
+        entries((a / 4.0).as_si().as_slice()),
+        numbers([[0.25, -0.5], [0.75, 1.0]])
+    );
+    let v: Matrix<Velocity, Two, Two> = a / (2.0 * s);
+    assert_eq!(
+        entries(v.as_si().as_slice()),
+        numbers([[0.5, -1.0], [1.5, 2.0]])
+    );
+    let e = a * (3.0 * N);
+    assert_eq!(
+        entries(e.as_si().as_slice()),
+        numbers([[3.0, -6.0], [9.0, 12.0]])
+    );
+    let e2 = (3.0 * N) * a;
+    assert_eq!(e, e2);
+    assert_eq!(
+        entries((a + b).as_si().as_slice()),
+        numbers([[1.5, -1.5], [2.0, 6.0]])
+    );
+    assert_eq!(
+        entries((a - b).as_si().as_slice()),
+        numbers([[0.5, -2.5], [4.0, 2.0]])
+    );
+}
