@@ -115,3 +115,53 @@ fn units_and_values_beyond_f64_are_out_of_range_errors() {
     let back: Quantity<Length> = big.format_in("km").unwrap().parse().unwrap();
     assert!((back.si() - 1e307).abs() <= 1e-12 * 1e307);
 }
+
+/// Every named unit is its SI definition: a prefixed unit is its prefix times the unit, and
+/// a derived unit is the expression that defines it (W = J/s, Ω = V/A, S = A/V, …) — the
+/// same dimension, and the factor times the prefix.
+#[test]
+fn named_units_are_their_si_definitions() {
+    let same = |name: &str, prefix: f64, definition: &str| {
+        let (a, b) = (parse_unit(name).unwrap(), parse_unit(definition).unwrap());
+        assert_eq!(a.1, b.1, "{name} against {definition}");
+        let expected = prefix * b.0;
+        assert!(
+            (a.0 - expected).abs() <= 1e-15 * expected,
+            "{name}: {} against {expected}",
+            a.0
+        );
+    };
+    for (name, prefix, definition) in [
+        ("kN", 1e3, "N"),
+        ("N", 1.0, "kg*m/s^2"),
+        ("J", 1.0, "N*m"),
+        ("W", 1.0, "J/s"),
+        ("kW", 1e3, "J/s"),
+        ("Pa", 1.0, "N/m^2"),
+        ("A", 1.0, "C/s"),
+        ("mA", 1e-3, "A"),
+        ("V", 1.0, "W/A"),
+        ("Ohm", 1.0, "V/A"),
+        ("Ω", 1.0, "V/A"),
+        ("kOhm", 1e3, "V/A"),
+        ("S", 1.0, "A/V"),
+        ("mS", 1e-3, "A/V"),
+        ("uS", 1e-6, "A/V"),
+        ("µS", 1e-6, "A/V"),
+        ("Hz", 1.0, "1/s"),
+        ("kHz", 1e3, "1/s"),
+        ("rpm", 1.0, "rev/min"),
+        ("°", 1.0, "deg"),
+        ("g", 1e-3, "kg"),
+    ] {
+        same(name, prefix, definition);
+    }
+}
+
+/// Numbers with negative and positive exponents (`1e-3`, `2.5E+2`) are read whole.
+#[test]
+fn reads_numbers_with_signed_exponents() {
+    assert!((si::<Length>("1e-3 m") - 1e-3).abs() < 1e-18);
+    assert!((si::<Length>("2.5E+2 mm") - 0.25).abs() < 1e-15);
+    assert!((si::<Length>("4e2mm") - 0.4).abs() < 1e-15);
+}
