@@ -63,6 +63,10 @@ fn lines_and_the_mutual_moment() {
     let p = l3.closest_point();
     assert!((p[0].si() - 1.5).abs() < 1e-15 && p[1].si().abs() < 1e-15 && p[2].si().abs() < 1e-15);
     assert!(Line::<Ground>::through([0.0 * m; 3], [0.0; 3]).is_none());
+    // The direction is the given one made unit: (0, 3, 4)/5.
+    let l4 = Line::<Ground>::through([0.0 * m, 0.0 * m, 2.0 * m], [0.0, 3.0, 4.0]).unwrap();
+    let d = l4.direction();
+    assert!(d[0].abs() < 1e-15 && (d[1] - 0.6).abs() < 1e-15 && (d[2] - 0.8).abs() < 1e-15);
     // A force along the line: f × lever arm about the origin.
     let w = kinestat::screw::force_along_line::<Ground>(
         [0.0 * N, 2.0 * N, 0.0 * N],
