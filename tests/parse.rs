@@ -165,3 +165,36 @@ fn reads_numbers_with_signed_exponents() {
     assert!((si::<Length>("2.5E+2 mm") - 0.25).abs() < 1e-15);
     assert!((si::<Length>("4e2mm") - 0.4).abs() < 1e-15);
 }
+
+/// A quantity printed in SI reads back as itself, in every dimension that has a named
+/// symbol (N·s, N·m·s, N/m, N·s/m, Pa, C, V, Ω, S, rad/s², …): the symbols written are the
+/// dimension's, so the dimension survives the round trip, and they are the named ones.
+#[test]
+fn printed_quantities_read_back_with_their_named_symbols() {
+    use kinestat::dimension::*;
+    fn round_trip<D: kinestat::Dimension>(symbol: &str) {
+        let q = Quantity::<D>::from_si(2.5);
+        let text = q.to_string();
+        assert!(
+            text.ends_with(symbol),
+            "{text} should be written in {symbol}"
+        );
+        assert_eq!(text.parse::<Quantity<D>>().unwrap().si(), 2.5, "{text}");
+    }
+    round_trip::<AngularVelocity>("rad/s");
+    round_trip::<AngularAcceleration>("rad/s²");
+    round_trip::<Velocity>("m/s");
+    round_trip::<Acceleration>("m/s²");
+    round_trip::<Force>("N");
+    round_trip::<Torque>("N·m");
+    round_trip::<Power>("W");
+    round_trip::<Momentum>("N·s");
+    round_trip::<AngularMomentum>("N·m·s");
+    round_trip::<Pressure>("Pa");
+    round_trip::<Prod<Force, InverseLength>>("N/m");
+    round_trip::<Quot<Momentum, Length>>("N·s/m");
+    round_trip::<Charge>("C");
+    round_trip::<Voltage>("V");
+    round_trip::<Resistance>("Ω");
+    round_trip::<Conductance>("S");
+}
