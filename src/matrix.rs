@@ -74,8 +74,8 @@ macro_rules! matrix {
                 i += 1;
             }
         };
-        let m = $crate::Matrix::<$k, $r, $c>::zeros();
-        $crate::matrix!(@rows m; [0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15]; $([$($e),*]),+)
+        let zeros = $crate::Matrix::<$k, $r, $c>::zeros(); // not `m`, a unit the caller may import
+        $crate::matrix!(@rows zeros; [0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15]; $([$($e),*]),+)
     }};
     (@count $($e:expr),*) => { <[()]>::len(&[$($crate::matrix!(@unit $e)),*]) };
     (@unit $e:expr) => { () };

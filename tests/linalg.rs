@@ -370,3 +370,21 @@ fn matrix_scaling_and_sums_are_entrywise() {
         numbers([[0.5, -2.5], [4.0, 2.0]])
     );
 }
+
+/// `matrix!` takes each entry in its own units and a bare number where the entry is
+/// dimensionless (a transistor's hybrid parameters: `h_re` and `h_fe` are pure numbers).
+#[test]
+fn matrix_macro_takes_units_per_entry_and_numbers_where_dimensionless() {
+    use kinestat::dimension::{Conductance, Resistance};
+    use kinestat::units::{kOhm, uS, Ohm, S};
+    type Inputs = shape![Dimensionless, Resistance];
+    type Outputs = shape![Dimensionless, Conductance];
+    let h = kinestat::matrix![Resistance, Outputs, Inputs;
+        [3.7 * kOhm, 1.3e-4],
+        [120.0, 8.7 * uS],
+    ];
+    assert!((h.get::<0, 0>().value_in(Ohm) - 3700.0).abs() < 1e-9);
+    assert_eq!(h.get_si(0, 1), Some(1.3e-4));
+    assert_eq!(h.get_si(1, 0), Some(120.0));
+    assert!((h.get::<1, 1>().value_in(S) - 8.7e-6).abs() < 1e-18);
+}
