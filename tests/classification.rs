@@ -107,3 +107,30 @@ fn self_reciprocity_is_judged_relative_to_the_screws_at_any_size() {
         );
     }
 }
+
+/// A single revolute joint is a pure rotation (pitch zero), so it is reciprocal to itself
+/// whatever its axis: `V ∘ V = 2 v·ω = 0` for `v = p × ω`. An axis along (1, 0, 1) through
+/// (0, 1, 0), where every term of the reciprocal product is nonzero and they cancel in pairs.
+#[test]
+fn one_revolute_joint_is_self_reciprocal_about_any_axis() {
+    use kinestat::chain::Jacobian;
+    use kinestat::typelevel::MatrixStorage;
+    kinestat::robot!(OneAxis: (kinestat::joint::Revolute,));
+    let (w, p) = ([2.0, 0.0, 2.0], [0.0, 1.0, 0.0]);
+    let v = [
+        p[1] * w[2] - p[2] * w[1],
+        p[2] * w[0] - p[0] * w[2],
+        p[0] * w[1] - p[1] * w[0],
+    ];
+    let column = [v[0], v[1], v[2], w[0], w[1], w[2]];
+    let j = Jacobian::<OneAxis, kinestat::robot::Base<OneAxis>>::from_si(
+        MatrixStorage::from_column_slice(&column),
+    );
+    assert!(is_self_reciprocal(&j));
+    // With a pitch (v gains a part along ω) it is not.
+    let pitched = [v[0] + 0.2, v[1], v[2] + 0.2, w[0], w[1], w[2]];
+    let j = Jacobian::<OneAxis, kinestat::robot::Base<OneAxis>>::from_si(
+        MatrixStorage::from_column_slice(&pitched),
+    );
+    assert!(!is_self_reciprocal(&j));
+}

@@ -279,3 +279,17 @@ fn joint_angles_are_written_in_radians() {
     );
     assert!(serde_json::from_str::<JointPositions<Scara>>(&wrong).is_err());
 }
+
+/// A dimensionless component is written as an angle (`rad`) only where the space says it is
+/// one — a revolute joint's position — and as a plain number in an untagged space.
+#[test]
+fn only_angles_are_written_in_radians() {
+    type Mixed = kinestat::shape![kinestat::dimension::Dimensionless, Length];
+    let plain =
+        kinestat::Vector::<kinestat::dimension::Dimensionless, Mixed>::from_si_array([0.5, 2.0]);
+    let text = serde_json::to_string(&plain).unwrap();
+    assert!(!text.contains("rad"), "{text}");
+    let q = JointPositions::<Rp>::from_si_array([0.5, 2.0]);
+    let text = serde_json::to_string(&q).unwrap();
+    assert!(text.contains(r#"{"value":0.5,"unit":"rad"}"#), "{text}");
+}

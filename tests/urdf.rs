@@ -190,3 +190,31 @@ fn a_document_that_panics_the_xml_layer_is_a_parse_error() {
     let err = UrdfChain::<Ur5>::from_urdf_str(document, "a", "2c").unwrap_err();
     assert!(matches!(err, UrdfError::Parse(_)), "{err}");
 }
+
+/// A link fixed to the last moving one moves with it: a 2 kg hand fixed 0.3 m along x and
+/// 0.1 m along z of a massless moving link is, in that link's frame, a 2 kg body centred at
+/// (0.3, 0, 0.1) m — the fixed joint's origin, not its inverse.
+#[test]
+fn a_fixed_link_is_folded_into_the_moving_link_at_its_origin() {
+    let text = r#"<robot name="hand">
+      <link name="a"/>
+      <link name="b"/>
+      <link name="c"><inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="2"/>
+        <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial></link>
+      <joint name="turn" type="revolute"><parent link="a"/><child link="b"/>
+        <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="flange" type="fixed"><parent link="b"/><child link="c"/>
+        <origin xyz="0.3 0 0.1" rpy="0 0 0"/></joint>
+    </robot>"#;
+    let arm = kinestat::urdf::UrdfArm::from_urdf_str(text, "a", "c").unwrap();
+    let bodies = arm.bodies();
+    assert_eq!(bodies.len(), 1);
+    assert_eq!(bodies[0].mass().si(), 2.0);
+    let c = bodies[0].centre_of_mass().map(|x| x.si());
+    assert!(
+        (c[0] - 0.3).abs() < 1e-15 && c[1].abs() < 1e-15 && (c[2] - 0.1).abs() < 1e-15,
+        "{c:?}"
+    );
+    assert!((bodies[0].inertia_tensor()[2][2].si() - 0.03).abs() < 1e-15);
+}
