@@ -246,6 +246,7 @@ fn decomposition_of_badly_scaled_arms_is_right_in_si() {
         (1e-6, 2e-6),
         (1e4, 0.5),
         (3e-3, 1e-7),
+        (1e7, 3e6),
     ] {
         let arm = catalogue::rrrp2(a1 * m, a2 * m).unwrap();
         let q = JointPositions::<Rrrp2>::from_si_array([0.4, 0.7, -0.3, 0.6 * a2]);
@@ -286,8 +287,9 @@ fn decomposition_of_badly_scaled_arms_is_right_in_si() {
                 // |W| |V| in the test's length unit: (f, n/ℓ) and (v/ℓ, ω) are one size.
                 let size = (norm3(&w, 0).powi(2) + (norm3(&w, 3) / ell).powi(2)).sqrt()
                     * ((norm3(&c, 0) / ell).powi(2) + norm3(&c, 3).powi(2)).sqrt();
+                // The power in SI is ℓ times that of the numbers in units of ℓ.
                 assert!(
-                    power.abs() <= 1e-9 * size,
+                    power.abs() / ell <= 1e-9 * size,
                     "a1 = {a1}, a2 = {a2}: {w:?} works on joint {k}"
                 );
             }
