@@ -311,3 +311,29 @@ fn decomposition_of_badly_scaled_arms_is_right_in_si() {
         }
     }
 }
+
+/// Scaling an arm's lengths by `s` is a similarity: its screw system has the same structure,
+/// so the decomposition's dimensions and which splits exist do not depend on `s` — from
+/// nanometres to 10 000 km, where the SI numbers of the twists' linear parts are 1e-9 or 1e7
+/// times their angular ones and only the balancing length keeps the rank decisions right.
+#[test]
+fn decomposition_dimensions_do_not_depend_on_the_size_of_the_arm() {
+    use kinestat::catalogue::Rrrp2;
+    let counts = |scale: f64| {
+        let arm = catalogue::rrrp2(0.3 * scale * m, 1.0 * scale * m).unwrap();
+        let q = JointPositions::<Rrrp2>::from_si_array([0.4, 0.7, -0.3, 0.6 * scale]);
+        let d = decompose(&arm.jacobian::<0>(&q).unwrap()).unwrap();
+        (
+            d.twists_of_freedom().len(),
+            d.wrenches_of_constraint().len(),
+            d.inaccessible_twists().map(<[_]>::len),
+            d.driving_wrenches().map(<[_]>::len),
+            d.radical().len(),
+        )
+    };
+    let reference = counts(1.0);
+    assert_eq!(reference.0, 4);
+    for scale in [1e-9, 1e-6, 1e-3, 1e3, 1e7] {
+        assert_eq!(counts(scale), reference, "lengths scaled by {scale}");
+    }
+}
