@@ -438,7 +438,20 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         self.check_finite()?;
         // nalgebra's `complex_eigenvalues()` iterates without a limit and never returns on
         // some inputs with subnormal entries (found by the `numeric` fuzz target); bounded.
-        let schur = nalgebra::Schur::try_new(self.si.to_dmatrix(), f64::EPSILON, MAX_ITERATIONS)
+        // Its Francis double-shift iteration has no exceptional shifts (LAPACK's `dlahqr` takes
+        // one every ten sweeps), so on some matrices it cycles without deflating: a plain 4 × 4
+        // of entries in [-2, 2] from CI, and about one in a million random ones. `Aᵀ` and the
+        // reversal `P A P` (P the exchange matrix) have exactly the same eigenvalues — no
+        // rounding, only a reordering — and other Hessenberg forms, so they are tried in turn.
+        let a = self.si.to_dmatrix();
+        let n = a.nrows();
+        let reversed = || {
+            let order: Vec<usize> = (0..n).rev().collect();
+            a.select_rows(&order).select_columns(&order)
+        };
+        let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, MAX_ITERATIONS)
+            .or_else(|| nalgebra::Schur::try_new(a.transpose(), f64::EPSILON, MAX_ITERATIONS))
+            .or_else(|| nalgebra::Schur::try_new(reversed(), f64::EPSILON, MAX_ITERATIONS))
             .ok_or(LinalgError::NoConvergence {
                 algorithm: "Schur decomposition (eigenvalues)",
             })?;

@@ -203,6 +203,106 @@ fn eigenvalues_of_a_subnormal_matrix_return() {
     }
 }
 
+/// Found by CI (the `trace_and_determinant_of_squarable_matrices` property): on this plain
+/// 4 × 4 (its first entry anywhere in about 1.7953..1.7956) nalgebra's Francis iteration cycles
+/// without deflating — it has no exceptional shifts — and the call returned `NoConvergence`;
+/// the second matrix is one in a million random ones that does the same. The eigenvalues now
+/// come back, and they are the right ones: the elementary symmetric functions of the four
+/// values are the sums of principal minors of each order (the coefficients of `det(λI − A)`).
+#[test]
+fn eigenvalues_of_matrices_on_which_the_francis_iteration_cycles() {
+    use kinestat::dimension::AngularVelocity;
+    use kinestat::Matrix;
+    use nalgebra::{Complex, DMatrix};
+    kinestat::robot!(Arm: kinestat::joint::Rrrp);
+    let ci_columns = [
+        1.79535,
+        0.46679421109719504,
+        1.378989509670162,
+        0.18958019391879236,
+        -0.3749794755807241,
+        -0.004869986131838422,
+        0.10007487483967481,
+        -0.6372353884571778,
+        0.45713309796972246,
+        -1.4015027640696058,
+        -0.6032370330350776,
+        0.6532125882440883,
+        -1.186864311787058,
+        -1.3661050522696916,
+        0.29610558438545503,
+        1.1681468718027168,
+    ];
+    let random_columns = [
+        0.25750387090399807,
+        -1.8891281469250676,
+        -1.3509004475318172,
+        1.4880536565422569,
+        -0.8754014540331423,
+        1.0105946417696363,
+        -1.9598382198870712,
+        0.3518369080927779,
+        -0.7460531479341048,
+        -1.045272894821211,
+        -0.4425294540597906,
+        -1.5893753390906031,
+        1.5825860458935033,
+        -0.7336157113357631,
+        0.6010263467694696,
+        -1.5191097349181928,
+    ];
+    for columns in [ci_columns, random_columns] {
+        let a = DMatrix::from_column_slice(4, 4, &columns);
+        let typed =
+            Matrix::<AngularVelocity, Joints<Arm>, Joints<Arm>>::from_si(nalgebra::SMatrix::<
+                f64,
+                4,
+                4,
+            >::from_column_slice(
+                &columns
+            ));
+        let values: Vec<Complex<f64>> = typed
+            .eigenvalues()
+            .expect("the eigenvalues of a well-scaled 4 × 4")
+            .iter()
+            .map(|l| Complex::new(l.re.si(), l.im.si()))
+            .collect();
+        assert_eq!(values.len(), 4);
+        // e_k(λ) from the values, by the recurrence of Π (1 + λᵢ t).
+        let mut e = [
+            Complex::new(1.0, 0.0),
+            Complex::default(),
+            Complex::default(),
+            Complex::default(),
+            Complex::default(),
+        ];
+        for l in &values {
+            for k in (1..=4).rev() {
+                e[k] = e[k] + e[k - 1] * l;
+            }
+        }
+        // Σ of the principal k × k minors, from the matrix alone.
+        let minors = |k: usize| -> f64 {
+            (0u32..16)
+                .filter(|mask| mask.count_ones() as usize == k)
+                .map(|mask| {
+                    let rows: Vec<usize> = (0..4).filter(|i| mask & (1 << i) != 0).collect();
+                    a.select_rows(&rows).select_columns(&rows).determinant()
+                })
+                .sum()
+        };
+        for k in 1..=4 {
+            let expected = minors(k);
+            assert!(
+                (e[k].re - expected).abs() < 1e-12 * 4f64.powi(k as i32)
+                    && e[k].im.abs() < 1e-12 * 4f64.powi(k as i32),
+                "e_{k}: {} against the principal minors' {expected}",
+                e[k]
+            );
+        }
+    }
+}
+
 /// Found by the `numeric` fuzz target: a metric whose entries are all 8.9e-159 is singular
 /// (rank one), but rounding let its Cholesky factorisation through, and `J#` overflowed to
 /// infinity. Such a metric is now refused: a pivot that is round-off against its diagonal is
