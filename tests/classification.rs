@@ -109,14 +109,15 @@ fn self_reciprocity_is_judged_relative_to_the_screws_at_any_size() {
 }
 
 /// A single revolute joint is a pure rotation (pitch zero), so it is reciprocal to itself
-/// whatever its axis: `V ∘ V = 2 v·ω = 0` for `v = p × ω`. An axis along (1, 0, 1) through
-/// (0, 1, 0), where every term of the reciprocal product is nonzero and they cancel in pairs.
+/// whatever its axis: `V ∘ V = 2 v·ω = 0` for `v = p × ω`. An axis along (1, 2, 3) through
+/// (0.5, −1, 2), where every component of `v` and `ω` is nonzero (v = (−7, 0.5, 2)), so every
+/// one of the six products of the reciprocal product counts and they cancel only as a whole.
 #[test]
 fn one_revolute_joint_is_self_reciprocal_about_any_axis() {
     use kinestat::chain::Jacobian;
     use kinestat::typelevel::MatrixStorage;
     kinestat::robot!(OneAxis: (kinestat::joint::Revolute,));
-    let (w, p) = ([2.0, 0.0, 2.0], [0.0, 1.0, 0.0]);
+    let (w, p) = ([1.0, 2.0, 3.0], [0.5, -1.0, 2.0]);
     let v = [
         p[1] * w[2] - p[2] * w[1],
         p[2] * w[0] - p[0] * w[2],
@@ -133,4 +134,48 @@ fn one_revolute_joint_is_self_reciprocal_about_any_axis() {
         MatrixStorage::from_column_slice(&pitched),
     );
     assert!(!is_self_reciprocal(&j));
+}
+
+/// Fact 5's spherical class is found wherever the common point of the axes is, not only at the
+/// base origin: a general RRR with `d₁ = ℓ`, `a = 0` and twisted axes (Table A.3) has all three
+/// axes through `(0, 0, ℓ)` (standard DH: axis 1 is `z₀`, axes 2 and 3 pass through frame 1's
+/// origin). The centre found must be that point, for an arm of 0.5 mm, 0.5 m or 0.5 km, and
+/// must lie on every joint axis (`v = c × ω` for each column of the base Jacobian).
+#[test]
+fn fact_5_spherical_centre_off_the_origin_at_any_size() {
+    for ell in [5e-4, 0.5, 500.0] {
+        let arm = catalogue::general_rrr(catalogue::GeneralRrrParameters {
+            d: [ell * m, 0.0 * m, 0.0 * m],
+            a: [0.0 * m, 0.0 * m, 0.0 * m],
+            alpha: [1.1 * rad, -0.7 * rad, 0.4 * rad],
+        })
+        .unwrap();
+        let q = JointPositions::<GeneralRrr>::from_si_array([Q[0], Q[1], Q[2]]);
+        let ScrewSystemClass::Spherical { centre } = arm.screw_system_class(&q).unwrap() else {
+            panic!(
+                "axes through one point, ℓ = {ell} m: {:?}",
+                arm.screw_system_class(&q)
+            )
+        };
+        let expected = [0.0, 0.0, ell];
+        for (c, e) in centre.iter().zip(expected) {
+            assert!(
+                (c - e).abs() < 1e-12 * ell,
+                "ℓ = {ell} m: centre {centre:?}"
+            );
+        }
+        let j = arm.jacobian::<0>(&q).unwrap();
+        for col in 0..3 {
+            let g = |r: usize| j.get_si(r, col).unwrap();
+            let (v, w) = ([g(0), g(1), g(2)], [g(3), g(4), g(5)]);
+            let c_cross_w = [
+                centre[1] * w[2] - centre[2] * w[1],
+                centre[2] * w[0] - centre[0] * w[2],
+                centre[0] * w[1] - centre[1] * w[0],
+            ];
+            for (a, b) in v.iter().zip(c_cross_w) {
+                assert!((a - b).abs() < 1e-12 * ell, "ℓ = {ell} m, axis {col}");
+            }
+        }
+    }
 }

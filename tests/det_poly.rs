@@ -28,6 +28,34 @@ fn planar_rrr_det_is_a1_squared_a2_squared_s2_squared_eq_a9() {
     assert_eq!(p.monomial(&[2, 2]), "a1^2 a2^2");
 }
 
+/// Table 3.2: the planar RRR's `det(JᵀJ)` in link frame 2 is one power of length (m⁴,
+/// `a₁²a₂²s₂²`), so it is physically consistent: `is_consistent`, and its number in mm is its
+/// number in m times 1000⁴. The RRRP-2's (eq. A.27) mixes m², m⁴ and m⁶ and is not: its
+/// number in mm is no single power of 1000 times its number in m.
+#[test]
+fn table_3_2_consistency_is_one_power_of_length() {
+    use kinestat::units::mm;
+    let q = JointPositions::<PlanarRrr>::from_si_array([0.3, 0.9, -0.4]);
+    let chain = catalogue::planar_rrr(0.7 * m, 0.45 * m).unwrap();
+    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap());
+    assert!(det.is_consistent(), "{det:?}");
+    assert_eq!(det.powers(), vec![4]);
+    let ratio = det.value_in(mm) / det.value_in(m);
+    assert!((ratio / 1e12 - 1.0).abs() < 1e-9, "{ratio}");
+
+    let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
+    let chain = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
+    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap());
+    assert!(!det.is_consistent(), "{det:?}");
+    let ratio = det.value_in(mm) / det.value_in(m);
+    for p in [0, 2, 4, 6] {
+        assert!(
+            (ratio / 1000f64.powi(p) - 1.0).abs() > 1e-3,
+            "{ratio} = 1000^{p}"
+        );
+    }
+}
+
 #[test]
 fn rrrp2_frame2_det_eq_a27() {
     let qv = [0.1, 0.2, 0.3, 4.0];
@@ -193,4 +221,25 @@ fn fit_polynomial_refuses_what_is_not_a_polynomial_of_that_degree() {
     assert!(fit_polynomial(&["x"], 2, |x| x[0].exp()).is_err());
     assert!(fit_polynomial(&["x", "y"], 2, |x| x[0] * x[0] * x[1]).is_err());
     assert!(fit_polynomial(&["x", "y"], 3, |x| x[0] * x[0] * x[1]).is_ok());
+}
+
+/// Whether `f` is a polynomial does not depend on its size: a cubic scaled by 1e-6 or 1e6 is
+/// fitted, its coefficients scaled alike, and `exp` scaled either way is still refused (the
+/// residual is judged relative to the samples).
+#[test]
+fn fit_polynomial_verdict_does_not_depend_on_the_size_of_the_function() {
+    for scale in [1e-6, 1.0, 1e6] {
+        let cubic = fit_polynomial(&["x"], 3, |x| scale * (1.0 - 2.0 * x[0] + x[0].powi(3)))
+            .unwrap_or_else(|e| panic!("scale {scale}: {e}"));
+        for (e, c) in [([0], 1.0), ([1], -2.0), ([2], 0.0), ([3], 1.0)] {
+            assert!(
+                (coefficient(&cubic, &e) - scale * c).abs() < 1e-9 * scale,
+                "scale {scale}: {cubic:?}"
+            );
+        }
+        assert!(
+            fit_polynomial(&["x"], 3, |x| scale * x[0].exp()).is_err(),
+            "exp at scale {scale} fitted as a cubic"
+        );
+    }
 }
