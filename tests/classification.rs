@@ -75,8 +75,8 @@ fn scara_and_puma_are_not_self_reciprocal() {
 /// not depend on the unit system or the size of the arm: a revolute axis along `z` through
 /// the origin and a second through `p` (1 km, 1 m or 1 mm away) tilted by `δ` from `z` have
 /// the reciprocal product `z · (p × d) = p_x sin δ` against screws of size `|p|` —
-/// self-reciprocal at `δ = 0` (parallel axes), not at `δ = 1e-8` (above the 1e-10
-/// tolerance), whatever the size.
+/// self-reciprocal at `δ = 0` (parallel axes) and at `δ = 1e-12` (a hundredth of the 1e-10
+/// tolerance), not at `δ = 1e-8` (a hundred times above it), whatever the size.
 #[test]
 fn self_reciprocity_is_judged_relative_to_the_screws_at_any_size() {
     use kinestat::chain::Jacobian;
@@ -104,6 +104,11 @@ fn self_reciprocity_is_judged_relative_to_the_screws_at_any_size() {
         assert!(
             !is_self_reciprocal(&jacobian(size, 1e-8)),
             "tilted by 1e-8, size {size} m"
+        );
+        // 1e-12 is a hundredth of the tolerance: parallel, within round-off, at any size.
+        assert!(
+            is_self_reciprocal(&jacobian(size, 1e-12)),
+            "tilted by 1e-12, size {size} m"
         );
     }
 }

@@ -156,3 +156,26 @@ fn weighted_right_inverse_with_m_q_is_dynamically_consistent() {
     );
     let _: Metric<Dimensionless, kinestat::robot::Joints<Panda>> = Metric::identity();
 }
+
+/// The arm keeps the bodies it is given, link 1 first, and gravity prints with its frame and
+/// its value (the `Debug` a user reads when a dynamics call surprises them).
+#[test]
+fn dynamics_keeps_its_bodies_and_gravity_prints_its_frame() {
+    use kinestat::dynamics::{Dynamics, Gravity};
+    let bodies: [RigidBody; 7] = core::array::from_fn(|k| {
+        RigidBody::new(
+            (1.0 + k as f64) * kg,
+            [0.01 * k as f64 * m, 0.0 * m, 0.02 * m],
+            [0.01, 0.02, 0.03].map(|i| i * kg * m * m),
+        )
+    });
+    let arm = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()).unwrap();
+    assert_eq!(arm.bodies(), &bodies[..]);
+    kinestat::frame!(Ground);
+    let g = Gravity::<Ground>::down(9.5 * m / kinestat::units::s / kinestat::units::s);
+    let shown = format!("{g:?}");
+    assert!(
+        shown.contains("Ground") && shown.contains("-9.5"),
+        "{shown}"
+    );
+}
