@@ -214,6 +214,12 @@ fn change_of_units_is_the_scaling_matrices_of_eq_4_26_4_27() {
     let per_minute = units.with_time(kinestat::units::min);
     let s_v = kinestat::screw::twist_scaling(&per_minute);
     assert!((s_v[(0, 0)] - 60_000.0).abs() < 1e-6 && (s_v[(5, 5)] - 60.0).abs() < 1e-12);
+    // and S_q (eq. 4.27): α_ω = 60 rad/min per rad/s at the revolute joints, α_v at the
+    // prismatic one.
+    let s_q = kinestat::robot::joint_scaling::<Scara>(&per_minute);
+    for (i, expected) in [60.0, 60.0, 60.0, 60_000.0].into_iter().enumerate() {
+        assert!((s_q[(i, i)] - expected).abs() < 1e-9 * expected, "S_q[{i}]");
+    }
 }
 
 /// Eq. 5.6–5.7: a joint metric making `|q̇|²` an energy has entries in kg·m² (R–R), kg·m (R–P)

@@ -293,3 +293,20 @@ fn only_angles_are_written_in_radians() {
     let text = serde_json::to_string(&q).unwrap();
     assert!(text.contains(r#"{"value":0.5,"unit":"rad"}"#), "{text}");
 }
+
+/// Which components are angles is the joint's kind, not the component's dimension: the
+/// gradient of a length along the joints of the RP arm, `∂ℓ/∂q` (a covector of the joint
+/// space: m per rad, m per m), has a dimensionless component at the prismatic joint, and it
+/// is a plain number, not radians.
+#[test]
+fn a_dimensionless_component_at_a_prismatic_joint_is_not_an_angle() {
+    use kinestat::robot::Joints;
+    use kinestat::space::Dual;
+    let gradient = kinestat::Vector::<Length, Dual<Joints<Rp>>>::from_si_array([0.3, 0.8]);
+    let text = serde_json::to_string(&gradient).unwrap();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(value["components"][0]["unit"], "m", "{text}");
+    assert!(!text.contains("rad"), "{text}");
+    let back: kinestat::Vector<Length, Dual<Joints<Rp>>> = serde_json::from_str(&text).unwrap();
+    assert_eq!(back.to_si_array(), [0.3, 0.8]);
+}
