@@ -314,17 +314,16 @@ fn not_positive_definite_names_the_failing_pivot() {
 /// A failure late in the factorisation is named where it happens, not earlier, whatever the
 /// elimination before it: by Sylvester's criterion the Cholesky pivot `j` of a symmetric
 /// matrix is `Δⱼ₊₁ / Δⱼ` (ratio of leading principal minors), so the first failing pivot is
-/// the first leading minor that is not positive. Here the minors are 1, 1, 0.25, −0.25: the
-/// 3 × 3 block is positive definite only through the elimination of its off-diagonal
-/// entries (`l₂₁ = −0.5`), and the failure is at pivot 3.
+/// the first leading minor that is not positive. Here the minors are 4, 12, 20 and −92: every
+/// entry of `L` above the last row enters the last pivot, and the failure is at pivot 3.
 #[test]
 fn not_positive_definite_names_the_first_non_positive_leading_minor() {
     type Space = UniformShape<4>;
     let rows = [
-        [1.0, 1.0, 1.0, 0.0],
-        [1.0, 2.0, 0.5, 0.0],
-        [1.0, 0.5, 1.5, 0.0],
-        [0.0, 0.0, 0.0, -1.0],
+        [4.0, -2.0, 3.0, 4.0],
+        [-2.0, 4.0, -2.0, -2.0],
+        [3.0, -2.0, 4.0, 2.0],
+        [4.0, -2.0, 2.0, 0.0],
     ];
     let a = nalgebra::Matrix4::from_fn(|i, j| rows[i][j]);
     let first_non_positive = (1..=4)
