@@ -198,3 +198,29 @@ fn printed_quantities_read_back_with_their_named_symbols() {
     round_trip::<Resistance>("Ω");
     round_trip::<Conductance>("S");
 }
+
+/// Dimensions without a named symbol are written in the general form and read back as
+/// themselves: the mirrors of the named ones (m·s is not m/s, kg·m·s² is not N), so that no
+/// named symbol is ever written for a dimension it does not denote.
+#[test]
+fn unnamed_dimensions_round_trip_in_the_general_form() {
+    use kinestat::dimension::*;
+    fn round_trip<D: kinestat::Dimension>() -> String {
+        let q = Quantity::<D>::from_si(2.5);
+        let text = q.to_string();
+        assert_eq!(text.parse::<Quantity<D>>().unwrap().si(), 2.5, "{text}");
+        text
+    }
+    type Squared<D> = Prod<D, D>;
+    let written = [
+        round_trip::<Squared<Time>>(),
+        round_trip::<Prod<Length, Time>>(),
+        round_trip::<Prod<Length, Squared<Time>>>(),
+        round_trip::<Prod<Prod<Mass, Length>, Squared<Time>>>(),
+        round_trip::<Prod<Prod<Mass, Squared<Length>>, Squared<Time>>>(),
+        round_trip::<Prod<Prod<Mass, Squared<Length>>, Prod<Time, Squared<Time>>>>(),
+    ];
+    for text in written {
+        assert!(!text.contains('/'), "{text}: nothing is divided here");
+    }
+}

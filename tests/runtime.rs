@@ -153,3 +153,36 @@ fn a_urdf_arm_read_at_run_time_is_analysed() {
         decouple_set(&j).unwrap().class()
     );
 }
+
+/// The determinant reported "at the decouple point" is taken there, wherever the point is:
+/// for an RRR whose three axes meet at `(0, 0, ℓ)` (Table A.3 with `d₁ = ℓ`, `a = 0`) the
+/// decouple set is that point, and `det(JᵀJ)` with the Jacobian referred to it is one power
+/// of length (Definition 2: a decouple point is where the determinant is consistent) — at the
+/// base origin, or at the mirror point `(0, 0, −ℓ)`, it is not.
+#[test]
+fn the_determinant_at_an_off_origin_decouple_point_is_consistent() {
+    use kinestat::analysis::DecoupleSet;
+    use kinestat::catalogue::GeneralRrr;
+    use kinestat::units::{m, rad};
+    let ell = 0.4;
+    let arm = catalogue::general_rrr(catalogue::GeneralRrrParameters {
+        d: [ell * m, 0.0 * m, 0.0 * m],
+        a: [0.0 * m, 0.0 * m, 0.0 * m],
+        alpha: [1.1 * rad, -0.7 * rad, 0.4 * rad],
+    })
+    .unwrap();
+    let analysis = analyse_table(&DhTable::from(&arm), &Q[..3]).unwrap();
+    let DecoupleSet::Point(p) = analysis.decouple_set else {
+        panic!("{:?}", analysis.decouple_set)
+    };
+    assert!(
+        p[0].abs() < 1e-12 && p[1].abs() < 1e-12 && (p[2] - ell).abs() < 1e-12,
+        "{p:?}"
+    );
+    let det = analysis.det_at_decouple_point.unwrap();
+    assert!(det.is_consistent(), "{det}");
+    // The same arm's determinant in the base frame mixes powers of length.
+    let q = JointPositions::<GeneralRrr>::from_si_array([Q[0], Q[1], Q[2]]);
+    let at_origin = LengthPowers::of_det_jtj(&arm.jacobian::<0>(&q).unwrap());
+    assert!(!at_origin.is_consistent(), "{at_origin}");
+}

@@ -134,3 +134,36 @@ fn kinestatic_filters_and_the_metric_decompositions_eq_6_10_to_6_14() {
     assert!(((active + rest).as_si() - tau.as_si()).norm() < 1e-12);
     let _: Quantity<Velocity> = free.get::<0>();
 }
+
+/// A screw's linear part is its first three components with the screw's scale; a pure
+/// translation (infinite pitch, `ω = 0`) has the direction of `v`.
+#[test]
+fn linear_part_and_the_direction_of_a_pure_translation() {
+    let v = Twist::<Ground>::from_si_array([0.0, 3.0, 4.0, 0.0, 0.0, 0.0]);
+    let linear = v.linear().map(|x| x.value_in(m / s));
+    assert_eq!(linear, [0.0, 3.0, 4.0]);
+    let d = v.direction().unwrap();
+    assert!((d[0]).abs() < 1e-15 && (d[1] - 0.6).abs() < 1e-15 && (d[2] - 0.8).abs() < 1e-15);
+    let spin = Twist::<Ground>::from_si_array([1.0, 0.0, 0.0, 0.0, 0.0, -2.0]);
+    assert_eq!(spin.direction().unwrap(), [0.0, 0.0, -1.0]);
+    assert_eq!(Twist::<Ground>::zeros().direction(), None);
+}
+
+/// A twist has six components and no seventh: `[v; ω]` in m/s and rad/s, and `None` past the
+/// end (for the vector and for a matrix's entries alike).
+#[test]
+fn component_dimensions_stop_at_the_end_of_the_space() {
+    assert_eq!(
+        Twist::<Ground>::component_exponents(0),
+        Some([1, 0, -1, 0, 0, 0, 0])
+    );
+    assert_eq!(
+        Twist::<Ground>::component_exponents(5),
+        Some([0, 0, -1, 0, 0, 0, 0])
+    );
+    assert_eq!(Twist::<Ground>::component_exponents(6), None);
+    type J = kinestat::chain::Jacobian<Scara, Base<Scara>>;
+    assert_eq!(J::entry_exponents(0, 0), Some([1, 0, 0, 0, 0, 0, 0]));
+    assert_eq!(J::entry_exponents(6, 0), None);
+    assert_eq!(J::entry_exponents(0, 4), None);
+}

@@ -310,3 +310,22 @@ fn a_dimensionless_component_at_a_prismatic_joint_is_not_an_angle() {
     let back: kinestat::Vector<Length, Dual<Joints<Rp>>> = serde_json::from_str(&text).unwrap();
     assert_eq!(back.to_si_array(), [0.3, 0.8]);
 }
+
+/// A matrix tagged on one side only — twists of a frame by an untagged uniform space, the
+/// columns of a screw basis — reads back as written: its frame is kept and checked, its
+/// untagged side has none.
+#[test]
+fn a_matrix_tagged_on_one_side_round_trips() {
+    use kinestat::space::UniformShape;
+    use kinestat::typelevel::MatrixStorage;
+    kinestat::frame!(Ground);
+    type Basis<F> = kinestat::Matrix<Velocity, TwistShape<F>, UniformShape<2>>;
+    let numbers: Vec<f64> = (0..12).map(|k| 0.25 * k as f64 - 1.0).collect();
+    let basis = Basis::<Ground>::from_si(MatrixStorage::from_column_slice(&numbers));
+    let text = serde_json::to_string(&basis).unwrap();
+    assert!(text.contains("Ground"), "{text}");
+    let back: Basis<Ground> = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, basis);
+    kinestat::frame!(Elsewhere);
+    assert!(serde_json::from_str::<Basis<Elsewhere>>(&text).is_err());
+}

@@ -48,6 +48,12 @@ fn prismatic_columns_match_finite_differences() {
     </robot>"#;
     kinestat::robot!(Rp: (Revolute, Prismatic));
     let chain = UrdfChain::<Rp>::from_urdf_str(text, "a", "c").unwrap();
+    // Its Debug names the robot type it was read for.
+    let shown = format!("{chain:?}");
+    assert!(
+        shown.starts_with("UrdfChain") && shown.contains("\"Rp\""),
+        "{shown}"
+    );
     let q0 = [0.7, 0.25];
     let j = chain.jacobian(&JointPositions::<Rp>::from_si_array(q0));
     let h = 1e-6;
