@@ -417,3 +417,16 @@ fn matrix_macro_takes_units_per_entry_and_numbers_where_dimensionless() {
     assert_eq!(h.get_si(1, 0), Some(120.0));
     assert!((h.get::<1, 1>().value_in(S) - 8.7e-6).abs() < 1e-18);
 }
+
+/// Theorem 5: a vector of uniform units has a Euclidean norm, in its own unit — the joint
+/// rates (3, 4, 12) rad/s of an all-revolute arm have |q̇| = 13 rad/s and |q̇|² = 169 rad²/s².
+#[test]
+fn the_euclidean_norm_of_uniform_units() {
+    use kinestat::robot::JointRates;
+    use kinestat::units::{rad, s};
+    kinestat::robot!(ThreeR: kinestat::joint::Rrr);
+    let rates = JointRates::<ThreeR>::from_si_array([3.0, 4.0, 12.0]);
+    assert_eq!(rates.norm().value_in(rad / s), 13.0);
+    assert_eq!(rates.norm_squared().value_in(rad * rad / s / s), 169.0);
+    assert_eq!(rates.dot(&rates).value_in(rad * rad / s / s), 169.0);
+}
