@@ -224,3 +224,23 @@ fn a_fixed_link_is_folded_into_the_moving_link_at_its_origin() {
     );
     assert!((bodies[0].inertia_tensor()[2][2].si() - 0.03).abs() < 1e-15);
 }
+
+/// A tip that does not descend from the base is `NoPath`, also when the walk up from the tip
+/// passes every joint of the document before it runs out of parents (here both joints, up
+/// to the root `a`, while the base `d` is a link of its own): it is not a loop.
+#[test]
+fn a_walk_through_every_joint_that_misses_the_base_is_no_path_not_a_loop() {
+    kinestat::robot!(Two: (Revolute, Revolute));
+    let text = r#"<robot name="two">
+      <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+      <joint name="first" type="revolute"><parent link="a"/><child link="b"/>
+        <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="second" type="revolute"><parent link="b"/><child link="c"/>
+        <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    assert!(UrdfChain::<Two>::from_urdf_str(text, "a", "c").is_ok());
+    let err = UrdfChain::<Two>::from_urdf_str(text, "d", "c").unwrap_err();
+    assert!(matches!(err, UrdfError::NoPath { .. }), "{err}");
+}
