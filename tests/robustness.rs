@@ -278,7 +278,8 @@ fn eigenvalues_of_matrices_on_which_the_francis_iteration_cycles() {
         ];
         for l in &values {
             for k in (1..=4).rev() {
-                e[k] = e[k] + e[k - 1] * l;
+                let previous = e[k - 1];
+                e[k] += previous * l;
             }
         }
         // Σ of the principal k × k minors, from the matrix alone.
@@ -291,13 +292,12 @@ fn eigenvalues_of_matrices_on_which_the_francis_iteration_cycles() {
                 })
                 .sum()
         };
-        for k in 1..=4 {
+        for (k, ek) in e.iter().enumerate().skip(1) {
             let expected = minors(k);
+            let tolerance = 1e-12 * 4f64.powi(k as i32);
             assert!(
-                (e[k].re - expected).abs() < 1e-12 * 4f64.powi(k as i32)
-                    && e[k].im.abs() < 1e-12 * 4f64.powi(k as i32),
-                "e_{k}: {} against the principal minors' {expected}",
-                e[k]
+                (ek.re - expected).abs() < tolerance && ek.im.abs() < tolerance,
+                "e_{k}: {ek} against the principal minors' {expected}"
             );
         }
     }
