@@ -14,7 +14,7 @@ use kinestat::chain::SerialChain;
 use kinestat::dynamics::{Dynamics, Gravity};
 use kinestat::inertia::RigidBody;
 use kinestat::robot::{JointAccelerations, JointForces, JointPositions, JointRates, Robot};
-use kinestat::typelevel::Length;
+use kinestat::typelevel::Size;
 use nalgebra::SVector;
 use std::hint::black_box;
 use std::time::Duration;
@@ -36,7 +36,7 @@ fn arm<R: Robot, const N: usize>(
     bodies: [RigidBody; N],
 ) where
     <<<R as Robot>::Joints as kinestat::joint::JointList>::Shape as kinestat::Shape>::Len:
-        Length<Vector = SVector<f64, N>, Array<RigidBody> = [RigidBody; N]>,
+        Size<Vector = SVector<f64, N>, Array<RigidBody> = [RigidBody; N]>,
 {
     let raw = raw_arm(&chain, &bodies);
     let typed = Dynamics::new(chain, &bodies, Gravity::standard()).unwrap();

@@ -25,11 +25,12 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use typenum::consts::{N1, N2, N3, P1, P2, P3, Z0};
-
 pub use crate::typelevel::dim::{Dimension, SquareRoot};
+use crate::typelevel::dim::{ByLength, Cont};
+use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
 use crate::typelevel::gates::SameDimension;
-use crate::typelevel::Dim;
+
+mod names;
 
 /// The dimension `A × B`.
 pub type Prod<A, B> = <A as Dimension>::Mul<B>;
@@ -40,67 +41,212 @@ pub type Inv<A> = <A as Dimension>::Inv;
 /// The dimension `√A`.
 pub type Sqrt<A> = <A as Dimension>::Root;
 
-/// A pure number; also plane angle (rad) and other ratios.
-pub type Dimensionless = Dim<Z0, Z0, Z0, Z0, Z0, Z0, Z0>;
-/// Length, m.
-pub type Length = Dim<P1, Z0, Z0, Z0, Z0, Z0, Z0>;
-/// Mass, kg.
-pub type Mass = Dim<Z0, P1, Z0, Z0, Z0, Z0, Z0>;
-/// Time, s.
-pub type Time = Dim<Z0, Z0, P1, Z0, Z0, Z0, Z0>;
-/// Electric current, A.
-pub type Current = Dim<Z0, Z0, Z0, P1, Z0, Z0, Z0>;
-/// Thermodynamic temperature, K.
-pub type Temperature = Dim<Z0, Z0, Z0, Z0, P1, Z0, Z0>;
-/// Amount of substance, mol.
-pub type Amount = Dim<Z0, Z0, Z0, Z0, Z0, P1, Z0>;
-/// Luminous intensity, cd.
-pub type LuminousIntensity = Dim<Z0, Z0, Z0, Z0, Z0, Z0, P1>;
+/// The dimension with exponents `L … J`: its named type, or `Derived<L, …, J>`.
+pub(crate) type Lookup<L, M, T, I, Th, N, J> =
+    <ByLength<names::Root> as Cont>::Apply<L, M, T, I, Th, N, J>;
+
+// The arithmetic of a dimension with exponents `$l … $j`: computed on the exponents, then
+// looked up by name. Only the inverse of `Derived` is structural (see `Derived`).
+macro_rules! arithmetic {
+    ($l:ty, $m:ty, $t:ty, $i:ty, $th:ty, $n:ty, $j:ty) => {
+        type Length = $l;
+        type Mass = $m;
+        type Time = $t;
+        type Current = $i;
+        type Temperature = $th;
+        type Amount = $n;
+        type Luminosity = $j;
+        type Mul<R: Dimension> = Lookup<
+            <$l as Exponent>::Add<R::Length>,
+            <$m as Exponent>::Add<R::Mass>,
+            <$t as Exponent>::Add<R::Time>,
+            <$i as Exponent>::Add<R::Current>,
+            <$th as Exponent>::Add<R::Temperature>,
+            <$n as Exponent>::Add<R::Amount>,
+            <$j as Exponent>::Add<R::Luminosity>,
+        >;
+        type Div<R: Dimension> = Self::Mul<R::Inv>;
+        type Pow<E: Exponent> = Lookup<
+            <$l as Exponent>::Times<E>,
+            <$m as Exponent>::Times<E>,
+            <$t as Exponent>::Times<E>,
+            <$i as Exponent>::Times<E>,
+            <$th as Exponent>::Times<E>,
+            <$n as Exponent>::Times<E>,
+            <$j as Exponent>::Times<E>,
+        >;
+        type Root = Lookup<
+            <$l as Exponent>::Half,
+            <$m as Exponent>::Half,
+            <$t as Exponent>::Half,
+            <$i as Exponent>::Half,
+            <$th as Exponent>::Half,
+            <$n as Exponent>::Half,
+            <$j as Exponent>::Half,
+        >;
+    };
+}
+
+macro_rules! named {
+    ($($(#[$doc:meta])* $name:ident = $l:ident, $m:ident, $t:ident;)*) => {$(
+        $(#[$doc])*
+        pub enum $name {}
+        impl Sealed for $name {}
+        impl Dimension for $name {
+            arithmetic!($l, $m, $t, Z, Z, Z, Z);
+            type Inv = Lookup<
+                <$l as Exponent>::Neg,
+                <$m as Exponent>::Neg,
+                <$t as Exponent>::Neg,
+                Z,
+                Z,
+                Z,
+                Z,
+            >;
+        }
+    )*};
+}
+
+named! {
+    /// A pure number; also plane angle (rad) and other ratios.
+    Dimensionless = Z, Z, Z;
+    /// Length, m.
+    Length = P1, Z, Z;
+    /// 1/m, the units of the angular rows of a twist's shape.
+    InverseLength = N1, Z, Z;
+    /// Area, m².
+    Area = P2, Z, Z;
+    /// 1/m².
+    InverseArea = N2, Z, Z;
+    /// Volume, m³.
+    Volume = P3, Z, Z;
+    /// 1/m³.
+    InverseVolume = N3, Z, Z;
+    /// Mass, kg.
+    Mass = Z, P1, Z;
+    /// 1/kg.
+    InverseMass = Z, N1, Z;
+    /// Time, s.
+    Time = Z, Z, P1;
+    /// Angular velocity, rad/s; also frequency, 1/s ([`Frequency`]).
+    AngularVelocity = Z, Z, N1;
+    /// s².
+    TimeSquared = Z, Z, P2;
+    /// Angular acceleration, rad/s².
+    AngularAcceleration = Z, Z, N2;
+    /// Velocity, m/s.
+    Velocity = P1, Z, N1;
+    /// s/m.
+    InverseVelocity = N1, Z, P1;
+    /// Acceleration, m/s².
+    Acceleration = P1, Z, N2;
+    /// s²/m.
+    InverseAcceleration = N1, Z, P2;
+    /// Force, N.
+    Force = P1, P1, N2;
+    /// 1/N.
+    InverseForce = N1, N1, P2;
+    /// Torque or moment, N·m; also energy, J ([`Energy`]).
+    Torque = P2, P1, N2;
+    /// 1/(N·m).
+    InverseTorque = N2, N1, P2;
+    /// Power, W.
+    Power = P2, P1, N3;
+    /// 1/W.
+    InversePower = N2, N1, P3;
+    /// Linear momentum, N·s.
+    Momentum = P1, P1, N1;
+    /// 1/(N·s).
+    InverseMomentum = N1, N1, P1;
+    /// Angular momentum, N·m·s.
+    AngularMomentum = P2, P1, N1;
+    /// 1/(N·m·s).
+    InverseAngularMomentum = N2, N1, P1;
+    /// Moment of inertia, kg·m².
+    MomentOfInertia = P2, P1, Z;
+    /// 1/(kg·m²).
+    InverseMomentOfInertia = N2, N1, Z;
+    /// Pressure or stress, Pa.
+    Pressure = N1, P1, N2;
+    /// 1/Pa.
+    InversePressure = P1, N1, P2;
+    /// Linear stiffness, N/m.
+    Stiffness = Z, P1, N2;
+    /// Linear compliance, m/N.
+    Compliance = Z, N1, P2;
+    /// Linear damping, N·s/m.
+    Damping = Z, P1, N1;
+    /// m/(N·s).
+    InverseDamping = Z, N1, P1;
+}
+
+/// A dimension without a name of its own: `Derived<P2, Z, N4, Z, Z, Z, Z>` is m² s⁻⁴.
+///
+/// Every dimension kinestat computes is looked up by its exponents, so a dimension with a
+/// name is always that type (`Length × Length` *is* [`Area`]) and `Derived` only ever holds
+/// exponents without one. Never instantiated.
+#[allow(clippy::type_complexity)] // a phantom of the seven exponents
+pub struct Derived<L, M, T, I, Th, N, J>(PhantomData<fn() -> (L, M, T, I, Th, N, J)>);
+
+impl<L, M, T, I, Th, N, J> Sealed for Derived<L, M, T, I, Th, N, J> {}
+
+impl<L, M, T, I, Th, N, J> Dimension for Derived<L, M, T, I, Th, N, J>
+where
+    L: Exponent,
+    M: Exponent,
+    T: Exponent,
+    I: Exponent,
+    Th: Exponent,
+    N: Exponent,
+    J: Exponent,
+{
+    arithmetic!(L, M, T, I, Th, N, J);
+    // Structural, so that `Inv<Inv<D>> = D` holds in generic code; it is the lookup too,
+    // because the named dimensions are closed under inversion (every name has its
+    // `Inverse…`), so the inverse of an unnamed dimension is unnamed.
+    type Inv = Derived<L::Neg, M::Neg, T::Neg, I::Neg, Th::Neg, N::Neg, J::Neg>;
+}
+
+/// The end of a lookup without a name.
+#[doc(hidden)]
+pub enum Unnamed {}
+
+impl Cont for Unnamed {
+    type Apply<
+        L: Exponent,
+        M: Exponent,
+        T: Exponent,
+        I: Exponent,
+        Th: Exponent,
+        N: Exponent,
+        J: Exponent,
+    > = Derived<L, M, T, I, Th, N, J>;
+}
 
 /// Plane angle, rad (dimensionless).
 pub type Angle = Dimensionless;
-/// 1/m, the units of the angular rows of a twist's shape.
-pub type InverseLength = Dim<N1, Z0, Z0, Z0, Z0, Z0, Z0>;
-/// Area, m².
-pub type Area = Dim<P2, Z0, Z0, Z0, Z0, Z0, Z0>;
-/// Volume, m³.
-pub type Volume = Dim<P3, Z0, Z0, Z0, Z0, Z0, Z0>;
-/// Velocity, m/s.
-pub type Velocity = Dim<P1, Z0, N1, Z0, Z0, Z0, Z0>;
-/// Acceleration, m/s².
-pub type Acceleration = Dim<P1, Z0, N2, Z0, Z0, Z0, Z0>;
-/// Angular velocity, rad/s.
-pub type AngularVelocity = Dim<Z0, Z0, N1, Z0, Z0, Z0, Z0>;
 /// Frequency, Hz = 1/s: the same dimension as [`AngularVelocity`] (plane angle is
 /// dimensionless), named for what is not a rotation (a sampling rate, a bandwidth, a
 /// coefficient per second).
-pub type Frequency = Dim<Z0, Z0, N1, Z0, Z0, Z0, Z0>;
-/// Angular acceleration, rad/s².
-pub type AngularAcceleration = Dim<Z0, Z0, N2, Z0, Z0, Z0, Z0>;
-/// Force, N.
-pub type Force = Dim<P1, P1, N2, Z0, Z0, Z0, Z0>;
-/// Torque or moment, N·m (the dimension of energy).
-pub type Torque = Dim<P2, P1, N2, Z0, Z0, Z0, Z0>;
-/// Energy, J.
+pub type Frequency = AngularVelocity;
+/// Energy, J: the dimension of [`Torque`].
 pub type Energy = Torque;
-/// Power, W.
-pub type Power = Dim<P2, P1, N3, Z0, Z0, Z0, Z0>;
-/// Linear momentum, N·s.
-pub type Momentum = Dim<P1, P1, N1, Z0, Z0, Z0, Z0>;
-/// Angular momentum, N·m·s.
-pub type AngularMomentum = Dim<P2, P1, N1, Z0, Z0, Z0, Z0>;
-/// Moment of inertia, kg·m².
-pub type MomentOfInertia = Dim<P2, P1, Z0, Z0, Z0, Z0, Z0>;
-/// Pressure or stress, Pa.
-pub type Pressure = Dim<N1, P1, N2, Z0, Z0, Z0, Z0>;
+/// Electric current, A.
+pub type Current = Derived<Z, Z, Z, P1, Z, Z, Z>;
+/// Thermodynamic temperature, K.
+pub type Temperature = Derived<Z, Z, Z, Z, P1, Z, Z>;
+/// Amount of substance, mol.
+pub type Amount = Derived<Z, Z, Z, Z, Z, P1, Z>;
+/// Luminous intensity, cd.
+pub type LuminousIntensity = Derived<Z, Z, Z, Z, Z, Z, P1>;
 /// Electric charge, C.
-pub type Charge = Dim<Z0, Z0, P1, P1, Z0, Z0, Z0>;
+pub type Charge = Derived<Z, Z, P1, P1, Z, Z, Z>;
 /// Voltage, V.
-pub type Voltage = Dim<P2, P1, N3, N1, Z0, Z0, Z0>;
+pub type Voltage = Derived<P2, P1, N3, N1, Z, Z, Z>;
 /// Resistance, Ω.
-pub type Resistance = Dim<P2, P1, N3, N2, Z0, Z0, Z0>;
+pub type Resistance = Derived<P2, P1, N3, N2, Z, Z, Z>;
 /// Conductance, S.
-pub type Conductance = Dim<N2, N1, P3, P2, Z0, Z0, Z0>;
+pub type Conductance = Derived<N2, N1, P3, P2, Z, Z, Z>;
 
 /// A physical quantity: an `f64` in SI base units, with dimension `D` in its type.
 ///

@@ -16,7 +16,7 @@ use crate::joint::JointList;
 use crate::metric::{Congruent, Metric};
 use crate::robot::{Joints, Robot};
 use crate::screw::{CoScrew, Twist, TwistShape};
-use crate::typelevel::storage::Length as Len;
+use crate::typelevel::storage::Size as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).

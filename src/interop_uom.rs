@@ -1,7 +1,8 @@
 //! uom interop (feature `uom`): conversions between kinestat quantities and
 //! `uom::si::f64` quantities of the same dimension, both ways.
 //!
-//! Both crates spell dimensions with typenum's integers, so a `Quantity<D>` converts into the
+//! uom spells dimensions with typenum's integers and kinestat with its own exponents; the
+//! two map one to one, so a `Quantity<D>` converts into the
 //! uom quantity with the same seven exponents and nothing else. [`Quantity::to_uom`] and
 //! [`Quantity::from_uom`] say so in the compiler's message when the dimensions differ
 //! (`ui-tests/uom/`); `From`/`Into` work too, with rustc's own message.
@@ -27,8 +28,61 @@ use core::marker::PhantomData;
 /// The uom crate, re-exported so that code using the interop names the same version.
 pub use uom;
 
-use crate::dimension::{Dimension, Quantity};
-use crate::typelevel::{Dim, Exponent};
+use crate::dimension::{Dimension, Lookup, Quantity};
+use crate::typelevel::exponent::*;
+
+/// A kinestat exponent as typenum's integer (uom spells its exponents in typenum).
+pub trait ToTypenum: Exponent {
+    /// typenum's integer of the same value.
+    type Integer: typenum::Integer;
+}
+
+/// A typenum integer as a kinestat exponent.
+pub trait FromTypenum: typenum::Integer {
+    /// The kinestat exponent of the same value.
+    type Exponent: Exponent;
+}
+
+macro_rules! exponents {
+    ($($ours:ident = $theirs:ident),* $(,)?) => {$(
+        impl ToTypenum for $ours {
+            type Integer = typenum::consts::$theirs;
+        }
+        impl FromTypenum for typenum::consts::$theirs {
+            type Exponent = $ours;
+        }
+    )*};
+}
+exponents!(
+    N32 = N32, N31 = N31, N30 = N30, N29 = N29, N28 = N28, N27 = N27, N26 = N26, N25 = N25,
+    N24 = N24, N23 = N23, N22 = N22, N21 = N21, N20 = N20, N19 = N19, N18 = N18, N17 = N17,
+    N16 = N16, N15 = N15, N14 = N14, N13 = N13, N12 = N12, N11 = N11, N10 = N10, N9 = N9,
+    N8 = N8, N7 = N7, N6 = N6, N5 = N5, N4 = N4, N3 = N3, N2 = N2, N1 = N1, Z = Z0,
+    P1 = P1, P2 = P2, P3 = P3, P4 = P4, P5 = P5, P6 = P6, P7 = P7, P8 = P8, P9 = P9,
+    P10 = P10, P11 = P11, P12 = P12, P13 = P13, P14 = P14, P15 = P15, P16 = P16, P17 = P17,
+    P18 = P18, P19 = P19, P20 = P20, P21 = P21, P22 = P22, P23 = P23, P24 = P24, P25 = P25,
+    P26 = P26, P27 = P27, P28 = P28, P29 = P29, P30 = P30, P31 = P31, P32 = P32,
+);
+
+/// The typenum integer of exponent `E`.
+type Int<E> = <E as ToTypenum>::Integer;
+
+/// The uom quantity with dimension `D` and uom kind `K` (uom tells torque from energy and
+/// angular velocity from frequency by kind; kinestat, like SI, does not), in SI with `f64`.
+type UomOfDimension<D, K> = Uom<
+    Int<<D as Dimension>::Length>,
+    Int<<D as Dimension>::Mass>,
+    Int<<D as Dimension>::Time>,
+    Int<<D as Dimension>::Current>,
+    Int<<D as Dimension>::Temperature>,
+    Int<<D as Dimension>::Amount>,
+    Int<<D as Dimension>::Luminosity>,
+    K,
+>;
+
+/// The uom quantity with these exponents and uom kind `K`, in SI with `f64`.
+type Uom<L, M, T, I, Th, N, J, K> =
+    uom::si::Quantity<uom::si::ISQ<L, M, T, I, Th, N, J, K>, uom::si::SI<f64>, f64>;
 
 /// The uom quantities (in SI, `f64`) of kinestat's dimension `D`: those with the same seven
 /// exponents, of any uom kind.
@@ -44,16 +98,18 @@ pub trait UomOf<D: Dimension> {
     fn si(&self) -> f64;
 }
 
-impl<L, M, T, I, Th, N, J, K> UomOf<Dim<L, M, T, I, Th, N, J>> for Uom<L, M, T, I, Th, N, J, K>
+impl<D, K> UomOf<D> for UomOfDimension<D, K>
 where
+    D: Dimension<
+        Length: ToTypenum,
+        Mass: ToTypenum,
+        Time: ToTypenum,
+        Current: ToTypenum,
+        Temperature: ToTypenum,
+        Amount: ToTypenum,
+        Luminosity: ToTypenum,
+    >,
     K: ?Sized + uom::Kind,
-    L: Exponent + typenum::Integer,
-    M: Exponent + typenum::Integer,
-    T: Exponent + typenum::Integer,
-    I: Exponent + typenum::Integer,
-    Th: Exponent + typenum::Integer,
-    N: Exponent + typenum::Integer,
-    J: Exponent + typenum::Integer,
 {
     fn from_si(value: f64) -> Self {
         uom::si::Quantity {
@@ -81,24 +137,20 @@ impl<D: Dimension> Quantity<D> {
     }
 }
 
-/// The uom quantity with these exponents and uom kind `K` (uom tells torque from energy and
-/// angular velocity from frequency by kind; kinestat, like SI, does not), in SI with `f64`.
-type Uom<L, M, T, I, Th, N, J, K> =
-    uom::si::Quantity<uom::si::ISQ<L, M, T, I, Th, N, J, K>, uom::si::SI<f64>, f64>;
-
-impl<L, M, T, I, Th, N, J, K> From<Quantity<Dim<L, M, T, I, Th, N, J>>>
-    for Uom<L, M, T, I, Th, N, J, K>
+impl<D, K> From<Quantity<D>> for UomOfDimension<D, K>
 where
+    D: Dimension<
+        Length: ToTypenum,
+        Mass: ToTypenum,
+        Time: ToTypenum,
+        Current: ToTypenum,
+        Temperature: ToTypenum,
+        Amount: ToTypenum,
+        Luminosity: ToTypenum,
+    >,
     K: ?Sized + uom::Kind,
-    L: Exponent + typenum::Integer,
-    M: Exponent + typenum::Integer,
-    T: Exponent + typenum::Integer,
-    I: Exponent + typenum::Integer,
-    Th: Exponent + typenum::Integer,
-    N: Exponent + typenum::Integer,
-    J: Exponent + typenum::Integer,
 {
-    fn from(q: Quantity<Dim<L, M, T, I, Th, N, J>>) -> Self {
+    fn from(q: Quantity<D>) -> Self {
         uom::si::Quantity {
             dimension: PhantomData,
             units: PhantomData,
@@ -107,17 +159,20 @@ where
     }
 }
 
+/// The kinestat exponent of typenum integer `I`.
+type Exp<I> = <I as FromTypenum>::Exponent;
+
 impl<L, M, T, I, Th, N, J, K> From<Uom<L, M, T, I, Th, N, J, K>>
-    for Quantity<Dim<L, M, T, I, Th, N, J>>
+    for Quantity<Lookup<Exp<L>, Exp<M>, Exp<T>, Exp<I>, Exp<Th>, Exp<N>, Exp<J>>>
 where
     K: ?Sized + uom::Kind,
-    L: Exponent + typenum::Integer,
-    M: Exponent + typenum::Integer,
-    T: Exponent + typenum::Integer,
-    I: Exponent + typenum::Integer,
-    Th: Exponent + typenum::Integer,
-    N: Exponent + typenum::Integer,
-    J: Exponent + typenum::Integer,
+    L: FromTypenum,
+    M: FromTypenum,
+    T: FromTypenum,
+    I: FromTypenum,
+    Th: FromTypenum,
+    N: FromTypenum,
+    J: FromTypenum,
 {
     fn from(q: Uom<L, M, T, I, Th, N, J, K>) -> Self {
         Quantity::from_si(q.value)

@@ -14,12 +14,12 @@ use crate::error::LinalgError;
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
 use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace};
 use crate::typelevel::list::Component;
-use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
 use crate::units::UnitSystem;
 use crate::vector::{add_exponents, Vector, VectorSi};
 
 /// The storage of a matrix with rows `R` and columns `C`: `SMatrix<f64, M, N>`.
-pub type MatrixSi<R, C> = <<R as Shape>::Len as Length>::Matrix<<C as Shape>::Len>;
+pub type MatrixSi<R, C> = <<R as Shape>::Len as Size>::Matrix<<C as Shape>::Len>;
 /// The units of entry `(I, J)` of a `Matrix<K, R, C>`: `K · R_I / C_J` (eq. 2.6–2.8).
 pub type EntryDim<K, R, C, const I: usize, const J: usize> =
     Prod<K, Quot<<R as Component<I>>::Dim, <C as Component<J>>::Dim>>;
@@ -93,7 +93,7 @@ macro_rules! matrix {
 
 /// `[[f64; N]; M]`, the SI entries of a matrix row by row.
 pub type RowsSi<R, C> =
-    <<R as Shape>::Len as Length>::Array<<<C as Shape>::Len as Length>::Array<f64>>;
+    <<R as Shape>::Len as Size>::Array<<<C as Shape>::Len as Size>::Array<f64>>;
 /// The dimension of `det A` for a square `Matrix<K, R, C>`: `kⁿ Π rᵢ / Π cᵢ`.
 pub type Det<K, R, C> = Quot<
     Prod<<K as Dimension>::Pow<<R as Shape>::Count>, <R as Shape>::Product>,

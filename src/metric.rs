@@ -8,7 +8,7 @@ use crate::error::LinalgError;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
-use crate::typelevel::storage::{Length, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
 use crate::vector::{ArraySi, Vector};
 
 /// The scale `K · Kg²` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`.
@@ -77,7 +77,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     /// A diagonal metric from SI values (each must be positive and finite). Diagonal
     /// metrics are consistent for any shape: entry `i` has units `K / Uᵢ²`.
     pub fn from_diagonal_si(values: ArraySi<U>) -> Result<Self, LinalgError> {
-        let d: <U::Len as Length>::Vector = VectorStorage::from_array(values);
+        let d: <U::Len as Size>::Vector = VectorStorage::from_array(values);
         Self::new(Matrix::<K, Dual<U>, U>::from_si(U::Len::from_diagonal(&d)))
     }
 

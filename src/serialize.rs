@@ -41,7 +41,7 @@ use crate::robot::Robot;
 use crate::space::Dual;
 use crate::space::Shape;
 use crate::typelevel::storage::VectorStorage;
-use crate::typelevel::storage::{Length, MatrixStorage};
+use crate::typelevel::storage::{Size, MatrixStorage};
 use crate::units::symbol;
 use crate::vector::{Vector, VectorSi};
 
@@ -365,7 +365,7 @@ impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
                 found: Some(found),
             }));
         }
-        let n = <<<R::Joints as JointList>::Shape as Shape>::Len as Length>::N;
+        let n = <<<R::Joints as JointList>::Shape as Shape>::Len as Size>::N;
         if table.rows.len() != n {
             return Err(de::Error::custom(format!(
                 "the table has {} rows, the joint list declares {n} joints",
@@ -373,7 +373,7 @@ impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
             )));
         }
         let rows =
-            <<<R::Joints as JointList>::Shape as Shape>::Len as Length>::array_from_fn(|k| {
+            <<<R::Joints as JointList>::Shape as Shape>::Len as Size>::array_from_fn(|k| {
                 table.rows.get(k).copied().unwrap_or(DhRow {
                     kind: crate::joint::JointKind::Revolute,
                     d: Quantity::from_si(0.0),

@@ -33,7 +33,7 @@ use crate::dimension::Dimensionless;
 use crate::typelevel::exponent::{Exponent, Sealed};
 pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
 use crate::typelevel::list::{AllDimensionless, Cons, List, Nil, Tagged};
-use crate::typelevel::storage::{Length, Next};
+use crate::typelevel::storage::{Size, Next};
 pub use crate::typelevel::Dimension;
 
 /// A units space's shape in normal form: a list of dimensions whose first entry is
@@ -46,7 +46,7 @@ pub use crate::typelevel::Dimension;
 )]
 pub trait Shape: 'static + Sealed {
     /// The number of components, as a type.
-    type Len: Length;
+    type Len: Size;
     /// The number of components, as an exponent (for `kⁿ` in determinants).
     type Count: Exponent;
     /// The dual shape `u* = (1, 1/u₂, …, 1/uₙ)`.
@@ -56,7 +56,7 @@ pub trait Shape: 'static + Sealed {
     /// `Π uᵢ`.
     type Product: Dimension;
     /// The number of components.
-    const LEN: usize = <Self::Len as Length>::N;
+    const LEN: usize = <Self::Len as Size>::N;
     /// Exponents of the shape's entry `i`, if there is one.
     fn exponents(i: usize) -> Option<[i8; 7]>;
     /// The identity of the space, if it is tagged: its kind (`"frame"` or `"joints"`) and

@@ -77,7 +77,7 @@ use crate::parse::{parse_unit, ParseError};
 use crate::robot::Base;
 use crate::robot::Robot;
 use crate::space::Shape;
-use crate::typelevel::storage::Length as Len;
+use crate::typelevel::storage::Size as Len;
 
 /// A Denavit–Hartenberg table whose joint kinds are known at run time.
 #[derive(Clone, Debug, PartialEq)]

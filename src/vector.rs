@@ -8,13 +8,13 @@ use crate::dimension::{Dimension, Prod, Quantity, Quot};
 use crate::space::{Dual, Normalize, Shape, Uniform};
 use crate::typelevel::gates::{Pairing, SameSpace};
 use crate::typelevel::list::{Component, Cons, Nil};
-use crate::typelevel::storage::{Length, VectorStorage};
+use crate::typelevel::storage::{Size, VectorStorage};
 use crate::units::UnitSystem;
 
 /// The storage of a vector of shape `U`: `SVector<f64, N>`.
-pub type VectorSi<U> = <<U as Shape>::Len as Length>::Vector;
+pub type VectorSi<U> = <<U as Shape>::Len as Size>::Vector;
 /// `[f64; N]` for a vector of shape `U`.
-pub type ArraySi<U> = <<U as Shape>::Len as Length>::Array<f64>;
+pub type ArraySi<U> = <<U as Shape>::Len as Size>::Array<f64>;
 
 /// A vector in the units space of scale `S` and shape `U`: component `i` has units
 /// `S · Uᵢ`. Values are stored in SI in an nalgebra `SVector`; the type costs nothing.

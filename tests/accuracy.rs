@@ -30,7 +30,7 @@ use kinestat::robot::Base;
 use kinestat::robot::Robot;
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
-use kinestat::typelevel::{Length, VectorStorage};
+use kinestat::typelevel::{Size, VectorStorage};
 use kinestat::units::{m, rad, UnitSystem};
 use kinestat::{Metric, Shape};
 use nalgebra::{DMatrix, Rotation3, Vector3};
@@ -112,7 +112,7 @@ fn check_with_spread<J: Robot, F: Frame>(
         Metric::<Mass, TwistShape<F>>::from_diagonal_si(core::array::from_fn(|_| weight(random)))
             .unwrap();
     let mq = Metric::<MomentOfInertia, Joints<J>>::from_diagonal_si(
-        <<Joints<J> as Shape>::Len as Length>::array_from_fn(|_| weight(random)),
+        <<Joints<J> as Shape>::Len as Size>::array_from_fn(|_| weight(random)),
     )
     .unwrap();
     let x = j.weighted_inverse(&mv, &mq).unwrap();

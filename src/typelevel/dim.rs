@@ -1,6 +1,11 @@
-//! Dimensions as seven typenum exponents, with their arithmetic as associated types.
-
-use core::marker::PhantomData;
+//! Dimensions: the [`Dimension`] trait, its arithmetic as associated types, and the trie that
+//! looks a computed dimension's exponents up to its name.
+//!
+//! Every dimension is a type of its own (`Velocity`, `Force`, …, or `Derived<…>` for one
+//! without a name), so that a compile error prints `Quantity<Velocity>`, never seven
+//! exponents. A product is computed on the exponents and then looked up: the trie of
+//! [`Table`]s dispatches on one exponent per level, through associated types only, so the
+//! lookup is total and generic code needs no bound to name `K::Mul<S>`.
 
 use super::exponent::{Even, Exponent, Sealed};
 
@@ -9,15 +14,10 @@ use super::exponent::{Even, Exponent, Sealed};
 /// intensity). Plane angle is dimensionless, as SI and the screw algebra (`v = ω × r`)
 /// require.
 ///
-/// Never instantiated; users name dimensions through the aliases of
-/// [`crate::dimension`] (`Length`, `Velocity`, `Torque`, …).
-#[allow(clippy::type_complexity)] // a phantom of the seven exponents
-pub struct Dim<L, M, T, I, Th, N, J>(PhantomData<fn() -> (L, M, T, I, Th, N, J)>);
-
-/// A physical dimension.
-///
-/// Products, quotients and powers are associated types, so generic code can name
-/// `K::Mul<S>` (or the aliases [`crate::Prod`], [`crate::Quot`]) with no further bounds.
+/// Implemented by the named dimensions of [`crate::dimension`] (`Length`, `Velocity`,
+/// `Torque`, …) and by `Derived<…>` for the rest. Products, quotients and powers are
+/// associated types, so generic code can name `K::Mul<S>` (or the aliases [`crate::Prod`],
+/// [`crate::Quot`]) with no further bounds.
 pub trait Dimension: 'static + Sealed {
     /// Exponent of length.
     type Length: Exponent;
@@ -46,60 +46,14 @@ pub trait Dimension: 'static + Sealed {
     type Root: Dimension;
 
     /// The seven exponents in the order L, M, T, I, Θ, N, J.
-    const EXPONENTS: [i8; 7];
-}
-
-impl<L, M, T, I, Th, N, J> Sealed for Dim<L, M, T, I, Th, N, J> {}
-
-impl<L, M, T, I, Th, N, J> Dimension for Dim<L, M, T, I, Th, N, J>
-where
-    L: Exponent,
-    M: Exponent,
-    T: Exponent,
-    I: Exponent,
-    Th: Exponent,
-    N: Exponent,
-    J: Exponent,
-{
-    type Length = L;
-    type Mass = M;
-    type Time = T;
-    type Current = I;
-    type Temperature = Th;
-    type Amount = N;
-    type Luminosity = J;
-
-    type Mul<R: Dimension> = Dim<
-        L::Add<R::Length>,
-        M::Add<R::Mass>,
-        T::Add<R::Time>,
-        I::Add<R::Current>,
-        Th::Add<R::Temperature>,
-        N::Add<R::Amount>,
-        J::Add<R::Luminosity>,
-    >;
-    type Div<R: Dimension> = Self::Mul<R::Inv>;
-    type Inv = Dim<L::Neg, M::Neg, T::Neg, I::Neg, Th::Neg, N::Neg, J::Neg>;
-    type Pow<E: Exponent> = Dim<
-        L::Times<E>,
-        M::Times<E>,
-        T::Times<E>,
-        I::Times<E>,
-        Th::Times<E>,
-        N::Times<E>,
-        J::Times<E>,
-    >;
-
-    type Root = Dim<L::Half, M::Half, T::Half, I::Half, Th::Half, N::Half, J::Half>;
-
     const EXPONENTS: [i8; 7] = [
-        L::VALUE,
-        M::VALUE,
-        T::VALUE,
-        I::VALUE,
-        Th::VALUE,
-        N::VALUE,
-        J::VALUE,
+        <Self::Length as Exponent>::VALUE,
+        <Self::Mass as Exponent>::VALUE,
+        <Self::Time as Exponent>::VALUE,
+        <Self::Current as Exponent>::VALUE,
+        <Self::Temperature as Exponent>::VALUE,
+        <Self::Amount as Exponent>::VALUE,
+        <Self::Luminosity as Exponent>::VALUE,
     ];
 }
 
@@ -111,14 +65,118 @@ where
 )]
 pub trait SquareRoot: Dimension {}
 
-impl<L, M, T, I, Th, N, J> SquareRoot for Dim<L, M, T, I, Th, N, J>
+#[diagnostic::do_not_recommend]
+impl<D: Dimension> SquareRoot for D
 where
-    L: Even,
-    M: Even,
-    T: Even,
-    I: Even,
-    Th: Even,
-    N: Even,
-    J: Even,
+    D::Length: Even,
+    D::Mass: Even,
+    D::Time: Even,
+    D::Current: Even,
+    D::Temperature: Even,
+    D::Amount: Even,
+    D::Luminosity: Even,
 {
 }
+
+/// One node of the name trie: where each value of the next exponent leads (a value outside
+/// −3…3 leads to no name).
+pub trait Table {
+    /// For the exponent −3.
+    type AtN3: Cont;
+    /// For −2.
+    type AtN2: Cont;
+    /// For −1.
+    type AtN1: Cont;
+    /// For 0.
+    type AtZ: Cont;
+    /// For 1.
+    type AtP1: Cont;
+    /// For 2.
+    type AtP2: Cont;
+    /// For 3.
+    type AtP3: Cont;
+    /// For any other exponent.
+    type Else: Cont;
+}
+
+/// A step of the lookup: given all seven exponents, the dimension (or the next dispatch).
+pub trait Cont {
+    /// The dimension with exponents `L … J`, as far as this step knows.
+    type Apply<
+        L: Exponent,
+        M: Exponent,
+        T: Exponent,
+        I: Exponent,
+        Th: Exponent,
+        N: Exponent,
+        J: Exponent,
+    >: Dimension;
+}
+
+/// The end of the lookup at a named dimension.
+pub struct Named<D>(core::marker::PhantomData<fn() -> D>);
+
+impl<D: Dimension> Cont for Named<D> {
+    type Apply<
+        L: Exponent,
+        M: Exponent,
+        T: Exponent,
+        I: Exponent,
+        Th: Exponent,
+        N: Exponent,
+        J: Exponent,
+    > = D;
+}
+
+macro_rules! dispatch {
+    ($($(#[$doc:meta])* $by:ident on $e:ident;)*) => {$(
+        $(#[$doc])*
+        pub struct $by<Tb>(core::marker::PhantomData<fn() -> Tb>);
+        impl<Tb: Table> Cont for $by<Tb> {
+            type Apply<
+                L: Exponent,
+                M: Exponent,
+                T: Exponent,
+                I: Exponent,
+                Th: Exponent,
+                N: Exponent,
+                J: Exponent,
+            > = <<$e as Exponent>::Pick<Tb> as Cont>::Apply<L, M, T, I, Th, N, J>;
+        }
+    )*};
+}
+dispatch! {
+    /// Look the length exponent up in `Tb`.
+    ByLength on L;
+    /// Look the mass exponent up in `Tb`.
+    ByMass on M;
+    /// Look the time exponent up in `Tb`.
+    ByTime on T;
+    /// Look the current exponent up in `Tb`.
+    ByCurrent on I;
+    /// Look the temperature exponent up in `Tb`.
+    ByTemperature on Th;
+    /// Look the amount exponent up in `Tb`.
+    ByAmount on N;
+    /// Look the luminosity exponent up in `Tb`.
+    ByLuminosity on J;
+}
+
+/// A node of the trie, one line per node (`src/dimension/names.rs`, generated).
+macro_rules! table {
+    ($name:ident, $base:ident: $n3:ty, $n2:ty, $n1:ty, $z:ty, $p1:ty, $p2:ty, $p3:ty) => {
+        #[doc = concat!("A node of the name trie: the ", stringify!($base), " exponent.")]
+        pub enum $name {}
+        impl $crate::typelevel::dim::Table for $name {
+            type AtN3 = $n3;
+            type AtN2 = $n2;
+            type AtN1 = $n1;
+            type AtZ = $z;
+            type AtP1 = $p1;
+            type AtP2 = $p2;
+            type AtP3 = $p3;
+            type Else = Unnamed;
+        }
+    };
+}
+pub(crate) use table;

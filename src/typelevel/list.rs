@@ -6,7 +6,7 @@ use nalgebra::Const;
 
 use super::dim::Dimension;
 use super::exponent::{Exponent, Sealed};
-use super::storage::{Length, Next};
+use super::storage::{Size, Next};
 use crate::dimension::Dimensionless;
 
 /// The empty list.
@@ -18,7 +18,7 @@ pub struct Cons<D, T>(PhantomData<fn() -> (D, T)>);
 /// A list of dimensions.
 pub trait List: 'static {
     /// Its length as a type.
-    type Len: Length;
+    type Len: Size;
     /// Its length as an exponent (for `kⁿ` in determinants).
     type Count: Exponent;
     /// Every entry inverted.
@@ -35,7 +35,7 @@ pub trait List: 'static {
 
 impl List for Nil {
     type Len = Const<0>;
-    type Count = typenum::Z0;
+    type Count = super::exponent::Z;
     type Inv = Nil;
     type Scaled<X: Dimension> = Nil;
     type Ones = Nil;

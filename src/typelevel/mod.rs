@@ -1,7 +1,7 @@
 //! The type-level machinery: exponents, dimensions, lists, storage and the gating traits
 //! whose missing impls are the compile errors of kinestat.
 //!
-//! Nothing here needs to appear in user code. Users name dimensions by the aliases of
+//! Nothing here needs to appear in user code. Users name dimensions by the types of
 //! [`crate::dimension`], units spaces by [`crate::space`]'s aliases and the [`shape!`](crate::shape)
 //! macro, and write generic code with the bounds [`Dimension`] and [`Shape`](crate::Shape).
 
@@ -11,7 +11,7 @@ pub mod gates;
 pub mod list;
 pub mod storage;
 
-pub use dim::{Dim, Dimension, SquareRoot};
+pub use dim::{Dimension, SquareRoot};
 pub use exponent::{Even, Exponent, Overflow};
 pub use list::{AllDimensionless, Component, Cons, List, Nil, Tagged};
-pub use storage::{Length, MatrixStorage, Next, VectorStorage};
+pub use storage::{Size, MatrixStorage, Next, VectorStorage};

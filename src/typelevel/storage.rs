@@ -10,7 +10,7 @@
 use nalgebra::{Const, DMatrix, SMatrix, SVector};
 
 /// A length of a units space, `Const<N>` for some `N`; carries the fixed-size storage.
-pub trait Length: Copy + 'static + Send + Sync {
+pub trait Size: Copy + 'static + Send + Sync {
     /// The number of components.
     const N: usize;
     /// `[T; N]`.
@@ -22,7 +22,7 @@ pub trait Length: Copy + 'static + Send + Sync {
     /// `[value; N]`, built in place (no closure, no move of the finished array).
     fn array_filled<T: Copy>(value: T) -> Self::Array<T>;
     /// `SMatrix<f64, N, C::N>`, the storage of a matrix with `N` rows and `C` columns.
-    type Matrix<C: Length>: MatrixStorage<Self, C>;
+    type Matrix<C: Size>: MatrixStorage<Self, C>;
     /// `SMatrix<f64, M, N>`: the storage of a matrix with this many *columns*.
     #[doc(hidden)]
     type Rows<const M: usize>: MatrixStorage<Const<M>, Self>;
@@ -31,27 +31,27 @@ pub trait Length: Copy + 'static + Send + Sync {
     #[doc(hidden)]
     fn premul<const M: usize, const K: usize>(
         a: &SMatrix<f64, M, K>,
-        b: &<Const<K> as Length>::Matrix<Self>,
-    ) -> <Const<M> as Length>::Matrix<Self>;
+        b: &<Const<K> as Size>::Matrix<Self>,
+    ) -> <Const<M> as Size>::Matrix<Self>;
 
     /// `aᵀ · b` where `b` has this many columns.
     #[doc(hidden)]
     fn tr_premul<const K: usize, const M: usize>(
         a: &SMatrix<f64, K, M>,
-        b: &<Const<K> as Length>::Matrix<Self>,
-    ) -> <Const<M> as Length>::Matrix<Self>;
-    /// `L⁻¹ b` where `b` has this many columns (dispatch helper for [`Length::solve_lower`]).
+        b: &<Const<K> as Size>::Matrix<Self>,
+    ) -> <Const<M> as Size>::Matrix<Self>;
+    /// `L⁻¹ b` where `b` has this many columns (dispatch helper for [`Size::solve_lower`]).
     #[doc(hidden)]
     fn solve_lower_rows<const K: usize>(
         l: &SMatrix<f64, K, K>,
-        b: &<Const<K> as Length>::Matrix<Self>,
-    ) -> <Const<K> as Length>::Matrix<Self>;
+        b: &<Const<K> as Size>::Matrix<Self>,
+    ) -> <Const<K> as Size>::Matrix<Self>;
     /// `L⁻ᵀ b` where `b` has this many columns.
     #[doc(hidden)]
     fn solve_lower_transpose_rows<const K: usize>(
         l: &SMatrix<f64, K, K>,
-        b: &<Const<K> as Length>::Matrix<Self>,
-    ) -> <Const<K> as Length>::Matrix<Self>;
+        b: &<Const<K> as Size>::Matrix<Self>,
+    ) -> <Const<K> as Size>::Matrix<Self>;
     /// `M⁻¹` by Cholesky; `None` if not positive definite.
     fn cholesky_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
     /// A Gram matrix's inverse and the Frobenius condition of its unit-diagonal scaling
@@ -68,9 +68,9 @@ pub trait Length: Copy + 'static + Send + Sync {
     /// Lower Cholesky factor `L` with `m = L Lᵀ`; `None` if not positive definite.
     fn cholesky(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
     /// `L⁻¹ b` for lower-triangular `L`, for each column of `b`.
-    fn solve_lower<C: Length>(l: &Self::Matrix<Self>, b: &Self::Matrix<C>) -> Self::Matrix<C>;
+    fn solve_lower<C: Size>(l: &Self::Matrix<Self>, b: &Self::Matrix<C>) -> Self::Matrix<C>;
     /// `L⁻ᵀ b` for lower-triangular `L`, for each column of `b`.
-    fn solve_lower_transpose<C: Length>(
+    fn solve_lower_transpose<C: Size>(
         l: &Self::Matrix<Self>,
         b: &Self::Matrix<C>,
     ) -> Self::Matrix<C>;
@@ -85,7 +85,7 @@ pub trait Length: Copy + 'static + Send + Sync {
 }
 
 /// Storage of a vector: `SVector<f64, N>`.
-pub trait VectorStorage<L: Length>:
+pub trait VectorStorage<L: Size>:
     Copy
     + PartialEq
     + core::fmt::Debug
@@ -119,7 +119,7 @@ pub trait VectorStorage<L: Length>:
 }
 
 /// Storage of a matrix: `SMatrix<f64, R::N, C::N>`.
-pub trait MatrixStorage<R: Length, C: Length>:
+pub trait MatrixStorage<R: Size, C: Size>:
     Copy
     + PartialEq
     + core::fmt::Debug
@@ -147,13 +147,13 @@ pub trait MatrixStorage<R: Length, C: Length>:
     /// `A x`.
     fn mul_vector(&self, x: &C::Vector) -> R::Vector;
     /// `A B`.
-    fn mul_matrix<P: Length>(&self, b: &C::Matrix<P>) -> R::Matrix<P>;
+    fn mul_matrix<P: Size>(&self, b: &C::Matrix<P>) -> R::Matrix<P>;
     /// `Aᵀ`.
     fn transpose(&self) -> C::Matrix<R>;
     /// `Aᵀ x`.
     fn tr_mul_vector(&self, x: &R::Vector) -> C::Vector;
     /// `Aᵀ B`, without forming `Aᵀ`.
-    fn tr_mul_matrix<P: Length>(&self, b: &R::Matrix<P>) -> C::Matrix<P>;
+    fn tr_mul_matrix<P: Size>(&self, b: &R::Matrix<P>) -> C::Matrix<P>;
     /// Column `j`.
     fn column(&self, j: usize) -> R::Vector;
     /// A dynamic copy.
@@ -164,11 +164,11 @@ pub trait MatrixStorage<R: Length, C: Length>:
     fn scale_rows_columns(&self, d: &R::Vector, e: &C::Vector) -> Self;
 }
 
-impl<const N: usize> Length for Const<N> {
+impl<const N: usize> Size for Const<N> {
     const N: usize = N;
     type Array<T: Copy> = [T; N];
     type Vector = SVector<f64, N>;
-    type Matrix<C: Length> = C::Rows<N>;
+    type Matrix<C: Size> = C::Rows<N>;
     type Rows<const M: usize> = SMatrix<f64, M, N>;
 
     #[inline(always)]
@@ -264,17 +264,17 @@ impl<const N: usize> Length for Const<N> {
         crate::kernels::equilibrated_inverse(m)
     }
     #[inline(always)]
-    fn solve_lower<C: Length>(
+    fn solve_lower<C: Size>(
         l: &SMatrix<f64, N, N>,
-        b: &<Const<N> as Length>::Matrix<C>,
-    ) -> <Const<N> as Length>::Matrix<C> {
+        b: &<Const<N> as Size>::Matrix<C>,
+    ) -> <Const<N> as Size>::Matrix<C> {
         C::solve_lower_rows::<N>(l, b)
     }
     #[inline(always)]
-    fn solve_lower_transpose<C: Length>(
+    fn solve_lower_transpose<C: Size>(
         l: &SMatrix<f64, N, N>,
-        b: &<Const<N> as Length>::Matrix<C>,
-    ) -> <Const<N> as Length>::Matrix<C> {
+        b: &<Const<N> as Size>::Matrix<C>,
+    ) -> <Const<N> as Size>::Matrix<C> {
         C::solve_lower_transpose_rows::<N>(l, b)
     }
     #[inline]
@@ -367,7 +367,7 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
         self * x
     }
     #[inline(always)]
-    fn mul_matrix<P: Length>(&self, b: &P::Rows<N>) -> P::Rows<M> {
+    fn mul_matrix<P: Size>(&self, b: &P::Rows<N>) -> P::Rows<M> {
         P::premul::<M, N>(self, b)
     }
     #[inline(always)]
@@ -379,7 +379,7 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
         self.tr_mul(x)
     }
     #[inline(always)]
-    fn tr_mul_matrix<P: Length>(&self, b: &P::Rows<M>) -> P::Rows<N> {
+    fn tr_mul_matrix<P: Size>(&self, b: &P::Rows<M>) -> P::Rows<N> {
         P::tr_premul::<M, N>(self, b)
     }
     #[inline(always)]
@@ -401,7 +401,7 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
 /// `Const<N>` → `Const<N + 1>`, for the lengths a units space may have (1 to 16).
 pub trait Next {
     /// `Const<N + 1>`.
-    type Next: Length;
+    type Next: Size;
 }
 
 macro_rules! next {
