@@ -27,7 +27,7 @@ use crate::error::LinalgError;
 use crate::inverse::{jacobi_svd, pseudo_inverse_si};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
-use crate::typelevel::storage::{Size, MatrixStorage};
+use crate::typelevel::storage::{MatrixStorage, Size};
 use crate::units::UnitSystem;
 
 /// The powers of length that the terms of a scalar carry, with their share of the value.

@@ -25,7 +25,7 @@ use crate::matrix::Matrix;
 use crate::robot::{Base, JointPositions, Joints, Link, Robot, Tool, ToolAligned};
 use crate::screw::TwistShape;
 use crate::space::Shape;
-use crate::typelevel::storage::{Size as Len, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size as Len, VectorStorage};
 
 /// The Jacobian of robot `R`, expressed in frame `F`: it maps
 /// [`JointRates<R>`](crate::robot::JointRates) to [`Twist<F>`](crate::screw::Twist), and its

@@ -25,10 +25,11 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::dim::{ByLength, Cont};
+pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
 use crate::typelevel::gates::SameDimension;
+use crate::typelevel::logic::Bool;
 
 mod names;
 
@@ -74,6 +75,17 @@ macro_rules! arithmetic {
             <$th as Exponent>::Times<E>,
             <$n as Exponent>::Times<E>,
             <$j as Exponent>::Times<E>,
+        >;
+        type IsDimensionless = <<$l as Exponent>::IsZero as Bool>::And<
+            <<$m as Exponent>::IsZero as Bool>::And<
+                <<$t as Exponent>::IsZero as Bool>::And<
+                    <<$i as Exponent>::IsZero as Bool>::And<
+                        <<$th as Exponent>::IsZero as Bool>::And<
+                            <<$n as Exponent>::IsZero as Bool>::And<<$j as Exponent>::IsZero>,
+                        >,
+                    >,
+                >,
+            >,
         >;
         type Root = Lookup<
             <$l as Exponent>::Half,

@@ -72,7 +72,7 @@ use crate::robot::{
 };
 use crate::screw::{SpatialAcceleration, Twist, TwistShape, Wrench, WrenchShape};
 use crate::space::Shape;
-use crate::typelevel::storage::{Size as Len, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size as Len, VectorStorage};
 use crate::vector::VectorSi;
 
 /// The length of robot `R`'s joint space, as a type.

@@ -44,7 +44,7 @@ use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 use crate::space::{Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
-use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
 
 /// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).

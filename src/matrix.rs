@@ -14,7 +14,7 @@ use crate::error::LinalgError;
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
 use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace};
 use crate::typelevel::list::Component;
-use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::units::UnitSystem;
 use crate::vector::{add_exponents, Vector, VectorSi};
 
@@ -92,8 +92,7 @@ macro_rules! matrix {
 }
 
 /// `[[f64; N]; M]`, the SI entries of a matrix row by row.
-pub type RowsSi<R, C> =
-    <<R as Shape>::Len as Size>::Array<<<C as Shape>::Len as Size>::Array<f64>>;
+pub type RowsSi<R, C> = <<R as Shape>::Len as Size>::Array<<<C as Shape>::Len as Size>::Array<f64>>;
 /// The dimension of `det A` for a square `Matrix<K, R, C>`: `kⁿ Π rᵢ / Π cᵢ`.
 pub type Det<K, R, C> = Quot<
     Prod<<K as Dimension>::Pow<<R as Shape>::Count>, <R as Shape>::Product>,

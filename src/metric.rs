@@ -8,7 +8,7 @@ use crate::error::LinalgError;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::gates::MetricOn;
-use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{ArraySi, Vector};
 
 /// The scale `K · Kg²` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`.

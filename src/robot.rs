@@ -35,17 +35,37 @@ use core::marker::PhantomData;
 use crate::frame::Frame;
 use crate::joint::{JointKind, JointList};
 use crate::space::{Dual, Shape, Tag};
-use crate::typelevel::list::Tagged;
+use crate::space::{TaggedSpace, Uniform};
+use crate::typelevel::list::Component;
+use crate::typelevel::logic::Bool;
 use crate::vector::Vector;
 
 /// A robot: the identity of a set of link frames and of a joint space, with the joint list
 /// that gives the units. Declare one with [`robot!`](crate::robot!).
-pub trait Robot: 'static {
+pub trait Robot: 'static + Sized {
     /// The joints, in order from the base.
     type Joints: JointList;
     /// The robot's name, written with serialized data (`"Scara"`).
     const NAME: &'static str;
+    /// Which side of [`Joints<Self, _>`](Joints) joint forces live on: [`Rates`] when every
+    /// joint has the units of the first (an all-revolute arm: the joint space is its own
+    /// dual), else [`Forces`]. [`robot!`](crate::robot!) writes it as
+    /// [`ForcesSideOf<Self>`]. The choice is made here, once per robot, so that generic
+    /// code still knows that the dual of the dual is the joint space.
+    type ForcesSide: Side<Dual<Self> = Rates>;
+    /// The other side's dual: `Rates` when joint forces are on `Forces`, else `Forces`
+    /// (then never used). [`robot!`](crate::robot!) writes it as [`OtherSideOf<Self>`].
+    type OtherSide: Side<Dual<Self> = Forces>;
 }
+
+/// The units of robot `R`'s joint space, without the robot: its joint list's shape.
+pub type JointShape<R> = <<R as Robot>::Joints as JointList>::Shape;
+
+/// [`Robot::ForcesSide`] as [`robot!`](crate::robot!) writes it.
+pub type ForcesSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<Rates, Forces>;
+
+/// [`Robot::OtherSide`] as [`robot!`](crate::robot!) writes it.
+pub type OtherSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<Forces, Rates>;
 
 /// Declares a robot type with its joint list: `kinestat::robot!(pub Scara: Rrrp);`.
 #[macro_export]
@@ -57,6 +77,8 @@ macro_rules! robot {
         impl $crate::robot::Robot for $name {
             type Joints = $joints;
             const NAME: &'static str = stringify!($name);
+            type ForcesSide = $crate::robot::ForcesSideOf<$name>;
+            type OtherSide = $crate::robot::OtherSideOf<$name>;
         }
     };
 }
@@ -125,8 +147,75 @@ robot_frame!(
     "tool, base axes"
 );
 
-/// The shape of robot `R`'s joint space: its joint list's units, tagged with the robot.
-pub type Joints<R> = Tagged<R, <<R as Robot>::Joints as JointList>::Shape>;
+/// The shape of robot `R`'s joint space: its joint list's units ([`JointShape<R>`]) with the
+/// robot's identity. `Joints<R>` (side [`Rates`]) is where joint positions, rates and
+/// accelerations live; its dual, where joint forces live, is `Joints<R>` again for an
+/// all-revolute arm and `Joints<R, Forces>` (the inverse units: N·m and N for rad and m)
+/// for an arm with joints of different units. Never constructed.
+pub struct Joints<R, S = Rates> {
+    _robot: PhantomData<fn() -> (R, S)>,
+    _never: Infallible,
+}
+
+/// A side of a joint space: [`Rates`] or [`Forces`].
+pub trait Side: 'static {
+    /// The units of this side of a joint space of units `U`.
+    type Units<U: Shape>: Shape<Len = U::Len, Count = U::Count>;
+    /// The side of the dual space, for robot `R`.
+    type Dual<R: Robot>: Side<Dual<R> = Self>;
+}
+
+/// The side of a joint space where joint rates live (the joint list's own units).
+pub enum Rates {}
+/// The side of a joint space where joint forces live when it is not the rates' side.
+pub enum Forces {}
+
+impl Side for Rates {
+    type Units<U: Shape> = U;
+    type Dual<R: Robot> = R::ForcesSide;
+}
+
+impl Side for Forces {
+    type Units<U: Shape> = U::Dual;
+    type Dual<R: Robot> = R::OtherSide;
+}
+
+impl<R, S> crate::typelevel::exponent::Sealed for Joints<R, S> {}
+
+impl<R: Robot, S: Side> Shape for Joints<R, S> {
+    type Len = <JointShape<R> as Shape>::Len;
+    type Count = <JointShape<R> as Shape>::Count;
+    type Dual = Joints<R, S::Dual<R>>;
+    type Ones = <S::Units<JointShape<R>> as Shape>::Ones;
+    type Product = <S::Units<JointShape<R>> as Shape>::Product;
+    type IsUniform = <S::Units<JointShape<R>> as Shape>::IsUniform;
+    fn exponents(i: usize) -> Option<[i8; 7]> {
+        <S::Units<JointShape<R>> as Shape>::exponents(i)
+    }
+    fn tag() -> Option<(&'static str, String)> {
+        Some((R::kind(), R::name()))
+    }
+    fn is_angle(i: usize) -> bool {
+        R::is_angle(i)
+    }
+}
+
+impl<R: Robot, S: Side> TaggedSpace for Joints<R, S> {
+    type Untagged = S::Units<JointShape<R>>;
+}
+
+impl<R: Robot, S: Side, const I: usize> Component<I> for Joints<R, S>
+where
+    S::Units<JointShape<R>>: Component<I>,
+{
+    type Dim = <S::Units<JointShape<R>> as Component<I>>::Dim;
+}
+
+/// A joint space of all-equal units is uniform: the Euclidean norm of an all-revolute
+/// arm's joint rates is consistent (Theorem 5).
+#[diagnostic::do_not_recommend]
+impl<R: Robot<ForcesSide = Rates>> Uniform for Joints<R> where JointShape<R>: Uniform {}
+
 /// Joint positions: rad for revolute joints, m for prismatic ones.
 pub type JointPositions<R> = Vector<<<R as Robot>::Joints as JointList>::Scale, Joints<R>>;
 /// Joint rates: rad/s and m/s.

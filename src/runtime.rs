@@ -178,6 +178,10 @@ struct AtRunTime<J>(PhantomData<J>);
 impl<J: JointList> Robot for AtRunTime<J> {
     type Joints = J;
     const NAME: &'static str = "arm read at run time";
+    // Generic over the joint list, so the two joint spaces are kept apart even when they
+    // have equal units: nothing run-time takes a Euclidean norm of joint rates.
+    type ForcesSide = crate::robot::Forces;
+    type OtherSide = crate::robot::Rates;
 }
 
 /// The frame a set of columns is expressed in, whichever it is.

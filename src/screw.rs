@@ -33,7 +33,7 @@ use crate::dimension::{
 use crate::frame::Frame;
 use crate::shape;
 use crate::space::Dual;
-use crate::typelevel::list::Tagged;
+use crate::space::{tagged_space, Tag};
 use crate::vector::Vector;
 
 /// The shape of twists in axis coordinates `[v; ω]`: `(1, 1, 1, 1/m, 1/m, 1/m)`.
@@ -45,13 +45,24 @@ pub type AxisShape = shape![
     InverseLength,
     InverseLength
 ];
-/// The shape of twists expressed in frame `F`.
-pub type TwistShape<F> = Tagged<F, AxisShape>;
 /// The shape of wrenches in ray coordinates `[f; n]`: `(1, 1, 1, m, m, m)`, the dual of
 /// [`AxisShape`].
 pub type RayShape = Dual<AxisShape>;
-/// The shape of wrenches in frame `F`: the dual of [`TwistShape<F>`].
-pub type WrenchShape<F> = Tagged<F, RayShape>;
+
+tagged_space!(
+    /// The shape of twists expressed in frame `F`: the units of [`AxisShape`] in `F`.
+    /// Never constructed.
+    TwistShape<F: Tag>,
+    units AxisShape,
+    dual WrenchShape<F>
+);
+tagged_space!(
+    /// The shape of wrenches in frame `F`: the units of [`RayShape`] in `F`, the dual of
+    /// [`TwistShape<F>`]. Never constructed.
+    WrenchShape<F: Tag>,
+    units RayShape,
+    dual TwistShape<F>
+);
 
 /// A twist `[v; ω]` in frame `F` (eq. 1.3): linear velocity of the point at the frame's
 /// origin in m/s, angular velocity in rad/s. A [`Vector`] of scale m/s.
@@ -244,7 +255,7 @@ pub fn prismatic_screw<F: Frame>(z: [f64; 3]) -> Screw<Dimensionless, F> {
 /// The shape of twists in ray coordinates `[ω; v]` (eq. 1.29) in frame `F`: rad/s and m/s,
 /// the same units pattern as a wrench — which is why ray-coordinate twists and wrenches are
 /// so easily confused.
-pub type RayTwistShape<F> = Tagged<F, RayShape>;
+pub type RayTwistShape<F> = WrenchShape<F>;
 
 /// The ray ↔ axis exchange `Δ = [[0, I], [I, 0]]` (eq. 1.30–1.32) from axis coordinates
 /// `[v; ω]` to ray coordinates `[ω; v]`; of scale 1/m.

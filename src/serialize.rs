@@ -41,7 +41,7 @@ use crate::robot::Robot;
 use crate::space::Dual;
 use crate::space::Shape;
 use crate::typelevel::storage::VectorStorage;
-use crate::typelevel::storage::{Size, MatrixStorage};
+use crate::typelevel::storage::{MatrixStorage, Size};
 use crate::units::symbol;
 use crate::vector::{Vector, VectorSi};
 
@@ -372,16 +372,15 @@ impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
                 table.rows.len()
             )));
         }
-        let rows =
-            <<<R::Joints as JointList>::Shape as Shape>::Len as Size>::array_from_fn(|k| {
-                table.rows.get(k).copied().unwrap_or(DhRow {
-                    kind: crate::joint::JointKind::Revolute,
-                    d: Quantity::from_si(0.0),
-                    a: Quantity::from_si(0.0),
-                    theta: Quantity::from_si(0.0),
-                    alpha: Quantity::from_si(0.0),
-                })
-            });
+        let rows = <<<R::Joints as JointList>::Shape as Shape>::Len as Size>::array_from_fn(|k| {
+            table.rows.get(k).copied().unwrap_or(DhRow {
+                kind: crate::joint::JointKind::Revolute,
+                d: Quantity::from_si(0.0),
+                a: Quantity::from_si(0.0),
+                theta: Quantity::from_si(0.0),
+                alpha: Quantity::from_si(0.0),
+            })
+        });
         SerialChain::new(table.convention, rows).map_err(de::Error::custom)
     }
 }

@@ -33,7 +33,8 @@ use crate::dimension::Dimensionless;
 use crate::typelevel::exponent::{Exponent, Sealed};
 pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
 use crate::typelevel::list::{AllDimensionless, Cons, List, Nil, Tagged};
-use crate::typelevel::storage::{Size, Next};
+use crate::typelevel::logic::Bool;
+use crate::typelevel::storage::{Next, Size};
 pub use crate::typelevel::Dimension;
 
 /// A units space's shape in normal form: a list of dimensions whose first entry is
@@ -55,6 +56,9 @@ pub trait Shape: 'static + Sealed {
     type Ones: Uniform + Shape<Len = Self::Len, Count = Self::Count>;
     /// `Π uᵢ`.
     type Product: Dimension;
+    /// Whether the shape is uniform, `(1, 1, …, 1)`, as a type (the choice of a robot's
+    /// joint-force space, [`crate::robot::Robot::JointsDual`]).
+    type IsUniform: Bool;
     /// The number of components.
     const LEN: usize = <Self::Len as Size>::N;
     /// Exponents of the shape's entry `i`, if there is one.
@@ -96,6 +100,7 @@ where
     type Dual = Cons<Dimensionless, T::Inv>;
     type Ones = Cons<Dimensionless, T::Ones>;
     type Product = T::Product;
+    type IsUniform = T::Unitless;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         <Self as List>::exponents(i)
     }
@@ -108,6 +113,7 @@ impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
     type Dual = Tagged<T, U::Dual>;
     type Ones = U::Ones;
     type Product = U::Product;
+    type IsUniform = U::IsUniform;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         U::exponents(i)
     }
@@ -118,6 +124,60 @@ impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
         T::is_angle(i)
     }
 }
+
+impl<T: Tag, U: Shape> TaggedSpace for Tagged<T, U> {
+    type Untagged = U;
+}
+
+/// A units space with an identity — a frame, a robot's joint space — and the shape of its
+/// units without it: [`crate::screw::TwistShape<F>`] has the units of
+/// [`crate::screw::AxisShape`], [`crate::robot::Joints<R>`] those of `R`'s joint list.
+pub trait TaggedSpace: Shape {
+    /// The same units, without the identity.
+    type Untagged: Shape<Len = Self::Len>;
+}
+
+/// A named tagged space: `$name<P>` has the units of `$untagged` and the identity of `P`.
+///
+/// Twists, wrenches and joint spaces are types of their own rather than `Tagged<F, …>`, so
+/// that a compile error prints `TwistShape<Base>`, not a list of exponents.
+macro_rules! tagged_space {
+    ($(#[$doc:meta])* $name:ident<$p:ident: $bound:path>, units $untagged:ty, dual $dual:ty) => {
+        $(#[$doc])*
+        pub struct $name<$p> {
+            _tag: core::marker::PhantomData<fn() -> $p>,
+            _never: core::convert::Infallible,
+        }
+        impl<$p> $crate::typelevel::exponent::Sealed for $name<$p> {}
+        impl<$p: $bound> $crate::space::Shape for $name<$p> {
+            type Len = <$untagged as $crate::space::Shape>::Len;
+            type Count = <$untagged as $crate::space::Shape>::Count;
+            type Dual = $dual;
+            type Ones = <$untagged as $crate::space::Shape>::Ones;
+            type Product = <$untagged as $crate::space::Shape>::Product;
+            type IsUniform = <$untagged as $crate::space::Shape>::IsUniform;
+            fn exponents(i: usize) -> Option<[i8; 7]> {
+                <$untagged as $crate::space::Shape>::exponents(i)
+            }
+            fn tag() -> Option<(&'static str, String)> {
+                Some((<$p as $crate::space::Tag>::kind(), <$p as $crate::space::Tag>::name()))
+            }
+            fn is_angle(i: usize) -> bool {
+                <$p as $crate::space::Tag>::is_angle(i)
+            }
+        }
+        impl<$p: $bound> $crate::space::TaggedSpace for $name<$p> {
+            type Untagged = $untagged;
+        }
+        impl<$p: $bound, const I: usize> $crate::typelevel::list::Component<I> for $name<$p>
+        where
+            $untagged: $crate::typelevel::list::Component<I>,
+        {
+            type Dim = <$untagged as $crate::typelevel::list::Component<I>>::Dim;
+        }
+    };
+}
+pub(crate) use tagged_space;
 
 #[diagnostic::do_not_recommend]
 impl<T: Tag, U: Uniform> Uniform for Tagged<T, U> {}

@@ -14,7 +14,7 @@ use crate::error::LinalgError;
 use crate::inverse::{balance, jacobi_svd, RANK_TOLERANCE};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
-use crate::typelevel::storage::{Size, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
 
 /// Bases of the range and the null space of a matrix.

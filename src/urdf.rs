@@ -40,7 +40,7 @@ use crate::dimension::{Mass, MomentOfInertia, Quantity};
 use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{JointKind, JointList};
 use crate::robot::{Base, JointPositions, Robot};
-use crate::typelevel::storage::{Size as Len, MatrixStorage, VectorStorage};
+use crate::typelevel::storage::{MatrixStorage, Size as Len, VectorStorage};
 
 /// The length of robot `R`'s joint space, as a type.
 type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as crate::Shape>::Len;

@@ -133,9 +133,10 @@ impl<S, U: Shape> Vector<S, U> {
     /// The number of components.
     pub const LEN: usize = U::LEN;
 
-    /// The same vector in the space tagged with `T` (a frame or a robot's joint space): how a
-    /// vector built by [`Vector::from_components`] becomes a twist in frame `F` or the joint
-    /// rates of robot `R`. The units are kept, and must be those of the tagged space.
+    /// The same vector in a tagged space `V` — a frame, a robot's joint space — of the same
+    /// units: how a vector built by [`Vector::from_components`] becomes a twist in frame `F`
+    /// or the joint rates of robot `R`. `V` is usually inferred from the annotation; units
+    /// other than `V`'s do not compile.
     ///
     /// ```
     /// use kinestat::joint::{Prismatic, Revolute};
@@ -145,8 +146,37 @@ impl<S, U: Shape> Vector<S, U> {
     /// let q_dot: JointRates<Rp> =
     ///     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
     /// ```
+    ///
+    /// ```compile_fail
+    /// # use kinestat::joint::{Prismatic, Revolute};
+    /// # use kinestat::robot::JointRates;
+    /// # use kinestat::units::{m, rad, s};
+    /// # kinestat::robot!(Rp: (Revolute, Prismatic));
+    /// let q_dot: JointRates<Rp> = // the joints are in the other order
+    ///     kinestat::Vector::from_components((0.5 * m / s, 1.0 * rad / s)).tagged();
+    /// ```
     #[inline(always)]
-    pub fn tagged<T: crate::space::Tag>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
+    pub fn tagged<V>(self) -> Vector<S, V>
+    where
+        V: crate::space::TaggedSpace,
+        U: crate::typelevel::gates::UnitsOf<V::Untagged>,
+    {
+        Vector::from_si(self.si)
+    }
+
+    /// The same vector with its own units, tagged with `T` (a frame): for shapes that have
+    /// no named tagged space, such as three velocities in a frame. Twists, wrenches and
+    /// joint vectors are tagged with [`Vector::tagged`] into `TwistShape<F>`, `Joints<R>`, ….
+    ///
+    /// ```
+    /// use kinestat::dimension::Velocity;
+    /// use kinestat::{UniformShape, Vector};
+    /// kinestat::frame!(Base);
+    /// let v = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base>();
+    /// assert_eq!(v.untagged(), Vector::zeros());
+    /// ```
+    #[inline(always)]
+    pub fn tagged_with<T: crate::space::Tag>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
         Vector::from_si(self.si)
     }
 
@@ -156,11 +186,11 @@ impl<S, U: Shape> Vector<S, U> {
     }
 }
 
-impl<S, T: crate::space::Tag, U: Shape> Vector<S, crate::typelevel::Tagged<T, U>> {
+impl<S, U: crate::space::TaggedSpace> Vector<S, U> {
     /// The same vector without its tag (frame or joint list): the explicit way to forget
     /// which frame a twist is expressed in.
     #[inline(always)]
-    pub fn untagged(self) -> Vector<S, U> {
+    pub fn untagged(self) -> Vector<S, U::Untagged> {
         Vector::from_si(self.si)
     }
 }
@@ -258,8 +288,8 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     /// use kinestat::{UniformShape, Vector};
     /// use kinestat::dimension::Velocity;
     /// kinestat::robot!(Arm: kinestat::joint::Rrr);
-    /// let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Base<Arm>>();
-    /// let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Link<Arm, 2>>();
+    /// let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base<Arm>>();
+    /// let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Link<Arm, 2>>();
     /// let _ = a.dot(&b); // velocities in two frames
     /// ```
     #[inline(always)]

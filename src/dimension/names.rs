@@ -6,7 +6,9 @@
 #![allow(missing_docs)]
 
 use super::*;
-use crate::typelevel::dim::{table, ByAmount, ByCurrent, ByLuminosity, ByMass, ByTemperature, ByTime, Named};
+use crate::typelevel::dim::{
+    table, ByAmount, ByCurrent, ByLuminosity, ByMass, ByTemperature, ByTime, Named,
+};
 
 table!(Root, Length: ByMass<AfterN3>, ByMass<AfterN2>, ByMass<AfterN1>, ByMass<AfterZ>, ByMass<AfterP1>, ByMass<AfterP2>, ByMass<AfterP3>);
 table!(AfterN3, Mass: Unnamed, Unnamed, Unnamed, ByTime<AfterN3Z>, Unnamed, Unnamed, Unnamed);

@@ -8,6 +8,7 @@
 //! lookup is total and generic code needs no bound to name `K::Mul<S>`.
 
 use super::exponent::{Even, Exponent, Sealed};
+use super::logic::Bool;
 
 /// A physical dimension `L^a M^b T^c I^d Θ^e N^f J^g`, one exponent per SI base dimension
 /// (length, mass, time, electric current, temperature, amount of substance, luminous
@@ -44,6 +45,8 @@ pub trait Dimension: 'static + Sealed {
     type Pow<E: Exponent>: Dimension;
     /// `√Self`; meaningful only where [`SquareRoot`] holds (every exponent even).
     type Root: Dimension;
+    /// Whether every exponent is zero.
+    type IsDimensionless: Bool;
 
     /// The seven exponents in the order L, M, T, I, Θ, N, J.
     const EXPONENTS: [i8; 7] = [

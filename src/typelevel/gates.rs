@@ -45,6 +45,15 @@ impl<V> SameSpace<V> for V {
 pub trait SameShape<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> SameShape<U> for U {}
 
+/// A vector's units are those of the space it is tagged into, for `x.tagged()`.
+#[diagnostic::on_unimplemented(
+    message = "`tagged()` keeps the units: this vector's units are not those of the space it is tagged into",
+    label = "units of another space",
+    note = "a twist is `[m/s, m/s, m/s, rad/s, rad/s, rad/s]`, a wrench `[N, N, N, N·m, N·m, N·m]`, joint rates rad/s and m/s in the order of the robot's joints"
+)]
+pub trait UnitsOf<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> UnitsOf<U> for U {}
+
 /// What a spatial inertia of frame `F` acts on: screws of motion (twists, spatial
 /// accelerations) in `F`, for `I * x`.
 #[diagnostic::on_unimplemented(

@@ -6,7 +6,8 @@ use nalgebra::Const;
 
 use super::dim::Dimension;
 use super::exponent::{Exponent, Sealed};
-use super::storage::{Size, Next};
+use super::logic::{Bool, True};
+use super::storage::{Next, Size};
 use crate::dimension::Dimensionless;
 
 /// The empty list.
@@ -29,6 +30,8 @@ pub trait List: 'static {
     type Ones: AllDimensionless + List<Len = Self::Len, Count = Self::Count>;
     /// The product of the entries.
     type Product: Dimension;
+    /// Whether every entry is dimensionless.
+    type Unitless: Bool;
     /// Exponents of entry `i`, if there is one.
     fn exponents(i: usize) -> Option<[i8; 7]>;
 }
@@ -40,6 +43,7 @@ impl List for Nil {
     type Scaled<X: Dimension> = Nil;
     type Ones = Nil;
     type Product = Dimensionless;
+    type Unitless = True;
     fn exponents(_: usize) -> Option<[i8; 7]> {
         None
     }
@@ -55,6 +59,7 @@ where
     type Scaled<X: Dimension> = Cons<D::Mul<X>, T::Scaled<X>>;
     type Ones = Cons<Dimensionless, T::Ones>;
     type Product = D::Mul<T::Product>;
+    type Unitless = <D::IsDimensionless as Bool>::And<T::Unitless>;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         if i == 0 {
             Some(D::EXPONENTS)

@@ -9,9 +9,10 @@ pub mod dim;
 pub mod exponent;
 pub mod gates;
 pub mod list;
+pub mod logic;
 pub mod storage;
 
 pub use dim::{Dimension, SquareRoot};
 pub use exponent::{Even, Exponent, Overflow};
 pub use list::{AllDimensionless, Component, Cons, List, Nil, Tagged};
-pub use storage::{Size, MatrixStorage, Next, VectorStorage};
+pub use storage::{MatrixStorage, Next, Size, VectorStorage};
