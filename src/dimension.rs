@@ -28,7 +28,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 use crate::typelevel::dim::{ByLength, Cont};
 pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
-use crate::typelevel::gates::SameDimension;
+use crate::typelevel::gates::SameDimensionAs;
 use crate::typelevel::logic::Bool;
 
 mod names;
@@ -379,21 +379,21 @@ impl<D> Default for Quantity<D> {
     }
 }
 
-impl<D, D2: SameDimension<D>> PartialEq<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> PartialEq<Quantity<D2>> for Quantity<D> {
     #[inline(always)]
     fn eq(&self, other: &Quantity<D2>) -> bool {
         self.si == other.si
     }
 }
 
-impl<D, D2: SameDimension<D>> PartialOrd<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> PartialOrd<Quantity<D2>> for Quantity<D> {
     #[inline(always)]
     fn partial_cmp(&self, other: &Quantity<D2>) -> Option<Ordering> {
         self.si.partial_cmp(&other.si)
     }
 }
 
-impl<D, D2: SameDimension<D>> Add<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> Add<Quantity<D2>> for Quantity<D> {
     type Output = Quantity<D>;
     #[inline(always)]
     fn add(self, rhs: Quantity<D2>) -> Self::Output {
@@ -401,7 +401,7 @@ impl<D, D2: SameDimension<D>> Add<Quantity<D2>> for Quantity<D> {
     }
 }
 
-impl<D, D2: SameDimension<D>> Sub<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> Sub<Quantity<D2>> for Quantity<D> {
     type Output = Quantity<D>;
     #[inline(always)]
     fn sub(self, rhs: Quantity<D2>) -> Self::Output {
@@ -409,14 +409,14 @@ impl<D, D2: SameDimension<D>> Sub<Quantity<D2>> for Quantity<D> {
     }
 }
 
-impl<D, D2: SameDimension<D>> AddAssign<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> AddAssign<Quantity<D2>> for Quantity<D> {
     #[inline(always)]
     fn add_assign(&mut self, rhs: Quantity<D2>) {
         self.si += rhs.si;
     }
 }
 
-impl<D, D2: SameDimension<D>> SubAssign<Quantity<D2>> for Quantity<D> {
+impl<D, D2: SameDimensionAs<D>> SubAssign<Quantity<D2>> for Quantity<D> {
     #[inline(always)]
     fn sub_assign(&mut self, rhs: Quantity<D2>) {
         self.si -= rhs.si;

@@ -141,33 +141,29 @@ type UomOfDimension<D, K> = Uom<
 type Uom<L, M, T, I, Th, N, J, K> =
     uom::si::Quantity<uom::si::ISQ<L, M, T, I, Th, N, J, K>, uom::si::SI<f64>, f64>;
 
-/// The uom quantities (in SI, `f64`) of kinestat's dimension `D`: those with the same seven
-/// exponents, of any uom kind.
-#[diagnostic::on_unimplemented(
-    message = "this uom quantity has another dimension than the kinestat `Quantity`",
-    label = "dimensions differ",
-    note = "kinestat and uom quantities convert only between equal dimensions (the same seven SI exponents)"
-)]
-pub trait UomOf<D: Dimension> {
+/// A uom quantity in SI with `f64`, of any dimension and kind, with its kinestat dimension.
+pub trait UomQuantity {
+    /// Its dimension, as kinestat names it.
+    type Dimension: Dimension;
     /// The uom quantity of this SI value.
     fn from_si(value: f64) -> Self;
     /// Its SI value.
     fn si(&self) -> f64;
 }
 
-impl<D, K> UomOf<D> for UomOfDimension<D, K>
+impl<L, M, T, I, Th, N, J, K> UomQuantity for Uom<L, M, T, I, Th, N, J, K>
 where
-    D: Dimension<
-        Length: ToTypenum,
-        Mass: ToTypenum,
-        Time: ToTypenum,
-        Current: ToTypenum,
-        Temperature: ToTypenum,
-        Amount: ToTypenum,
-        Luminosity: ToTypenum,
-    >,
+    L: FromTypenum,
+    M: FromTypenum,
+    T: FromTypenum,
+    I: FromTypenum,
+    Th: FromTypenum,
+    N: FromTypenum,
+    J: FromTypenum,
     K: ?Sized + uom::Kind,
 {
+    type Dimension = Lookup<Exp<L>, Exp<M>, Exp<T>, Exp<I>, Exp<Th>, Exp<N>, Exp<J>>;
+
     fn from_si(value: f64) -> Self {
         uom::si::Quantity {
             dimension: PhantomData,
@@ -181,15 +177,31 @@ where
     }
 }
 
+/// A uom quantity's dimension is the kinestat quantity's (asked of the two dimensions, so
+/// that the message names them rather than uom's type).
+#[diagnostic::on_unimplemented(
+    message = "this uom quantity has another dimension than the kinestat `Quantity`: `{Self}`, not `{D}`",
+    label = "dimensions differ",
+    note = "kinestat and uom quantities convert only between equal dimensions (the same seven SI exponents)"
+)]
+pub trait SameUomDimension<D> {}
+impl<D> SameUomDimension<D> for D {}
+
 impl<D: Dimension> Quantity<D> {
     /// The uom quantity `U` of the same dimension (feature `uom`); another dimension does not
     /// compile, and the message says why (`ui-tests/uom/`).
-    pub fn to_uom<U: UomOf<D>>(self) -> U {
+    pub fn to_uom<U: UomQuantity>(self) -> U
+    where
+        U::Dimension: SameUomDimension<D>,
+    {
         U::from_si(self.si())
     }
 
     /// The quantity from a uom quantity of the same dimension (feature `uom`).
-    pub fn from_uom<U: UomOf<D>>(value: U) -> Self {
+    pub fn from_uom<U: UomQuantity>(value: U) -> Self
+    where
+        U::Dimension: SameUomDimension<D>,
+    {
         Quantity::from_si(value.si())
     }
 }

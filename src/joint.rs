@@ -43,16 +43,33 @@ use crate::dimension::{
     Power, Time, Torque, Velocity,
 };
 use crate::space::{Normalize, Shape};
-use crate::typelevel::list::{Cons, Nil};
 
+// Two seals rather than one, so that the list of implementors rustc prints under a sealed
+// trait's error is the two joints, or the tuples, not both.
 mod sealed {
-    /// Only kinestat's joint kinds and their tuples are joints and joint lists.
+    /// Only kinestat's joint kinds are joints.
     #[diagnostic::on_unimplemented(
-        message = "`{Self}` is not one of kinestat's joints or joint lists: `Joint` and `JointList` are sealed",
+        message = "`{Self}` is not one of kinestat's joints: `Joint` is sealed",
         label = "a joint type of your own could claim other units for its joint space",
-        note = "joints are `Revolute` and `Prismatic`, joint lists tuples of them (1 to 12); declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
+        note = "joints are `Revolute` and `Prismatic`",
+        note = "declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
     )]
-    pub trait Sealed {}
+    pub trait JointSeal {}
+
+    /// Only tuples of kinestat's joints are joint lists.
+    #[diagnostic::on_unimplemented(
+        message = "`{Self}` is not one of kinestat's joint lists: `JointList` is sealed",
+        label = "a joint list of your own could claim other units for its joint space",
+        note = "joint lists are tuples of 1 to 12 joints (`Revolute`, `Prismatic`)",
+        note = "declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
+    )]
+    pub trait JointListSeal {}
+
+    /// The tuples of joints (behind one blanket seal, so that a sealed-trait error does not
+    /// list twelve tuple types).
+    pub trait Tuple {}
+    #[diagnostic::do_not_recommend]
+    impl<T: Tuple> JointListSeal for T {}
 }
 
 /// The kind of a joint, at run time.
@@ -78,7 +95,7 @@ pub enum Prismatic {}
 /// `J q̇` as a twist and `J# V` as joint rates without bounds of its own.
 ///
 /// Sealed: only [`Revolute`] and [`Prismatic`] are joints.
-pub trait Joint: 'static + sealed::Sealed {
+pub trait Joint: 'static + sealed::JointSeal {
     /// The kind.
     const KIND: JointKind;
     /// The dimension of the joint variable: an angle (1) or a length (m).
@@ -108,8 +125,10 @@ impl Joint for Revolute {
     type Force = Torque;
     type JacobianScale = Length;
 }
-impl sealed::Sealed for Revolute {}
-impl sealed::Sealed for Prismatic {}
+#[diagnostic::do_not_recommend]
+impl sealed::JointSeal for Revolute {}
+#[diagnostic::do_not_recommend]
+impl sealed::JointSeal for Prismatic {}
 impl Joint for Prismatic {
     const KIND: JointKind = JointKind::Prismatic;
     type Dim = Length;
@@ -124,7 +143,7 @@ impl Joint for Prismatic {
 /// Sealed: implemented for tuples of kinestat's joints only. The bounds state the algebra of
 /// joint vectors once (`q̇ · Δt = Δq`, `Δq / Δt = q̇`, `q̇ · τ` is power, `k · q̇` is a velocity
 /// for the Jacobian scale `k`), so generic code over any arm needs no dimension bounds.
-pub trait JointList: 'static + sealed::Sealed {
+pub trait JointList: 'static + sealed::JointListSeal {
     /// The dimension of the first joint's variable: the scale of the joint space.
     type Scale: Dimension<Div<Time> = Self::Rate>;
     /// The scale of joint rates (the first joint's rate).
@@ -151,7 +170,8 @@ pub trait JointList: 'static + sealed::Sealed {
 
 macro_rules! joint_list {
     ($first:ident $(, $j:ident)*) => {
-        impl<$first: Joint $(, $j: Joint)*> sealed::Sealed for ($first, $($j,)*) {}
+        #[diagnostic::do_not_recommend]
+        impl<$first: Joint $(, $j: Joint)*> sealed::Tuple for ($first, $($j,)*) {}
         impl<$first: Joint $(, $j: Joint)*> JointList for ($first, $($j,)*)
         where
             joint_list!(@list $first $(, $j)*): Normalize,
@@ -165,8 +185,7 @@ macro_rules! joint_list {
             const KINDS: &'static [JointKind] = &[$first::KIND $(, $j::KIND)*];
         }
     };
-    (@list $j:ident $(, $rest:ident)*) => { Cons<<$j as Joint>::Dim, joint_list!(@list $($rest),*)> };
-    (@list) => { Nil };
+    (@list $($j:ident),*) => { ($(<$j as Joint>::Dim,)*) };
 }
 joint_list!(J1);
 joint_list!(J1, J2);

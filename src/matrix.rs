@@ -12,7 +12,7 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
-use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace};
+use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::units::UnitSystem;
@@ -674,19 +674,29 @@ impl<K, R: Shape, C: Shape> PartialEq for Matrix<K, R, C> {
     }
 }
 
-impl<K, R: Shape, C: Shape, M: SameMatrixSpace<Matrix<K, R, C>>> Add<M> for Matrix<K, R, C> {
+impl<K, R: Shape, C: Shape, K2, R2, C2> Add<Matrix<K2, R2, C2>> for Matrix<K, R, C>
+where
+    K2: SameScale<K>,
+    R2: SameMatrixSpace<R>,
+    C2: SameMatrixSpace<C>,
+{
     type Output = Matrix<K, R, C>;
     #[inline(always)]
-    fn add(self, rhs: M) -> Self::Output {
-        Matrix::from_si(self.si + rhs.cast().si)
+    fn add(self, rhs: Matrix<K2, R2, C2>) -> Self::Output {
+        Matrix::from_si(self.si + rhs.si)
     }
 }
 
-impl<K, R: Shape, C: Shape, M: SameMatrixSpace<Matrix<K, R, C>>> Sub<M> for Matrix<K, R, C> {
+impl<K, R: Shape, C: Shape, K2, R2, C2> Sub<Matrix<K2, R2, C2>> for Matrix<K, R, C>
+where
+    K2: SameScale<K>,
+    R2: SameMatrixSpace<R>,
+    C2: SameMatrixSpace<C>,
+{
     type Output = Matrix<K, R, C>;
     #[inline(always)]
-    fn sub(self, rhs: M) -> Self::Output {
-        Matrix::from_si(self.si - rhs.cast().si)
+    fn sub(self, rhs: Matrix<K2, R2, C2>) -> Self::Output {
+        Matrix::from_si(self.si - rhs.si)
     }
 }
 

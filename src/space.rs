@@ -29,12 +29,11 @@
 
 use nalgebra::Const;
 
-use crate::dimension::Dimensionless;
 use crate::typelevel::exponent::{Exponent, Sealed};
 pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
-use crate::typelevel::list::{AllDimensionless, Cons, List, Nil, Tagged};
+use crate::typelevel::list::Component;
 use crate::typelevel::logic::Bool;
-use crate::typelevel::storage::{Next, Size};
+use crate::typelevel::storage::Size;
 pub use crate::typelevel::Dimension;
 
 /// A units space's shape in normal form: a list of dimensions whose first entry is
@@ -91,26 +90,22 @@ pub trait Tag: 'static {
     }
 }
 
-impl<T: List> Shape for Cons<Dimensionless, T>
-where
-    T::Len: Next,
-{
-    type Len = <T::Len as Next>::Next;
-    type Count = <T::Count as Exponent>::Succ;
-    type Dual = Cons<Dimensionless, T::Inv>;
-    type Ones = Cons<Dimensionless, T::Ones>;
-    type Product = T::Product;
-    type IsUniform = T::Unitless;
-    fn exponents(i: usize) -> Option<[i8; 7]> {
-        <Self as List>::exponents(i)
-    }
+/// A units space `U` tagged with `T`, a frame: for shapes without a named tagged space
+/// (three velocities in a frame), made by [`crate::Vector::tagged_with`]. Same units,
+/// different space: a vector in frame 2 is not added to one in frame 0.
+pub struct InFrame<T, U>(core::marker::PhantomData<fn() -> (T, U)>);
+
+impl<T, U: Component<I>, const I: usize> Component<I> for InFrame<T, U> {
+    type Dim = <U as Component<I>>::Dim;
 }
 
+impl<T, U> crate::typelevel::exponent::Sealed for InFrame<T, U> {}
+
 /// A tagged space has the units of its untagged one; only its identity differs.
-impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
+impl<T: Tag, U: Shape> Shape for InFrame<T, U> {
     type Len = U::Len;
     type Count = U::Count;
-    type Dual = Tagged<T, U::Dual>;
+    type Dual = InFrame<T, U::Dual>;
     type Ones = U::Ones;
     type Product = U::Product;
     type IsUniform = U::IsUniform;
@@ -125,7 +120,7 @@ impl<T: Tag, U: Shape> Shape for Tagged<T, U> {
     }
 }
 
-impl<T: Tag, U: Shape> TaggedSpace for Tagged<T, U> {
+impl<T: Tag, U: Shape> TaggedSpace for InFrame<T, U> {
     type Untagged = U;
 }
 
@@ -139,7 +134,7 @@ pub trait TaggedSpace: Shape {
 
 /// A named tagged space: `$name<P>` has the units of `$untagged` and the identity of `P`.
 ///
-/// Twists, wrenches and joint spaces are types of their own rather than `Tagged<F, …>`, so
+/// Twists, wrenches and joint spaces are types of their own rather than `InFrame<F, …>`, so
 /// that a compile error prints `TwistShape<Base>`, not a list of exponents.
 macro_rules! tagged_space {
     ($(#[$doc:meta])* $name:ident<$p:ident: $bound:path>, units $untagged:ty, dual $dual:ty) => {
@@ -180,19 +175,17 @@ macro_rules! tagged_space {
 pub(crate) use tagged_space;
 
 #[diagnostic::do_not_recommend]
-impl<T: Tag, U: Uniform> Uniform for Tagged<T, U> {}
+impl<T: Tag, U: Uniform> Uniform for InFrame<T, U> {}
 
 /// Hart's *uniform* class: every component in the same units (shape `(1, 1, …, 1)`), so
 /// Euclidean norms, dot products and the SVD are physically consistent.
 #[diagnostic::on_unimplemented(
-    message = "this `Vector` or `Matrix` has components in different units (as a `Twist`, a `Wrench` or mixed `JointRates` do), so this Euclidean operation is not physically consistent",
+    message = "this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not consistent",
     label = "units not all the same",
-    note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units (Theorems 4–6, eq. 3.19); use a `Metric` (|x|_M, eq. 1.83), `weighted_svd` or the weighted generalized inverse `weighted_inverse` instead"
+    note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units",
+    note = "(Theorems 4–6, eq. 3.19); use a `Metric` (eq. 1.83), `weighted_svd` or `weighted_inverse` instead"
 )]
 pub trait Uniform: Shape<Dual = Self> {}
-
-#[diagnostic::do_not_recommend]
-impl<T: AllDimensionless> Uniform for Cons<Dimensionless, T> where T::Len: Next {}
 
 /// The dual shape `u*` of `U` (wrenches for twists, joint forces for joint rates).
 pub type Dual<U> = <U as Shape>::Dual;
@@ -206,30 +199,6 @@ pub trait UniformOf {
     type Shape: Uniform;
 }
 
-/// The uniform list of each length.
-pub trait OnesOf {
-    /// `(1, …, 1)` as a list.
-    type List: List + AllDimensionless;
-}
-impl OnesOf for Const<0> {
-    type List = Nil;
-}
-
-macro_rules! uniform {
-    ($($n:literal => $p:literal),*) => {
-        $(
-        impl OnesOf for Const<$n> {
-            type List = Cons<Dimensionless, <Const<$p> as OnesOf>::List>;
-        }
-        impl UniformOf for Const<$n> {
-            type Shape = <Const<$n> as OnesOf>::List;
-        }
-        )*
-    };
-}
-uniform!(1 => 0, 2 => 1, 3 => 2, 4 => 3, 5 => 4, 6 => 5, 7 => 6, 8 => 7, 9 => 8, 10 => 9,
-         11 => 10, 12 => 11, 13 => 12, 14 => 13, 15 => 14, 16 => 15);
-
 /// A list of component dimensions split into normal form: `(d₁, …, dₙ) = d₁ · (1, d₂/d₁, …)`.
 pub trait Normalize {
     /// `d₁`.
@@ -238,23 +207,11 @@ pub trait Normalize {
     type Shape: Shape;
 }
 
-impl<D: Dimension, T: List> Normalize for Cons<D, T>
-where
-    T::Len: Next,
-    Cons<Dimensionless, T::Scaled<D::Inv>>: Shape,
-{
-    type Scale = D;
-    type Shape = Cons<Dimensionless, T::Scaled<D::Inv>>;
-}
-
 /// A shape from its entries: `shape![Dimensionless, Dimensionless, InverseLength]`.
 ///
 /// The first entry must be `Dimensionless` (normal form); to describe a space by the
 /// dimensions of its components instead, use [`Normalize`] through [`crate::Vector::from_components`].
 #[macro_export]
 macro_rules! shape {
-    () => { $crate::typelevel::Nil };
-    ($head:ty $(, $tail:ty)* $(,)?) => {
-        $crate::typelevel::Cons<$head, $crate::shape!($($tail),*)>
-    };
+    ($($entry:ty),* $(,)?) => { ($($entry,)*) };
 }

@@ -6,8 +6,8 @@ use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 use crate::dimension::{Dimension, Prod, Quantity, Quot};
 use crate::space::{Dual, Normalize, Shape, Uniform};
-use crate::typelevel::gates::{Pairing, SameSpace};
-use crate::typelevel::list::{Component, Cons, Nil};
+use crate::typelevel::gates::{Pairing, SameScale, SameSpace};
+use crate::typelevel::list::Component;
 use crate::typelevel::storage::{Size, VectorStorage};
 use crate::units::UnitSystem;
 
@@ -60,8 +60,7 @@ macro_rules! components {
             }
         }
     };
-    (@list $d:ident $(, $rest:ident)*) => { Cons<$d, components!(@list $($rest),*)> };
-    (@list) => { Nil };
+    (@list $($d:ident),*) => { ($($d,)*) };
 }
 components!(1; D0 q0);
 components!(2; D0 q0, D1 q1);
@@ -176,7 +175,7 @@ impl<S, U: Shape> Vector<S, U> {
     /// assert_eq!(v.untagged(), Vector::zeros());
     /// ```
     #[inline(always)]
-    pub fn tagged_with<T: crate::space::Tag>(self) -> Vector<S, crate::typelevel::Tagged<T, U>> {
+    pub fn tagged_with<T: crate::space::Tag>(self) -> Vector<S, crate::space::InFrame<T, U>> {
         Vector::from_si(self.si)
     }
 
@@ -357,33 +356,37 @@ impl<S, U: Shape> PartialEq for Vector<S, U> {
     }
 }
 
-impl<S, U: Shape, V: SameSpace<Vector<S, U>>> Add<V> for Vector<S, U> {
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> Add<Vector<S2, U2>> for Vector<S, U> {
     type Output = Vector<S, U>;
     #[inline(always)]
-    fn add(self, rhs: V) -> Self::Output {
-        Vector::from_si(self.si + rhs.cast().si)
+    fn add(self, rhs: Vector<S2, U2>) -> Self::Output {
+        Vector::from_si(self.si + rhs.si)
     }
 }
 
-impl<S, U: Shape, V: SameSpace<Vector<S, U>>> Sub<V> for Vector<S, U> {
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> Sub<Vector<S2, U2>> for Vector<S, U> {
     type Output = Vector<S, U>;
     #[inline(always)]
-    fn sub(self, rhs: V) -> Self::Output {
-        Vector::from_si(self.si - rhs.cast().si)
+    fn sub(self, rhs: Vector<S2, U2>) -> Self::Output {
+        Vector::from_si(self.si - rhs.si)
     }
 }
 
-impl<S, U: Shape, V: SameSpace<Vector<S, U>>> AddAssign<V> for Vector<S, U> {
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> AddAssign<Vector<S2, U2>>
+    for Vector<S, U>
+{
     #[inline(always)]
-    fn add_assign(&mut self, rhs: V) {
-        self.si += rhs.cast().si;
+    fn add_assign(&mut self, rhs: Vector<S2, U2>) {
+        self.si += rhs.si;
     }
 }
 
-impl<S, U: Shape, V: SameSpace<Vector<S, U>>> SubAssign<V> for Vector<S, U> {
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> SubAssign<Vector<S2, U2>>
+    for Vector<S, U>
+{
     #[inline(always)]
-    fn sub_assign(&mut self, rhs: V) {
-        self.si -= rhs.cast().si;
+    fn sub_assign(&mut self, rhs: Vector<S2, U2>) {
+        self.si -= rhs.si;
     }
 }
 

@@ -6,7 +6,7 @@ use kinestat::robot::{Base, Link};
 use kinestat::{UniformShape, Vector};
 
 fn main() {
-    let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Base<Scara>>();
-    let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Link<Scara, 2>>();
+    let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base<Scara>>();
+    let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Link<Scara, 2>>();
     let _ = a.dot(&b);
 }

@@ -15,25 +15,29 @@ use crate::space::Shape;
     label = "this quantity has another dimension",
     note = "`+`, `-` and comparisons need equal dimensions; `*` and `/` combine any two"
 )]
-pub trait SameDimension<D> {}
-impl<D> SameDimension<D> for D {}
+pub trait SameDimensionAs<D> {}
+impl<D> SameDimensionAs<D> for D {}
 
-/// Vectors of the same units space, for `+` and `-`.
+/// The scales of two vectors or matrices are equal, for `+` and `-` (their shapes are asked
+/// [`SameSpace`] or [`SameMatrixSpace`]).
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract vectors of different units spaces (a `Twist` and a `Wrench`, or one quantity in two frames, or in the joint spaces of two robots)",
-    label = "this vector has other units",
-    note = "`x + y` needs both vectors in the same units space and frame (of the same robot); change frames first (`G * v`, eq. 1.4), and pair twists with wrenches (`v.pair(&w)`, eq. 1.35)"
+    message = "cannot add or subtract vectors or matrices of different scales: `{Self}` and `{S}`",
+    label = "this one has another scale",
+    note = "a scale is the units of the first component (m/s for a twist, N for a wrench, N·m for torques)"
 )]
-pub trait SameSpace<V> {
-    /// The identity, seen at the type the compiler knows.
-    fn cast(self) -> V;
-}
-impl<V> SameSpace<V> for V {
-    #[inline(always)]
-    fn cast(self) -> V {
-        self
-    }
-}
+pub trait SameScale<S> {}
+impl<S> SameScale<S> for S {}
+
+/// The shapes of two vectors are the same units space, for `+` and `-` (their scales are
+/// asked [`SameDimensionAs`]).
+#[diagnostic::on_unimplemented(
+    message = "cannot add or subtract vectors of different units spaces (a twist and a wrench, two frames or two robots)",
+    label = "this vector has other units",
+    note = "`x + y` needs both vectors in the same units space and frame (of the same robot)",
+    note = "change frames first (`G * v`, eq. 1.4), and pair twists with wrenches (`v.pair(&w)`, eq. 1.35)"
+)]
+pub trait SameSpace<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> SameSpace<U> for U {}
 
 /// The second operand of a Euclidean dot product is in the same space as the first (the same
 /// frame, the same robot's joint space), for `x.dot(&y)`.
@@ -49,7 +53,8 @@ impl<U: Shape> SameShape<U> for U {}
 #[diagnostic::on_unimplemented(
     message = "`tagged()` keeps the units: this vector's units are not those of the space it is tagged into",
     label = "units of another space",
-    note = "a twist is `[m/s, m/s, m/s, rad/s, rad/s, rad/s]`, a wrench `[N, N, N, N·m, N·m, N·m]`, joint rates rad/s and m/s in the order of the robot's joints"
+    note = "a twist is `[m/s, m/s, m/s, rad/s, rad/s, rad/s]`, a wrench `[N, N, N, N·m, N·m, N·m]`",
+    note = "joint rates are rad/s and m/s in the order of the robot's joints"
 )]
 pub trait UnitsOf<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> UnitsOf<U> for U {}
@@ -59,27 +64,21 @@ impl<U: Shape> UnitsOf<U> for U {}
 #[diagnostic::on_unimplemented(
     message = "a spatial inertia acts on twists and spatial accelerations of its own frame, not on this vector",
     label = "not a twist in the inertia's frame",
-    note = "`I V` is a momentum and `I A` a wrench (eq. 3.3–3.5); a wrench is already a force, and a twist of another frame needs `G` first (or the inertia `expressed_in` that frame)"
+    note = "`I V` is a momentum and `I A` a wrench (eq. 3.3–3.5); a wrench is already a force",
+    note = "a twist of another frame needs `G` first (or the inertia `expressed_in` that frame)"
 )]
 pub trait MotionOf<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> MotionOf<U> for U {}
 
-/// Matrices of the same type, for `+` and `-`.
+/// The row (or column) shapes of two matrices are the same units space, for `+` and `-`
+/// (their scales are asked [`SameDimensionAs`]).
 #[diagnostic::on_unimplemented(
     message = "cannot add or subtract matrices with different units, frames or robots",
     label = "this matrix has other units",
     note = "`A + B` needs equal scale, row units and column units, in the same frames and joint spaces"
 )]
-pub trait SameMatrixSpace<M> {
-    /// The identity, seen at the type the compiler knows.
-    fn cast(self) -> M;
-}
-impl<M> SameMatrixSpace<M> for M {
-    #[inline(always)]
-    fn cast(self) -> M {
-        self
-    }
-}
+pub trait SameMatrixSpace<U: Shape>: Shape<Len = U::Len> {}
+impl<U: Shape> SameMatrixSpace<U> for U {}
 
 /// The second operand of a pairing `⟨x, y⟩ = xᵀy` is in the dual space of the first.
 #[diagnostic::on_unimplemented(
@@ -111,9 +110,10 @@ impl<C: Shape> Composable<C> for C {}
 /// Hart's *squarable* class: row units equal column units (`R = C`), so `A x = λ x` is
 /// physically consistent (Theorem 3, eq. 2.15). Asked as `R: Squarable<C>`.
 #[diagnostic::on_unimplemented(
-    message = "this `Matrix` is not squarable: its row units differ from its column units, so it has no physically consistent eigenvalues or trace",
+    message = "this `Matrix` is not squarable: its row units differ from its column units, so its eigenvalues and trace are not consistent",
     label = "row units ≠ column units",
-    note = "eigenvalues, eigenvectors and the trace need R = C (Theorem 3, eq. 2.15); for a manipulability measure use a metric (`Metric`, `weighted_svd`)"
+    note = "eigenvalues, eigenvectors and the trace need R = C (Theorem 3, eq. 2.15)",
+    note = "for a manipulability measure use a metric (`Metric`, `weighted_svd`)"
 )]
 pub trait Squarable<C: Shape>: Shape<Len = C::Len> {}
 impl<C: Shape> Squarable<C> for C {}
@@ -143,7 +143,7 @@ impl<U: Shape> MetricOn<U> for U {}
 /// in every system of units (Theorem 3 makes only the eigenvalues invariant when `R = C` is
 /// mixed). Asked as `R: SymmetricEigenUnits<C>`.
 #[diagnostic::on_unimplemented(
-    message = "`symmetric_eigen` needs a matrix whose rows and columns are all in one unit; this one's are mixed, so whether its numbers are symmetric, and which eigenvectors have unit length, depends on the units",
+    message = "`symmetric_eigen` needs rows and columns all in one unit; with mixed units, symmetry and unit eigenvectors depend on the units",
     label = "mixed row or column units",
     note = "a squarable matrix (R = C) has consistent eigenvalues in any units (Theorem 3): use `eigenvalues()`"
 )]

@@ -1,22 +1,18 @@
 //! Type-level lists of dimensions, the raw material of units spaces.
 
-use core::marker::PhantomData;
-
 use nalgebra::Const;
 
 use super::dim::Dimension;
-use super::exponent::{Exponent, Sealed};
+use super::exponent::*;
 use super::logic::{Bool, True};
-use super::storage::{Next, Size};
+use super::storage::Size;
 use crate::dimension::Dimensionless;
+use crate::space::{Normalize, Shape, Uniform, UniformOf};
 
-/// The empty list.
-pub enum Nil {}
-
-/// A list with head `D` and tail `T`.
-pub struct Cons<D, T>(PhantomData<fn() -> (D, T)>);
-
-/// A list of dimensions.
+/// A list of dimensions: a tuple `(D₁, D₂, …, Dₙ)` of 0 to 16 of them.
+///
+/// Tuples rather than a recursive list, so that a shape prints as what it is —
+/// `(Dimensionless, InverseLength)` — in every compile error.
 pub trait List: 'static {
     /// Its length as a type.
     type Len: Size;
@@ -36,49 +32,29 @@ pub trait List: 'static {
     fn exponents(i: usize) -> Option<[i8; 7]>;
 }
 
-impl List for Nil {
+impl List for () {
     type Len = Const<0>;
-    type Count = super::exponent::Z;
-    type Inv = Nil;
-    type Scaled<X: Dimension> = Nil;
-    type Ones = Nil;
+    type Count = Z;
+    type Inv = ();
+    type Scaled<X: Dimension> = ();
+    type Ones = ();
     type Product = Dimensionless;
     type Unitless = True;
     fn exponents(_: usize) -> Option<[i8; 7]> {
         None
     }
 }
-
-impl<D: Dimension, T: List> List for Cons<D, T>
-where
-    T::Len: Next,
-{
-    type Len = <T::Len as Next>::Next;
-    type Count = <T::Count as Exponent>::Succ;
-    type Inv = Cons<D::Inv, T::Inv>;
-    type Scaled<X: Dimension> = Cons<D::Mul<X>, T::Scaled<X>>;
-    type Ones = Cons<Dimensionless, T::Ones>;
-    type Product = D::Mul<T::Product>;
-    type Unitless = <D::IsDimensionless as Bool>::And<T::Unitless>;
-    fn exponents(i: usize) -> Option<[i8; 7]> {
-        if i == 0 {
-            Some(D::EXPONENTS)
-        } else {
-            T::exponents(i - 1)
-        }
-    }
-}
+impl Sealed for () {}
+impl AllDimensionless for () {}
 
 /// A list whose entries are all dimensionless.
 #[diagnostic::on_unimplemented(
-    message = "this `Vector` or `Matrix` has components in different units (as a `Twist`, a `Wrench` or mixed `JointRates` do), so this Euclidean operation is not physically consistent",
+    message = "this `Vector` or `Matrix` has components in different units, so this Euclidean operation is not consistent",
     label = "units not all the same",
-    note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units (Theorems 4–6, eq. 3.19); use a `Metric` (|x|_M, eq. 1.83), `weighted_svd` or the weighted generalized inverse `weighted_inverse` instead"
+    note = "Euclidean norms and dot products, the SVD, AᵀA, AAᵀ and the Moore–Penrose inverse need uniform units",
+    note = "(Theorems 4–6, eq. 3.19); use a `Metric` (eq. 1.83), `weighted_svd` or `weighted_inverse` instead"
 )]
 pub trait AllDimensionless: List<Inv = Self> {}
-impl AllDimensionless for Nil {}
-#[diagnostic::do_not_recommend]
-impl<T: AllDimensionless> AllDimensionless for Cons<Dimensionless, T> where T::Len: Next {}
 
 /// Entry `I` of a list (or of a units space).
 #[diagnostic::on_unimplemented(
@@ -90,29 +66,88 @@ pub trait Component<const I: usize> {
     type Dim: Dimension;
 }
 
-impl<D: Dimension, T> Component<0> for Cons<D, T> {
-    type Dim = D;
+// The product `D₁ × (D₂ × (… × 1))` and the conjunction of the entries' dimensionlessness.
+macro_rules! product {
+    () => { Dimensionless };
+    ($d:ident $(, $rest:ident)*) => { <$d as Dimension>::Mul<product!($($rest),*)> };
 }
-
-macro_rules! component {
-    ($($i:literal => $p:literal),*) => {
-        $(impl<D, T: Component<$p>> Component<$i> for Cons<D, T> {
-            type Dim = <T as Component<$p>>::Dim;
-        })*
+macro_rules! unitless {
+    () => { True };
+    ($d:ident $(, $rest:ident)*) => {
+        <<$d as Dimension>::IsDimensionless as Bool>::And<unitless!($($rest),*)>
     };
 }
-component!(1 => 0, 2 => 1, 3 => 2, 4 => 3, 5 => 4, 6 => 5, 7 => 6, 8 => 7, 9 => 8, 10 => 9,
-           11 => 10, 12 => 11, 13 => 12, 14 => 13, 15 => 14);
-
-/// A units space `U` tagged with `T`: a coordinate frame for twists and wrenches, a joint
-/// list for joint rates. Same units, different space: a twist in frame 2 is not added to
-/// one in frame 0.
-pub struct Tagged<T, U>(PhantomData<fn() -> (T, U)>);
-
-impl<T, U: Component<I>, const I: usize> Component<I> for Tagged<T, U> {
-    type Dim = <U as Component<I>>::Dim;
+macro_rules! dimensionless {
+    ($d:ident) => {
+        Dimensionless
+    };
 }
 
-impl Sealed for Nil {}
-impl<D, T> Sealed for Cons<D, T> {}
-impl<T, U> Sealed for Tagged<T, U> {}
+/// The list, component and normal-form impls of the tuples of one length.
+macro_rules! tuple_list {
+    ($n:literal, $count:ident: $first:ident $i0:literal $(, $d:ident $i:literal)*) => {
+        impl<$first: Dimension $(, $d: Dimension)*> Sealed for ($first, $($d,)*) {}
+        impl<$first: Dimension $(, $d: Dimension)*> List for ($first, $($d,)*) {
+            type Len = Const<$n>;
+            type Count = $count;
+            type Inv = ($first::Inv, $($d::Inv,)*);
+            type Scaled<X: Dimension> = ($first::Mul<X>, $($d::Mul<X>,)*);
+            type Ones = (Dimensionless, $(dimensionless!($d),)*);
+            type Product = product!($first $(, $d)*);
+            type Unitless = unitless!($first $(, $d)*);
+            fn exponents(i: usize) -> Option<[i8; 7]> {
+                [$first::EXPONENTS $(, $d::EXPONENTS)*].get(i).copied()
+            }
+        }
+        impl AllDimensionless for (Dimensionless, $(dimensionless!($d),)*) {}
+        tuple_list!(@components [$first $(, $d)*] $first $i0 $(, $d $i)*);
+
+        impl<$($d: Dimension),*> Shape for (Dimensionless, $($d,)*) {
+            type Len = Const<$n>;
+            type Count = $count;
+            type Dual = (Dimensionless, $($d::Inv,)*);
+            type Ones = (Dimensionless, $(dimensionless!($d),)*);
+            type Product = product!($($d),*);
+            type IsUniform = unitless!($($d),*);
+            fn exponents(i: usize) -> Option<[i8; 7]> {
+                <Self as List>::exponents(i)
+            }
+        }
+        #[diagnostic::do_not_recommend]
+        impl Uniform for (Dimensionless, $(dimensionless!($d),)*) {}
+
+        impl<$first: Dimension $(, $d: Dimension)*> Normalize for ($first, $($d,)*) {
+            type Scale = $first;
+            type Shape = (Dimensionless, $($d::Div<$first>,)*);
+        }
+
+        impl UniformOf for Const<$n> {
+            type Shape = (Dimensionless, $(dimensionless!($d),)*);
+        }
+    };
+    (@components $all:tt $($d:ident $i:literal),+) => {
+        $(tuple_list!(@component $all $d $i);)+
+    };
+    (@component [$($all:ident),+] $d:ident $i:literal) => {
+        impl<$($all: Dimension),+> Component<$i> for ($($all,)+) {
+            type Dim = $d;
+        }
+    };
+}
+
+tuple_list!(1, P1: D1 0);
+tuple_list!(2, P2: D1 0, D2 1);
+tuple_list!(3, P3: D1 0, D2 1, D3 2);
+tuple_list!(4, P4: D1 0, D2 1, D3 2, D4 3);
+tuple_list!(5, P5: D1 0, D2 1, D3 2, D4 3, D5 4);
+tuple_list!(6, P6: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5);
+tuple_list!(7, P7: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6);
+tuple_list!(8, P8: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7);
+tuple_list!(9, P9: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8);
+tuple_list!(10, P10: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9);
+tuple_list!(11, P11: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10);
+tuple_list!(12, P12: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10, D12 11);
+tuple_list!(13, P13: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10, D12 11, D13 12);
+tuple_list!(14, P14: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10, D12 11, D13 12, D14 13);
+tuple_list!(15, P15: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10, D12 11, D13 12, D14 13, D15 14);
+tuple_list!(16, P16: D1 0, D2 1, D3 2, D4 3, D5 4, D6 5, D7 6, D8 7, D9 8, D10 9, D11 10, D12 11, D13 12, D14 13, D15 14, D16 15);

@@ -14,5 +14,5 @@ pub mod storage;
 
 pub use dim::{Dimension, SquareRoot};
 pub use exponent::{Even, Exponent, Overflow};
-pub use list::{AllDimensionless, Component, Cons, List, Nil, Tagged};
+pub use list::{AllDimensionless, Component, List};
 pub use storage::{MatrixStorage, Next, Size, VectorStorage};

@@ -35,7 +35,7 @@ fn main() {
     let _ = j * JointRates::<Scara>::zeros();
     let _ = j + j;
     // Dot products in one frame, of one robot's joint rates; pairings in one frame.
-    let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged::<Base<Scara>>();
+    let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base<Scara>>();
     let _ = a.dot(&a);
     let rates = JointRates::<Puma560>::zeros();
     let _ = rates.dot(&rates);
