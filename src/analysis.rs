@@ -24,7 +24,8 @@ use nalgebra::{Complex, DMatrix};
 
 use crate::dimension::{Dimension, Inv};
 use crate::error::LinalgError;
-use crate::inverse::{jacobi_svd, pseudo_inverse_si};
+use crate::inverse::pseudo_inverse_si;
+use crate::kernels::jacobi_svd;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
 use crate::typelevel::storage::{MatrixStorage, Size};

@@ -52,7 +52,7 @@ use crate::analysis::in_working_length;
 use crate::dimension::Dimension;
 use crate::error::LinalgError;
 use crate::frame::Frame;
-use crate::inverse::jacobi_svd;
+use crate::kernels::jacobi_svd;
 use crate::matrix::Matrix;
 use crate::screw::{Twist, TwistShape, Wrench};
 use crate::space::Shape;

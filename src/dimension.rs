@@ -28,7 +28,6 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 use crate::typelevel::dim::{ByLength, Cont};
 pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
-use crate::typelevel::gates::SameDimensionAs;
 use crate::typelevel::logic::Bool;
 
 mod names;
@@ -103,6 +102,12 @@ macro_rules! named {
     ($($(#[$doc:meta])* $name:ident = $l:ident, $m:ident, $t:ident;)*) => {$(
         $(#[$doc])*
         pub enum $name {}
+        impl_named!($name = $l, $m, $t);
+    )*};
+}
+
+macro_rules! impl_named {
+    ($name:ident = $l:ident, $m:ident, $t:ident) => {
         impl Sealed for $name {}
         impl Dimension for $name {
             arithmetic!($l, $m, $t, Z, Z, Z, Z);
@@ -116,12 +121,15 @@ macro_rules! named {
                 Z,
             >;
         }
-    )*};
+    };
 }
 
+// Dimensionless is defined with the machinery, which needs it as the first entry of every
+// shape in normal form; its arithmetic is here with the others'.
+pub use crate::typelevel::dim::Dimensionless;
+impl_named!(Dimensionless = Z, Z, Z);
+
 named! {
-    /// A pure number; also plane angle (rad) and other ratios.
-    Dimensionless = Z, Z, Z;
     /// Length, m.
     Length = P1, Z, Z;
     /// 1/m, the units of the angular rows of a twist's shape.
@@ -259,6 +267,15 @@ pub type Voltage = Derived<P2, P1, N3, N1, Z, Z, Z>;
 pub type Resistance = Derived<P2, P1, N3, N2, Z, Z, Z>;
 /// Conductance, S.
 pub type Conductance = Derived<N2, N1, P3, P2, Z, Z, Z>;
+
+/// Quantities of the same dimension, for `+`, `-` and comparisons.
+#[diagnostic::on_unimplemented(
+    message = "cannot combine quantities of different dimensions",
+    label = "this quantity has another dimension",
+    note = "`+`, `-` and comparisons need equal dimensions; `*` and `/` combine any two"
+)]
+pub trait SameDimensionAs<D> {}
+impl<D> SameDimensionAs<D> for D {}
 
 /// A physical quantity: an `f64` in SI base units, with dimension `D` in its type.
 ///
@@ -496,14 +513,6 @@ impl<D: Dimension> Div<Quantity<D>> for f64 {
 impl<D> core::iter::Sum for Quantity<D> {
     fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
         Quantity::from_si(iter.map(|q| q.si).sum())
-    }
-}
-
-impl<D: Dimension> fmt::Display for Quantity<D> {
-    /// The SI value and a readable symbol (`1.5 m/s`, `2 N·m`, `3 rad/s`); the formatter's
-    /// precision applies to the number.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        crate::units::write_value(f, self.si, D::EXPONENTS)
     }
 }
 

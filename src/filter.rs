@@ -9,10 +9,10 @@
 
 use crate::dimension::{Dimension, Dimensionless};
 use crate::error::LinalgError;
+use crate::gates::MetricOn;
 use crate::matrix::Matrix;
 use crate::metric::Metric;
 use crate::space::{Dual, Shape};
-use crate::typelevel::gates::MetricOn;
 use crate::vector::Vector;
 
 /// The four kinestatic filters of a matrix `J` with metrics on both spaces (eq. 6.10).

@@ -40,11 +40,8 @@ use nalgebra::{Isometry3, Matrix3, Matrix6, Rotation3, Vector3};
 use crate::dimension::Dimensionless;
 use crate::matrix::Matrix;
 use crate::screw::{TwistShape, WrenchShape};
-use crate::space::Tag;
 
-/// A coordinate frame, used as a phantom type. Its [`Tag::name`] is written with serialized
-/// twists, wrenches and matrices and checked when they are read back.
-pub trait Frame: Tag {}
+pub use crate::space::Frame;
 
 /// Declares a frame of its own (the world, a camera, a fixture): `kinestat::frame!(pub World);`.
 /// A robot's link frames come with the robot ([`robot!`](crate::robot!)).

@@ -513,7 +513,7 @@ impl<F: Frame> core::ops::Add for SpatialInertia<F> {
 
 impl<S: Dimension, U, F: Frame> core::ops::Mul<crate::Vector<S, U>> for SpatialInertia<F>
 where
-    U: crate::typelevel::gates::MotionOf<TwistShape<F>>,
+    U: crate::gates::MotionOf<TwistShape<F>>,
 {
     type Output = CoScrew<Prod<Mass, S>, F>;
     /// `I X`: of a twist, the momentum; of a spatial acceleration, a wrench. (Generic over the

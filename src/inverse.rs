@@ -40,15 +40,13 @@
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
 use crate::error::LinalgError;
+use crate::gates::MetricOn;
+use crate::kernels::{balance, check_finite_si, jacobi_svd, SingularValues};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 use crate::space::{Shape, Uniform};
-use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
-
-/// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
-pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
 
 /// Default relative tolerance on singular values for rank decisions: `1e-10`.
 pub const RANK_TOLERANCE: f64 = 1e-10;
@@ -433,7 +431,15 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// invariant under every change of units. Any rank.
     pub fn unit_consistent_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError> {
         self.check_finite()?;
-        let (d, e) = balance::<R, C>(&self.si_ref())?;
+        let (mut d, mut e): (VectorSi<R>, VectorSi<C>) =
+            (VectorStorage::zeros(), VectorStorage::zeros());
+        balance(
+            self.si_ref().as_slice(),
+            R::LEN,
+            C::LEN,
+            d.as_mut_slice(),
+            e.as_mut_slice(),
+        )?;
         let b = self.si_ref().scale_rows_columns(&d, &e);
         let b_pinv = pseudo_inverse_si::<R, C>(&b)?;
         Ok(Matrix::from_si(b_pinv.scale_rows_columns(&e, &d)))
@@ -667,18 +673,6 @@ fn equilibrated_inverse<U: Shape>(h: &MatrixSi<U, U>, limit: f64) -> Option<(Mat
     U::Len::equilibrated_inverse(h).filter(|(_, cond)| *cond <= limit)
 }
 
-/// The first non-finite entry of a column-major matrix with `rows` rows, as an error.
-pub(crate) fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError> {
-    match a.iter().position(|v| !v.is_finite()) {
-        None => Ok(()),
-        Some(k) => Err(LinalgError::NotFinite {
-            row: k % rows.max(1),
-            column: k / rows.max(1),
-            value: a.get(k).copied().unwrap_or(f64::NAN),
-        }),
-    }
-}
-
 /// `B†` by a one-sided Jacobi SVD with the rank decided by `τ`: `V_r Σ_r⁻¹ U_rᵀ`.
 fn svd_pinv<R: Shape, C: Shape>(
     b: &MatrixSi<R, C>,
@@ -745,186 +739,4 @@ fn accumulate_pinv(
             }
         }
     }
-}
-
-/// Singular values of a matrix with at most 16 columns, unsorted.
-pub(crate) struct SingularValues {
-    values: [f64; 16],
-    len: usize,
-}
-
-impl SingularValues {
-    pub(crate) fn values(&self) -> &[f64] {
-        self.values.get(..self.len).unwrap_or(&[])
-    }
-    pub(crate) fn max(&self) -> f64 {
-        self.values().iter().copied().fold(0.0, f64::max)
-    }
-}
-
-/// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`
-/// matrix `w` until they are mutually orthogonal, accumulating the rotations in the `n × n`
-/// matrix `v` (which must start as the identity), so that `B V = W` and `σⱼ = |wⱼ|`.
-///
-/// Written here because nalgebra 0.35's SVD can return wrong singular values when singular
-/// vectors are requested (nalgebra issue #1172, reproduced on rank-deficient 3×4 matrices
-/// in this crate's property tests). Jacobi is accurate to high relative precision and, on
-/// matrices of at most 16 columns, converges in a handful of sweeps without allocating.
-#[allow(clippy::indexing_slicing)] // Column indices run over 0..cols of the slice of cols × rows values built here.
-pub(crate) fn jacobi_svd(
-    w: &mut [f64],
-    m: usize,
-    n: usize,
-    v: &mut [f64],
-) -> Result<SingularValues, LinalgError> {
-    const SWEEPS: usize = 60;
-    let tolerance = f64::EPSILON * m.max(1) as f64;
-    let col = |j: usize| j * m..(j + 1) * m;
-    // Columns this small are round-off of a zero singular value: rotating them against the
-    // others only shuffles noise and would never converge.
-    let total: f64 = w.iter().map(|x| x * x).sum();
-    let negligible = f64::EPSILON * f64::EPSILON * total * (m.max(n) as f64);
-    for _ in 0..SWEEPS {
-        let mut rotated = false;
-        for p in 0..n {
-            for q in p + 1..n {
-                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
-                for (a, b) in w[col(p)].iter().zip(&w[col(q)]) {
-                    alpha += a * a;
-                    beta += b * b;
-                    gamma += a * b;
-                }
-                if alpha <= negligible || beta <= negligible {
-                    continue;
-                }
-                // Columns orthogonal to working precision (relative to their lengths).
-                if !(gamma.abs() > tolerance * (alpha * beta).sqrt()) {
-                    continue;
-                }
-                let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
-                let c = 1.0 / (1.0 + t * t).sqrt();
-                let s = c * t;
-                if s == 0.0 {
-                    continue; // the rotation underflows to the identity
-                }
-                rotated = true;
-                rotate(w, m, p, q, c, s);
-                rotate(v, n, p, q, c, s);
-            }
-        }
-        if !rotated {
-            let mut values = [0.0; 16];
-            for (j, out) in values.iter_mut().enumerate().take(n) {
-                *out = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
-            }
-            return Ok(SingularValues {
-                values,
-                len: n.min(16),
-            });
-        }
-    }
-    Err(LinalgError::NoConvergence {
-        algorithm: "Jacobi SVD",
-    })
-}
-
-/// Columns `p`, `q` of a column-major matrix with `rows` rows: `(a, b) ← (c a − s b, s a + c b)`.
-#[allow(clippy::indexing_slicing)] // Column indices run over 0..cols of the slice of cols × rows values built here.
-fn rotate(a: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
-    for i in 0..rows {
-        let (x, y) = (a[p * rows + i], a[q * rows + i]);
-        a[p * rows + i] = c * x - s * y;
-        a[q * rows + i] = s * x + c * y;
-    }
-}
-
-/// Uhlmann's unit-consistent scaling: positive `d`, `e` such that the product of the nonzero
-/// magnitudes of every row and column of `diag(d) A diag(e)` is 1 (computed in logarithms
-/// by alternating exact row and column updates, which converge for any pattern of zeros).
-/// Rows or columns that are entirely zero keep the factor 1.
-///
-/// Entries that are round-off rather than values (a `1e-16` where the kinematics has an exact
-/// zero) would dominate the logarithmic means and distort the scaling by orders of magnitude,
-/// so they are left out: `a_ij` counts as zero when some 2×2 minor through it is dominated
-/// by its other diagonal, `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`. Both products have the same units
-/// in a consistent matrix, so this test does not depend on the units.
-pub(crate) fn balance<R: Shape, C: Shape>(
-    a: &MatrixSi<R, C>,
-) -> Result<(VectorSi<R>, VectorSi<C>), LinalgError> {
-    let (m, n) = (R::LEN, C::LEN);
-    let at = |i: usize, j: usize| a.get(i, j).map_or(0.0, f64::abs);
-    let significant = |i: usize, j: usize| {
-        let x = at(i, j);
-        x > 0.0
-            && !(0..m).any(|k| {
-                k != i
-                    && (0..n).any(|l| {
-                        let y = at(k, l);
-                        l != j && y > 0.0 && x * y <= 64.0 * f64::EPSILON * at(i, l) * at(k, j)
-                    })
-            })
-    };
-    balance_with::<R, C>(a, significant)
-}
-
-fn balance_with<R: Shape, C: Shape>(
-    a: &MatrixSi<R, C>,
-    keep: impl Fn(usize, usize) -> bool,
-) -> Result<(VectorSi<R>, VectorSi<C>), LinalgError> {
-    let (m, n) = (R::LEN, C::LEN);
-    let log = |i: usize, j: usize| -> Option<f64> {
-        let v = a.get(i, j)?.abs();
-        (v > 0.0 && keep(i, j)).then(|| v.ln())
-    };
-    let mut u: VectorSi<R> = VectorStorage::zeros();
-    let mut v: VectorSi<C> = VectorStorage::zeros();
-    const SWEEPS: usize = 500;
-    for sweep in 0..SWEEPS {
-        let mut change: f64 = 0.0;
-        for i in 0..m {
-            let (mut sum, mut count) = (0.0, 0usize);
-            for j in 0..n {
-                if let Some(l) = log(i, j) {
-                    sum += l + v.as_slice().get(j).copied().unwrap_or(0.0);
-                    count += 1;
-                }
-            }
-            if count > 0 {
-                let new = -sum / count as f64;
-                if let Some(ui) = u.as_mut_slice().get_mut(i) {
-                    change = change.max((new - *ui).abs());
-                    *ui = new;
-                }
-            }
-        }
-        for j in 0..n {
-            let (mut sum, mut count) = (0.0, 0usize);
-            for i in 0..m {
-                if let Some(l) = log(i, j) {
-                    sum += l + u.as_slice().get(i).copied().unwrap_or(0.0);
-                    count += 1;
-                }
-            }
-            if count > 0 {
-                let new = -sum / count as f64;
-                if let Some(vj) = v.as_mut_slice().get_mut(j) {
-                    change = change.max((new - *vj).abs());
-                    *vj = new;
-                }
-            }
-        }
-        if change < 1e-13 && sweep > 0 {
-            for x in u.as_mut_slice() {
-                *x = x.exp();
-            }
-            for x in v.as_mut_slice() {
-                *x = x.exp();
-            }
-            return Ok((u, v));
-        }
-    }
-    Err(LinalgError::NoConvergence {
-        algorithm: "unit-consistent scaling",
-    })
 }

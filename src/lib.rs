@@ -217,6 +217,7 @@ pub mod dynamics;
 pub mod error;
 pub mod filter;
 pub mod frame;
+pub mod gates;
 pub mod inertia;
 #[cfg(feature = "uom")]
 pub mod interop_uom;

@@ -11,8 +11,8 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
+use crate::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
-use crate::typelevel::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::units::UnitSystem;
@@ -150,7 +150,7 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
         K: Dimension,
         R: Component<I>,
         C: Component<J>,
-        Q: crate::typelevel::gates::Entry<EntryDim<K, R, C, I, J>>,
+        Q: Entry<EntryDim<K, R, C, I, J>>,
     {
         if let Some(slot) = self.si.as_mut_slice().get_mut(I + J * R::LEN) {
             *slot = value.entry_si();
@@ -189,7 +189,7 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
 
     /// The first non-finite entry, as an error.
     pub fn check_finite(&self) -> Result<(), LinalgError> {
-        crate::inverse::check_finite_si(self.si.as_slice(), R::LEN)
+        crate::kernels::check_finite_si(self.si.as_slice(), R::LEN)
     }
 
     /// `Aᵀ`, mapping the dual of `R` to the dual of `C` with the same scale: so `Jᵀ` maps
@@ -313,7 +313,15 @@ impl<K: Dimension, R: Shape, C: Shape<Len = R::Len>> Matrix<K, R, C> {
     /// [`INVERSE_TOLERANCE`]. Otherwise the error says how close to singular it was.
     pub fn try_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError> {
         self.check_finite()?;
-        let (d, e) = crate::inverse::balance::<R, C>(&self.si)?;
+        let (mut d, mut e): (VectorSi<R>, VectorSi<C>) =
+            (VectorStorage::zeros(), VectorStorage::zeros());
+        crate::kernels::balance(
+            self.si.as_slice(),
+            R::LEN,
+            C::LEN,
+            d.as_mut_slice(),
+            e.as_mut_slice(),
+        )?;
         let b = self.si.scale_rows_columns(&d, &e);
         let singular = |rcond| LinalgError::Singular {
             rcond,
@@ -409,13 +417,13 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// ```
     pub fn symmetric_eigen(&self) -> Result<SymmetricEigen<K, R>, LinalgError>
     where
-        R: Squarable<C> + crate::typelevel::gates::SymmetricEigenUnits<C>,
+        R: Squarable<C> + crate::gates::SymmetricEigenUnits<C>,
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
         let eig = nalgebra::SymmetricEigen::try_new(
             self.si.to_dmatrix(),
-            crate::inverse::EIGEN_EPSILON,
+            crate::kernels::EIGEN_EPSILON,
             MAX_ITERATIONS,
         )
         .ok_or(LinalgError::NoConvergence {
@@ -525,7 +533,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             self.si.to_dmatrix().transpose()
         };
         let mut v = nalgebra::DMatrix::<f64>::identity(cols, cols);
-        let sigma = crate::inverse::jacobi_svd(w.as_mut_slice(), rows, cols, v.as_mut_slice())?;
+        let sigma = crate::kernels::jacobi_svd(w.as_mut_slice(), rows, cols, v.as_mut_slice())?;
         let mut order: Vec<usize> = (0..cols).collect();
         order.sort_by(|&a, &b| sigma.values()[b].total_cmp(&sigma.values()[a]));
         let k = m.min(n);
@@ -584,11 +592,11 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
 pub(crate) fn definite_cholesky<U: Shape>(
     m: &MatrixSi<U, U>,
 ) -> Result<MatrixSi<U, U>, LinalgError> {
-    crate::inverse::check_finite_si(m.as_slice(), U::LEN)?;
+    crate::kernels::check_finite_si(m.as_slice(), U::LEN)?;
     check_symmetric(m.as_slice(), U::LEN)?;
     // The failing pivot is looked for only on failure (its search allocates).
     let l = U::Len::cholesky(m).ok_or_else(|| LinalgError::NotPositiveDefinite {
-        pivot: first_bad_pivot(m.as_slice(), U::LEN),
+        pivot: crate::kernels::first_bad_pivot(m.as_slice(), U::LEN),
     })?;
     for i in 0..U::LEN {
         let (pivot, diagonal) = (l.get(i, i).unwrap_or(0.0), m.get(i, i).unwrap_or(0.0));
@@ -597,31 +605,6 @@ pub(crate) fn definite_cholesky<U: Shape>(
         }
     }
     Ok(l)
-}
-
-/// Index of the first pivot at which an unpivoted Cholesky factorisation fails.
-#[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
-pub(crate) fn first_bad_pivot(a: &[f64], n: usize) -> usize {
-    let mut l = vec![0.0; n * n];
-    for j in 0..n {
-        let mut d = a[j * n + j];
-        for k in 0..j {
-            d -= l[k * n + j] * l[k * n + j];
-        }
-        if !(d > 0.0) {
-            return j;
-        }
-        let d = d.sqrt();
-        l[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[j * n + i];
-            for k in 0..j {
-                s -= l[k * n + i] * l[k * n + j];
-            }
-            l[j * n + i] = s / d;
-        }
-    }
-    n
 }
 
 impl<K: Dimension, U: Shape> Cholesky<K, U> {
@@ -697,6 +680,47 @@ where
     #[inline(always)]
     fn sub(self, rhs: Matrix<K2, R2, C2>) -> Self::Output {
         Matrix::from_si(self.si - rhs.si)
+    }
+}
+
+/// A value for an entry of a matrix whose units are `D` (`K · Rᵢ / Cⱼ` for entry `(i, j)` of a
+/// `Matrix<K, R, C>`): a quantity of exactly that dimension, or a bare number where `D` is
+/// dimensionless. Asked by [`matrix!`](crate::matrix!).
+#[diagnostic::on_unimplemented(
+    message = "this entry does not have the units of its place in the matrix",
+    label = "entry of other units",
+    note = "entry (i, j) of a `Matrix<K, R, C>` has the units K · Rᵢ / Cⱼ (eq. 2.6–2.8); a bare number only fits a dimensionless entry"
+)]
+pub trait Entry<D> {
+    /// The value in SI.
+    fn entry_si(self) -> f64;
+}
+impl<D> Entry<D> for Quantity<D> {
+    #[inline(always)]
+    fn entry_si(self) -> f64 {
+        self.si()
+    }
+}
+impl Entry<Dimensionless> for f64 {
+    #[inline(always)]
+    fn entry_si(self) -> f64 {
+        self
+    }
+}
+
+// A vector method, here because it takes a `Matrix`: vectors come first in the layers.
+impl<S, U: Shape> Vector<S, U> {
+    /// `G x` for a dimensionless `G` (a change of frame, eq. 1.11): the same as `g * x`, but
+    /// typed `Vector<S, R2>` even in generic code.
+    #[inline(always)]
+    pub fn expressed_in<R2: Shape, G: Shape>(
+        &self,
+        g: &Matrix<Dimensionless, R2, G>,
+    ) -> Vector<S, R2>
+    where
+        U: ActsOn<G>,
+    {
+        Vector::from_si(MatrixStorage::mul_vector(g.as_si(), self.as_si()))
     }
 }
 

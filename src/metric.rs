@@ -5,9 +5,9 @@ use core::fmt;
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
 use crate::error::LinalgError;
+use crate::gates::MetricOn;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
-use crate::typelevel::gates::MetricOn;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{ArraySi, Vector};
 

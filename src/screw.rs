@@ -30,10 +30,9 @@ use crate::dimension::{
     Acceleration, AngularVelocity, Dimension, Dimensionless, Force, InverseLength, Length, Prod,
     Quantity, Quot, Time, Torque, Velocity,
 };
-use crate::frame::Frame;
 use crate::shape;
 use crate::space::Dual;
-use crate::space::{tagged_space, Tag};
+use crate::space::{tagged_space, Frame, Tag};
 use crate::vector::Vector;
 
 /// The shape of twists in axis coordinates `[v; ω]`: `(1, 1, 1, 1/m, 1/m, 1/m)`.

@@ -29,9 +29,10 @@
 
 use nalgebra::Const;
 
+use crate::dimension::Dimensionless;
+use crate::typelevel::exponent::*;
 use crate::typelevel::exponent::{Exponent, Sealed};
-pub use crate::typelevel::gates::{DimensionallySymmetric, Squarable};
-use crate::typelevel::list::Component;
+use crate::typelevel::list::{dimensionless, product, unitless, Component, List};
 use crate::typelevel::logic::Bool;
 use crate::typelevel::storage::Size;
 pub use crate::typelevel::Dimension;
@@ -73,6 +74,11 @@ pub trait Shape: 'static + Sealed {
         false
     }
 }
+
+/// A coordinate frame, used as a phantom type. Its [`Tag::name`] is written with serialized
+/// twists, wrenches and matrices and checked when they are read back. Declare one with
+/// [`frame!`](crate::frame!).
+pub trait Frame: Tag {}
 
 /// The identity of a tagged units space: a coordinate frame ([`crate::frame::Frame`]) or a
 /// robot's joint space ([`crate::robot::Robot`]). Two spaces of equal units but different
@@ -187,6 +193,28 @@ impl<T: Tag, U: Uniform> Uniform for InFrame<T, U> {}
 )]
 pub trait Uniform: Shape<Dual = Self> {}
 
+/// Hart's *squarable* class: row units equal column units (`R = C`), so `A x = λ x` is
+/// physically consistent (Theorem 3, eq. 2.15). Asked as `R: Squarable<C>`.
+#[diagnostic::on_unimplemented(
+    message = "this `Matrix` is not squarable: its row units differ from its column units, so its eigenvalues and trace are not consistent",
+    label = "row units ≠ column units",
+    note = "eigenvalues, eigenvectors and the trace need R = C (Theorem 3, eq. 2.15)",
+    note = "for a manipulability measure use a metric (`Metric`, `weighted_svd`)"
+)]
+pub trait Squarable<C: Shape>: Shape<Len = C::Len> {}
+impl<C: Shape> Squarable<C> for C {}
+
+/// Hart's *dimensionally symmetric* class: row units are the dual of the column units
+/// (`R = C*`), as for a metric or a Cholesky factorisation. Asked as
+/// `R: DimensionallySymmetric<Dual<C>>`.
+#[diagnostic::on_unimplemented(
+    message = "this `Matrix` is not dimensionally symmetric: its row units are not the dual of its column units",
+    label = "R ≠ C*",
+    note = "metrics and Cholesky factorisations need R = C*, so that xᵀ M x is one quantity (eq. 1.83)"
+)]
+pub trait DimensionallySymmetric<T: Shape>: Shape<Len = T::Len> {}
+impl<T: Shape> DimensionallySymmetric<T> for T {}
+
 /// The dual shape `u*` of `U` (wrenches for twists, joint forces for joint rates).
 pub type Dual<U> = <U as Shape>::Dual;
 
@@ -206,6 +234,51 @@ pub trait Normalize {
     /// `(1, d₂/d₁, …, dₙ/d₁)`.
     type Shape: Shape;
 }
+
+/// The shape, uniform, normal-form and uniform-of-length impls of the tuples of one length:
+/// a tuple is a shape when its first entry is dimensionless.
+macro_rules! tuple_shape {
+    ($n:literal, $count:ident: $($d:ident),*) => {
+        impl<$($d: Dimension),*> Shape for (Dimensionless, $($d,)*) {
+            type Len = Const<$n>;
+            type Count = $count;
+            type Dual = (Dimensionless, $($d::Inv,)*);
+            type Ones = (Dimensionless, $(dimensionless!($d),)*);
+            type Product = product!($($d),*);
+            type IsUniform = unitless!($($d),*);
+            fn exponents(i: usize) -> Option<[i8; 7]> {
+                <Self as List>::exponents(i)
+            }
+        }
+        #[diagnostic::do_not_recommend]
+        impl Uniform for (Dimensionless, $(dimensionless!($d),)*) {}
+
+        impl<D1: Dimension $(, $d: Dimension)*> Normalize for (D1, $($d,)*) {
+            type Scale = D1;
+            type Shape = (Dimensionless, $($d::Div<D1>,)*);
+        }
+
+        impl UniformOf for Const<$n> {
+            type Shape = (Dimensionless, $(dimensionless!($d),)*);
+        }
+    };
+}
+tuple_shape!(1, P1: );
+tuple_shape!(2, P2: D2);
+tuple_shape!(3, P3: D2, D3);
+tuple_shape!(4, P4: D2, D3, D4);
+tuple_shape!(5, P5: D2, D3, D4, D5);
+tuple_shape!(6, P6: D2, D3, D4, D5, D6);
+tuple_shape!(7, P7: D2, D3, D4, D5, D6, D7);
+tuple_shape!(8, P8: D2, D3, D4, D5, D6, D7, D8);
+tuple_shape!(9, P9: D2, D3, D4, D5, D6, D7, D8, D9);
+tuple_shape!(10, P10: D2, D3, D4, D5, D6, D7, D8, D9, D10);
+tuple_shape!(11, P11: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11);
+tuple_shape!(12, P12: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12);
+tuple_shape!(13, P13: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12, D13);
+tuple_shape!(14, P14: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12, D13, D14);
+tuple_shape!(15, P15: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12, D13, D14, D15);
+tuple_shape!(16, P16: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12, D13, D14, D15, D16);
 
 /// A shape from its entries: `shape![Dimensionless, Dimensionless, InverseLength]`.
 ///

@@ -11,7 +11,8 @@
 
 use crate::dimension::{Dimension, Dimensionless};
 use crate::error::LinalgError;
-use crate::inverse::{balance, jacobi_svd, RANK_TOLERANCE};
+use crate::inverse::RANK_TOLERANCE;
+use crate::kernels::{balance, jacobi_svd};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
@@ -36,7 +37,15 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         self.check_finite()?;
         let (m, n) = (R::LEN, C::LEN);
         // The rank, on the balanced matrix (independent of the units).
-        let (d, e) = balance::<R, C>(self.as_si())?;
+        let (mut d, mut e): (VectorSi<R>, VectorSi<C>) =
+            (VectorStorage::zeros(), VectorStorage::zeros());
+        balance(
+            self.as_si().as_slice(),
+            R::LEN,
+            C::LEN,
+            d.as_mut_slice(),
+            e.as_mut_slice(),
+        )?;
         let mut b: MatrixSi<R, C> = self.as_si().scale_rows_columns(&d, &e);
         let mut vb: MatrixSi<C, C> = C::Len::identity();
         let balanced = jacobi_svd(b.as_mut_slice(), m, n, vb.as_mut_slice())?;

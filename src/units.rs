@@ -239,6 +239,15 @@ pub fn symbol(exponents: [i8; 7]) -> String {
     }
 }
 
+// Here rather than with `Quantity`: the symbols are the units', and dimensions come first.
+impl<D: Dimension> core::fmt::Display for Quantity<D> {
+    /// The SI value and a readable symbol (`1.5 m/s`, `2 N·m`, `3 rad/s`); the formatter's
+    /// precision applies to the number.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write_value(f, self.si(), D::EXPONENTS)
+    }
+}
+
 /// Writes `value` and the symbol of its dimension, honouring the formatter's precision.
 pub(crate) fn write_value(
     f: &mut fmt::Formatter<'_>,

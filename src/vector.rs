@@ -5,8 +5,8 @@ use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 use crate::dimension::{Dimension, Prod, Quantity, Quot};
+use crate::gates::{Pairing, SameScale, SameSpace};
 use crate::space::{Dual, Normalize, Shape, Uniform};
-use crate::typelevel::gates::{Pairing, SameScale, SameSpace};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{Size, VectorStorage};
 use crate::units::UnitSystem;
@@ -158,7 +158,7 @@ impl<S, U: Shape> Vector<S, U> {
     pub fn tagged<V>(self) -> Vector<S, V>
     where
         V: crate::space::TaggedSpace,
-        U: crate::typelevel::gates::UnitsOf<V::Untagged>,
+        U: crate::gates::UnitsOf<V::Untagged>,
     {
         Vector::from_si(self.si)
     }
@@ -244,22 +244,6 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         Self::from_si(si)
     }
 
-    /// `G x` for a dimensionless `G` (a change of frame, eq. 1.11): the same as `g * x`, but
-    /// typed `Vector<S, R2>` even in generic code.
-    #[inline(always)]
-    pub fn expressed_in<R2: Shape, G: Shape>(
-        &self,
-        g: &crate::matrix::Matrix<crate::dimension::Dimensionless, R2, G>,
-    ) -> Vector<S, R2>
-    where
-        U: crate::typelevel::gates::ActsOn<G>,
-    {
-        Vector::from_si(crate::typelevel::storage::MatrixStorage::mul_vector(
-            g.as_si(),
-            &self.si,
-        ))
-    }
-
     /// The pairing `⟨x, y⟩ = xᵀy` with a vector of the dual space: power for a twist and a
     /// wrench (eq. 1.35), work for joint rates and joint forces.
     ///
@@ -295,7 +279,7 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     pub fn dot<S2: Dimension, U2>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
     where
         U: Uniform,
-        U2: crate::typelevel::gates::SameShape<U>,
+        U2: crate::gates::SameShape<U>,
     {
         Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
@@ -372,18 +356,14 @@ impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> Sub<Vector<S2, U2>> for Ve
     }
 }
 
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> AddAssign<Vector<S2, U2>>
-    for Vector<S, U>
-{
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> AddAssign<Vector<S2, U2>> for Vector<S, U> {
     #[inline(always)]
     fn add_assign(&mut self, rhs: Vector<S2, U2>) {
         self.si += rhs.si;
     }
 }
 
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> SubAssign<Vector<S2, U2>>
-    for Vector<S, U>
-{
+impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> SubAssign<Vector<S2, U2>> for Vector<S, U> {
     #[inline(always)]
     fn sub_assign(&mut self, rhs: Vector<S2, U2>) {
         self.si -= rhs.si;

@@ -34,3 +34,20 @@ fn uom_conversions_of_another_dimension_do_not_compile() {
     let t = trybuild::TestCases::new();
     t.compile_fail("ui-tests/uom/*.rs");
 }
+
+/// The README shows two compile errors whole; they must be the committed snapshots, so that a
+/// change of message cannot leave the README behind.
+#[test]
+fn readme_error_excerpts_are_the_snapshots() {
+    let readme = std::fs::read_to_string("README.md").expect("README.md");
+    for snapshot in [
+        "ui-tests/euclidean_norm_non_uniform.stderr",
+        "ui-tests/wrench_where_twist_expected.stderr",
+    ] {
+        let error = std::fs::read_to_string(snapshot).expect("snapshot");
+        assert!(
+            readme.contains(error.trim_end()),
+            "README.md does not show {snapshot} as committed"
+        );
+    }
+}

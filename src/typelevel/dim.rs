@@ -60,6 +60,10 @@ pub trait Dimension: 'static + Sealed {
     ];
 }
 
+/// A pure number; also plane angle (rad) and other ratios. (Its [`Dimension`] impl is with
+/// the other named dimensions', in [`crate::dimension`].)
+pub enum Dimensionless {}
+
 /// A dimension with a square root: all its exponents are even.
 #[diagnostic::on_unimplemented(
     message = "`sqrt` needs a quantity whose dimension has only even exponents, and this one has an odd exponent",

@@ -3,11 +3,10 @@
 use nalgebra::Const;
 
 use super::dim::Dimension;
+use super::dim::Dimensionless;
 use super::exponent::*;
 use super::logic::{Bool, True};
 use super::storage::Size;
-use crate::dimension::Dimensionless;
-use crate::space::{Normalize, Shape, Uniform, UniformOf};
 
 /// A list of dimensions: a tuple `(D₁, D₂, …, Dₙ)` of 0 to 16 of them.
 ///
@@ -68,20 +67,25 @@ pub trait Component<const I: usize> {
 
 // The product `D₁ × (D₂ × (… × 1))` and the conjunction of the entries' dimensionlessness.
 macro_rules! product {
-    () => { Dimensionless };
-    ($d:ident $(, $rest:ident)*) => { <$d as Dimension>::Mul<product!($($rest),*)> };
+    () => { $crate::typelevel::dim::Dimensionless };
+    ($d:ident $(, $rest:ident)*) => {
+        <$d as $crate::typelevel::dim::Dimension>::Mul<product!($($rest),*)>
+    };
 }
 macro_rules! unitless {
-    () => { True };
+    () => { $crate::typelevel::logic::True };
     ($d:ident $(, $rest:ident)*) => {
-        <<$d as Dimension>::IsDimensionless as Bool>::And<unitless!($($rest),*)>
+        <<$d as $crate::typelevel::dim::Dimension>::IsDimensionless as $crate::typelevel::logic::Bool>::And<
+            unitless!($($rest),*),
+        >
     };
 }
 macro_rules! dimensionless {
     ($d:ident) => {
-        Dimensionless
+        $crate::typelevel::dim::Dimensionless
     };
 }
+pub(crate) use {dimensionless, product, unitless};
 
 /// The list, component and normal-form impls of the tuples of one length.
 macro_rules! tuple_list {
@@ -102,28 +106,6 @@ macro_rules! tuple_list {
         impl AllDimensionless for (Dimensionless, $(dimensionless!($d),)*) {}
         tuple_list!(@components [$first $(, $d)*] $first $i0 $(, $d $i)*);
 
-        impl<$($d: Dimension),*> Shape for (Dimensionless, $($d,)*) {
-            type Len = Const<$n>;
-            type Count = $count;
-            type Dual = (Dimensionless, $($d::Inv,)*);
-            type Ones = (Dimensionless, $(dimensionless!($d),)*);
-            type Product = product!($($d),*);
-            type IsUniform = unitless!($($d),*);
-            fn exponents(i: usize) -> Option<[i8; 7]> {
-                <Self as List>::exponents(i)
-            }
-        }
-        #[diagnostic::do_not_recommend]
-        impl Uniform for (Dimensionless, $(dimensionless!($d),)*) {}
-
-        impl<$first: Dimension $(, $d: Dimension)*> Normalize for ($first, $($d,)*) {
-            type Scale = $first;
-            type Shape = (Dimensionless, $($d::Div<$first>,)*);
-        }
-
-        impl UniformOf for Const<$n> {
-            type Shape = (Dimensionless, $(dimensionless!($d),)*);
-        }
     };
     (@components $all:tt $($d:ident $i:literal),+) => {
         $(tuple_list!(@component $all $d $i);)+

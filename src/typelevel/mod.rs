@@ -7,7 +7,6 @@
 
 pub mod dim;
 pub mod exponent;
-pub mod gates;
 pub mod list;
 pub mod logic;
 pub mod storage;

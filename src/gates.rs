@@ -9,15 +9,6 @@
 
 use crate::space::Shape;
 
-/// Quantities of the same dimension, for `+`, `-` and comparisons.
-#[diagnostic::on_unimplemented(
-    message = "cannot combine quantities of different dimensions",
-    label = "this quantity has another dimension",
-    note = "`+`, `-` and comparisons need equal dimensions; `*` and `/` combine any two"
-)]
-pub trait SameDimensionAs<D> {}
-impl<D> SameDimensionAs<D> for D {}
-
 /// The scales of two vectors or matrices are equal, for `+` and `-` (their shapes are asked
 /// [`SameSpace`] or [`SameMatrixSpace`]).
 #[diagnostic::on_unimplemented(
@@ -107,28 +98,6 @@ impl<C: Shape> ActsOn<C> for C {}
 pub trait Composable<C: Shape>: Shape<Len = C::Len> {}
 impl<C: Shape> Composable<C> for C {}
 
-/// Hart's *squarable* class: row units equal column units (`R = C`), so `A x = λ x` is
-/// physically consistent (Theorem 3, eq. 2.15). Asked as `R: Squarable<C>`.
-#[diagnostic::on_unimplemented(
-    message = "this `Matrix` is not squarable: its row units differ from its column units, so its eigenvalues and trace are not consistent",
-    label = "row units ≠ column units",
-    note = "eigenvalues, eigenvectors and the trace need R = C (Theorem 3, eq. 2.15)",
-    note = "for a manipulability measure use a metric (`Metric`, `weighted_svd`)"
-)]
-pub trait Squarable<C: Shape>: Shape<Len = C::Len> {}
-impl<C: Shape> Squarable<C> for C {}
-
-/// Hart's *dimensionally symmetric* class: row units are the dual of the column units
-/// (`R = C*`), as for a metric or a Cholesky factorisation. Asked as
-/// `R: DimensionallySymmetric<Dual<C>>`.
-#[diagnostic::on_unimplemented(
-    message = "this `Matrix` is not dimensionally symmetric: its row units are not the dual of its column units",
-    label = "R ≠ C*",
-    note = "metrics and Cholesky factorisations need R = C*, so that xᵀ M x is one quantity (eq. 1.83)"
-)]
-pub trait DimensionallySymmetric<T: Shape>: Shape<Len = T::Len> {}
-impl<T: Shape> DimensionallySymmetric<T> for T {}
-
 /// A vector in the space a metric is defined on.
 #[diagnostic::on_unimplemented(
     message = "this `Metric` is defined on another units space (or frame, or robot) than the one it is used on",
@@ -150,28 +119,3 @@ impl<U: Shape> MetricOn<U> for U {}
 pub trait SymmetricEigenUnits<C: Shape>: Shape<Len = C::Len> {}
 #[diagnostic::do_not_recommend]
 impl<U: crate::space::Uniform> SymmetricEigenUnits<U> for U {}
-
-/// A value for an entry of a matrix whose units are `D` (`K · Rᵢ / Cⱼ` for entry `(i, j)` of a
-/// `Matrix<K, R, C>`): a quantity of exactly that dimension, or a bare number where `D` is
-/// dimensionless. Asked by [`matrix!`](crate::matrix!).
-#[diagnostic::on_unimplemented(
-    message = "this entry does not have the units of its place in the matrix",
-    label = "entry of other units",
-    note = "entry (i, j) of a `Matrix<K, R, C>` has the units K · Rᵢ / Cⱼ (eq. 2.6–2.8); a bare number only fits a dimensionless entry"
-)]
-pub trait Entry<D> {
-    /// The value in SI.
-    fn entry_si(self) -> f64;
-}
-impl<D> Entry<D> for crate::dimension::Quantity<D> {
-    #[inline(always)]
-    fn entry_si(self) -> f64 {
-        self.si()
-    }
-}
-impl Entry<crate::dimension::Dimensionless> for f64 {
-    #[inline(always)]
-    fn entry_si(self) -> f64 {
-        self
-    }
-}
