@@ -1,0 +1,129 @@
+//! The powers of length in a determinant's terms (Tables 3.2, 3.3), by a discrete Fourier
+//! transform over a rescaled unit of length.
+
+use crate::dimension::Dimension;
+use crate::matrix::Matrix;
+use crate::space::Shape;
+use crate::typelevel::storage::MatrixStorage;
+use core::fmt;
+use nalgebra::{Complex, DMatrix};
+
+/// The powers of length that the terms of a scalar carry, with their share of the value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LengthPowers {
+    /// `(p, c_p)` for each power `p` with a nonzero coefficient, in increasing `p`.
+    pub terms: Vec<(i32, f64)>,
+}
+
+/// Roots of unity used; powers are recovered modulo this, so it exceeds any span of powers a
+/// determinant of at most 16×16 entries of length exponent ±2 can reach.
+const POINTS: usize = 128;
+
+/// Coefficients below this fraction of the largest are round-off.
+const NEGLIGIBLE: f64 = 1e-9;
+
+impl LengthPowers {
+    /// The naive units of `det(AᵀA)`, the manipulability measure of a non-redundant arm
+    /// (Table 3.2). `A` is any typed matrix; only the length exponents of its entries matter.
+    pub fn of_det_jtj<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
+        Self::of(a, |m| m.transpose() * m)
+    }
+
+    /// The naive units of `det(A Aᵀ)` (Table 3.3, redundant arms).
+    pub fn of_det_jjt<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
+        Self::of(a, |m| m * m.transpose())
+    }
+
+    fn of<K: Dimension, R: Shape, C: Shape>(
+        a: &Matrix<K, R, C>,
+        gram: impl Fn(&DMatrix<Complex<f64>>) -> DMatrix<Complex<f64>>,
+    ) -> Self {
+        let (m, n) = (R::LEN, C::LEN);
+        let exponent = |i: usize, j: usize| {
+            Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| i32::from(e[0]))
+        };
+        let values = a.as_si();
+        let samples: Vec<Complex<f64>> = (0..POINTS)
+            .map(|k| {
+                let lambda =
+                    Complex::from_polar(1.0, core::f64::consts::TAU * k as f64 / POINTS as f64);
+                let scaled = DMatrix::from_fn(m, n, |i, j| {
+                    lambda.powi(exponent(i, j)) * values.get(i, j).unwrap_or(0.0)
+                });
+                gram(&scaled).determinant()
+            })
+            .collect();
+        // c_p = (1/N) Σ_k f(ω^k) ω^{−kp}.
+        let mut coefficients: Vec<(i32, f64)> = (0..POINTS)
+            .map(|p| {
+                let sum: Complex<f64> = samples
+                    .iter()
+                    .enumerate()
+                    .map(|(k, f)| {
+                        let angle = -core::f64::consts::TAU * (k * p) as f64 / POINTS as f64;
+                        f * Complex::from_polar(1.0, angle)
+                    })
+                    .sum();
+                let power = if p > POINTS / 2 {
+                    p as i32 - POINTS as i32
+                } else {
+                    p as i32
+                };
+                (power, sum.re / POINTS as f64)
+            })
+            .collect();
+        let largest = coefficients
+            .iter()
+            .map(|(_, c)| c.abs())
+            .fold(0.0, f64::max);
+        coefficients.retain(|(_, c)| c.abs() > NEGLIGIBLE * largest);
+        coefficients.sort_by_key(|(p, _)| *p);
+        LengthPowers {
+            terms: coefficients,
+        }
+    }
+
+    /// The powers present.
+    pub fn powers(&self) -> Vec<i32> {
+        self.terms.iter().map(|(p, _)| *p).collect()
+    }
+
+    /// Whether the scalar is physically consistent: a single power of length (or zero).
+    pub fn is_consistent(&self) -> bool {
+        self.terms.len() <= 1
+    }
+
+    /// The scalar's number when lengths are measured in `unit`: `Σ c_p / uᵖ` — one number
+    /// times `unitᵖ` if consistent, and a number that changes with the unit otherwise (the
+    /// seed's point).
+    ///
+    /// ```
+    /// use kinestat::analysis::LengthPowers;
+    /// use kinestat::units::mm;
+    /// let det = LengthPowers { terms: vec![(2, 0.25)] }; // 0.25 m²
+    /// assert!((det.value_in(mm) - 250_000.0).abs() < 1e-9);
+    /// ```
+    pub fn value_in(&self, unit: crate::Quantity<crate::dimension::Length>) -> f64 {
+        self.terms.iter().map(|(p, c)| c / unit.si().powi(*p)).sum()
+    }
+}
+
+impl fmt::Display for LengthPowers {
+    /// As the seed writes units: `U`, `L^2`, `U + L^2 + L^4`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.terms.is_empty() {
+            return write!(f, "0");
+        }
+        for (k, (p, _)) in self.terms.iter().enumerate() {
+            if k > 0 {
+                write!(f, " + ")?;
+            }
+            match p {
+                0 => write!(f, "U")?,
+                1 => write!(f, "L")?,
+                p => write!(f, "L^{p}")?,
+            }
+        }
+        Ok(())
+    }
+}
