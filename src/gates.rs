@@ -1,11 +1,15 @@
-//! Gating traits: each is implemented only when an operation is physically consistent, and
-//! its `#[diagnostic::on_unimplemented]` message is the compile error a user sees otherwise.
+//! Gating traits of the typed operations: each is implemented only when an operation is
+//! physically consistent, and its `#[diagnostic::on_unimplemented]` message is the compile
+//! error a user sees otherwise. (The gates of earlier layers live with them:
+//! `SameDimensionAs` in [`crate::dimension`], Hart's classes in [`crate::space`].)
 //!
 //! Most are *reflexive* (`impl<T> Gate<T> for T`) and are asked of computed types
 //! (`U2: Pairing<Dual<U>>`). A reflexive impl never half-matches, so rustc reports the gate
 //! itself, with its message, instead of a type mismatch deep inside the type-level lists.
 //! Operators are generic over their right operand for the same reason: with one concrete
-//! impl, rustc would infer the operand type and report a bare `E0308`.
+//! impl, rustc would infer the operand type and report a bare `E0308`. They are asked of
+//! shapes and scales rather than of whole vectors, so that the line naming the two types
+//! stays short; and their names are unique in the build, so rustc prints them without a path.
 
 use crate::space::Shape;
 

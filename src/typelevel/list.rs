@@ -87,7 +87,8 @@ macro_rules! dimensionless {
 }
 pub(crate) use {dimensionless, product, unitless};
 
-/// The list, component and normal-form impls of the tuples of one length.
+/// The list and component impls of the tuples of one length (their shape impls are in
+/// [`crate::space`]).
 macro_rules! tuple_list {
     ($n:literal, $count:ident: $first:ident $i0:literal $(, $d:ident $i:literal)*) => {
         impl<$first: Dimension $(, $d: Dimension)*> Sealed for ($first, $($d,)*) {}

@@ -1,5 +1,5 @@
-//! The type-level machinery: exponents, dimensions, lists, storage and the gating traits
-//! whose missing impls are the compile errors of kinestat.
+//! The type-level machinery: exponents, the `Dimension` trait and its name trie, lists of
+//! dimensions, booleans and fixed-size storage.
 //!
 //! Nothing here needs to appear in user code. Users name dimensions by the types of
 //! [`crate::dimension`], units spaces by [`crate::space`]'s aliases and the [`shape!`](crate::shape)
@@ -14,4 +14,4 @@ pub mod storage;
 pub use dim::{Dimension, SquareRoot};
 pub use exponent::{Even, Exponent, Overflow};
 pub use list::{AllDimensionless, Component, List};
-pub use storage::{MatrixStorage, Next, Size, VectorStorage};
+pub use storage::{MatrixStorage, Size, VectorStorage};

@@ -397,17 +397,3 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
         SMatrix::from_fn(|i, j| d[i] * self[(i, j)] * e[j])
     }
 }
-
-/// `Const<N>` → `Const<N + 1>`, for the lengths a units space may have (1 to 16).
-pub trait Next {
-    /// `Const<N + 1>`.
-    type Next: Size;
-}
-
-macro_rules! next {
-    ($($n:literal => $m:literal),*) => {
-        $(impl Next for Const<$n> { type Next = Const<$m>; })*
-    };
-}
-next!(0 => 1, 1 => 2, 2 => 3, 3 => 4, 4 => 5, 5 => 6, 6 => 7, 7 => 8, 8 => 9, 9 => 10,
-      10 => 11, 11 => 12, 12 => 13, 13 => 14, 14 => 15, 15 => 16);
