@@ -24,7 +24,7 @@ pub trait SameScale<S> {}
 impl<S> SameScale<S> for S {}
 
 /// The shapes of two vectors are the same units space, for `+` and `-` (their scales are
-/// asked [`SameDimensionAs`]).
+/// asked [`SameScale`]).
 #[diagnostic::on_unimplemented(
     message = "cannot add or subtract vectors of different units spaces (a twist and a wrench, two frames or two robots)",
     label = "this vector has other units",
@@ -66,7 +66,7 @@ pub trait MotionOf<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> MotionOf<U> for U {}
 
 /// The row (or column) shapes of two matrices are the same units space, for `+` and `-`
-/// (their scales are asked [`SameDimensionAs`]).
+/// (their scales are asked [`SameScale`]).
 #[diagnostic::on_unimplemented(
     message = "cannot add or subtract matrices with different units, frames or robots",
     label = "this matrix has other units",

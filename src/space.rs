@@ -57,7 +57,7 @@ pub trait Shape: 'static + Sealed {
     /// `Π uᵢ`.
     type Product: Dimension;
     /// Whether the shape is uniform, `(1, 1, …, 1)`, as a type (the choice of a robot's
-    /// joint-force space, [`crate::robot::Robot::JointsDual`]).
+    /// joint-force space, [`crate::robot::Robot::ForcesSide`]).
     type IsUniform: Bool;
     /// The number of components.
     const LEN: usize = <Self::Len as Size>::N;

@@ -84,7 +84,9 @@ def main():
     w("#![allow(missing_docs)]")
     w("")
     w("use super::*;")
-    w("use crate::typelevel::dim::{table, ByAmount, ByCurrent, ByLuminosity, ByMass, ByTemperature, ByTime, Named};")
+    w("use crate::typelevel::dim::{")
+    w("    table, ByAmount, ByCurrent, ByLuminosity, ByMass, ByTemperature, ByTime, Named,")
+    w("};")
     w("")
     # tables: one per prefix of a named dimension's exponents (depth 0..6)
     tables = {}

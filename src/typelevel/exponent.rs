@@ -43,7 +43,7 @@ pub trait Exponent: 'static + Sealed {
     /// keeps from ever being used.
     type Half: Exponent;
     /// The entry for this exponent in a node of the name trie
-    /// ([`Table`](super::dim::Table)).
+    /// ([`Table`]).
     type Pick<Tb: Table>: Cont;
     /// Whether the exponent is zero.
     type IsZero: Bool;
