@@ -24,10 +24,10 @@
 //!     R, 0, 0,    0, 90
 //!     P, 0, 0,    0, 0".parse().unwrap();
 //! let analysis = analyse_table(&table, &[0.37, -0.81, 1.23, 0.52]).unwrap();
-//! let frame0 = analysis.frame(FrameName::Link(0)).unwrap();
+//! let frame0 = analysis.frame(FrameName::LinkFrame(0)).unwrap();
 //! assert_eq!(frame0.det_units.to_string(), "L^2");      // Table 3.2, frame 0
 //! assert!(frame0.pseudo_inverse_consistent);           // a decouple frame (eq. 4.39)
-//! let frame2 = analysis.frame(FrameName::Link(2)).unwrap();
+//! let frame2 = analysis.frame(FrameName::LinkFrame(2)).unwrap();
 //! assert_eq!(frame2.det_units.to_string(), "L^2 + L^4");
 //! assert!(!frame2.pseudo_inverse_consistent);          // eq. 4.40
 //! assert_eq!(analysis.decouple_set.class(), "plane");
@@ -54,7 +54,7 @@ use crate::typelevel::storage::{MatrixStorage, VectorStorage};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrameName {
     /// Link frame `i` of the table (0 is the base).
-    Link(usize),
+    LinkFrame(usize),
     /// A frame translated and turned from the base (the "general" rows of Tables 3.2–3.3).
     General,
 }
@@ -62,7 +62,7 @@ pub enum FrameName {
 impl fmt::Display for FrameName {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            FrameName::Link(i) => write!(f, "{i}"),
+            FrameName::LinkFrame(i) => write!(f, "{i}"),
             FrameName::General => write!(f, "general"),
         }
     }
@@ -351,7 +351,7 @@ pub fn analyse_base_columns(
     columns: &[[f64; 6]],
 ) -> Result<ArmAnalysis, RuntimeError> {
     check_counts(kinds.len(), columns.len())?;
-    analyse_frames(kinds, vec![(FrameName::Link(0), columns.to_vec())])
+    analyse_frames(kinds, vec![(FrameName::LinkFrame(0), columns.to_vec())])
 }
 
 /// The link-frame columns of an all-revolute chain (the revolute equivalent), and the
@@ -366,7 +366,7 @@ fn revolute_frames<R: Robot>(
     macro_rules! frames {
         ($($i:literal),*) => {
             $(match chain.jacobian::<$i>(&q) {
-                Ok(j) => out.push((FrameName::Link($i), columns_of(&j))),
+                Ok(j) => out.push((FrameName::LinkFrame($i), columns_of(&j))),
                 Err(ChainError::FrameOutOfRange { .. }) => {}
                 Err(e) => return Err(e.into()),
             })*

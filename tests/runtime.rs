@@ -29,7 +29,7 @@ fn same_as_typed<R: Robot>(name: &str, chain: &SerialChain<R>) {
     macro_rules! frames {
         ($($i:literal),*) => {
             $(if let Ok(j) = chain.jacobian::<$i>(&q) {
-                let f = analysis.frame(FrameName::Link($i)).unwrap();
+                let f = analysis.frame(FrameName::LinkFrame($i)).unwrap();
                 let det = if redundant { LengthPowers::of_det_jjt(&j) } else { LengthPowers::of_det_jtj(&j) };
                 assert_eq!(f.det_units.to_string(), det.to_string(), "{name} frame {}", $i);
                 assert_eq!(f.pseudo_inverse_consistent, pseudo_inverse_witness(&j).is_ok(), "{name} frame {}", $i);
@@ -143,7 +143,7 @@ fn a_urdf_arm_read_at_run_time_is_analysed() {
     let j = catalogue::panda()
         .jacobian::<0>(&JointPositions::<Panda>::from_si_array(Q))
         .unwrap();
-    let base = analysis.frame(FrameName::Link(0)).unwrap();
+    let base = analysis.frame(FrameName::LinkFrame(0)).unwrap();
     assert_eq!(
         base.det_units.to_string(),
         LengthPowers::of_det_jjt(&j).to_string()

@@ -1,5 +1,5 @@
 //! The weighted right inverse (eq. 4.7) written by hand on raw nalgebra: what
-//! `benches/typed_vs_raw.rs` and `benches/peers.rs` compare kinestat's `J#` with.
+//! `benches/typed_vs_raw.rs` and `benches/peers/peers.rs` compare kinestat's `J#` with.
 
 // `!(x > 0.0)` is deliberate: it also rejects NaN, as the library does.
 #![allow(clippy::neg_cmp_op_on_partial_ord, dead_code)]

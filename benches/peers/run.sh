@@ -2,7 +2,7 @@
 # The side-by-side comparison with Pinocchio (C++) of benches/README.md, in one session:
 # installs Pinocchio from PyPI (`pin`, which ships its headers) into a virtual environment and
 # Debian's Eigen 3.4, builds benches/peers/pinocchio_bench.cpp (-O3 -march=native), and
-# alternates ROUNDS rounds of Pinocchio and kinestat (`cargo bench --bench peers`) on the same
+# alternates ROUNDS rounds of Pinocchio and kinestat (`cargo bench -p kinestat-peers --bench peers`) on the same
 # arms, checking the results agree each round. Not part of `cargo test` or `.ci/run`.
 #
 #   benches/peers/run.sh                  # kinestat in the default build
@@ -39,13 +39,13 @@ if [ -n "$cpu" ]; then
     export RUSTFLAGS="-C target-cpu=$cpu"
     export CARGO_TARGET_DIR="target/peers/$cpu"
 fi
-cargo bench --quiet --bench peers --no-run
-cargo bench --quiet --bench peers -- --export "$work/arms.txt"
+cargo bench --quiet -p kinestat-peers --bench peers --no-run
+cargo bench --quiet -p kinestat-peers --bench peers -- --export "$work/arms.txt"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "kinestat build: ${cpu:-default}; Pinocchio: g++ $(g++ -dumpversion) -O3 -march=native, Eigen 3.4"
 for round in $(seq "$rounds"); do
     "$work/pinocchio_bench" "$work/arms.txt" > "$work/pinocchio.json"
     echo
     echo "round $round"
-    cargo bench --quiet --bench peers -- --compare "$work/pinocchio.json"
+    cargo bench --quiet -p kinestat-peers --bench peers -- --compare "$work/pinocchio.json"
 done

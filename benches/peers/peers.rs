@@ -1,8 +1,8 @@
 //! kinestat's side of the peer comparison with Pinocchio (`benches/peers/run.sh`).
 //!
-//! - `cargo bench --bench peers -- --export FILE` writes the PUMA 560, UR5 and Panda (DH rows,
+//! - `cargo bench -p kinestat-peers --bench peers -- --export FILE` writes the PUMA 560, UR5 and Panda (DH rows,
 //!   link inertias in the DH link frames, a configuration) for `pinocchio_bench.cpp`;
-//! - `cargo bench --bench peers -- --compare FILE` reads what Pinocchio printed, checks that
+//! - `cargo bench -p kinestat-peers --bench peers -- --compare FILE` reads what Pinocchio printed, checks that
 //!   its pose, WORLD Jacobian, `rnea`, `crba` and `aba` equal kinestat's, times kinestat's calls
 //!   the same way (median over 15 batches of 20 000 calls, after a warm-up), and the `k`
 //!   crate's forward kinematics and Jacobian, and prints the table with the ratios.
@@ -22,7 +22,7 @@ use kinestat::typelevel::{MatrixStorage, VectorStorage};
 use kinestat::Metric;
 use std::fmt::Write as _;
 
-#[path = "common/k_chain.rs"]
+#[path = "k_chain.rs"]
 mod k_chain;
 use k_chain::k_chain;
 use std::hint::black_box;

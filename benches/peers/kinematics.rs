@@ -1,7 +1,7 @@
 //! Forward kinematics and Jacobians of the PUMA 560, UR5 and Panda: kinestat against the
 //! `k` crate (openrr) on chains built from the same Denavit–Hartenberg data, in one run.
 //!
-//! `cargo bench --bench kinematics`
+//! `cargo bench -p kinestat-peers --bench kinematics`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use k::nalgebra as kna;
@@ -13,7 +13,7 @@ use kinestat::typelevel::VectorStorage;
 use std::hint::black_box;
 use std::time::Duration;
 
-#[path = "common/k_chain.rs"]
+#[path = "k_chain.rs"]
 mod k_chain;
 use k_chain::k_chain;
 
