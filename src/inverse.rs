@@ -548,7 +548,7 @@ fn right_inverse<R: Shape, C: Shape>(
 /// `None` (no copy) when `A` is in range already, or zero, NaN or ∞ (refused later).
 #[inline(always)]
 fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> Option<(MatrixSi<R, C>, i32)> {
-    let largest = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let largest = crate::kernels::largest_magnitude(a.as_slice());
     if !(largest > 0.0) || !largest.is_finite() || (1e-3..=1e3).contains(&largest) {
         return None;
     }

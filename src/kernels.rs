@@ -122,6 +122,27 @@ fn lower_frobenius_squared<const N: usize>(s: &SMatrix<f64, N, N>) -> f64 {
     columns.iter().sum()
 }
 
+/// The largest `|x|` of `values`, NaN ignored (as [`f64::max`] does), 0 for none.
+///
+/// Four running maxima rather than one: a single fold is a chain of dependent `max`es, one
+/// per entry, and with AVX2 each link costs a compare and a blend — 42 links were a fifth of
+/// a 6 × 7 `J#`'s time in a `target-cpu=x86-64-v3` build.
+#[inline(always)]
+pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
+    let mut lanes = [0.0_f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane = lane.max(x.abs());
+        }
+    }
+    for (lane, x) in lanes.iter_mut().zip(rest) {
+        *lane = lane.max(x.abs());
+    }
+    lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]))
+}
+
 /// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
 pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
 
@@ -363,6 +384,24 @@ pub(crate) fn first_bad_pivot(a: &[f64], n: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The largest magnitude wherever it sits (in the four lanes or the remainder), NaN
+    /// ignored as `f64::max` ignores it, and 0 for no values.
+    #[test]
+    fn largest_magnitude_in_every_position() {
+        assert_eq!(largest_magnitude(&[]), 0.0);
+        for n in 1..12 {
+            for at in 0..n {
+                let mut v: Vec<f64> = (0..n).map(|k| 0.5 - 0.01 * k as f64).collect();
+                v[at] = -3.0;
+                assert_eq!(largest_magnitude(&v), 3.0, "n = {n}, at {at}");
+                v[(at + 1) % n] = f64::NAN;
+                if n > 1 {
+                    assert_eq!(largest_magnitude(&v), 3.0, "n = {n}, at {at}, with a NaN");
+                }
+            }
+        }
+    }
 
     /// `M M⁻¹ = I` for a positive definite matrix with a spread of scales, and `None` for an
     /// indefinite one and for NaN.
