@@ -10,7 +10,8 @@
 #   KINESTAT_CPU=x86-64-v3 benches/peers/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-work="target/peers"
+# Absolute: cargo runs the benchmark in its own package's directory.
+work="$PWD/target/peers"
 mkdir -p "$work"
 rounds="${ROUNDS:-3}"
 
