@@ -25,7 +25,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use crate::typelevel::dim::{ByLength, Cont};
+use crate::typelevel::dim::{step, ByLength, Cont};
 pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
 use crate::typelevel::logic::Bool;
@@ -232,15 +232,7 @@ where
 pub enum Unnamed {}
 
 impl Cont for Unnamed {
-    type Apply<
-        L: Exponent,
-        M: Exponent,
-        T: Exponent,
-        I: Exponent,
-        Th: Exponent,
-        N: Exponent,
-        J: Exponent,
-    > = Derived<L, M, T, I, Th, N, J>;
+    step!(Derived<L, M, T, I, Th, N, J>);
 }
 
 /// Plane angle, rad (dimensionless).

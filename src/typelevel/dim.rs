@@ -120,19 +120,27 @@ pub trait Cont {
     >: Dimension;
 }
 
+/// A [`Cont`] step's `Apply`, the one signature every step repeats: `step!(Derived<L, M, …>)`.
+macro_rules! step {
+    ($body:ty) => {
+        type Apply<
+            L: Exponent,
+            M: Exponent,
+            T: Exponent,
+            I: Exponent,
+            Th: Exponent,
+            N: Exponent,
+            J: Exponent,
+        > = $body;
+    };
+}
+pub(crate) use step;
+
 /// The end of the lookup at a named dimension.
 pub struct Named<D>(core::marker::PhantomData<fn() -> D>);
 
 impl<D: Dimension> Cont for Named<D> {
-    type Apply<
-        L: Exponent,
-        M: Exponent,
-        T: Exponent,
-        I: Exponent,
-        Th: Exponent,
-        N: Exponent,
-        J: Exponent,
-    > = D;
+    step!(D);
 }
 
 macro_rules! dispatch {
@@ -140,15 +148,7 @@ macro_rules! dispatch {
         $(#[$doc])*
         pub struct $by<Tb>(core::marker::PhantomData<fn() -> Tb>);
         impl<Tb: Table> Cont for $by<Tb> {
-            type Apply<
-                L: Exponent,
-                M: Exponent,
-                T: Exponent,
-                I: Exponent,
-                Th: Exponent,
-                N: Exponent,
-                J: Exponent,
-            > = <<$e as Exponent>::Pick<Tb> as Cont>::Apply<L, M, T, I, Th, N, J>;
+            step!(<<$e as Exponent>::Pick<Tb> as Cont>::Apply<L, M, T, I, Th, N, J>);
         }
     )*};
 }
