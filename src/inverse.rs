@@ -13,7 +13,10 @@
 //!   Newton–Schulz step (`X + X(I − AX)`, or `X + (I − XA)X` when tall) follows, since the
 //!   normal equations alone leave residuals that grow like `κ(Ĥ) ε`, up to `κ²ε`; below it
 //!   they are within the accuracy statement already (the worst over `tests/accuracy.rs`
-//!   is 10 κε) and the step, two of the five matrix products, is skipped.
+//!   is 10 κε) and the step, two of the five matrix products, is skipped. A diagonal metric
+//!   ([`Metric::is_diagonal`]: joint weights, the identity) enters as a row scaling rather
+//!   than a product, with the same numbers. The kernels write into the caller's place
+//!   ([`Matrix::weighted_inverse_to`]), so the result is not copied on its way out.
 //! * Otherwise, with Cholesky factors `M_u = L_u L_uᵀ` and `M_x = L_x L_xᵀ`, the
 //!   metric-normalised matrix `B = L_uᵀ A L_x⁻ᵀ` — the same for every choice of units and
 //!   frames once the metrics are transformed with them — gives `A# = L_x⁻ᵀ B† L_uᵀ`, and the
@@ -212,17 +215,42 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Ru: MetricOn<R>,
         Cx: MetricOn<C>,
     {
-        let u = Weights {
-            m: mu.matrix().as_si(),
-            l: mu.cholesky_si(),
-            inv: mu.inverse_si(),
-        };
-        let x = Weights {
-            m: mx.matrix().as_si(),
-            l: mx.cholesky_si(),
-            inv: mx.inverse_si(),
-        };
-        generalized_inverse::<R, C>(self.as_si(), u, x, tolerance).map(Matrix::from_si)
+        let mut inverse = Matrix::zeros();
+        self.weighted_inverse_to(mu, mx, tolerance, &mut inverse)?;
+        Ok(inverse)
+    }
+
+    /// [`Matrix::weighted_inverse_with_tolerance`] written into `out` (as nalgebra's
+    /// `mul_to`): no copy of the result on its way to the caller, for loops that reuse one
+    /// place. On an error `out` holds unspecified finite or non-finite numbers.
+    ///
+    /// ```
+    /// use kinestat::{shape, Matrix, Metric};
+    /// use kinestat::dimension::{Dimensionless, InverseLength, Length, Mass, MomentOfInertia};
+    /// use kinestat::inverse::RANK_TOLERANCE;
+    /// type Rp = shape![Dimensionless, Length];
+    /// type Planar = shape![Dimensionless, InverseLength];
+    /// let j = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [1.0, 0.0]]);
+    /// let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.1]).unwrap();
+    /// let mq = Metric::<MomentOfInertia, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
+    /// let mut jinv = Matrix::zeros();
+    /// j.weighted_inverse_to(&mv, &mq, RANK_TOLERANCE, &mut jinv).unwrap();
+    /// assert_eq!(jinv, j.weighted_inverse(&mv, &mq).unwrap());
+    /// ```
+    #[inline(always)]
+    pub fn weighted_inverse_to<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+        tolerance: f64,
+        out: &mut Matrix<Inv<K>, C, R>,
+    ) -> Result<(), LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        let (u, x) = (Weights::of(mu), Weights::of(mx));
+        generalized_inverse::<R, C>(self.as_si(), u, x, tolerance, out.as_si_mut())
     }
 
     /// The weighted right inverse `A# = M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹` (eq. 4.7) of a matrix of
@@ -235,9 +263,17 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     where
         Cx: MetricOn<C>,
     {
-        right_inverse::<R, C>(self.as_si(), mx.inverse_si(), rank_limit(R::LEN))
-            .ok_or_else(|| self.rank_failure(R::LEN))
-            .map(Matrix::from_si)
+        let mut inverse = Matrix::zeros();
+        if right_inverse::<R, C>(
+            self.as_si(),
+            Weights::of(mx),
+            rank_limit(R::LEN),
+            inverse.as_si_mut(),
+        ) {
+            Ok(inverse)
+        } else {
+            Err(self.rank_failure(R::LEN))
+        }
     }
 
     /// The weighted left inverse `A# = (Aᵀ M_u A)⁻¹ Aᵀ M_u` (eq. 4.8) of a matrix of full
@@ -250,9 +286,17 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     where
         Ru: MetricOn<R>,
     {
-        left_inverse::<R, C>(self.as_si(), mu.matrix().as_si(), rank_limit(C::LEN))
-            .ok_or_else(|| self.rank_failure(C::LEN))
-            .map(Matrix::from_si)
+        let mut inverse = Matrix::zeros();
+        if left_inverse::<R, C>(
+            self.as_si(),
+            Weights::of(mu),
+            rank_limit(C::LEN),
+            inverse.as_si_mut(),
+        ) {
+            Ok(inverse)
+        } else {
+            Err(self.rank_failure(C::LEN))
+        }
     }
 
     /// The damped weighted inverse `(Aᵀ M_u A + λ M_x)⁻¹ Aᵀ M_u`: the `x` that minimises
@@ -471,21 +515,88 @@ pub(crate) fn pseudo_inverse_si<R: Shape, C: Shape>(
         m: &iu,
         l: &iu,
         inv: &iu,
+        diagonal: true,
     };
     let x = Weights {
         m: &ix,
         l: &ix,
         inv: &ix,
+        diagonal: true,
     };
-    generalized_inverse::<R, C>(a, u, x, RANK_TOLERANCE)
+    let mut inverse = MatrixStorage::zeros();
+    generalized_inverse::<R, C>(a, u, x, RANK_TOLERANCE, &mut inverse)?;
+    Ok(inverse)
 }
 
 /// A metric's SI matrix, Cholesky factor and inverse.
-#[derive(Clone, Copy)]
 pub(crate) struct Weights<'a, U: Shape> {
     pub(crate) m: &'a MatrixSi<U, U>,
     pub(crate) l: &'a MatrixSi<U, U>,
     pub(crate) inv: &'a MatrixSi<U, U>,
+    /// [`Metric::is_diagonal`].
+    pub(crate) diagonal: bool,
+}
+
+// By hand: a derive would ask `U: Copy` of the shape, which is only a type-level list.
+impl<U: Shape> Clone for Weights<'_, U> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<U: Shape> Copy for Weights<'_, U> {}
+
+impl<'a, U: Shape> Weights<'a, U> {
+    /// The numbers of `metric` that the inverses use.
+    #[inline(always)]
+    pub(crate) fn of<K: Dimension, U2: Shape + MetricOn<U>>(metric: &'a Metric<K, U2>) -> Self {
+        Weights {
+            m: metric.matrix().as_si(),
+            l: metric.cholesky_si(),
+            inv: metric.inverse_si(),
+            diagonal: metric.is_diagonal(),
+        }
+    }
+
+    /// `M⁻¹ B`: a row scaling when the metric is diagonal (the same numbers as the product,
+    /// whose other terms are exact zeros), the product otherwise.
+    #[inline(always)]
+    fn inverse_times<P: Size>(
+        &self,
+        b: &<U::Len as Size>::Matrix<P>,
+    ) -> <U::Len as Size>::Matrix<P> {
+        if self.diagonal {
+            scale_rows::<U, P>(self.inv, b)
+        } else {
+            self.inv.mul_matrix::<P>(b)
+        }
+    }
+
+    /// `M B`, as [`Weights::inverse_times`].
+    #[inline(always)]
+    fn times<P: Size>(&self, b: &<U::Len as Size>::Matrix<P>) -> <U::Len as Size>::Matrix<P> {
+        if self.diagonal {
+            scale_rows::<U, P>(self.m, b)
+        } else {
+            self.m.mul_matrix::<P>(b)
+        }
+    }
+}
+
+/// `D B` for the diagonal of `D`: row `i` of `B` times `Dᵢᵢ`.
+#[inline(always)]
+fn scale_rows<U: Shape, P: Size>(
+    d: &MatrixSi<U, U>,
+    b: &<U::Len as Size>::Matrix<P>,
+) -> <U::Len as Size>::Matrix<P> {
+    let n = U::LEN;
+    let mut out = *b;
+    for column in out.as_mut_slice().chunks_exact_mut(n) {
+        for (v, dii) in column.iter_mut().zip(d.as_slice().iter().step_by(n + 1)) {
+            *v *= dii;
+        }
+    }
+    out
 }
 
 /// `A#` for metrics `u` (rows) and `x` (columns).
@@ -503,14 +614,15 @@ pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     u: Weights<'_, R>,
     x: Weights<'_, C>,
     tolerance: f64,
-) -> Result<MatrixSi<C, R>, LinalgError> {
+    out: &mut MatrixSi<C, R>,
+) -> Result<(), LinalgError> {
     let fast = if R::LEN <= C::LEN {
-        right_inverse::<R, C>(a, x.inv, FAST_PATH_CONDITION)
+        right_inverse::<R, C>(a, x, FAST_PATH_CONDITION, out)
     } else {
-        left_inverse::<R, C>(a, u.m, FAST_PATH_CONDITION)
+        left_inverse::<R, C>(a, u, FAST_PATH_CONDITION, out)
     };
-    if let Some(p) = fast {
-        return Ok(p);
+    if fast {
+        return Ok(());
     }
     check_finite_si(a.as_slice(), R::LEN)?;
     // In the range of the factorisation, as the fast path (`binary_scaled`).
@@ -519,27 +631,30 @@ pub(crate) fn generalized_inverse<R: Shape, C: Shape>(
     let bt = C::Len::solve_lower::<R::Len>(x.l, &a.tr_mul_matrix::<R::Len>(u.l));
     let b_pinv = svd_pinv::<R, C>(&bt.transpose(), tolerance)?;
     let y = C::Len::solve_lower_transpose::<R::Len>(x.l, &b_pinv);
-    let result = y.mul_matrix::<R::Len>(&u.l.transpose());
+    *out = y.mul_matrix::<R::Len>(&u.l.transpose());
     // Finite input with an answer outside `f64` (entries beyond 1e±308) is an error, not ∞
     // or 0; the zero matrix's inverse is zero.
     let zero = a.as_slice().iter().all(|v| *v == 0.0);
-    match unscaled::<C, R>(result, e) {
-        Some(result) => Ok(result),
-        None if zero && result.as_slice().iter().all(|v| *v == 0.0) => Ok(result),
-        None => Err(LinalgError::Overflow {
+    if unscaled::<C, R>(out, e) || zero && out.as_slice().iter().all(|v| *v == 0.0) {
+        Ok(())
+    } else {
+        Err(LinalgError::Overflow {
             algorithm: "weighted generalized inverse",
-        }),
+        })
     }
 }
 
-/// Eq. 4.7, `M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, if the Gram matrix passes `limit`.
+/// Eq. 4.7, `M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹` into `out`, if the Gram matrix passes `limit`.
 #[inline(always)]
 fn right_inverse<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    mx_inv: &MatrixSi<C, C>,
+    mx: Weights<'_, C>,
     limit: f64,
-) -> Option<MatrixSi<C, R>> {
-    in_range::<R, C>(a, |a| right_inverse_scaled::<R, C>(a, mx_inv, limit))
+    out: &mut MatrixSi<C, R>,
+) -> bool {
+    in_range::<R, C>(a, out, |a, out| {
+        right_inverse_scaled::<R, C>(a, mx, limit, out)
+    })
 }
 
 /// `A = 2ᵉ A'` with the largest entry of `A'` between ½ and 1: `A'` in place of `A`
@@ -560,18 +675,21 @@ fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> Option<(MatrixSi<R, 
     Some((scaled, e))
 }
 
-/// An inverse `kernel` of `A` computed on `A` scaled into range ([`binary_scaled`]) and
-/// scaled back ([`unscaled`]): the one place both normal-equation forms get their range.
+/// An inverse `kernel` of `A` computed into `out` on `A` scaled into range
+/// ([`binary_scaled`]) and scaled back ([`unscaled`]): the one place both normal-equation
+/// forms get their range. The kernels write the caller's place rather than return a
+/// matrix, which `Option` and `Result` would copy on the way out.
 #[inline(always)]
 fn in_range<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    kernel: impl FnOnce(&MatrixSi<R, C>) -> Option<MatrixSi<C, R>>,
-) -> Option<MatrixSi<C, R>> {
+    out: &mut MatrixSi<C, R>,
+    kernel: impl FnOnce(&MatrixSi<R, C>, &mut MatrixSi<C, R>) -> bool,
+) -> bool {
     match binary_scaled::<R, C>(a) {
         // In range: the inverse of a matrix with entries within 1e±3 and a Gram condition
         // within the rank limit is within range too.
-        None => kernel(a),
-        Some((scaled, e)) => unscaled::<C, R>(kernel(&scaled)?, e),
+        None => kernel(a, out),
+        Some((scaled, e)) => kernel(&scaled, out) && unscaled::<C, R>(out, e),
     }
 }
 
@@ -582,39 +700,43 @@ fn times_power_of_two(x: f64, n: i32) -> f64 {
     x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
 }
 
-/// The inverse of `2ᵉ A'` from that of `A'`: `2⁻ᵉ A'#`, if it is finite and not below the
-/// normal range (an answer that does not fit an `f64` is not returned as ∞ or 0).
+/// The inverse of `2ᵉ A'` from that of `A'` in place: `2⁻ᵉ A'#`, and whether it is finite
+/// and not below the normal range (an answer that does not fit an `f64` is not returned as
+/// ∞ or 0).
 #[inline(always)]
-fn unscaled<C: Shape, R: Shape>(mut x: MatrixSi<C, R>, e: i32) -> Option<MatrixSi<C, R>> {
+fn unscaled<C: Shape, R: Shape>(x: &mut MatrixSi<C, R>, e: i32) -> bool {
     if e != 0 {
         for v in x.as_mut_slice() {
             *v = times_power_of_two(*v, -e);
         }
     }
     let largest = x.as_slice().iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    (largest.is_finite() && largest >= f64::MIN_POSITIVE).then_some(x)
+    largest.is_finite() && largest >= f64::MIN_POSITIVE
 }
 
 #[inline(always)]
 fn right_inverse_scaled<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    mx_inv: &MatrixSi<C, C>,
+    mx: Weights<'_, C>,
     limit: f64,
-) -> Option<MatrixSi<C, R>> {
+    out: &mut MatrixSi<C, R>,
+) -> bool {
     // G = A W as the column dot products of Aᵀ and W (G is symmetric; only its lower half
     // is read).
     let at = a.transpose();
-    let w = mx_inv.mul_matrix::<R::Len>(&at);
+    let w = mx.inverse_times::<R::Len>(&at);
     let g = at.tr_mul_matrix::<R::Len>(&w);
-    let (g_inv, cond) = equilibrated_inverse::<R>(&g, limit)?;
-    let x = w.mul_matrix::<R::Len>(&g_inv);
-    if cond <= NEWTON_CONDITION {
-        return Some(x);
+    let Some((g_inv, cond)) = equilibrated_inverse::<R>(&g, limit) else {
+        return false;
+    };
+    w.mul_matrix_to::<R::Len>(&g_inv, out);
+    if cond > NEWTON_CONDITION {
+        // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
+        // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
+        let e = identity::<R>() - a.mul_matrix::<R::Len>(out);
+        *out += out.mul_matrix::<R::Len>(&e);
     }
-    // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
-    // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
-    let e = identity::<R>() - a.mul_matrix::<R::Len>(&x);
-    Some(x + x.mul_matrix::<R::Len>(&e))
+    true
 }
 
 /// The identity of `U × U`.
@@ -623,32 +745,39 @@ fn identity<U: Shape>() -> MatrixSi<U, U> {
     MatrixStorage::from_fn(|i, j| if i == j { 1.0 } else { 0.0 })
 }
 
-/// Eq. 4.8, `(Aᵀ M_u A)⁻¹ Aᵀ M_u`, if the Gram matrix passes `limit`.
+/// Eq. 4.8, `(Aᵀ M_u A)⁻¹ Aᵀ M_u` into `out`, if the Gram matrix passes `limit`.
 #[inline(always)]
 fn left_inverse<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    mu: &MatrixSi<R, R>,
+    mu: Weights<'_, R>,
     limit: f64,
-) -> Option<MatrixSi<C, R>> {
-    in_range::<R, C>(a, |a| left_inverse_scaled::<R, C>(a, mu, limit))
+    out: &mut MatrixSi<C, R>,
+) -> bool {
+    in_range::<R, C>(a, out, |a, out| {
+        left_inverse_scaled::<R, C>(a, mu, limit, out)
+    })
 }
 
 #[inline(always)]
 fn left_inverse_scaled<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
-    mu: &MatrixSi<R, R>,
+    mu: Weights<'_, R>,
     limit: f64,
-) -> Option<MatrixSi<C, R>> {
-    let v = a.tr_mul_matrix::<R::Len>(mu);
+    out: &mut MatrixSi<C, R>,
+) -> bool {
+    // V = Aᵀ M_u = (M_u A)ᵀ (M_u is symmetric).
+    let v = mu.times::<C::Len>(a).transpose();
     let h = v.mul_matrix::<C::Len>(a);
-    let (h_inv, cond) = equilibrated_inverse::<C>(&h, limit)?;
-    let x = h_inv.mul_matrix::<R::Len>(&v);
-    if cond <= NEWTON_CONDITION {
-        return Some(x);
+    let Some((h_inv, cond)) = equilibrated_inverse::<C>(&h, limit) else {
+        return false;
+    };
+    h_inv.mul_matrix_to::<R::Len>(&v, out);
+    if cond > NEWTON_CONDITION {
+        // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
+        let e = identity::<C>() - out.mul_matrix::<C::Len>(a);
+        *out += e.mul_matrix::<R::Len>(out);
     }
-    // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
-    let e = identity::<C>() - x.mul_matrix::<C::Len>(a);
-    Some(x + e.mul_matrix::<R::Len>(&x))
+    true
 }
 
 /// The largest Frobenius condition of the equilibrated Gram matrix at which the normal

@@ -170,6 +170,12 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
         &self.si
     }
 
+    /// The SI entries to write in place (the crate's kernels that fill a caller's matrix).
+    #[inline(always)]
+    pub(crate) fn as_si_mut(&mut self) -> &mut MatrixSi<R, C> {
+        &mut self.si
+    }
+
     /// The SI entries, by value.
     #[inline(always)]
     pub fn into_si(self) -> MatrixSi<R, C> {

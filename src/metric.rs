@@ -43,6 +43,9 @@ pub struct Metric<K, U: Shape> {
     l: MatrixSi<U, U>,
     /// The SI inverse, for the right-inverse formula of `A#` (eq. 4.7).
     inverse: MatrixSi<U, U>,
+    /// Whether every entry off the diagonal is zero (joint weights, the identity): then the
+    /// products of `A#` with the metric are row scalings, exact as the full products.
+    diagonal: bool,
 }
 
 impl<K: Dimension, U: Shape> Metric<K, U> {
@@ -56,7 +59,15 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         let matrix: Matrix<K, Dual<U>, U> = Matrix::from_si(matrix.into_si());
         let l = crate::matrix::definite_cholesky::<U>(matrix.as_si())?;
         let inverse = inverse_from_factor::<U>(&l);
-        Ok(Metric { matrix, l, inverse })
+        let n = U::LEN;
+        let diagonal = (matrix.as_si().as_slice().iter().enumerate())
+            .all(|(k, v)| *v == 0.0 || k % (n + 1) == 0);
+        Ok(Metric {
+            matrix,
+            l,
+            inverse,
+            diagonal,
+        })
     }
 
     /// A metric from its SI matrix; checked as [`Metric::new`].
@@ -96,6 +107,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
             matrix: Matrix::from_si(U::Len::identity()),
             l: U::Len::identity(),
             inverse: U::Len::identity(),
+            diagonal: true,
         }
     }
 
@@ -116,6 +128,13 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     #[inline(always)]
     pub fn inverse_si(&self) -> &MatrixSi<U, U> {
         &self.inverse
+    }
+
+    /// Whether the matrix is diagonal (every entry off the diagonal zero in SI, hence in
+    /// every unit system).
+    #[inline(always)]
+    pub fn is_diagonal(&self) -> bool {
+        self.diagonal
     }
 
     /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
@@ -197,6 +216,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
             matrix: Matrix::from_si(sym),
             l,
             inverse: *self.matrix.as_si(),
+            diagonal: self.diagonal,
         }
     }
 
@@ -215,6 +235,7 @@ impl<K, U: Shape> Clone for Metric<K, U> {
             matrix: self.matrix,
             l: self.l,
             inverse: self.inverse,
+            diagonal: self.diagonal,
         }
     }
 }

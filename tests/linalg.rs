@@ -430,3 +430,37 @@ fn the_euclidean_norm_of_uniform_units() {
     assert_eq!(rates.norm_squared().value_in(rad * rad / s / s), 169.0);
     assert_eq!(rates.dot(&rates).value_in(rad * rad / s / s), 169.0);
 }
+
+/// Eq. 4.7 (`M_x⁻¹ Aᵀ (A M_x⁻¹ Aᵀ)⁻¹`, wide) and eq. 4.8 (`(Aᵀ M_u A)⁻¹ Aᵀ M_u`, tall) on
+/// dense nalgebra products, the oracle for the diagonal metrics' row scalings.
+#[test]
+fn diagonal_metrics_give_eq_4_7_and_4_8() {
+    type Rpr = shape![Dimensionless, Length, Dimensionless];
+    let wide = Matrix::<Length, Planar, Rpr>::from_si_rows([[0.5, 1.0, -0.3], [1.0, 0.2, 0.7]]);
+    let mx = Metric::<MomentOfInertia, Rpr>::from_diagonal_si([2.0, 0.5, 3.0]).unwrap();
+    let mv = Metric::<Mass, Planar>::from_diagonal_si([1.5, 0.25]).unwrap();
+    assert!(mx.is_diagonal() && mv.is_diagonal() && mx.inverse().is_diagonal());
+    let (a, mx_inv) = (*wide.as_si(), mx.matrix().as_si().try_inverse().unwrap());
+    let eq_4_7 = mx_inv * a.transpose() * (a * mx_inv * a.transpose()).try_inverse().unwrap();
+    let x = wide.weighted_inverse(&mv, &mx).unwrap();
+    assert!((x.as_si() - eq_4_7).norm() < 1e-14 * eq_4_7.norm());
+    let tall = Matrix::<Length, Rpr, Planar>::from_si_rows([[0.5, 1.0], [1.0, 0.2], [-0.3, 0.7]]);
+    let mu = Metric::<Mass, Rpr>::from_diagonal_si([2.0, 0.5, 3.0]).unwrap();
+    let mq = Metric::<MomentOfInertia, Planar>::from_diagonal_si([1.0, 4.0]).unwrap();
+    let (b, w) = (*tall.as_si(), *mu.matrix().as_si());
+    let eq_4_8 = (b.transpose() * w * b).try_inverse().unwrap() * b.transpose() * w;
+    let y = tall.weighted_inverse(&mu, &mq).unwrap();
+    assert!((y.as_si() - eq_4_8).norm() < 1e-14 * eq_4_8.norm());
+    // An off-diagonal entry of 1e-300 takes the dense products, with the same numbers.
+    let mut nearly = *mu.matrix().as_si();
+    nearly[(0, 1)] = 1e-300;
+    nearly[(1, 0)] = 1e-300;
+    let dense = Metric::<Mass, Rpr>::from_si(nearly).unwrap();
+    assert!(!dense.is_diagonal());
+    assert_eq!(tall.weighted_inverse(&dense, &mq).unwrap(), y);
+    let mut into = Matrix::zeros();
+    let tolerance = kinestat::inverse::RANK_TOLERANCE;
+    tall.weighted_inverse_to(&mu, &mq, tolerance, &mut into)
+        .unwrap();
+    assert_eq!(into, y);
+}

@@ -146,7 +146,8 @@ fn agree(what: &str, ours: &[f64], theirs: &[f64], tolerance: f64) {
     );
 }
 
-fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String) {
+/// The rows of one arm; returns kinestat's `J#` time (for [`nalgebra_rows`]).
+fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String) -> f64 {
     let d = &c.dynamics;
     let chain = d.kinematics();
     let n = kinestat::robot::joint_count::<R>();
@@ -268,35 +269,47 @@ fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String
         js,
         "jsharp",
     );
+    js
 }
 
-/// The nalgebra-only rows of the Panda's J# with identity metrics: the same equation by hand
-/// (Cholesky of `J Jᵀ`, two triangular solves, no Newton step), and damped least squares
-/// `Jᵀ (J Jᵀ + λ² I)⁻¹` with λ = 1e-3.
-fn panda_nalgebra_rows(c: &Case<Panda>, table: &mut String) {
-    let j = *c
-        .dynamics
-        .kinematics()
-        .jacobian::<0>(&c.q)
-        .expect("finite")
-        .as_si();
-    let cholesky = |j: &nalgebra::SMatrix<f64, 6, 7>| -> Option<nalgebra::SMatrix<f64, 7, 6>> {
+/// The nalgebra-only rows of an arm's J# with identity metrics: the same equation by hand
+/// (Cholesky of `J Jᵀ`, two triangular solves, no equilibration, condition check or Newton
+/// step), and damped least squares `Jᵀ (J Jᵀ + λ² I)⁻¹` with λ = 1e-3; `jsharp` is
+/// kinestat's time for the same matrix, from [`compare`].
+fn nalgebra_rows<const N: usize>(
+    name: &str,
+    j: &nalgebra::SMatrix<f64, 6, N>,
+    jsharp: f64,
+    table: &mut String,
+) {
+    let cholesky = |j: &nalgebra::SMatrix<f64, 6, N>| -> Option<nalgebra::SMatrix<f64, N, 6>> {
         let g = j * j.transpose();
         let chol = nalgebra::Cholesky::new(g)?;
         Some(chol.solve(j).transpose())
     };
-    let damped = |j: &nalgebra::SMatrix<f64, 6, 7>| -> Option<nalgebra::SMatrix<f64, 7, 6>> {
+    let damped = |j: &nalgebra::SMatrix<f64, 6, N>| -> Option<nalgebra::SMatrix<f64, N, 6>> {
         let g = j * j.transpose() + nalgebra::Matrix6::identity() * 1e-6;
         let chol = nalgebra::Cholesky::new(g)?;
         Some(chol.solve(j).transpose())
     };
     let t_chol = median_ns(|| {
-        black_box(cholesky(black_box(&j)));
+        black_box(cholesky(black_box(j)));
     });
     let t_dls = median_ns(|| {
-        black_box(damped(black_box(&j)));
+        black_box(damped(black_box(j)));
     });
-    let _ = writeln!(table, "| panda | nalgebra only: Cholesky of eq. 4.7 by hand / damped least squares | {t_chol:.1} / {t_dls:.1} ns | | |");
+    let _ = writeln!(table, "| {name} | nalgebra only: Cholesky of eq. 4.7 by hand / damped least squares | {t_chol:.1} / {t_dls:.1} ns | | kinestat J# / by hand: {:.2} |", jsharp / t_chol);
+}
+
+/// The SI Jacobian of a case, in the base frame.
+fn jacobian_si<R: Robot>(
+    c: &Case<R>,
+) -> kinestat::matrix::MatrixSi<TwistShape<Base<R>>, Joints<R>> {
+    *c.dynamics
+        .kinematics()
+        .jacobian::<0>(&c.q)
+        .expect("finite")
+        .as_si()
 }
 
 fn main() {
@@ -328,10 +341,11 @@ fn main() {
         let mut table = String::from(
             "| arm | what | kinestat | Pinocchio | kinestat / Pinocchio |\n|---|---|---|---|---|\n",
         );
-        compare(&puma, &theirs["arms"]["puma560"], &mut table);
+        let js_puma = compare(&puma, &theirs["arms"]["puma560"], &mut table);
         compare(&ur5, &theirs["arms"]["ur5"], &mut table);
-        compare(&panda, &theirs["arms"]["panda"], &mut table);
-        panda_nalgebra_rows(&panda, &mut table);
+        let js_panda = compare(&panda, &theirs["arms"]["panda"], &mut table);
+        nalgebra_rows("puma560", &jacobian_si(&puma), js_puma, &mut table);
+        nalgebra_rows("panda", &jacobian_si(&panda), js_panda, &mut table);
         println!("Pinocchio {}; results agree (pose and Jacobian to 1e-12, rnea and crba to 1e-10, aba to 1e-8).\n", theirs["pinocchio"]);
         print!("{table}");
         return;

@@ -34,6 +34,14 @@ pub trait Size: Copy + 'static + Send + Sync {
         b: &<Const<K> as Size>::Matrix<Self>,
     ) -> <Const<M> as Size>::Matrix<Self>;
 
+    /// `a · b` into `out`, where `b` has this many columns.
+    #[doc(hidden)]
+    fn premul_to<const M: usize, const K: usize>(
+        a: &SMatrix<f64, M, K>,
+        b: &<Const<K> as Size>::Matrix<Self>,
+        out: &mut <Const<M> as Size>::Matrix<Self>,
+    );
+
     /// `aᵀ · b` where `b` has this many columns.
     #[doc(hidden)]
     fn tr_premul<const K: usize, const M: usize>(
@@ -148,6 +156,8 @@ pub trait MatrixStorage<R: Size, C: Size>:
     fn mul_vector(&self, x: &C::Vector) -> R::Vector;
     /// `A B`.
     fn mul_matrix<P: Size>(&self, b: &C::Matrix<P>) -> R::Matrix<P>;
+    /// `A B` into `out` (no copy of the product on its way to its place).
+    fn mul_matrix_to<P: Size>(&self, b: &C::Matrix<P>, out: &mut R::Matrix<P>);
     /// `Aᵀ`.
     fn transpose(&self) -> C::Matrix<R>;
     /// `Aᵀ x`.
@@ -187,6 +197,14 @@ impl<const N: usize> Size for Const<N> {
         b: &SMatrix<f64, K, N>,
     ) -> SMatrix<f64, M, N> {
         a * b
+    }
+    #[inline(always)]
+    fn premul_to<const M: usize, const K: usize>(
+        a: &SMatrix<f64, M, K>,
+        b: &SMatrix<f64, K, N>,
+        out: &mut SMatrix<f64, M, N>,
+    ) {
+        a.mul_to(b, out)
     }
     #[inline]
     fn try_inverse(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
@@ -369,6 +387,10 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
     #[inline(always)]
     fn mul_matrix<P: Size>(&self, b: &P::Rows<N>) -> P::Rows<M> {
         P::premul::<M, N>(self, b)
+    }
+    #[inline(always)]
+    fn mul_matrix_to<P: Size>(&self, b: &P::Rows<N>, out: &mut P::Rows<M>) {
+        P::premul_to::<M, N>(self, b, out)
     }
     #[inline(always)]
     fn transpose(&self) -> SMatrix<f64, N, M> {

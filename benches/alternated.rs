@@ -1,0 +1,158 @@
+//! Typed kinestat against the same arithmetic on raw nalgebra, alternated batch by batch.
+//!
+//! `cargo bench --bench alternated`. Criterion (`typed_vs_raw`) times one function's samples
+//! and then the next; on a shared 2-core machine the clock and the load drift between the
+//! two by more than the 2 % the typed/raw goal allows. Here each round times a batch of the
+//! typed call and a batch of the raw one back to back (in alternating order), so both sides
+//! meet the same machine; a side's figure is its fastest batch, the ratio that of the
+//! fastest batches, with the ratio of the medians beside it.
+// `!(x > 0.0)` is deliberate in the raw kernels: it also rejects NaN, as the library does.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use kinestat::catalogue::{self, Panda, Puma560};
+use kinestat::dimension::{Mass, MomentOfInertia};
+use kinestat::robot::{Base, JointPositions, JointRates, Joints};
+use kinestat::screw::{TwistShape, Wrench};
+use kinestat::Metric;
+use nalgebra::SMatrix;
+use std::hint::black_box;
+use std::time::Instant;
+
+#[path = "common/raw_inverse.rs"]
+mod raw_inverse;
+use raw_inverse::{cholesky_right_inverse, equilibrated_right_inverse as raw_right_inverse};
+
+const ROUNDS: usize = 41;
+const CALLS: usize = 20_000;
+
+/// Nanoseconds per call of `f` over one batch.
+fn batch(f: &mut dyn FnMut()) -> f64 {
+    let start = Instant::now();
+    for _ in 0..CALLS {
+        f();
+    }
+    start.elapsed().as_nanos() as f64 / CALLS as f64
+}
+
+/// Times `typed` and `raw` alternately and prints a row of the table.
+fn compare(name: &str, mut typed: impl FnMut(), mut raw: impl FnMut()) {
+    let (mut t, mut r) = (Vec::with_capacity(ROUNDS), Vec::with_capacity(ROUNDS));
+    batch(&mut typed);
+    batch(&mut raw);
+    for round in 0..ROUNDS {
+        if round % 2 == 0 {
+            t.push(batch(&mut typed));
+            r.push(batch(&mut raw));
+        } else {
+            r.push(batch(&mut raw));
+            t.push(batch(&mut typed));
+        }
+    }
+    let fastest = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let (tf, rf) = (fastest(&t), fastest(&r));
+    let (tm, rm) = (median(&mut t), median(&mut r));
+    println!(
+        "| {name} | {tf:.1} ns | {rf:.1} ns | {:.3} | {:.3} |",
+        tf / rf,
+        tm / rm
+    );
+}
+
+fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
+    let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin());
+    b * b.transpose() + SMatrix::identity() * 0.5
+}
+
+fn main() {
+    // The configurations and metrics of `typed_vs_raw`.
+    let mv = Metric::<Mass, TwistShape<Base<Panda>>>::from_si(spd::<6>(0.6)).unwrap();
+    let mv6 = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(spd::<6>(0.6)).unwrap();
+    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
+    let j7 = catalogue::panda().jacobian::<0>(&q7).unwrap();
+    let j6 = catalogue::puma560().jacobian::<0>(&q6).unwrap();
+    let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_si(spd::<7>(0.8)).unwrap();
+    let mq6 = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(spd::<6>(0.7)).unwrap();
+    let (a7, i7) = (*j7.as_si(), *mq7.inverse_si());
+    let (a6, i6) = (*j6.as_si(), *mq6.inverse_si());
+    let rates = JointRates::<Panda>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);
+    let rates_raw = *rates.as_si();
+    let w = Wrench::<Base<Panda>>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
+    let w_raw = *w.as_si();
+
+    println!("| operation | typed (fastest batch) | raw | typed / raw, fastest | medians |");
+    println!("|---|---|---|---|---|");
+    compare(
+        "`J q̇`, Panda 6×7",
+        || {
+            black_box(black_box(j7) * black_box(rates));
+        },
+        || {
+            black_box(black_box(a7) * black_box(rates_raw));
+        },
+    );
+    compare(
+        "`Jᵀ W`, 7×6",
+        || {
+            black_box(black_box(j7).transpose() * black_box(w));
+        },
+        || {
+            black_box(black_box(a7).tr_mul(&black_box(w_raw)));
+        },
+    );
+    compare(
+        "`J#` Panda 6×7, two metrics",
+        || {
+            let _ = black_box(black_box(&j7).weighted_inverse(&mv, &mq7));
+        },
+        || {
+            black_box(raw_right_inverse(black_box(&a7), &i7));
+        },
+    );
+    compare(
+        "`J#` PUMA 560 6×6, two metrics",
+        || {
+            let _ = black_box(black_box(&j6).weighted_inverse(&mv6, &mq6));
+        },
+        || {
+            black_box(raw_right_inverse(black_box(&a6), &i6));
+        },
+    );
+    // Goal 2 of the performance issue: `J#` against other arithmetic, a hand-written
+    // Cholesky solve of eq. 4.7 (no equilibration, condition check or range scaling).
+    compare(
+        "`J#` Panda against a hand-written Cholesky solve",
+        || {
+            let _ = black_box(black_box(&j7).weighted_inverse(&mv, &mq7));
+        },
+        || {
+            black_box(cholesky_right_inverse(black_box(&a7), &i7));
+        },
+    );
+    compare(
+        "`J#` PUMA 560 against a hand-written Cholesky solve",
+        || {
+            let _ = black_box(black_box(&j6).weighted_inverse(&mv6, &mq6));
+        },
+        || {
+            black_box(cholesky_right_inverse(black_box(&a6), &i6));
+        },
+    );
+    compare(
+        "kinestatic filters, 6×7",
+        || {
+            let _ = black_box(black_box(&j7).kinestatic_filters(&mv, &mq7));
+        },
+        || {
+            let a = black_box(&a7);
+            if let Some(x) = raw_right_inverse(a, &i7) {
+                let (pv, pq) = (a * x, x * a);
+                black_box((pv, pq, pv.transpose(), pq.transpose()));
+            }
+        },
+    );
+}
