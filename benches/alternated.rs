@@ -22,24 +22,34 @@ use std::time::Instant;
 mod raw_inverse;
 use raw_inverse::{cholesky_right_inverse, equilibrated_right_inverse as raw_right_inverse};
 
-const ROUNDS: usize = 41;
-const CALLS: usize = 20_000;
+/// Rounds and calls per batch: `cargo bench` passes `--bench`; `cargo test --all-targets`
+/// runs this binary without it (in the debug build), and then one short round checks that
+/// every row runs, as criterion's benchmarks do in that case.
+fn sizes() -> (usize, usize) {
+    if std::env::args().any(|a| a == "--bench") {
+        (41, 20_000)
+    } else {
+        (1, 10)
+    }
+}
 
-/// Nanoseconds per call of `f` over one batch.
-fn batch(f: &mut dyn FnMut()) -> f64 {
+/// Nanoseconds per call of `f` over one batch of `calls`.
+fn batch(f: &mut dyn FnMut(), calls: usize) -> f64 {
     let start = Instant::now();
-    for _ in 0..CALLS {
+    for _ in 0..calls {
         f();
     }
-    start.elapsed().as_nanos() as f64 / CALLS as f64
+    start.elapsed().as_nanos() as f64 / calls as f64
 }
 
 /// Times `typed` and `raw` alternately and prints a row of the table.
 fn compare(name: &str, mut typed: impl FnMut(), mut raw: impl FnMut()) {
-    let (mut t, mut r) = (Vec::with_capacity(ROUNDS), Vec::with_capacity(ROUNDS));
+    let (rounds, calls) = sizes();
+    let (mut t, mut r) = (Vec::with_capacity(rounds), Vec::with_capacity(rounds));
+    let batch = |f: &mut dyn FnMut()| batch(f, calls);
     batch(&mut typed);
     batch(&mut raw);
-    for round in 0..ROUNDS {
+    for round in 0..rounds {
         if round % 2 == 0 {
             t.push(batch(&mut typed));
             r.push(batch(&mut raw));
@@ -84,6 +94,11 @@ fn main() {
     let w = Wrench::<Base<Panda>>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
     let w_raw = *w.as_si();
 
+    if sizes().0 == 1 {
+        println!(
+            "(not `cargo bench`: one short round, to check that the rows run; no measurement)"
+        );
+    }
     println!("| operation | typed (fastest batch) | raw | typed / raw, fastest | medians |");
     println!("|---|---|---|---|---|");
     compare(
