@@ -9,11 +9,11 @@
 //!   only one of the metrics (the metric keeps its inverse and Cholesky factor). It is taken
 //!   when the Gram matrix `H`, scaled to unit diagonal (which removes any choice of units),
 //!   is well conditioned: `‖Ĥ‖_F ‖Ĥ⁻¹‖_F ≤` [`FAST_PATH_CONDITION`]. `Ĥ⁻¹` comes from its
-//!   Cholesky factor by a fixed-size kernel. Where that condition is above 500, one
+//!   `L D Lᵀ` factorisation by a fixed-size kernel. Where that condition is above 1 000, one
 //!   Newton–Schulz step (`X + X(I − AX)`, or `X + (I − XA)X` when tall) follows, since the
 //!   normal equations alone leave residuals that grow like `κ(Ĥ) ε`, up to `κ²ε`; below it
 //!   they are within the accuracy statement already (the worst over `tests/accuracy.rs`
-//!   is 10 κε) and the step, two of the five matrix products, is skipped. A diagonal metric
+//!   is 11 κε) and the step, two of the five matrix products, is skipped. A diagonal metric
 //!   ([`Metric::is_diagonal`]: joint weights, the identity) enters as a row scaling rather
 //!   than a product, with the same numbers. The kernels write into the caller's place
 //!   ([`Matrix::weighted_inverse_to`]), so the result is not copied on its way out.
@@ -37,8 +37,8 @@
 //! ([`Matrix::weighted_svd`], the same in every unit system), the four Penrose conditions
 //! hold to `c κ ε` in the metrics' coordinates (`D_u A D_x⁻¹`, `D = diag(√mᵢᵢ)`), and `A#`
 //! computed in any unit system from µm to km is the same to `c κ ε`: `c ≤ 32`, measured
-//! worst 5.6 at 20 catalogue arms × 20 random configurations × 2 frames × 5 unit systems, and
-//! 12.3 approaching the PUMA 560's wrist and the SCARA's elbow singularities up to
+//! worst 10.7 at 20 catalogue arms × 20 random configurations × 2 frames × 5 unit systems, and
+//! 11.2 approaching the PUMA 560's wrist and the SCARA's elbow singularities up to
 //! `κ = 1.2e10` (`tests/accuracy.rs`). Beyond `1/τ` the rank is truncated.
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
@@ -783,9 +783,11 @@ fn left_inverse_scaled<R: Shape, C: Shape>(
 /// The largest Frobenius condition of the equilibrated Gram matrix at which the normal
 /// equations are accurate enough without the Newton–Schulz step. Their residuals grow like
 /// `κ(Ĝ) ε` and the accuracy statement allows `32 κ ε` (`tests/accuracy.rs`): over that
-/// suite the worst residual is 10 κε with this limit (2.8 κε with the step always taken),
-/// 24 κε with 1 000, and 42 κε — a failure — with 10 000.
-const NEWTON_CONDITION: f64 = 500.0;
+/// suite's catalogue arms the worst residual is 10.7 κε with this limit, 10.6 with 500,
+/// 14.1 with 2 000, 6.5 with the step always taken, and 44 κε — a failure — with 10 000
+/// (with the `L D Lᵀ` kernel; with the earlier `L Lᵀ` one, 24 κε already at 1 000, so
+/// the limit was 500).
+const NEWTON_CONDITION: f64 = 1000.0;
 
 /// The largest Frobenius condition of an equilibrated Gram matrix that a full-rank formula
 /// accepts as of full rank: `n / τ²` (singular values above `τ σ_max`).

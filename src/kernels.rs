@@ -14,54 +14,63 @@ use nalgebra::SMatrix;
 
 use crate::error::LinalgError;
 
-/// `M⁻¹` of a symmetric positive definite `M` by its Cholesky factor `M = L Lᵀ`:
-/// `M⁻¹ = L⁻ᵀ L⁻¹`, with `L⁻¹` by forward substitution, symmetric by construction.
-/// `None` if a pivot is not positive (not positive definite to working precision, or NaN).
-/// Reads the lower triangle of `M` only.
+/// `M⁻¹` of a symmetric positive definite `M` by its factorisation `M = L D Lᵀ` (`L` unit
+/// lower triangular, `D` diagonal — Cholesky's `L D^½` without the square roots):
+/// `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, with `L⁻¹` by forward substitution, symmetric by construction.
+/// `None` if a pivot `dⱼ` is not positive (not positive definite to working precision, or
+/// NaN). Reads the lower triangle of `M` only.
+///
+/// `L D Lᵀ` rather than `L Lᵀ` for speed: the factorisation is a chain, each column waiting
+/// for the pivot of the one before, and Cholesky's chain holds a square root and a division
+/// per column where this one holds the division only. The pivots are the same numbers
+/// (`dⱼ` is Cholesky's `Lⱼⱼ²`), so the definiteness test is too.
 #[inline(always)]
 pub(crate) fn spd_inverse<const N: usize>(m: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
-    // L, column by column (the Cholesky–Crout order), with the reciprocals of its diagonal.
+    // Column by column: c = L D (entry (i, j) is lᵢⱼ dⱼ) and L, with the reciprocals of D.
     let mut l = SMatrix::<f64, N, N>::zeros();
+    let mut c = SMatrix::<f64, N, N>::zeros();
     let mut reciprocal = [0.0_f64; N];
     for j in 0..N {
         let mut d = m[(j, j)];
         for k in 0..j {
-            d -= l[(j, k)] * l[(j, k)];
+            d -= l[(j, k)] * c[(j, k)];
         }
         if !(d > 0.0) {
             return None;
         }
-        let ljj = d.sqrt();
-        let r = 1.0 / ljj;
-        l[(j, j)] = ljj;
+        let r = 1.0 / d;
         reciprocal[j] = r;
         for i in j + 1..N {
             let mut s = m[(i, j)];
             for k in 0..j {
-                s -= l[(i, k)] * l[(j, k)];
+                s -= l[(i, k)] * c[(j, k)];
             }
+            c[(i, j)] = s;
             l[(i, j)] = s * r;
         }
     }
-    // Y = L⁻¹ (lower), column by column: L y_j = e_j.
+    // Y = L⁻¹ (unit lower), column by column: L y_j = e_j; and Z = D⁻¹ Y.
     let mut y = SMatrix::<f64, N, N>::zeros();
+    let mut z = SMatrix::<f64, N, N>::zeros();
     for j in 0..N {
-        y[(j, j)] = reciprocal[j];
+        y[(j, j)] = 1.0;
+        z[(j, j)] = reciprocal[j];
         for i in j + 1..N {
-            let mut s = 0.0;
-            for k in j..i {
+            let mut s = -l[(i, j)];
+            for k in j + 1..i {
                 s -= l[(i, k)] * y[(k, j)];
             }
-            y[(i, j)] = s * reciprocal[i];
+            y[(i, j)] = s;
+            z[(i, j)] = s * reciprocal[i];
         }
     }
-    // M⁻¹ = Yᵀ Y: entry (i, j) sums over k ≥ max(i, j), where both columns are nonzero.
+    // M⁻¹ = Yᵀ Z: entry (i, j) sums over k ≥ max(i, j), where both columns are nonzero.
     let mut inv = SMatrix::<f64, N, N>::zeros();
     for j in 0..N {
         for i in j..N {
             let mut s = 0.0;
             for k in i..N {
-                s += y[(k, i)] * y[(k, j)];
+                s += y[(k, i)] * z[(k, j)];
             }
             inv[(i, j)] = s;
             inv[(j, i)] = s;

@@ -7,10 +7,10 @@
 use nalgebra::{Cholesky, SMatrix};
 
 /// The same arithmetic as kinestat's fast path, on bare numbers: `W = M_x⁻¹ Aᵀ`,
-/// `G = A W`, `G` scaled to unit diagonal `Ĝ = D G D`, `Ĝ⁻¹` from its Cholesky factor by
+/// `G = A W`, `G` scaled to unit diagonal `Ĝ = D G D`, `Ĝ⁻¹` from its `L D Lᵀ` factors by
 /// forward substitution, the Frobenius condition `‖Ĝ‖ ‖Ĝ⁻¹‖` checked against 1e8,
 /// `X = W D Ĝ⁻¹ D`, and one Newton–Schulz step `X + X (I − A X)` only where that
-/// condition is above 500 (the typed call's rule).
+/// condition is above 1 000 (the typed call's rule).
 pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
     a: &SMatrix<f64, M, N>,
     mx_inv: &SMatrix<f64, N, N>,
@@ -26,44 +26,47 @@ pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
         d[i] = 1.0 / g[(i, i)].sqrt();
     }
     let scaled = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * g[(i, j)] * d[j]);
-    // Cholesky L Lᵀ = Ĝ, then Y = L⁻¹ and Ĝ⁻¹ = Yᵀ Y.
+    // Ĝ = L D Lᵀ (L unit lower), then Y = L⁻¹ and Ĝ⁻¹ = Yᵀ D⁻¹ Y.
     let mut l = SMatrix::<f64, M, M>::zeros();
+    let mut c = SMatrix::<f64, M, M>::zeros();
+    let mut r = [0.0; M];
     for j in 0..M {
         let mut s = scaled[(j, j)];
         for k in 0..j {
-            s -= l[(j, k)] * l[(j, k)];
+            s -= l[(j, k)] * c[(j, k)];
         }
         if !(s > 0.0) {
             return None;
         }
-        l[(j, j)] = s.sqrt();
+        r[j] = 1.0 / s;
         for i in j + 1..M {
             let mut s = scaled[(i, j)];
             for k in 0..j {
-                s -= l[(i, k)] * l[(j, k)];
+                s -= l[(i, k)] * c[(j, k)];
             }
-            l[(i, j)] = s / l[(j, j)];
+            c[(i, j)] = s;
+            l[(i, j)] = s * r[j];
         }
     }
-    let mut y = SMatrix::<f64, M, M>::zeros();
+    let mut y = SMatrix::<f64, M, M>::identity();
     for j in 0..M {
-        y[(j, j)] = 1.0 / l[(j, j)];
         for i in j + 1..M {
-            let mut s = 0.0;
-            for k in j..i {
+            let mut s = -l[(i, j)];
+            for k in j + 1..i {
                 s -= l[(i, k)] * y[(k, j)];
             }
-            y[(i, j)] = s / l[(i, i)];
+            y[(i, j)] = s;
         }
     }
-    let inv = y.tr_mul(&y);
+    let z = SMatrix::<f64, M, M>::from_fn(|i, j| r[i] * y[(i, j)]);
+    let inv = y.tr_mul(&z);
     let cond = scaled.norm() * inv.norm();
     if !(cond <= 1e8) {
         return None;
     }
     let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
     let x = w * g_inv;
-    if cond <= 500.0 {
+    if cond <= 1000.0 {
         return Some(x);
     }
     let e = SMatrix::<f64, M, M>::identity() - a * x;
