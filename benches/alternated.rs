@@ -9,15 +9,14 @@
 // `!(x > 0.0)` is deliberate in the raw kernels: it also rejects NaN, as the library does.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use kinestat::catalogue::{self, Panda, Puma560};
-use kinestat::dimension::{Mass, MomentOfInertia};
-use kinestat::robot::{Base, JointPositions, JointRates, Joints};
-use kinestat::screw::{TwistShape, Wrench};
-use kinestat::Metric;
-use nalgebra::SMatrix;
+use kinestat::catalogue::Panda;
+use kinestat::robot::{Base, JointRates};
+use kinestat::screw::Wrench;
 use std::hint::black_box;
 use std::time::Instant;
 
+#[path = "common/inverse_cases.rs"]
+mod inverse_cases;
 #[path = "common/raw_inverse.rs"]
 mod raw_inverse;
 use raw_inverse::{cholesky_right_inverse, equilibrated_right_inverse as raw_right_inverse};
@@ -72,21 +71,11 @@ fn compare(name: &str, mut typed: impl FnMut(), mut raw: impl FnMut()) {
     );
 }
 
-fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
-    let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin());
-    b * b.transpose() + SMatrix::identity() * 0.5
-}
-
 fn main() {
     // The configurations and metrics of `typed_vs_raw`.
-    let mv = Metric::<Mass, TwistShape<Base<Panda>>>::from_si(spd::<6>(0.6)).unwrap();
-    let mv6 = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(spd::<6>(0.6)).unwrap();
-    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
-    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
-    let j7 = catalogue::panda().jacobian::<0>(&q7).unwrap();
-    let j6 = catalogue::puma560().jacobian::<0>(&q6).unwrap();
-    let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_si(spd::<7>(0.8)).unwrap();
-    let mq6 = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(spd::<6>(0.7)).unwrap();
+    let (panda, puma) = (inverse_cases::panda(), inverse_cases::puma());
+    let (j7, mv, mq7) = (panda.j, panda.mv, panda.mq);
+    let (j6, mv6, mq6) = (puma.j, puma.mv, puma.mq);
     let (a7, i7) = (*j7.as_si(), *mq7.inverse_si());
     let (a6, i6) = (*j6.as_si(), *mq6.inverse_si());
     let rates = JointRates::<Panda>::from_si_array([0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.3]);

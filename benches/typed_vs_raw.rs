@@ -17,11 +17,9 @@ use nalgebra::{Rotation3, SMatrix, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
 
-fn spd<const N: usize>(seed: f64) -> SMatrix<f64, N, N> {
-    let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37 + seed).sin());
-    b * b.transpose() + SMatrix::identity() * 0.5
-}
-
+#[path = "common/inverse_cases.rs"]
+mod inverse_cases;
+use inverse_cases::spd;
 #[path = "common/raw_inverse.rs"]
 mod raw_inverse;
 use raw_inverse::{cholesky_right_inverse, equilibrated_right_inverse as raw_right_inverse};
@@ -158,14 +156,9 @@ fn metric_norm(c: &mut Criterion) {
 }
 
 fn weighted_inverses(c: &mut Criterion) {
-    let mv = Metric::<Mass, TwistShape<Base<Panda>>>::from_si(spd::<6>(0.6)).unwrap();
-    let mv6 = Metric::<Mass, TwistShape<Base<Puma560>>>::from_si(spd::<6>(0.6)).unwrap();
-    let q7 = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
-    let q6 = JointPositions::<Puma560>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6]);
-    let j7 = catalogue::panda().jacobian::<0>(&q7).unwrap();
-    let j6 = catalogue::puma560().jacobian::<0>(&q6).unwrap();
-    let mq7 = Metric::<MomentOfInertia, Joints<Panda>>::from_si(spd::<7>(0.8)).unwrap();
-    let mq6 = Metric::<MomentOfInertia, Joints<Puma560>>::from_si(spd::<6>(0.7)).unwrap();
+    let (panda, puma) = (inverse_cases::panda(), inverse_cases::puma());
+    let (j7, mv, mq7) = (panda.j, panda.mv, panda.mq);
+    let (j6, mv6, mq6) = (puma.j, puma.mv, puma.mq);
 
     let mut g = c.benchmark_group("J# (6x6, PUMA)");
     let (a, inv) = (*j6.as_si(), *mq6.inverse_si());
