@@ -710,7 +710,7 @@ fn unscaled<C: Shape, R: Shape>(x: &mut MatrixSi<C, R>, e: i32) -> bool {
             *v = times_power_of_two(*v, -e);
         }
     }
-    let largest = x.as_slice().iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let largest = crate::kernels::largest_magnitude(x.as_slice());
     largest.is_finite() && largest >= f64::MIN_POSITIVE
 }
 
