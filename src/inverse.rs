@@ -725,7 +725,7 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
     // is read).
     let at = a.transpose();
     let w = mx.inverse_times::<R::Len>(&at);
-    let g = at.tr_mul_matrix::<R::Len>(&w);
+    let g = product::<R::Len, C::Len, R::Len>(a, &w);
     let Some((g_inv, cond)) = equilibrated_inverse::<R>(&g, limit) else {
         return false;
     };
@@ -733,10 +733,28 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
     if cond > NEWTON_CONDITION {
         // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
         // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
-        let e = identity::<R>() - a.mul_matrix::<R::Len>(out);
-        *out += out.mul_matrix::<R::Len>(&e);
+        let e = identity::<R>() - product::<R::Len, C::Len, R::Len>(a, out);
+        *out += product::<C::Len, R::Len, R::Len>(out, &e);
     }
     true
+}
+
+/// `A B` for the normal equations and the Newton step. With AVX2 enabled
+/// (`-C target-cpu=native`, `x86-64-v3`) nalgebra's product operator reads the rows of `A`
+/// with gather instructions, and its `mul_to` (columns of `A` times entries of `B`) is much
+/// the faster: a 6 × 7 · 7 × 6 product 44 → 16 ns (`native`), the Panda's `J#` with identity
+/// metrics 367 → 297 ns (`native`) and 312 → 250 ns (`x86-64-v3`). Without AVX2 the
+/// operator is the faster of the two (`J#` 300 against 320 ns with `mul_to`). Both sum each
+/// entry in the same order, so the numbers do not depend on the build.
+#[inline(always)]
+fn product<M: Size, K: Size, P: Size>(a: &M::Matrix<K>, b: &K::Matrix<P>) -> M::Matrix<P> {
+    if cfg!(target_feature = "avx2") {
+        let mut out = MatrixStorage::zeros();
+        a.mul_matrix_to::<P>(b, &mut out);
+        out
+    } else {
+        a.mul_matrix::<P>(b)
+    }
 }
 
 /// The identity of `U × U`.
@@ -767,15 +785,15 @@ fn left_inverse_scaled<R: Shape, C: Shape>(
 ) -> bool {
     // V = Aᵀ M_u = (M_u A)ᵀ (M_u is symmetric).
     let v = mu.times::<C::Len>(a).transpose();
-    let h = v.mul_matrix::<C::Len>(a);
+    let h = product::<C::Len, R::Len, C::Len>(&v, a);
     let Some((h_inv, cond)) = equilibrated_inverse::<C>(&h, limit) else {
         return false;
     };
     h_inv.mul_matrix_to::<R::Len>(&v, out);
     if cond > NEWTON_CONDITION {
         // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
-        let e = identity::<C>() - out.mul_matrix::<C::Len>(a);
-        *out += e.mul_matrix::<R::Len>(out);
+        let e = identity::<C>() - product::<C::Len, R::Len, C::Len>(out, a);
+        *out += product::<C::Len, C::Len, R::Len>(&e, out);
     }
     true
 }

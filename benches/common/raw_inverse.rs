@@ -10,14 +10,16 @@ use nalgebra::{Cholesky, SMatrix};
 /// `G = A W`, `G` scaled to unit diagonal `Ĝ = D G D`, `Ĝ⁻¹` from its `L D Lᵀ` factors by
 /// forward substitution, the Frobenius condition `‖Ĝ‖ ‖Ĝ⁻¹‖` checked against 1e8,
 /// `X = W D Ĝ⁻¹ D`, and one Newton–Schulz step `X + X (I − A X)` only where that
-/// condition is above 1 000 (the typed call's rule).
+/// condition is above 1 000 (the typed call's rule); the products `A W`, `A X` and `X E`
+/// by nalgebra's `mul_to` where AVX2 is enabled, as the typed call does (its `*` reads rows
+/// with gather instructions there).
 pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
     a: &SMatrix<f64, M, N>,
     mx_inv: &SMatrix<f64, N, N>,
 ) -> Option<SMatrix<f64, N, M>> {
     let at = a.transpose();
     let w = mx_inv * at;
-    let g = at.tr_mul(&w);
+    let g = product(a, &w);
     let mut d = [0.0; M];
     for i in 0..M {
         if !(g[(i, i)] > 0.0) {
@@ -65,12 +67,28 @@ pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
         return None;
     }
     let g_inv = SMatrix::<f64, M, M>::from_fn(|i, j| d[i] * inv[(i, j)] * d[j]);
-    let x = w * g_inv;
+    let mut x = SMatrix::<f64, N, M>::zeros();
+    w.mul_to(&g_inv, &mut x);
     if cond <= 1000.0 {
         return Some(x);
     }
-    let e = SMatrix::<f64, M, M>::identity() - a * x;
-    Some(x + x * e)
+    let e = SMatrix::<f64, M, M>::identity() - product(a, &x);
+    Some(x + product(&x, &e))
+}
+
+/// `A B`: `mul_to` with AVX2, the operator without (the faster of the two in each build).
+#[inline(always)]
+fn product<const M: usize, const K: usize, const P: usize>(
+    a: &SMatrix<f64, M, K>,
+    b: &SMatrix<f64, K, P>,
+) -> SMatrix<f64, M, P> {
+    if cfg!(target_feature = "avx2") {
+        let mut out = SMatrix::<f64, M, P>::zeros();
+        a.mul_to(b, &mut out);
+        out
+    } else {
+        a * b
+    }
 }
 
 /// Eq. 4.7 the short way a careful user writes it with nalgebra: `W = M_x⁻¹ Aᵀ`,
