@@ -34,15 +34,27 @@ impl<S> SameScale<S> for S {}
 pub trait SameSpace<U: Shape>: Shape<Len = U::Len> {}
 impl<U: Shape> SameSpace<U> for U {}
 
-/// The second operand of a Euclidean dot product is in the same space as the first (the same
-/// frame, the same robot's joint space), for `x.dot(&y)`.
+/// The second operand of a Euclidean dot product has the identity of the first (the same
+/// frame, the same robot's joint space), for `x.dot(&y)`; asked of [`Shape::Identity`]
+/// (with [`SameUnits`] of [`Shape::Units`]), so that the error names two frames or robots
+/// rather than two shapes.
 #[diagnostic::on_unimplemented(
     message = "cannot take the dot product of vectors in different spaces (two frames, two robots' joint spaces, or a tagged and an untagged vector)",
     label = "this vector is in another space",
     note = "`x.dot(&y)` needs both vectors in one frame or joint space; change frames first (`G * v`, eq. 1.4)"
 )]
-pub trait SameShape<U: Shape>: Shape<Len = U::Len> {}
-impl<U: Shape> SameShape<U> for U {}
+pub trait SameTag<T> {}
+impl<T> SameTag<T> for T {}
+
+/// The second operand of a Euclidean dot product has the units of the first, for
+/// `x.dot(&y)` (asked of [`Shape::Units`], with [`SameTag`]).
+#[diagnostic::on_unimplemented(
+    message = "cannot take the dot product of vectors of different units",
+    label = "this vector has other units",
+    note = "`x.dot(&y)` needs both vectors in the same uniform units; `x.pair(&w)` pairs a vector with its dual (eq. 1.35)"
+)]
+pub trait SameUnits<U: Shape>: Shape {}
+impl<U: Shape> SameUnits<U> for U {}
 
 /// A vector's units are those of the space it is tagged into, for `x.tagged()`.
 #[diagnostic::on_unimplemented(

@@ -45,8 +45,20 @@ use crate::dimension::{
 use crate::space::{Normalize, Shape};
 
 // Two seals rather than one, so that the list of implementors rustc prints under a sealed
-// trait's error is the two joints, or the tuples, not both.
-mod sealed {
+// trait's error is the two joints, or the tuples, not both. The seals are public traits (in a
+// hidden module) with a method that takes a type no code outside kinestat can name: a
+// private supertrait would seal as well, but rustc then adds a 250-character note of its own
+// ("… is a \"sealed trait\", because to implement it you also need to implement …") to the
+// error, which here already says why.
+mod token {
+    /// Nameable inside kinestat only (a public type in a private module).
+    pub struct Token;
+}
+
+#[doc(hidden)]
+pub mod sealed {
+    use super::token::Token;
+
     /// Only kinestat's joint kinds are joints.
     #[diagnostic::on_unimplemented(
         message = "`{Self}` is not one of kinestat's joints: `Joint` is sealed",
@@ -54,7 +66,11 @@ mod sealed {
         note = "joints are `Revolute` and `Prismatic`",
         note = "declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
     )]
-    pub trait JointSeal {}
+    pub trait JointSeal {
+        /// The seal: its argument cannot be named outside kinestat.
+        #[allow(private_interfaces)]
+        fn seal(_: Token);
+    }
 
     /// Only tuples of kinestat's joints are joint lists.
     #[diagnostic::on_unimplemented(
@@ -63,13 +79,23 @@ mod sealed {
         note = "joint lists are tuples of 1 to 12 joints (`Revolute`, `Prismatic`)",
         note = "declare an arm with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`"
     )]
-    pub trait JointListSeal {}
+    pub trait JointListSeal {
+        /// The seal: its argument cannot be named outside kinestat.
+        #[allow(private_interfaces)]
+        fn seal(_: Token);
+    }
 
     /// The tuples of joints (behind one blanket seal, so that a sealed-trait error does not
     /// list twelve tuple types).
-    pub trait Tuple {}
+    pub trait Tuple {
+        /// The seal: its argument cannot be named outside kinestat.
+        #[allow(private_interfaces)]
+        fn seal(_: Token);
+    }
     #[diagnostic::do_not_recommend]
-    impl<T: Tuple> JointListSeal for T {}
+    impl<T: Tuple> JointListSeal for T {
+        fn seal(_: Token) {}
+    }
 }
 
 /// The kind of a joint, at run time.
@@ -126,9 +152,13 @@ impl Joint for Revolute {
     type JacobianScale = Length;
 }
 #[diagnostic::do_not_recommend]
-impl sealed::JointSeal for Revolute {}
+impl sealed::JointSeal for Revolute {
+    fn seal(_: token::Token) {}
+}
 #[diagnostic::do_not_recommend]
-impl sealed::JointSeal for Prismatic {}
+impl sealed::JointSeal for Prismatic {
+    fn seal(_: token::Token) {}
+}
 impl Joint for Prismatic {
     const KIND: JointKind = JointKind::Prismatic;
     type Dim = Length;
@@ -171,7 +201,9 @@ pub trait JointList: 'static + sealed::JointListSeal {
 macro_rules! joint_list {
     ($first:ident $(, $j:ident)*) => {
         #[diagnostic::do_not_recommend]
-        impl<$first: Joint $(, $j: Joint)*> sealed::Tuple for ($first, $($j,)*) {}
+        impl<$first: Joint $(, $j: Joint)*> sealed::Tuple for ($first, $($j,)*) {
+            fn seal(_: token::Token) {}
+        }
         impl<$first: Joint $(, $j: Joint)*> JointList for ($first, $($j,)*)
         where
             joint_list!(@list $first $(, $j)*): Normalize,

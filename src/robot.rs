@@ -189,6 +189,8 @@ impl<R: Robot, S: Side> Shape for Joints<R, S> {
     type Ones = <S::Units<JointShape<R>> as Shape>::Ones;
     type Product = <S::Units<JointShape<R>> as Shape>::Product;
     type IsUniform = <S::Units<JointShape<R>> as Shape>::IsUniform;
+    type Identity = Self;
+    type Units = S::Units<JointShape<R>>;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         <S::Units<JointShape<R>> as Shape>::exponents(i)
     }

@@ -59,6 +59,14 @@ pub trait Shape: 'static + Sealed {
     /// Whether the shape is uniform, `(1, 1, …, 1)`, as a type (the choice of a robot's
     /// joint-force space, [`crate::robot::Robot::ForcesSide`]).
     type IsUniform: Bool;
+    /// The identity of the space: the space itself for a named tagged space
+    /// (`TwistShape<F>`, `Joints<R>`), the frame of an [`InFrame`], [`Untagged`] for a shape
+    /// written as a list. With [`Shape::Units`] it determines the shape, and gates that
+    /// compare spaces compare the two apart, so that their errors name a frame or a robot
+    /// rather than two lists of dimensions.
+    type Identity: 'static;
+    /// The units of the space without its identity (the shape itself for a list).
+    type Units: Shape;
     /// The number of components.
     const LEN: usize = <Self::Len as Size>::N;
     /// Exponents of the shape's entry `i`, if there is one.
@@ -96,6 +104,10 @@ pub trait Tag: 'static {
     }
 }
 
+/// The identity ([`Shape::Identity`]) of a shape written as a list of dimensions: no frame,
+/// no robot. Never constructed.
+pub enum Untagged {}
+
 /// A units space `U` tagged with `T`, a frame: for shapes without a named tagged space
 /// (three velocities in a frame), made by [`crate::Vector::tagged_with`]. Same units,
 /// different space: a vector in frame 2 is not added to one in frame 0.
@@ -115,6 +127,8 @@ impl<T: Tag, U: Shape> Shape for InFrame<T, U> {
     type Ones = U::Ones;
     type Product = U::Product;
     type IsUniform = U::IsUniform;
+    type Identity = T;
+    type Units = U;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         U::exponents(i)
     }
@@ -157,6 +171,8 @@ macro_rules! tagged_space {
             type Ones = <$untagged as $crate::space::Shape>::Ones;
             type Product = <$untagged as $crate::space::Shape>::Product;
             type IsUniform = <$untagged as $crate::space::Shape>::IsUniform;
+            type Identity = Self;
+            type Units = $untagged;
             fn exponents(i: usize) -> Option<[i8; 7]> {
                 <$untagged as $crate::space::Shape>::exponents(i)
             }
@@ -246,6 +262,8 @@ macro_rules! tuple_shape {
             type Ones = (Dimensionless, $(dimensionless!($d),)*);
             type Product = product!($($d),*);
             type IsUniform = unitless!($($d),*);
+            type Identity = Untagged;
+            type Units = Self;
             fn exponents(i: usize) -> Option<[i8; 7]> {
                 <Self as List>::exponents(i)
             }

@@ -276,10 +276,11 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     /// let _ = a.dot(&b); // velocities in two frames
     /// ```
     #[inline(always)]
-    pub fn dot<S2: Dimension, U2>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
+    pub fn dot<S2: Dimension, U2: Shape>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
     where
         U: Uniform,
-        U2: crate::gates::SameShape<U>,
+        U2::Identity: crate::gates::SameTag<U::Identity>,
+        U2::Units: crate::gates::SameUnits<U::Units>,
     {
         Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
     }
