@@ -725,7 +725,7 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
     // is read).
     let at = a.transpose();
     let w = mx.inverse_times::<R::Len>(&at);
-    let g = product::<R::Len, C::Len, R::Len>(a, &w);
+    let g = gram::<R, C>(a, &at, &w);
     let Some((g_inv, cond)) = equilibrated_inverse::<R>(&g, limit) else {
         return false;
     };
@@ -745,7 +745,7 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
 /// the faster: a 6 × 7 · 7 × 6 product 44 → 16 ns (`native`), the Panda's `J#` with identity
 /// metrics 367 → 297 ns (`native`) and 312 → 250 ns (`x86-64-v3`). Without AVX2 the
 /// operator is the faster of the two (`J#` 300 against 320 ns with `mul_to`). Both sum each
-/// entry in the same order, so the numbers do not depend on the build.
+/// entry in the same order: the same numbers either way.
 #[inline(always)]
 fn product<M: Size, K: Size, P: Size>(a: &M::Matrix<K>, b: &K::Matrix<P>) -> M::Matrix<P> {
     if cfg!(target_feature = "avx2") {
@@ -754,6 +754,23 @@ fn product<M: Size, K: Size, P: Size>(a: &M::Matrix<K>, b: &K::Matrix<P>) -> M::
         out
     } else {
         a.mul_matrix::<P>(b)
+    }
+}
+
+/// `G = A W` of [`right_inverse`] (`W = M_x⁻¹ Aᵀ`, `at = Aᵀ`). Without AVX2, as the dot
+/// products of the columns of `Aᵀ` and `W` (`(Aᵀ)ᵀ W`, nalgebra's `tr_mul`): 4 % more
+/// configurations per second than `A W` in `benches/batch.rs`. With it, as `A W` by
+/// [`product`], which does not gather (`tr_mul` does). The two differ in rounding only.
+#[inline(always)]
+fn gram<R: Shape, C: Shape>(
+    a: &MatrixSi<R, C>,
+    at: &MatrixSi<C, R>,
+    w: &MatrixSi<C, R>,
+) -> MatrixSi<R, R> {
+    if cfg!(target_feature = "avx2") {
+        product::<R::Len, C::Len, R::Len>(a, w)
+    } else {
+        at.tr_mul_matrix::<R::Len>(w)
     }
 }
 

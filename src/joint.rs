@@ -44,8 +44,8 @@ use crate::dimension::{
 };
 use crate::space::{Normalize, Shape};
 
-// Two seals rather than one, so that the list of implementors rustc prints under a sealed
-// trait's error is the two joints, or the tuples, not both. The seals are public traits (in a
+// Two seals rather than one, so that each error names the trait it seals and what implements
+// it (the two joints, or the tuples of joints). The seals are public traits (in a
 // hidden module) with a method that takes a type no code outside kinestat can name: a
 // private supertrait would seal as well, but rustc then adds a 250-character note of its own
 // ("… is a \"sealed trait\", because to implement it you also need to implement …") to the

@@ -10,8 +10,8 @@ use nalgebra::{Cholesky, SMatrix};
 /// `G = A W`, `G` scaled to unit diagonal `Ĝ = D G D`, `Ĝ⁻¹` from its `L D Lᵀ` factors by
 /// forward substitution, the Frobenius condition `‖Ĝ‖ ‖Ĝ⁻¹‖` checked against 1e8,
 /// `X = W D Ĝ⁻¹ D`, and one Newton–Schulz step `X + X (I − A X)` only where that
-/// condition is above 1 000 (the typed call's rule); the products `A W`, `A X` and `X E`
-/// by nalgebra's `mul_to` where AVX2 is enabled, as the typed call does (its `*` reads rows
+/// condition is above 1 000 (the typed call's rule); where AVX2 is enabled the products
+/// `A W`, `A X` and `X E` by nalgebra's `mul_to`, as the typed call does (its `*` reads rows
 /// with gather instructions there).
 pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
     a: &SMatrix<f64, M, N>,
@@ -19,7 +19,12 @@ pub fn equilibrated_right_inverse<const M: usize, const N: usize>(
 ) -> Option<SMatrix<f64, N, M>> {
     let at = a.transpose();
     let w = mx_inv * at;
-    let g = product(a, &w);
+    // As the typed call: `(Aᵀ)ᵀ W` by dot products without AVX2, `A W` by `mul_to` with it.
+    let g = if cfg!(target_feature = "avx2") {
+        product(a, &w)
+    } else {
+        at.tr_mul(&w)
+    };
     let mut d = [0.0; M];
     for i in 0..M {
         if !(g[(i, i)] > 0.0) {
