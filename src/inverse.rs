@@ -733,34 +733,17 @@ fn right_inverse_scaled<R: Shape, C: Shape>(
     if cond > NEWTON_CONDITION {
         // One Newton–Schulz step, X + X (I − A X): the normal equations leave residuals of
         // κ²ε, the step brings them to κε (tests/accuracy.rs); X stays in the range of M_x⁻¹Aᵀ.
-        let e = identity::<R>() - product::<R::Len, C::Len, R::Len>(a, out);
-        *out += product::<C::Len, R::Len, R::Len>(out, &e);
+        let e = identity::<R>() - a.mul_matrix::<R::Len>(out);
+        *out += out.mul_matrix::<R::Len>(&e);
     }
     true
 }
 
-/// `A B` for the normal equations and the Newton step. With AVX2 enabled
-/// (`-C target-cpu=native`, `x86-64-v3`) nalgebra's product operator reads the rows of `A`
-/// with gather instructions, and its `mul_to` (columns of `A` times entries of `B`) is much
-/// the faster: a 6 × 7 · 7 × 6 product 44 → 16 ns (`native`), the Panda's `J#` with identity
-/// metrics 367 → 297 ns (`native`) and 312 → 250 ns (`x86-64-v3`). Without AVX2 the
-/// operator is the faster of the two (`J#` 300 against 320 ns with `mul_to`). Both sum each
-/// entry in the same order: the same numbers either way.
-#[inline(always)]
-fn product<M: Size, K: Size, P: Size>(a: &M::Matrix<K>, b: &K::Matrix<P>) -> M::Matrix<P> {
-    if cfg!(target_feature = "avx2") {
-        let mut out = MatrixStorage::zeros();
-        a.mul_matrix_to::<P>(b, &mut out);
-        out
-    } else {
-        a.mul_matrix::<P>(b)
-    }
-}
-
 /// `G = A W` of [`right_inverse`] (`W = M_x⁻¹ Aᵀ`, `at = Aᵀ`). Without AVX2, as the dot
 /// products of the columns of `Aᵀ` and `W` (`(Aᵀ)ᵀ W`, nalgebra's `tr_mul`): 4 % more
-/// configurations per second than `A W` in `benches/batch.rs`. With it, as `A W` by
-/// [`product`], which does not gather (`tr_mul` does). The two differ in rounding only.
+/// configurations per second than `A W` in `benches/batch.rs`. With it, as `A W` (the
+/// storage's product, which does not gather there; `tr_mul` does). The two differ in
+/// rounding only.
 #[inline(always)]
 fn gram<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
@@ -768,7 +751,7 @@ fn gram<R: Shape, C: Shape>(
     w: &MatrixSi<C, R>,
 ) -> MatrixSi<R, R> {
     if cfg!(target_feature = "avx2") {
-        product::<R::Len, C::Len, R::Len>(a, w)
+        a.mul_matrix::<R::Len>(w)
     } else {
         at.tr_mul_matrix::<R::Len>(w)
     }
@@ -802,15 +785,15 @@ fn left_inverse_scaled<R: Shape, C: Shape>(
 ) -> bool {
     // V = Aᵀ M_u = (M_u A)ᵀ (M_u is symmetric).
     let v = mu.times::<C::Len>(a).transpose();
-    let h = product::<C::Len, R::Len, C::Len>(&v, a);
+    let h = v.mul_matrix::<C::Len>(a);
     let Some((h_inv, cond)) = equilibrated_inverse::<C>(&h, limit) else {
         return false;
     };
     h_inv.mul_matrix_to::<R::Len>(&v, out);
     if cond > NEWTON_CONDITION {
         // The Newton–Schulz step of `right_inverse`, from the other side: X + (I − X A) X.
-        let e = identity::<C>() - product::<C::Len, R::Len, C::Len>(out, a);
-        *out += product::<C::Len, C::Len, R::Len>(&e, out);
+        let e = identity::<C>() - out.mul_matrix::<C::Len>(a);
+        *out += e.mul_matrix::<R::Len>(out);
     }
     true
 }

@@ -196,7 +196,19 @@ impl<const N: usize> Size for Const<N> {
         a: &SMatrix<f64, M, K>,
         b: &SMatrix<f64, K, N>,
     ) -> SMatrix<f64, M, N> {
-        a * b
+        // With AVX2 enabled (`-C target-cpu=native`, `x86-64-v3`) nalgebra's product operator
+        // reads the rows of `a` with gather instructions, and its `mul_to` (columns of `a`
+        // times entries of `b`, all contiguous) is much the faster: 6 × 7 · 7 × 6 in 16 ns
+        // against 44 (`native`), the Panda's `J#` 367 → 297 ns. Without AVX2 the operator is
+        // the faster in context (`J#` 300 against 320 ns). Both sum each entry in the same
+        // order: the same numbers either way.
+        if cfg!(target_feature = "avx2") {
+            let mut out = SMatrix::<f64, M, N>::zeros();
+            a.mul_to(b, &mut out);
+            out
+        } else {
+            a * b
+        }
     }
     #[inline(always)]
     fn premul_to<const M: usize, const K: usize>(
