@@ -167,8 +167,9 @@ pub enum DynamicsError {
         /// Its value in SI.
         value: f64,
     },
-    /// An external wrench is NaN or infinite.
-    Wrench {
+    /// An external wrench is NaN or infinite. (Not `Wrench`: a variant of that name would
+    /// make rustc print the type `Wrench<F>` with its path in every compile error.)
+    ExternalWrench {
         /// The link (1-based).
         link: usize,
     },
@@ -198,7 +199,7 @@ impl fmt::Display for DynamicsError {
                 "joint {}: the {input} is not finite ({value})",
                 joint + 1
             ),
-            DynamicsError::Wrench { link } => {
+            DynamicsError::ExternalWrench { link } => {
                 write!(f, "the external wrench on link {link} is not finite")
             }
             DynamicsError::SingularInertia => write!(
@@ -534,7 +535,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
             .zip(self.inertias.as_ref())
             .zip(q_dot.as_si().as_slice())
         {
-            twist += Twist::from_si_array(times(&state.screw, *rate));
+            twist += Twist::<Base<R>>::from_si_array(times(&state.screw, *rate));
             energy += self
                 .placed(inertia, &state.rotation, &state.origin)
                 .kinetic_energy(&twist);
@@ -705,7 +706,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
             .rev()
         {
             if motion {
-                carried += Wrench::from_si_array(*wrench);
+                carried += Wrench::<Base<R>>::from_si_array(*wrench);
                 let (f, n) = crate::screw::halves(carried.as_si());
                 *tau_k = screw.0.dot(&f) + screw.1.dot(&n);
             }
@@ -756,7 +757,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
 fn check_wrenches<R: Robot>(external: &LinkWrenches<R>) -> Result<(), DynamicsError> {
     match external.as_ref().iter().position(|w| !w.is_finite()) {
         None => Ok(()),
-        Some(k) => Err(DynamicsError::Wrench { link: k + 1 }),
+        Some(k) => Err(DynamicsError::ExternalWrench { link: k + 1 }),
     }
 }
 

@@ -12,6 +12,7 @@ use crate::error::LinalgError;
 use crate::gates::MetricOn;
 use crate::matrix::Matrix;
 use crate::metric::Metric;
+use crate::space::TypedVector;
 use crate::space::{Dual, Shape};
 use crate::vector::Vector;
 
@@ -55,13 +56,13 @@ impl<R: Shape, C: Shape> KinestaticFilters<R, C> {
     /// Eq. 6.11: a twist as `P_v V` (in the twists of freedom) plus the rest, the two parts
     /// `M_v`-orthogonal.
     pub fn split_twist<S: Dimension>(&self, v: &Vector<S, R>) -> (Vector<S, R>, Vector<S, R>) {
-        let free: Vector<S, R> = Vector::from_si((&self.twist * v).into_si());
+        let free: Vector<S, R> = TypedVector::from_si((&self.twist * v).into_si());
         (free, *v - free)
     }
 
     /// Eq. 6.12: joint rates as `P_q q̇` plus a null-space motion, `M_q`-orthogonal.
     pub fn split_joint<S: Dimension>(&self, q: &Vector<S, C>) -> (Vector<S, C>, Vector<S, C>) {
-        let moving: Vector<S, C> = Vector::from_si((&self.joint * q).into_si());
+        let moving: Vector<S, C> = TypedVector::from_si((&self.joint * q).into_si());
         (moving, *q - moving)
     }
 
@@ -71,7 +72,7 @@ impl<R: Shape, C: Shape> KinestaticFilters<R, C> {
         &self,
         w: &Vector<S, Dual<R>>,
     ) -> (Vector<S, Dual<R>>, Vector<S, Dual<R>>) {
-        let driving: Vector<S, Dual<R>> = Vector::from_si((&self.wrench * w).into_si());
+        let driving: Vector<S, Dual<R>> = TypedVector::from_si((&self.wrench * w).into_si());
         (driving, *w - driving)
     }
 
@@ -80,7 +81,7 @@ impl<R: Shape, C: Shape> KinestaticFilters<R, C> {
         &self,
         t: &Vector<S, Dual<C>>,
     ) -> (Vector<S, Dual<C>>, Vector<S, Dual<C>>) {
-        let active: Vector<S, Dual<C>> = Vector::from_si((&self.force * t).into_si());
+        let active: Vector<S, Dual<C>> = TypedVector::from_si((&self.force * t).into_si());
         (active, *t - active)
     }
 }

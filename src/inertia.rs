@@ -9,13 +9,14 @@ use core::marker::PhantomData;
 
 use nalgebra::{Isometry3, Matrix3, Matrix6, Vector3};
 
-use crate::dimension::{Dimension, Energy, Length, Mass, MomentOfInertia, Prod, Quantity};
+use crate::dimension::{Energy, Length, Mass, MomentOfInertia, Prod, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
 use crate::joint::JointList;
 use crate::metric::{Congruent, Metric};
 use crate::robot::{Joints, Robot};
 use crate::screw::{CoScrew, Twist, TwistShape};
+use crate::space::TypedVector;
 use crate::typelevel::storage::Size as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
@@ -511,15 +512,15 @@ impl<F: Frame> core::ops::Add for SpatialInertia<F> {
     }
 }
 
-impl<S: Dimension, U, F: Frame> core::ops::Mul<crate::Vector<S, U>> for SpatialInertia<F>
+impl<V: TypedVector, F: Frame> core::ops::Mul<V> for SpatialInertia<F>
 where
-    U: crate::gates::MotionOf<TwistShape<F>>,
+    V::Shape: crate::gates::MotionOf<TwistShape<F>>,
 {
-    type Output = CoScrew<Prod<Mass, S>, F>;
+    type Output = CoScrew<Prod<Mass, V::Scale>, F>;
     /// `I X`: of a twist, the momentum; of a spatial acceleration, a wrench. (Generic over the
     /// operand's shape so that a wrench is refused with a message, not a type mismatch.)
     #[inline(always)]
-    fn mul(self, x: crate::Vector<S, U>) -> Self::Output {
+    fn mul(self, x: V) -> Self::Output {
         let a = x.as_si().as_slice();
         let at = |i: usize| a.get(i).copied().unwrap_or(0.0);
         let (f, n) = self.raw.apply(

@@ -47,6 +47,7 @@ use crate::gates::MetricOn;
 use crate::kernels::{balance, check_finite_si, jacobi_svd, SingularValues};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
+use crate::space::TypedVector;
 use crate::space::{Shape, Uniform};
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
@@ -120,8 +121,8 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
         let sigma = self.singular_values_squared.get(i)?.si().sqrt();
         let scale = size.si().sqrt();
         Some((
-            Vector::from_si(*x * scale),
-            Vector::from_si(*y * (scale * sigma)),
+            TypedVector::from_si(*x * scale),
+            TypedVector::from_si(*y * (scale * sigma)),
         ))
     }
 
@@ -174,7 +175,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// for the method and the rank tolerance).
     ///
     /// ```
-    /// use kinestat::{Matrix, Metric, Vector, shape, Dual};
+    /// use kinestat::{Matrix, Metric, Coordinates, Vector, shape, Dual};
     /// use kinestat::dimension::{Dimensionless, Length, Mass, InverseLength, Time, Inv};
     /// use kinestat::units::{m, s, kg, rad};
     /// type Rp = shape![Dimensionless, Length];                 // joint rates: rad/s, m/s
@@ -185,7 +186,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// let mq = Metric::<Prod<Mass, Prod<Length, Length>>, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
     /// # use kinestat::dimension::Prod;
     /// let jinv = j.weighted_inverse(&mv, &mq).unwrap();
-    /// let twist = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    /// let twist = Coordinates::from_components((1.0 * m / s, 1.0 * rad / s));
     /// let rates = jinv * twist;
     /// assert!((rates.get::<0>().value_in(rad / s) - 1.0).abs() < 1e-12);
     /// assert!((rates.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);
@@ -308,7 +309,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// `Aᵀ M_u A + λ M_x` is not positive definite to working precision.
     ///
     /// ```
-    /// use kinestat::{shape, Matrix, Metric, Quantity, Vector};
+    /// use kinestat::{shape, Matrix, Metric, Quantity, Coordinates, Vector};
     /// use kinestat::dimension::{Dimensionless, InverseLength, Length, Mass, MomentOfInertia};
     /// use kinestat::units::{m, rad, s};
     /// type Rp = shape![Dimensionless, Length];
@@ -317,7 +318,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// let mv = Metric::<Mass, Planar>::from_diagonal_si([1.0, 0.1]).unwrap();
     /// let mq = Metric::<MomentOfInertia, Rp>::from_diagonal_si([1.0, 1.0]).unwrap();
     /// // λ of dimension m² · kg / (kg·m²) = 1. λ = 0: the weighted inverse; λ > 0 shortens the step.
-    /// let twist = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    /// let twist = Coordinates::from_components((1.0 * m / s, 1.0 * rad / s));
     /// let exact = j.damped_inverse(&mv, &mq, Quantity::from_si(0.0)).unwrap() * twist;
     /// let damped = j.damped_inverse(&mv, &mq, Quantity::from_si(0.1)).unwrap() * twist;
     /// assert!((exact.get::<1>().value_in(m / s) - 0.5).abs() < 1e-12);

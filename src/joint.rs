@@ -9,9 +9,9 @@
 //! ```
 //! use kinestat::robot::JointRates;
 //! use kinestat::units::{rad, s, m};
-//! use kinestat::Vector;
+//! use kinestat::Coordinates;
 //! kinestat::robot!(pub Arm: (kinestat::joint::Revolute, kinestat::joint::Prismatic));
-//! let q_dot: JointRates<Arm> = Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
+//! let q_dot: JointRates<Arm> = Coordinates::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! assert_eq!(q_dot.to_string(), "[1 rad/s, 0.5 m/s]");
 //! ```
 //!
@@ -20,7 +20,7 @@
 //! use kinestat::units::{rad, s, m};
 //! kinestat::robot!(pub Arm: (kinestat::joint::Revolute, kinestat::joint::Prismatic));
 //! let q_dot: JointRates<Arm> =
-//!     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
+//!     kinestat::Coordinates::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
 //! let _ = q_dot.norm(); // rad/s and m/s do not add
 //! ```
 //!

@@ -27,9 +27,9 @@
 //! is inferred:
 //!
 //! ```
-//! use kinestat::Vector;
+//! use kinestat::{Coordinates, Vector};
 //! use kinestat::units::{m, rad, s};
-//! let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
+//! let rates = Coordinates::from_components((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
 //! assert_eq!(rates.to_string(), "[1 rad/s, 0.5 m/s]");
 //! ```
 //!
@@ -179,12 +179,12 @@
 //! | out of the types | into the types | what is dropped |
 //! |---|---|---|
 //! | [`Quantity::si`], [`Quantity::value_in`] | [`Quantity::from_si`] | the dimension |
-//! | [`Vector::as_si`], [`Vector::into_si`], [`Vector::to_si_array`] | [`Vector::from_si`], [`Vector::from_si_array`], [`Vector::from_si_fn`] | units, frame, robot |
-//! | [`Vector::numbers_in`] | [`Vector::from_numbers_in`] | the same, in a chosen system of units |
+//! | [`Coordinates::as_si`], [`Coordinates::into_si`], [`Coordinates::to_si_array`] | [`Coordinates::from_si`], [`Coordinates::from_si_array`], [`Coordinates::from_si_fn`] | units, frame, robot |
+//! | [`Coordinates::numbers_in`] | [`Coordinates::from_numbers_in`] | the same, in a chosen system of units |
 //! | [`Matrix::as_si`], [`Matrix::into_si`], [`Matrix::get_si`] | [`Matrix::from_si`], [`Matrix::from_si_rows`] | units, frames, robot |
 //! | [`Matrix::numbers_in`] | [`Matrix::from_numbers_in`], [`Metric::from_numbers_in`] | the same, in a chosen system of units |
 //! | [`Metric::matrix`] then `as_si` | [`Metric::from_si`], [`Metric::from_diagonal_si`] (checked positive definite) | units, frame |
-//! | [`Vector::untagged`] | [`Vector::tagged`] | the frame or robot only (units are kept and checked) |
+//! | [`Coordinates::untagged`] | [`Coordinates::tagged`] | the frame or robot only (units are kept and checked) |
 //!
 //! Converting a quantity to another unit ([`Quantity::value_in`] with a unit, `format_in`) is
 //! not an escape: the unit's dimension is checked.
@@ -251,7 +251,7 @@ pub use error::LinalgError;
 pub use matrix::Matrix;
 pub use metric::Metric;
 pub use space::{Dual, Shape, Uniform, UniformShape};
-pub use vector::Vector;
+pub use vector::{Coordinates, TypedVector, Vector};
 
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]

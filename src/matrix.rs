@@ -11,11 +11,14 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
+use crate::gates::RightFactor;
 use crate::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
+use crate::space::{Columns, Operand, TypedVector};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::units::UnitSystem;
+use crate::vector::Coordinates;
 use crate::vector::{add_exponents, Vector, VectorSi};
 
 /// The storage of a matrix with rows `R` and columns `C`: `SMatrix<f64, M, N>`.
@@ -102,7 +105,7 @@ pub type Det<K, R, C> = Quot<
 /// A physically consistent matrix: entry `(i, j)` has units `K · Rᵢ / Cⱼ`.
 ///
 /// ```
-/// use kinestat::{Matrix, Vector, UniformShape, shape};
+/// use kinestat::{Matrix, Coordinates, Vector, UniformShape, shape};
 /// use kinestat::dimension::{Dimensionless, Time};
 /// use kinestat::units::{m, s};
 /// // Polynomial fit y(t) = x₀ + x₁ t + x₂ t² at t = 0, 1, 2 s: F has units 1, s, s².
@@ -110,7 +113,7 @@ pub type Det<K, R, C> = Quot<
 /// type Coefficients = shape![Dimensionless, Frequency, Prod<Frequency, Frequency>];
 /// let f = Matrix::<Dimensionless, UniformShape<3>, Coefficients>::from_si_rows(
 ///     [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0, 2.0, 4.0]]);
-/// let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
+/// let y = Coordinates::from_components((3.0 * m, 4.0 * m, 5.0 * m));
 /// let x = f.try_inverse().unwrap() * y;
 /// assert!((x.get::<1>().value_in(m / s) - 1.0).abs() < 1e-12);
 /// ```
@@ -235,7 +238,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     where
         C: Component<J>,
     {
-        Vector::from_si(self.si.column(J))
+        TypedVector::from_si(self.si.column(J))
     }
 
     /// The exponents of entry `(i, j)`'s dimension.
@@ -387,7 +390,7 @@ impl<K: Dimension> fmt::Debug for Eigenvalue<K> {
 }
 
 /// The eigen-decomposition `A = V Λ Vᵀ` of a symmetric matrix of uniform units.
-pub struct SymmetricEigen<K, U: Shape> {
+pub struct SymmetricEigen<K: Dimension, U: Shape> {
     /// The eigenvalues, each of the matrix's scale `K`, in nalgebra's order.
     pub values: Vector<K, <U as Shape>::Ones>,
     /// The eigenvectors as columns (each a vector of shape `U`, of unit length).
@@ -436,7 +439,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             algorithm: "symmetric eigen-decomposition",
         })?;
         Ok(SymmetricEigen {
-            values: Vector::from_si(VectorStorage::from_slice(eig.eigenvalues.as_slice())),
+            values: TypedVector::from_si(VectorStorage::from_slice(eig.eigenvalues.as_slice())),
             vectors: Matrix::from_si(MatrixStorage::from_column_slice(
                 eig.eigenvectors.as_slice(),
             )),
@@ -616,13 +619,13 @@ pub(crate) fn definite_cholesky<U: Shape>(
 impl<K: Dimension, U: Shape> Cholesky<K, U> {
     /// `M⁻¹ b` for `b` in the dual space: of shape `U` and scale `s / K`.
     #[inline]
-    pub fn solve<S: Dimension, V>(&self, b: &Vector<S, V>) -> Vector<Quot<S, K>, U>
+    pub fn solve<B: TypedVector>(&self, b: &B) -> Vector<Quot<B::Scale, K>, U>
     where
-        V: ActsOn<Dual<U>>,
+        B::Shape: ActsOn<Dual<U>>,
     {
-        let si: &VectorSi<V> = b.as_si();
+        let si: &VectorSi<B::Shape> = b.as_si();
         let y = U::Len::solve_lower_vector(&self.l, si);
-        Vector::from_si(U::Len::solve_lower_transpose_vector(&self.l, &y))
+        TypedVector::from_si(U::Len::solve_lower_transpose_vector(&self.l, &y))
     }
 
     /// `M⁻¹`.
@@ -715,7 +718,7 @@ impl Entry<Dimensionless> for f64 {
 }
 
 // A vector method, here because it takes a `Matrix`: vectors come first in the layers.
-impl<S, U: Shape> Vector<S, U> {
+impl<S: Dimension, U: Shape> Coordinates<S, U> {
     /// `G x` for a dimensionless `G` (a change of frame, eq. 1.11): the same as `g * x`, but
     /// typed `Vector<S, R2>` even in generic code.
     #[inline(always)]
@@ -726,7 +729,7 @@ impl<S, U: Shape> Vector<S, U> {
     where
         U: ActsOn<G>,
     {
-        Vector::from_si(MatrixStorage::mul_vector(g.as_si(), self.as_si()))
+        TypedVector::from_si(MatrixStorage::mul_vector(g.as_si(), self.as_si()))
     }
 }
 
@@ -793,49 +796,56 @@ impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Mul<Matrix<K, R, C>> for Qu
     }
 }
 
-/// `A x`: needs `C(A) = shape(x)`; maps scale `s` to `K·s`.
-impl<K: Dimension, S: Dimension, R: Shape, C: Shape, V: ActsOn<C>> Mul<Vector<S, V>>
-    for Matrix<K, R, C>
-{
-    type Output = Vector<Prod<K, S>, R>;
+/// `A x` and `A B`: one operator for every right factor ([`Operand`]), each asking its own
+/// rule ([`RightFactor`]: `C(A) = shape(x)`, eq. 2.6–2.8, or `C(A) = R(B)`); scales
+/// multiply.
+impl<K: Dimension, R: Shape, C: Shape, X: Operand + RightFactor<C>> Mul<X> for Matrix<K, R, C> {
+    type Output = <X::Columns as Columns>::Product<Prod<K, X::Scale>, R>;
     #[inline(always)]
-    fn mul(self, x: Vector<S, V>) -> Self::Output {
-        Vector::from_si(self.si.mul_vector(x.as_si()))
+    fn mul(self, x: X) -> Self::Output {
+        <X::Columns as Columns>::premultiply::<Prod<K, X::Scale>, R, C::Len>(&self.si, x.storage())
     }
 }
 
-/// `A x` by reference.
-impl<K: Dimension, S: Dimension, R: Shape, C: Shape, V: ActsOn<C>> Mul<&Vector<S, V>>
-    for &Matrix<K, R, C>
-{
-    type Output = Vector<Prod<K, S>, R>;
+/// `A x` and `A B` by reference.
+impl<K: Dimension, R: Shape, C: Shape, X: Operand + RightFactor<C>> Mul<&X> for &Matrix<K, R, C> {
+    type Output = <X::Columns as Columns>::Product<Prod<K, X::Scale>, R>;
     #[inline(always)]
-    fn mul(self, x: &Vector<S, V>) -> Self::Output {
-        Vector::from_si(self.si.mul_vector(x.as_si()))
+    fn mul(self, x: &X) -> Self::Output {
+        <X::Columns as Columns>::premultiply::<Prod<K, X::Scale>, R, C::Len>(&self.si, x.storage())
     }
 }
 
-/// `A B`: needs `C(A) = R(B)`; scales multiply.
-impl<K: Dimension, K2: Dimension, R: Shape, C: Shape, R2: Composable<C>, C2: Shape>
-    Mul<Matrix<K2, R2, C2>> for Matrix<K, R, C>
-{
-    type Output = Matrix<Prod<K, K2>, R, C2>;
+/// The columns of a matrix as a right factor.
+pub struct MatrixColumns<C>(
+    core::marker::PhantomData<fn() -> C>,
+    core::convert::Infallible,
+);
+
+impl<C2: Shape> Columns for MatrixColumns<C2> {
+    type Storage<L: Size> = L::Matrix<C2::Len>;
+    type Product<K: Dimension, R: Shape> = Matrix<K, R, C2>;
     #[inline(always)]
-    fn mul(self, b: Matrix<K2, R2, C2>) -> Self::Output {
-        Matrix::from_si(self.si.mul_matrix::<C2::Len>(&b.si))
+    fn premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &<R::Len as Size>::Matrix<L>,
+        x: &L::Matrix<C2::Len>,
+    ) -> Matrix<K, R, C2> {
+        Matrix::from_si(a.mul_matrix::<C2::Len>(x))
     }
 }
 
-/// `A B` by reference.
-impl<K: Dimension, K2: Dimension, R: Shape, C: Shape, R2: Composable<C>, C2: Shape>
-    Mul<&Matrix<K2, R2, C2>> for &Matrix<K, R, C>
-{
-    type Output = Matrix<Prod<K, K2>, R, C2>;
+impl<K: Dimension, R: Shape, C: Shape> Operand for Matrix<K, R, C> {
+    type Scale = K;
+    type Rows = R;
+    type Columns = MatrixColumns<C>;
     #[inline(always)]
-    fn mul(self, b: &Matrix<K2, R2, C2>) -> Self::Output {
-        Matrix::from_si(self.si.mul_matrix::<C2::Len>(&b.si))
+    fn storage(&self) -> &MatrixSi<R, C> {
+        &self.si
     }
 }
+
+/// `A B` needs `C(A) = R(B)`.
+impl<C: Shape, K2: Dimension, R2: Composable<C>, C2: Shape> RightFactor<C> for Matrix<K2, R2, C2> {}
 
 impl<K: Dimension, R: Shape, C: Shape> fmt::Display for Matrix<K, R, C> {
     /// One row per line, each entry with its units.

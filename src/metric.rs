@@ -7,12 +7,16 @@ use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
 use crate::error::LinalgError;
 use crate::gates::MetricOn;
 use crate::matrix::{Matrix, MatrixSi};
+use crate::space::TypedVector;
 use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
-use crate::vector::{ArraySi, Vector};
+use crate::vector::ArraySi;
 
 /// The scale `K · Kg²` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`.
 pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
+
+// The dimension of `xᵀ M y` for a metric of scale `K`: `K · s_x · s_y`.
+type Inner<K, X, Y> = Prod<K, Prod<<X as TypedVector>::Scale, <Y as TypedVector>::Scale>>;
 
 /// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
 ///
@@ -25,7 +29,7 @@ pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
 /// factor is kept, so norms and generalized inverses reuse it.
 ///
 /// ```
-/// use kinestat::{Metric, Vector, Matrix, shape, Dual};
+/// use kinestat::{Metric, Coordinates, Matrix, shape, Dual};
 /// use kinestat::dimension::{Dimensionless, InverseLength, Mass};
 /// use kinestat::units::{kg, m, s, rad, J};
 /// // A point mass of 2 kg with 0.5 kg·m² of rotational inertia about one axis:
@@ -33,7 +37,7 @@ pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
 /// type PlanarTwist = shape![Dimensionless, InverseLength];
 /// let mass = Matrix::<Mass, Dual<PlanarTwist>, PlanarTwist>::from_si_rows([[2.0, 0.0], [0.0, 0.5]]);
 /// let metric = Metric::new(mass).unwrap();
-/// let twist = Vector::from_components((1.0 * m / s, 2.0 * rad / s));
+/// let twist = Coordinates::from_components((1.0 * m / s, 2.0 * rad / s));
 /// // 2 × kinetic energy = 2·1² + 0.5·2² = 4 J.
 /// assert!((metric.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
 /// ```
@@ -139,9 +143,9 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
     #[inline]
-    pub fn norm_squared<S: Dimension, V>(&self, x: &Vector<S, V>) -> Quantity<Prod<K, Prod<S, S>>>
+    pub fn norm_squared<X: TypedVector>(&self, x: &X) -> Quantity<Inner<K, X, X>>
     where
-        V: MetricOn<U>,
+        X::Shape: MetricOn<U>,
     {
         // |x|² = |Lᵀ x|²; cheaper than forming M x and exact for the stored factor.
         // Column j of L (column-major) against x, from the diagonal down.
@@ -163,24 +167,20 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     /// `|x|_M`, where `K · S²` has a square root. A kinetic-energy metric gives joules,
     /// which have none (√kg is no dimension): use [`Metric::norm_squared`] there.
     #[inline]
-    pub fn norm<S: Dimension, V>(&self, x: &Vector<S, V>) -> Quantity<Sqrt<Prod<K, Prod<S, S>>>>
+    pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Inner<K, X, X>>>
     where
-        V: MetricOn<U>,
-        Prod<K, Prod<S, S>>: SquareRoot,
+        X::Shape: MetricOn<U>,
+        Inner<K, X, X>: SquareRoot,
     {
         Quantity::from_si(self.norm_squared(x).si().sqrt())
     }
 
     /// The inner product `xᵀ M y`.
     #[inline]
-    pub fn inner<S: Dimension, S2: Dimension, V, V2>(
-        &self,
-        x: &Vector<S, V>,
-        y: &Vector<S2, V2>,
-    ) -> Quantity<Prod<K, Prod<S, S2>>>
+    pub fn inner<X: TypedVector, Y: TypedVector>(&self, x: &X, y: &Y) -> Quantity<Inner<K, X, Y>>
     where
-        V: MetricOn<U>,
-        V2: MetricOn<U>,
+        X::Shape: MetricOn<U>,
+        Y::Shape: MetricOn<U>,
     {
         let my = self.matrix.as_si().mul_vector(y.as_si());
         Quantity::from_si(x.as_si().dot(&my))

@@ -32,13 +32,13 @@
 use core::convert::Infallible;
 use core::marker::PhantomData;
 
+use crate::dimension::Dimension;
 use crate::frame::Frame;
 use crate::joint::{JointKind, JointList};
-use crate::space::{Dual, Shape, Tag};
+use crate::space::{Shape, Tag};
 use crate::space::{TaggedSpace, Uniform};
 use crate::typelevel::list::Component;
 use crate::typelevel::logic::Bool;
-use crate::vector::Vector;
 
 /// A robot: the identity of a set of link frames and of a joint space, with the joint list
 /// that gives the units. Declare one with [`robot!`](crate::robot!).
@@ -191,6 +191,7 @@ impl<R: Robot, S: Side> Shape for Joints<R, S> {
     type IsUniform = <S::Units<JointShape<R>> as Shape>::IsUniform;
     type Identity = Self;
     type Units = S::Units<JointShape<R>>;
+    type Vector<D: Dimension> = JointVector<R, D, S>;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         <S::Units<JointShape<R>> as Shape>::exponents(i)
     }
@@ -218,16 +219,27 @@ where
 #[diagnostic::do_not_recommend]
 impl<R: Robot<ForcesSide = Rates>> Uniform for Joints<R> where JointShape<R>: Uniform {}
 
+/// A vector of robot `R`'s joint space of scale `S`: joint positions (`S` the first joint's
+/// units), rates, accelerations ([`JointRates<R>`], …) on the side [`Rates`], joint forces
+/// on the side of the dual ([`JointForces<R>`]). Every vector of a shape [`Joints<R, J>`]
+/// is a `JointVector`; which one the scale says (`JointVector<Scara, AngularVelocity>` for
+/// joint rates).
+#[repr(transparent)]
+pub struct JointVector<R: Robot, S: Dimension, J: Side = Rates>(
+    crate::vector::Coordinates<S, Joints<R, J>>,
+);
+crate::vector::vector_kind!(JointVector<R: Robot, S: Dimension, J: Side>, scale S, shape Joints<R, J>);
+
 /// Joint positions: rad for revolute joints, m for prismatic ones.
-pub type JointPositions<R> = Vector<<<R as Robot>::Joints as JointList>::Scale, Joints<R>>;
+pub type JointPositions<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Scale>;
 /// Joint rates: rad/s and m/s.
-pub type JointRates<R> = Vector<<<R as Robot>::Joints as JointList>::Rate, Joints<R>>;
+pub type JointRates<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Rate>;
 /// Joint accelerations: rad/s² and m/s².
-pub type JointAccelerations<R> =
-    Vector<<<R as Robot>::Joints as JointList>::Acceleration, Joints<R>>;
+pub type JointAccelerations<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Acceleration>;
 /// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
 /// `q̇ᵀ τ` is a power.
-pub type JointForces<R> = Vector<<<R as Robot>::Joints as JointList>::Force, Dual<Joints<R>>>;
+pub type JointForces<R> =
+    JointVector<R, <<R as Robot>::Joints as JointList>::Force, <R as Robot>::ForcesSide>;
 
 /// The scale of robot `R`'s Jacobians: m (per rad) for a revolute-first arm, 1 for a
 /// prismatic-first one ([`Joint::JacobianScale`](crate::joint::Joint::JacobianScale)).

@@ -32,8 +32,9 @@ use crate::dimension::{
 };
 use crate::shape;
 use crate::space::Dual;
+use crate::space::TypedVector;
 use crate::space::{tagged_space, Frame, Tag};
-use crate::vector::Vector;
+use crate::vector::Coordinates;
 
 /// The shape of twists in axis coordinates `[v; ω]`: `(1, 1, 1, 1/m, 1/m, 1/m)`.
 pub type AxisShape = shape![
@@ -53,24 +54,35 @@ tagged_space!(
     /// Never constructed.
     TwistShape<F: Tag>,
     units AxisShape,
-    dual WrenchShape<F>
+    dual WrenchShape<F>,
+    vectors Twist
 );
 tagged_space!(
     /// The shape of wrenches in frame `F`: the units of [`RayShape`] in `F`, the dual of
     /// [`TwistShape<F>`]. Never constructed.
     WrenchShape<F: Tag>,
     units RayShape,
-    dual TwistShape<F>
+    dual TwistShape<F>,
+    vectors Wrench
 );
 
 /// A twist `[v; ω]` in frame `F` (eq. 1.3): linear velocity of the point at the frame's
-/// origin in m/s, angular velocity in rad/s. A [`Vector`] of scale m/s.
-pub type Twist<F> = Vector<Velocity, TwistShape<F>>;
-/// A wrench `[f; n]` in frame `F`: force in N, moment about the frame's origin in N·m.
-/// A [`Vector`] of scale N.
-pub type Wrench<F> = Vector<Force, WrenchShape<F>>;
+/// origin in m/s, angular velocity in rad/s. Its scale `S` is velocity unless said
+/// otherwise: `Twist<F, Acceleration>` is a [`SpatialAcceleration<F>`], `Twist<F, S>` any
+/// [`Screw<S, F>`] — every vector of the shape [`TwistShape<F>`] is a `Twist`.
+#[repr(transparent)]
+pub struct Twist<F: Tag, S: Dimension = Velocity>(Coordinates<S, TwistShape<F>>);
+crate::vector::vector_kind!(Twist<F: Tag, S: Dimension>, scale S, shape TwistShape<F>);
+
+/// A wrench `[f; n]` in frame `F`: force in N, moment about the frame's origin in N·m. Its
+/// scale `S` is force unless said otherwise: `Wrench<F, Momentum>` is a momentum, and every
+/// vector of the shape [`WrenchShape<F>`] is a `Wrench` ([`CoScrew<S, F>`]).
+#[repr(transparent)]
+pub struct Wrench<F: Tag, S: Dimension = Force>(Coordinates<S, WrenchShape<F>>);
+crate::vector::vector_kind!(Wrench<F: Tag, S: Dimension>, scale S, shape WrenchShape<F>);
+
 /// A screw displacement or a twist of any scale `S` (e.g. a unit twist of scale 1/s).
-pub type Screw<S, F> = Vector<S, TwistShape<F>>;
+pub type Screw<S, F> = Twist<F, S>;
 /// The spatial acceleration `[a; α]` in frame `F`, the time derivative of a [`Twist<F>`]
 /// (eq. 5.19): m/s² and rad/s². Like a twist it is referenced to the frame's origin, so
 /// `a` is the derivative of the velocity of the body point passing through it, not the
@@ -78,7 +90,7 @@ pub type Screw<S, F> = Vector<S, TwistShape<F>>;
 pub type SpatialAcceleration<F> = Screw<Acceleration, F>;
 /// A screw of forces of any scale `S` in frame `F`: a momentum (scale N·s), a wrench per
 /// unit of something, a [`Wrench<F>`] when `S` is force.
-pub type CoScrew<S, F> = Vector<S, WrenchShape<F>>;
+pub type CoScrew<S, F> = Wrench<F, S>;
 
 impl<F: Frame> Twist<F> {
     /// The motion cross product `V × X` (Featherstone's `crm`): the rate of change of a
@@ -88,7 +100,7 @@ impl<F: Frame> Twist<F> {
     pub fn cross_motion<S: Dimension>(&self, x: &Screw<S, F>) -> Screw<Quot<S, Time>, F> {
         let (v, w) = halves(self.as_si());
         let (xv, xw) = halves(x.as_si());
-        Vector::from_si(joined(&(w.cross(&xv) + v.cross(&xw)), &w.cross(&xw)))
+        TypedVector::from_si(joined(&(w.cross(&xv) + v.cross(&xw)), &w.cross(&xw)))
     }
 
     /// The force cross product `V ×* H` (Featherstone's `crf`): the rate of change of a
@@ -99,7 +111,7 @@ impl<F: Frame> Twist<F> {
     pub fn cross_force<S: Dimension>(&self, h: &CoScrew<S, F>) -> CoScrew<Quot<S, Time>, F> {
         let (v, w) = halves(self.as_si());
         let (f, n) = halves(h.as_si());
-        Vector::from_si(joined(&w.cross(&f), &(w.cross(&n) + v.cross(&f))))
+        TypedVector::from_si(joined(&w.cross(&f), &(w.cross(&n) + v.cross(&f))))
     }
 }
 
@@ -310,9 +322,9 @@ impl<F: Frame> Line<F> {
 
     /// Ray coordinates `[d; m]` (eq. 1.21): the wrench of a unit pure force along the line,
     /// of scale 1 (per newton).
-    pub fn ray(&self) -> Vector<Dimensionless, WrenchShape<F>> {
+    pub fn ray(&self) -> Wrench<F, Dimensionless> {
         let (d, m) = (self.direction, self.moment);
-        Vector::from_si_array([d.x, d.y, d.z, m.x, m.y, m.z])
+        Wrench::from_si_array([d.x, d.y, d.z, m.x, m.y, m.z])
     }
 
     /// Axis coordinates `[m; d]`: the unit twist of a pure rotation about the line, of scale

@@ -37,13 +37,16 @@ use crate::joint::JointList;
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 use crate::parse::{parse_unit, ParseError};
-use crate::robot::Robot;
+use crate::robot::{JointVector, Robot, Side};
+use crate::screw::{Twist, Wrench};
 use crate::space::Dual;
-use crate::space::Shape;
+use crate::space::TypedVector;
+use crate::space::{Shape, Tag};
 use crate::typelevel::storage::VectorStorage;
 use crate::typelevel::storage::{MatrixStorage, Size};
 use crate::units::symbol;
-use crate::vector::{Vector, VectorSi};
+use crate::vector::Coordinates;
+use crate::vector::{component_exponents, VectorSi};
 
 /// The serialised form of one component: a value and its unit.
 #[derive(Serialize, Deserialize)]
@@ -167,62 +170,84 @@ struct TaggedVector {
 
 /// A vector is the list of its components; a vector of a frame or a robot's joint space is
 /// `{"frame": "Scara link 2", "components": [...]}` or `{"joints": "Scara", "components": [...]}`.
-impl<S: Dimension, U: Shape> Serialize for Vector<S, U> {
-    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
-        let values = self.as_si().as_slice();
-        let components: Vec<Component> = values
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                Component(
-                    *v,
-                    Self::component_exponents(i).unwrap_or([0; 7]),
-                    U::is_angle(i),
-                )
-            })
-            .collect();
-        match U::tag() {
-            None => components.serialize(serializer),
-            Some((kind, name)) => {
-                let mut s = serializer.serialize_struct("Vector", 2)?;
-                match kind {
-                    "joints" => s.serialize_field("joints", &name)?,
-                    _ => s.serialize_field("frame", &name)?,
-                }
-                s.serialize_field("components", &components)?;
-                s.end()
+fn serialize_vector<V: TypedVector, Se: Serializer>(
+    v: &V,
+    serializer: Se,
+) -> Result<Se::Ok, Se::Error> {
+    type U<V> = <V as TypedVector>::Shape;
+    let values = v.as_si().as_slice();
+    let components: Vec<Component> = values
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            Component(
+                *x,
+                component_exponents::<V::Scale, U<V>>(i).unwrap_or([0; 7]),
+                U::<V>::is_angle(i),
+            )
+        })
+        .collect();
+    match U::<V>::tag() {
+        None => components.serialize(serializer),
+        Some((kind, name)) => {
+            let mut s = serializer.serialize_struct("Vector", 2)?;
+            match kind {
+                "joints" => s.serialize_field("joints", &name)?,
+                _ => s.serialize_field("frame", &name)?,
             }
+            s.serialize_field("components", &components)?;
+            s.end()
         }
     }
 }
 
-impl<'de, S: Dimension, U: Shape> Deserialize<'de> for Vector<S, U> {
-    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
-        let components = match U::tag() {
-            None => Vec::<Written>::deserialize(deserializer)?,
-            Some((kind, _)) => {
-                let t = TaggedVector::deserialize(deserializer)?;
-                let found = if kind == "joints" { t.joints } else { t.frame };
-                check_tag::<U>("", found.as_ref()).map_err(de::Error::custom)?;
-                t.components
-            }
-        };
-        if components.len() != U::LEN {
-            return Err(de::Error::custom(format!(
-                "expected {} components, found {}",
-                U::LEN,
-                components.len()
-            )));
+fn deserialize_vector<'de, V: TypedVector, De: Deserializer<'de>>(
+    deserializer: De,
+) -> Result<V, De::Error> {
+    type U<V> = <V as TypedVector>::Shape;
+    let components = match U::<V>::tag() {
+        None => Vec::<Written>::deserialize(deserializer)?,
+        Some((kind, _)) => {
+            let t = TaggedVector::deserialize(deserializer)?;
+            let found = if kind == "joints" { t.joints } else { t.frame };
+            check_tag::<U<V>>("", found.as_ref()).map_err(de::Error::custom)?;
+            t.components
         }
-        let mut si: VectorSi<U> = VectorStorage::zeros();
-        for (i, (slot, w)) in si.as_mut_slice().iter_mut().zip(&components).enumerate() {
-            let expected = Vector::<S, U>::component_exponents(i).unwrap_or([0; 7]);
-            *slot =
-                read(w, expected).map_err(|e| de::Error::custom(format!("component {i}: {e}")))?;
-        }
-        Ok(Vector::from_si(si))
+    };
+    if components.len() != U::<V>::LEN {
+        return Err(de::Error::custom(format!(
+            "expected {} components, found {}",
+            U::<V>::LEN,
+            components.len()
+        )));
     }
+    let mut si: VectorSi<U<V>> = VectorStorage::zeros();
+    for (i, (slot, w)) in si.as_mut_slice().iter_mut().zip(&components).enumerate() {
+        let expected = component_exponents::<V::Scale, U<V>>(i).unwrap_or([0; 7]);
+        *slot = read(w, expected).map_err(|e| de::Error::custom(format!("component {i}: {e}")))?;
+    }
+    Ok(V::from_si(si))
 }
+
+/// Serde for each kind of vector, by the two functions above.
+macro_rules! serde_vector {
+    ($name:ident<$($p:ident: $b:path),*>) => {
+        impl<$($p: $b),*> Serialize for $name<$($p),*> {
+            fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+                serialize_vector(self, serializer)
+            }
+        }
+        impl<'de, $($p: $b),*> Deserialize<'de> for $name<$($p),*> {
+            fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+                deserialize_vector(deserializer)
+            }
+        }
+    };
+}
+serde_vector!(Coordinates<S: Dimension, U: Shape>);
+serde_vector!(Twist<F: Tag, S: Dimension>);
+serde_vector!(Wrench<F: Tag, S: Dimension>);
+serde_vector!(JointVector<R: Robot, S: Dimension, J: Side>);
 
 /// The tag fields written with a matrix of tagged spaces.
 #[derive(Deserialize)]

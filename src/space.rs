@@ -27,6 +27,9 @@
 //! assert_eq!(<Twist as Shape>::LEN, 6);
 //! ```
 
+use core::fmt;
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
 use nalgebra::Const;
 
 use crate::dimension::Dimensionless;
@@ -45,7 +48,7 @@ pub use crate::typelevel::Dimension;
     message = "`{Self}` is not a units-space shape in normal form",
     note = "a shape is a list of dimensions whose first entry is dimensionless, written with `shape![…]` or `UniformShape<N>`"
 )]
-pub trait Shape: 'static + Sealed {
+pub trait Shape: 'static + Sealed + Sized {
     /// The number of components, as a type.
     type Len: Size;
     /// The number of components, as an exponent (for `kⁿ` in determinants).
@@ -67,6 +70,23 @@ pub trait Shape: 'static + Sealed {
     type Identity: 'static;
     /// The units of the space without its identity (the shape itself for a list).
     type Units: Shape;
+    /// The vectors of scale `S` in this space: [`crate::screw::Twist<F, S>`] for
+    /// `TwistShape<F>`, [`crate::screw::Wrench<F, S>`], [`crate::robot::JointVector<R, S>`]
+    /// for a joint space, [`Coordinates<S, U>`](crate::Coordinates) for a list or an [`InFrame`]. Chosen by the
+    /// shape alone, so that a product's type is known in generic code
+    /// (`Vector<Prod<K, S>, R>`); its bounds are what generic code knows of a vector.
+    type Vector<S: Dimension>: TypedVector<Scale = S, Shape = Self>
+        + Operand<Scale = S, Rows = Self, Columns = NoColumns>
+        + crate::gates::RightFactor<Self>
+        + Add<Output = Self::Vector<S>>
+        + Sub<Output = Self::Vector<S>>
+        + AddAssign
+        + SubAssign
+        + Neg<Output = Self::Vector<S>>
+        + Mul<f64, Output = Self::Vector<S>>
+        + Div<f64, Output = Self::Vector<S>>
+        + core::iter::Sum
+        + for<'a> core::iter::Sum<&'a Self::Vector<S>>;
     /// The number of components.
     const LEN: usize = <Self::Len as Size>::N;
     /// Exponents of the shape's entry `i`, if there is one.
@@ -80,6 +100,75 @@ pub trait Shape: 'static + Sealed {
     /// that it is written `rad` rather than as a pure number.
     fn is_angle(_i: usize) -> bool {
         false
+    }
+}
+
+/// The SI storage of a vector of shape `U`: `SVector<f64, N>`.
+pub type VectorSi<U> = <<U as Shape>::Len as Size>::Vector;
+
+/// A vector in a units space: what every kind of vector is ([`Shape::Vector`]), and what
+/// generic code over a shape `U` knows of a `Vector<S, U>`. The operations are methods and
+/// operators of the kinds themselves; this trait is their common core.
+pub trait TypedVector: Copy + PartialEq + fmt::Debug + fmt::Display + 'static {
+    /// The scale `S`: the units of the first component.
+    type Scale: Dimension;
+    /// The shape `U`: each component's units divided by the scale.
+    type Shape: Shape;
+    /// From SI values.
+    fn from_si(si: VectorSi<Self::Shape>) -> Self;
+    /// The SI values.
+    fn as_si(&self) -> &VectorSi<Self::Shape>;
+    /// The SI values, by value.
+    fn into_si(self) -> VectorSi<Self::Shape> {
+        *self.as_si()
+    }
+    /// The zero vector.
+    fn zeros() -> Self {
+        Self::from_si(crate::typelevel::storage::VectorStorage::zeros())
+    }
+}
+
+/// What a matrix multiplies from the right — a vector or a matrix — by its scale, its rows
+/// and its columns (none for a vector). `A x` and `A B` are one operator over this trait, so
+/// that a mistake is reported by the right factor's own rule
+/// ([`RightFactor`](crate::gates::RightFactor)) and `A x` compiles in code generic over the
+/// shapes.
+pub trait Operand: Sized {
+    /// The scale: of a vector, the units of its first component; of a matrix, its `K`.
+    type Scale: Dimension;
+    /// The shape of a vector, the rows of a matrix.
+    type Rows: Shape;
+    /// [`NoColumns`] for a vector, the columns of a matrix.
+    type Columns: Columns;
+    /// The SI values.
+    fn storage(&self) -> &<Self::Columns as Columns>::Storage<<Self::Rows as Shape>::Len>;
+}
+
+/// The columns of a right factor ([`Operand`]): what its storage is and what `A x` gives.
+pub trait Columns: 'static {
+    /// The storage of a factor with `L` rows.
+    type Storage<L: Size>;
+    /// `A x` for `A` of scale `K` and rows `R`.
+    type Product<K: Dimension, R: Shape>;
+    /// `A x` on the SI values.
+    fn premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &<R::Len as Size>::Matrix<L>,
+        x: &Self::Storage<L>,
+    ) -> Self::Product<K, R>;
+}
+
+/// The columns of a vector: none.
+pub enum NoColumns {}
+
+impl Columns for NoColumns {
+    type Storage<L: Size> = L::Vector;
+    type Product<K: Dimension, R: Shape> = R::Vector<K>;
+    #[inline(always)]
+    fn premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &<R::Len as Size>::Matrix<L>,
+        x: &L::Vector,
+    ) -> R::Vector<K> {
+        TypedVector::from_si(crate::typelevel::storage::MatrixStorage::mul_vector(a, x))
     }
 }
 
@@ -109,7 +198,7 @@ pub trait Tag: 'static {
 pub enum Untagged {}
 
 /// A units space `U` tagged with `T`, a frame: for shapes without a named tagged space
-/// (three velocities in a frame), made by [`crate::Vector::tagged_with`]. Same units,
+/// (three velocities in a frame), made by [`crate::Coordinates::tagged_with`]. Same units,
 /// different space: a vector in frame 2 is not added to one in frame 0.
 pub struct InFrame<T, U>(core::marker::PhantomData<fn() -> (T, U)>);
 
@@ -129,6 +218,7 @@ impl<T: Tag, U: Shape> Shape for InFrame<T, U> {
     type IsUniform = U::IsUniform;
     type Identity = T;
     type Units = U;
+    type Vector<S: Dimension> = crate::vector::Coordinates<S, Self>;
     fn exponents(i: usize) -> Option<[i8; 7]> {
         U::exponents(i)
     }
@@ -157,7 +247,7 @@ pub trait TaggedSpace: Shape {
 /// Twists, wrenches and joint spaces are types of their own rather than `InFrame<F, …>`, so
 /// that a compile error prints `TwistShape<Base>`, not a list of exponents.
 macro_rules! tagged_space {
-    ($(#[$doc:meta])* $name:ident<$p:ident: $bound:path>, units $untagged:ty, dual $dual:ty) => {
+    ($(#[$doc:meta])* $name:ident<$p:ident: $bound:path>, units $untagged:ty, dual $dual:ty, vectors $vector:ident) => {
         $(#[$doc])*
         pub struct $name<$p> {
             _tag: core::marker::PhantomData<fn() -> $p>,
@@ -173,6 +263,7 @@ macro_rules! tagged_space {
             type IsUniform = <$untagged as $crate::space::Shape>::IsUniform;
             type Identity = Self;
             type Units = $untagged;
+            type Vector<S: $crate::dimension::Dimension> = $vector<$p, S>;
             fn exponents(i: usize) -> Option<[i8; 7]> {
                 <$untagged as $crate::space::Shape>::exponents(i)
             }
@@ -264,6 +355,7 @@ macro_rules! tuple_shape {
             type IsUniform = unitless!($($d),*);
             type Identity = Untagged;
             type Units = Self;
+            type Vector<S: Dimension> = crate::vector::Coordinates<S, Self>;
             fn exponents(i: usize) -> Option<[i8; 7]> {
                 <Self as List>::exponents(i)
             }
@@ -301,7 +393,7 @@ tuple_shape!(16, P16: D2, D3, D4, D5, D6, D7, D8, D9, D10, D11, D12, D13, D14, D
 /// A shape from its entries: `shape![Dimensionless, Dimensionless, InverseLength]`.
 ///
 /// The first entry must be `Dimensionless` (normal form); to describe a space by the
-/// dimensions of its components instead, use [`Normalize`] through [`crate::Vector::from_components`].
+/// dimensions of its components instead, use [`Normalize`] through [`crate::Coordinates::from_components`].
 #[macro_export]
 macro_rules! shape {
     ($($entry:ty),* $(,)?) => { ($($entry,)*) };

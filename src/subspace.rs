@@ -15,11 +15,12 @@ use crate::inverse::RANK_TOLERANCE;
 use crate::kernels::{balance, jacobi_svd};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
+use crate::space::TypedVector;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
 
 /// Bases of the range and the null space of a matrix.
-pub struct Subspaces<K, R: Shape, C: Shape> {
+pub struct Subspaces<K: Dimension, R: Shape, C: Shape> {
     /// A basis of `Range A`: vectors `A x` for `x` of unit scale, so of scale `K`.
     pub range: Vec<Vector<K, R>>,
     /// A basis of `Null A`, as dimensionless-scale vectors of the column space.
@@ -72,13 +73,13 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
                 for (i, ui) in u.as_mut_slice().iter_mut().enumerate() {
                     *ui = w.get(i, j).unwrap_or(0.0) / s;
                 }
-                range.push(Vector::from_si(u));
+                range.push(TypedVector::from_si(u));
             } else {
                 let mut x: VectorSi<C> = VectorStorage::zeros();
                 for (i, xi) in x.as_mut_slice().iter_mut().enumerate() {
                     *xi = v.get(i, j).unwrap_or(0.0);
                 }
-                null.push(Vector::from_si(x));
+                null.push(TypedVector::from_si(x));
             }
         }
         Ok(Subspaces { range, null })

@@ -1,36 +1,100 @@
 //! Typed vectors: components in SI, units space `(S, U)` in the type.
+//!
+//! Every vector has a scale `S` (the units of its first component) and a shape `U` (each
+//! component's units divided by the scale), and its kind is chosen by the shape
+//! ([`Shape::Vector`]): [`Twist<F, S>`](crate::screw::Twist) for
+//! `TwistShape<F>`, [`Wrench<F, S>`](crate::screw::Wrench) for `WrenchShape<F>`,
+//! [`JointVector<R, S>`](crate::robot::JointVector) for a robot's joint space, and
+//! [`Coordinates<S, U>`] for a shape written as a list. Each kind is a type of its own so
+//! that a compile error names it (``expected `Twist<Base>`, found `Wrench<Base>` ``);
+//! generic code names any of them [`Vector<S, U>`], and they share the methods and
+//! operators below.
+//!
+//! ```
+//! use kinestat::Coordinates;
+//! use kinestat::units::{m, s, rad, N};
+//! let rates = Coordinates::from_components((1.0 * rad / s, 0.5 * m / s));      // an R-P arm
+//! let forces = Coordinates::from_components((2.0 * N * m, 4.0 * N));             // its joint forces
+//! assert!((rates.pair(&forces).value_in(N * m / s) - 4.0).abs() < 1e-12);     // power, eq. 1.35
+//! ```
+//!
+//! A Euclidean norm needs uniform units: the joint rates of an R-P arm have none (eq. 3.19).
+//!
+//! ```compile_fail
+//! use kinestat::Coordinates;
+//! use kinestat::units::{m, s, rad};
+//! let rates = Coordinates::from_components((1.0 * rad / s, 0.5 * m / s));
+//! let _ = rates.norm(); // the units of this vector … are not uniform
+//! ```
+//!
+//! A Euclidean dot product needs two vectors of one space, not velocities in two frames:
+//!
+//! ```compile_fail
+//! use kinestat::robot::{Base, Link};
+//! use kinestat::{Coordinates, UniformShape};
+//! use kinestat::dimension::Velocity;
+//! kinestat::robot!(Arm: kinestat::joint::Rrr);
+//! let a = Coordinates::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base<Arm>>();
+//! let b = Coordinates::<Velocity, UniformShape<3>>::zeros().tagged_with::<Link<Arm, 2>>();
+//! let _ = a.dot(&b); // velocities in two frames
+//! ```
+//!
+//! A vector becomes a twist or the joint rates of a robot by [`tagged`](Coordinates::tagged),
+//! and only with that space's units:
+//!
+//! ```
+//! use kinestat::joint::{Prismatic, Revolute};
+//! use kinestat::robot::JointRates;
+//! use kinestat::units::{m, rad, s};
+//! kinestat::robot!(Rp: (Revolute, Prismatic));
+//! let q_dot: JointRates<Rp> =
+//!     kinestat::Coordinates::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
+//! ```
+//!
+//! ```compile_fail
+//! # use kinestat::joint::{Prismatic, Revolute};
+//! # use kinestat::robot::JointRates;
+//! # use kinestat::units::{m, rad, s};
+//! # kinestat::robot!(Rp: (Revolute, Prismatic));
+//! let q_dot: JointRates<Rp> = // the joints are in the other order
+//!     kinestat::Coordinates::from_components((0.5 * m / s, 1.0 * rad / s)).tagged();
+//! ```
 
-use core::fmt;
 use core::marker::PhantomData;
-use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
-use crate::dimension::{Dimension, Prod, Quantity, Quot};
-use crate::gates::{Pairing, SameScale, SameSpace};
-use crate::space::{Dual, Normalize, Shape, Uniform};
+use crate::dimension::{Dimension, Prod, Quantity};
+use crate::gates::{Pairing, SameTag, SameUnits, UnitsOf};
+use crate::space::{Dual, InFrame, Normalize, Shape, Tag, TaggedSpace, Uniform};
+pub use crate::space::{TypedVector, VectorSi};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{Size, VectorStorage};
 use crate::units::UnitSystem;
 
-/// The storage of a vector of shape `U`: `SVector<f64, N>`.
-pub type VectorSi<U> = <<U as Shape>::Len as Size>::Vector;
+/// The vector of scale `S` in the units space of shape `U`, whichever its kind: a
+/// [`Twist<F, S>`](crate::screw::Twist) for `U = TwistShape<F>`, a
+/// [`Coordinates<S, U>`] for a list. The name generic code uses.
+pub type Vector<S, U> = <U as Shape>::Vector<S>;
+
 /// `[f64; N]` for a vector of shape `U`.
 pub type ArraySi<U> = <<U as Shape>::Len as Size>::Array<f64>;
 
-/// A vector in the units space of scale `S` and shape `U`: component `i` has units
-/// `S · Uᵢ`. Values are stored in SI in an nalgebra `SVector`; the type costs nothing.
+/// A vector of a shape written as a list (`(Dimensionless, Length)`), or of such a list in
+/// a frame: component `i` has units `S · Uᵢ`. Twists, wrenches and joint-space vectors are
+/// kinds of their own ([`Shape::Vector`]); generic code names any of them `Vector<S, U>`.
+/// (A `Coordinates` of a twist's shape is not a twist: the library makes none.)
 ///
 /// ```
-/// use kinestat::Vector;
+/// use kinestat::Coordinates;
 /// use kinestat::units::{m, s};
 /// // The polynomial coefficients of the fit example: m, m/s, m/s².
-/// let x = Vector::from_components((3.0 * m, 2.0 * m / s, -1.0 * m / s / s));
+/// let x = Coordinates::from_components((3.0 * m, 2.0 * m / s, -1.0 * m / s / s));
 /// assert_eq!(x.get::<1>(), 2.0 * m / s);
 /// assert_eq!(x.to_string(), "[3 m, 2 m/s, -1 m/s²]");
 /// ```
 #[repr(transparent)]
-pub struct Vector<S, U: Shape> {
-    si: VectorSi<U>,
-    space: PhantomData<fn() -> S>,
+pub struct Coordinates<S: Dimension, U: Shape> {
+    pub(crate) si: VectorSi<U>,
+    pub(crate) space: core::marker::PhantomData<fn() -> S>,
 }
 
 /// Building vectors from tuples of quantities: the units space is read off the components.
@@ -75,7 +139,7 @@ components!(10; D0 q0, D1 q1, D2 q2, D3 q3, D4 q4, D5 q5, D6 q6, D7 q7, D8 q8, D
 components!(11; D0 q0, D1 q1, D2 q2, D3 q3, D4 q4, D5 q5, D6 q6, D7 q7, D8 q8, D9 q9, D10 q10);
 components!(12; D0 q0, D1 q1, D2 q2, D3 q3, D4 q4, D5 q5, D6 q6, D7 q7, D8 q8, D9 q9, D10 q10, D11 q11);
 
-impl<S, U: Shape> Vector<S, U> {
+impl<S: Dimension, U: Shape> Coordinates<S, U> {
     /// From a tuple of quantities, one per component, in any named units; the units space
     /// is inferred (or checked against an annotation).
     #[inline(always)]
@@ -86,7 +150,7 @@ impl<S, U: Shape> Vector<S, U> {
     /// From SI values held in an nalgebra vector.
     #[inline(always)]
     pub const fn from_si(si: VectorSi<U>) -> Self {
-        Vector {
+        Coordinates {
             si,
             space: PhantomData,
         }
@@ -111,6 +175,26 @@ impl<S, U: Shape> Vector<S, U> {
         Self::from_si(VectorStorage::zeros())
     }
 
+    /// From bare numbers given in a coherent unit system: an escape hatch, like
+    /// [`Coordinates::from_si`] — nothing checks where the numbers came from.
+    pub fn from_numbers_in(units: &UnitSystem, values: ArraySi<U>) -> Self {
+        let mut si: VectorSi<U> = VectorStorage::from_array(values);
+        for (i, v) in si.as_mut_slice().iter_mut().enumerate() {
+            if let Some(e) = Self::component_exponents(i) {
+                *v *= units.factor(e);
+            }
+        }
+        Self::from_si(si)
+    }
+
+    /// The exponents of component `i`'s dimension, if there is one.
+    pub fn component_exponents(i: usize) -> Option<[i8; 7]> {
+        component_exponents::<S, U>(i)
+    }
+
+    /// The number of components.
+    pub const LEN: usize = U::LEN;
+
     /// The SI values, as nalgebra's vector: the explicit way out of the typed world.
     #[inline(always)]
     pub const fn as_si(&self) -> &VectorSi<U> {
@@ -129,72 +213,52 @@ impl<S, U: Shape> Vector<S, U> {
         self.si.to_array()
     }
 
-    /// The number of components.
-    pub const LEN: usize = U::LEN;
-
-    /// The same vector in a tagged space `V` — a frame, a robot's joint space — of the same
-    /// units: how a vector built by [`Vector::from_components`] becomes a twist in frame `F`
-    /// or the joint rates of robot `R`. `V` is usually inferred from the annotation; units
-    /// other than `V`'s do not compile.
-    ///
-    /// ```
-    /// use kinestat::joint::{Prismatic, Revolute};
-    /// use kinestat::robot::JointRates;
-    /// use kinestat::units::{m, rad, s};
-    /// kinestat::robot!(Rp: (Revolute, Prismatic));
-    /// let q_dot: JointRates<Rp> =
-    ///     kinestat::Vector::from_components((1.0 * rad / s, 0.5 * m / s)).tagged();
-    /// ```
-    ///
-    /// ```compile_fail
-    /// # use kinestat::joint::{Prismatic, Revolute};
-    /// # use kinestat::robot::JointRates;
-    /// # use kinestat::units::{m, rad, s};
-    /// # kinestat::robot!(Rp: (Revolute, Prismatic));
-    /// let q_dot: JointRates<Rp> = // the joints are in the other order
-    ///     kinestat::Vector::from_components((0.5 * m / s, 1.0 * rad / s)).tagged();
-    /// ```
+    /// The same vector in a tagged space — a frame, a robot's joint space — of the same
+    /// units: how a vector built by [`Coordinates::from_components`] becomes a twist in
+    /// frame `F` or the joint rates of robot `R`. The kind `T` is inferred from the
+    /// annotation; units other than its space's do not compile (see the module's examples).
     #[inline(always)]
-    pub fn tagged<V>(self) -> Vector<S, V>
+    pub fn tagged<T>(self) -> T
     where
-        V: crate::space::TaggedSpace,
-        U: crate::gates::UnitsOf<V::Untagged>,
+        T: TypedVector<Scale = S>,
+        T::Shape: TaggedSpace,
+        U: UnitsOf<<T::Shape as TaggedSpace>::Untagged>,
     {
-        Vector::from_si(self.si)
+        T::from_si(self.si)
     }
 
     /// The same vector with its own units, tagged with `T` (a frame): for shapes that have
     /// no named tagged space, such as three velocities in a frame. Twists, wrenches and
-    /// joint vectors are tagged with [`Vector::tagged`] into `TwistShape<F>`, `Joints<R>`, ….
+    /// joint vectors are tagged with [`Coordinates::tagged`] into `TwistShape<F>`,
+    /// `Joints<R>`, ….
     ///
     /// ```
     /// use kinestat::dimension::Velocity;
-    /// use kinestat::{UniformShape, Vector};
+    /// use kinestat::{Coordinates, UniformShape};
     /// kinestat::frame!(Base);
-    /// let v = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base>();
-    /// assert_eq!(v.untagged(), Vector::zeros());
+    /// let v = Coordinates::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base>();
+    /// assert_eq!(v.untagged(), Coordinates::zeros());
     /// ```
     #[inline(always)]
-    pub fn tagged_with<T: crate::space::Tag>(self) -> Vector<S, crate::space::InFrame<T, U>> {
-        Vector::from_si(self.si)
+    pub fn tagged_with<T: Tag>(self) -> Coordinates<S, InFrame<T, U>> {
+        Coordinates::from_si(self.si)
+    }
+
+    /// The same vector without its tag (frame or joint list): the explicit way to forget
+    /// which frame a twist is expressed in.
+    #[inline(always)]
+    pub fn untagged(self) -> Vector<S, U::Untagged>
+    where
+        U: TaggedSpace,
+    {
+        TypedVector::from_si(self.si)
     }
 
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
         self.si.as_slice().iter().all(|v| v.is_finite())
     }
-}
 
-impl<S, U: crate::space::TaggedSpace> Vector<S, U> {
-    /// The same vector without its tag (frame or joint list): the explicit way to forget
-    /// which frame a twist is expressed in.
-    #[inline(always)]
-    pub fn untagged(self) -> Vector<S, U::Untagged> {
-        Vector::from_si(self.si)
-    }
-}
-
-impl<S: Dimension, U: Shape> Vector<S, U> {
     /// Component `I` as a quantity of its own dimension `S · Uᵢ`.
     #[inline(always)]
     pub fn get<const I: usize>(&self) -> Quantity<Prod<S, <U as Component<I>>::Dim>>
@@ -215,13 +279,8 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         }
     }
 
-    /// The exponents of component `i`'s dimension, if there is one.
-    pub fn component_exponents(i: usize) -> Option<[i8; 7]> {
-        U::exponents(i).map(|e| add_exponents(e, S::EXPONENTS))
-    }
-
     /// The components as bare numbers in a coherent unit system (e.g. millimetres): an
-    /// escape hatch, like [`Vector::as_si`] — the numbers no longer say what they are.
+    /// escape hatch, like [`Coordinates::as_si`] — the numbers no longer say what they are.
     pub fn numbers_in(&self, units: &UnitSystem) -> ArraySi<U> {
         let mut out = self.si;
         for (i, v) in out.as_mut_slice().iter_mut().enumerate() {
@@ -232,57 +291,26 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
         out.to_array()
     }
 
-    /// From bare numbers given in a coherent unit system: an escape hatch, like
-    /// [`Vector::from_si`] — nothing checks where the numbers came from.
-    pub fn from_numbers_in(units: &UnitSystem, values: ArraySi<U>) -> Self {
-        let mut si: VectorSi<U> = VectorStorage::from_array(values);
-        for (i, v) in si.as_mut_slice().iter_mut().enumerate() {
-            if let Some(e) = Self::component_exponents(i) {
-                *v *= units.factor(e);
-            }
-        }
-        Self::from_si(si)
-    }
-
     /// The pairing `⟨x, y⟩ = xᵀy` with a vector of the dual space: power for a twist and a
     /// wrench (eq. 1.35), work for joint rates and joint forces.
-    ///
-    /// ```
-    /// use kinestat::{shape, Vector};
-    /// use kinestat::dimension::{Dimensionless, Length, InverseLength};
-    /// use kinestat::units::{m, s, rad, N};
-    /// let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));      // an R-P arm
-    /// let forces = Vector::from_components((2.0 * N * m, 4.0 * N));             // its joint forces
-    /// assert!((rates.pair(&forces).value_in(N * m / s) - 4.0).abs() < 1e-12);
-    /// ```
     #[inline(always)]
-    pub fn pair<S2: Dimension, U2>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
+    pub fn pair<V: TypedVector>(&self, y: &V) -> Quantity<Prod<S, V::Scale>>
     where
-        U2: Pairing<Dual<U>>,
+        V::Shape: Pairing<Dual<U>>,
     {
-        Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
+        Quantity::from_si(si_dot(self.si.as_slice(), y.as_si().as_slice()))
     }
 
     /// Euclidean dot product; only for uniform units (Theorem 5, 6) and two vectors of one
     /// space: the same frame or the same robot's joint space.
-    ///
-    /// ```compile_fail
-    /// use kinestat::robot::{Base, Link};
-    /// use kinestat::{UniformShape, Vector};
-    /// use kinestat::dimension::Velocity;
-    /// kinestat::robot!(Arm: kinestat::joint::Rrr);
-    /// let a = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Base<Arm>>();
-    /// let b = Vector::<Velocity, UniformShape<3>>::zeros().tagged_with::<Link<Arm, 2>>();
-    /// let _ = a.dot(&b); // velocities in two frames
-    /// ```
     #[inline(always)]
-    pub fn dot<S2: Dimension, U2: Shape>(&self, y: &Vector<S2, U2>) -> Quantity<Prod<S, S2>>
+    pub fn dot<V: TypedVector>(&self, y: &V) -> Quantity<Prod<S, V::Scale>>
     where
         U: Uniform,
-        U2::Identity: crate::gates::SameTag<U::Identity>,
-        U2::Units: crate::gates::SameUnits<U::Units>,
+        <V::Shape as Shape>::Identity: SameTag<U::Identity>,
+        <V::Shape as Shape>::Units: SameUnits<U::Units>,
     {
-        Quantity::from_si(si_dot(self.si.as_slice(), y.si.as_slice()))
+        Quantity::from_si(si_dot(self.si.as_slice(), y.as_si().as_slice()))
     }
 
     /// Squared Euclidean norm; only for uniform units.
@@ -296,13 +324,6 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
 
     /// Euclidean norm; only for uniform units: a twist or the joint rates of an R-P arm
     /// have none (eq. 3.19).
-    ///
-    /// ```compile_fail
-    /// use kinestat::Vector;
-    /// use kinestat::units::{m, s, rad};
-    /// let rates = Vector::from_components((1.0 * rad / s, 0.5 * m / s));
-    /// let _ = rates.norm(); // the units of this vector … are not uniform
-    /// ```
     #[inline(always)]
     pub fn norm(&self) -> Quantity<S>
     where
@@ -312,10 +333,321 @@ impl<S: Dimension, U: Shape> Vector<S, U> {
     }
 }
 
+impl<S: Dimension, U: Shape> TypedVector for Coordinates<S, U> {
+    type Scale = S;
+    type Shape = U;
+    #[inline(always)]
+    fn from_si(si: VectorSi<U>) -> Self {
+        Coordinates::from_si(si)
+    }
+    #[inline(always)]
+    fn as_si(&self) -> &VectorSi<U> {
+        &self.si
+    }
+}
+
+/// The operators of a kind of vector `$name<…>` of scale `$s` and shape `$shape`, written
+/// once over [`TypedVector`]; the methods are [`Coordinates`]'s, which the other kinds
+/// dereference to.
+macro_rules! vector_operators {
+    ($name:ident<$($p:ident: $b:path),*>, scale $s:ident, shape $shape:ty) => {
+        impl<$($p: $b),*> $crate::space::Operand for $name<$($p),*> {
+            type Scale = $s;
+            type Rows = $shape;
+            type Columns = $crate::space::NoColumns;
+            #[inline(always)]
+            fn storage(&self) -> &$crate::space::VectorSi<$shape> {
+                $crate::space::TypedVector::as_si(self)
+            }
+        }
+
+        /// `A x` needs the matrix's columns to be the vector's shape (eq. 2.6–2.8).
+        impl<$($p: $b,)* C: $crate::space::Shape> $crate::gates::RightFactor<C> for $name<$($p),*>
+        where
+            $shape: $crate::gates::ActsOn<C>,
+        {
+        }
+
+        impl<$($p: $b),*> Clone for $name<$($p),*> {
+            #[inline(always)]
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+        impl<$($p: $b),*> Copy for $name<$($p),*> {}
+
+        impl<$($p: $b),*> PartialEq for $name<$($p),*> {
+            fn eq(&self, other: &Self) -> bool {
+                $crate::space::TypedVector::as_si(self) == $crate::space::TypedVector::as_si(other)
+            }
+        }
+
+        impl<$($p: $b,)* V: $crate::space::TypedVector> core::ops::Add<V> for $name<$($p),*>
+        where
+            V::Scale: $crate::gates::SameScale<$s>,
+            V::Shape: $crate::gates::SameSpace<$shape>,
+        {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, rhs: V) -> Self {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(self) + rhs.into_si(),
+                )
+            }
+        }
+
+        impl<$($p: $b,)* V: $crate::space::TypedVector> core::ops::Sub<V> for $name<$($p),*>
+        where
+            V::Scale: $crate::gates::SameScale<$s>,
+            V::Shape: $crate::gates::SameSpace<$shape>,
+        {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, rhs: V) -> Self {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(self) - rhs.into_si(),
+                )
+            }
+        }
+
+        impl<$($p: $b,)* V: $crate::space::TypedVector> core::ops::AddAssign<V> for $name<$($p),*>
+        where
+            V::Scale: $crate::gates::SameScale<$s>,
+            V::Shape: $crate::gates::SameSpace<$shape>,
+        {
+            #[inline(always)]
+            fn add_assign(&mut self, rhs: V) {
+                *self = *self + rhs;
+            }
+        }
+
+        impl<$($p: $b,)* V: $crate::space::TypedVector> core::ops::SubAssign<V> for $name<$($p),*>
+        where
+            V::Scale: $crate::gates::SameScale<$s>,
+            V::Shape: $crate::gates::SameSpace<$shape>,
+        {
+            #[inline(always)]
+            fn sub_assign(&mut self, rhs: V) {
+                *self = *self - rhs;
+            }
+        }
+
+        /// The sum of vectors of one space (`twists.into_iter().sum()`), zero for none.
+        impl<$($p: $b),*> core::iter::Sum for $name<$($p),*> {
+            fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+                iter.fold($crate::space::TypedVector::zeros(), |a: Self, b| a + b)
+            }
+        }
+
+        impl<'a, $($p: $b),*> core::iter::Sum<&'a $name<$($p),*>> for $name<$($p),*> {
+            fn sum<I: Iterator<Item = &'a Self>>(iter: I) -> Self {
+                iter.fold($crate::space::TypedVector::zeros(), |a: Self, b| a + *b)
+            }
+        }
+
+        impl<$($p: $b),*> core::ops::Neg for $name<$($p),*> {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                $crate::space::TypedVector::from_si(-$crate::space::TypedVector::into_si(self))
+            }
+        }
+
+        impl<$($p: $b),*> core::ops::Mul<f64> for $name<$($p),*> {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, k: f64) -> Self {
+                $crate::space::TypedVector::from_si($crate::space::TypedVector::into_si(self) * k)
+            }
+        }
+
+        impl<$($p: $b),*> core::ops::Div<f64> for $name<$($p),*> {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, k: f64) -> Self {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(self) * (1.0 / k),
+                )
+            }
+        }
+
+        impl<$($p: $b),*> core::ops::Mul<$name<$($p),*>> for f64 {
+            type Output = $name<$($p),*>;
+            #[inline(always)]
+            fn mul(self, x: $name<$($p),*>) -> $name<$($p),*> {
+                $crate::space::TypedVector::from_si($crate::space::TypedVector::into_si(x) * self)
+            }
+        }
+
+        impl<$($p: $b,)* D: $crate::dimension::Dimension>
+            core::ops::Mul<$crate::dimension::Quantity<D>> for $name<$($p),*>
+        {
+            type Output = $crate::vector::Vector<$crate::dimension::Prod<$s, D>, $shape>;
+            #[inline(always)]
+            fn mul(self, k: $crate::dimension::Quantity<D>) -> Self::Output {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(self) * k.si(),
+                )
+            }
+        }
+
+        impl<$($p: $b,)* D: $crate::dimension::Dimension>
+            core::ops::Div<$crate::dimension::Quantity<D>> for $name<$($p),*>
+        {
+            type Output = $crate::vector::Vector<$crate::dimension::Quot<$s, D>, $shape>;
+            #[inline(always)]
+            fn div(self, k: $crate::dimension::Quantity<D>) -> Self::Output {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(self) * (1.0 / k.si()),
+                )
+            }
+        }
+
+        impl<$($p: $b,)* D: $crate::dimension::Dimension> core::ops::Mul<$name<$($p),*>>
+            for $crate::dimension::Quantity<D>
+        {
+            type Output = $crate::vector::Vector<$crate::dimension::Prod<D, $s>, $shape>;
+            #[inline(always)]
+            fn mul(self, x: $name<$($p),*>) -> Self::Output {
+                $crate::space::TypedVector::from_si(
+                    $crate::space::TypedVector::into_si(x) * self.si(),
+                )
+            }
+        }
+
+        impl<$($p: $b),*> core::fmt::Display for $name<$($p),*> {
+            /// `[1 m/s, 0 m/s, 0 m/s, 0.5 rad/s, 0 rad/s, 0 rad/s]`: each component with
+            /// its units.
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                $crate::vector::write_components::<$s, $shape>(
+                    f,
+                    $crate::typelevel::storage::VectorStorage::as_slice(
+                        $crate::space::TypedVector::as_si(self),
+                    ),
+                )
+            }
+        }
+
+        impl<$($p: $b),*> core::fmt::Debug for $name<$($p),*> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                write!(f, stringify!($name))?;
+                core::fmt::Display::fmt(self, f)
+            }
+        }
+    };
+}
+pub(crate) use vector_operators;
+
+vector_operators!(Coordinates<S: Dimension, U: Shape>, scale S, shape U);
+
+/// A kind of vector of its own name, `$name<…>`, holding the [`Coordinates`] of its shape:
+/// its constructors, its operators, and [`Coordinates`]'s methods by dereference (so that
+/// each method and its rule are written, and reported, once).
+macro_rules! vector_kind {
+    ($name:ident<$($p:ident: $b:path),*>, scale $s:ident, shape $shape:ty) => {
+        impl<$($p: $b),*> $name<$($p),*> {
+            /// From SI values held in an nalgebra vector.
+            #[inline(always)]
+            pub const fn from_si(si: $crate::space::VectorSi<$shape>) -> Self {
+                $name($crate::vector::Coordinates::from_si(si))
+            }
+
+            /// From SI values held in an array.
+            #[inline(always)]
+            pub fn from_si_array(values: $crate::vector::ArraySi<$shape>) -> Self {
+                $name($crate::vector::Coordinates::from_si_array(values))
+            }
+
+            /// From SI values `f(0), f(1), …`: the form generic code uses, where the number
+            /// of components is a type.
+            #[inline(always)]
+            pub fn from_si_fn(f: impl FnMut(usize) -> f64) -> Self {
+                $name($crate::vector::Coordinates::from_si_fn(f))
+            }
+
+            /// The zero vector.
+            #[inline(always)]
+            pub fn zeros() -> Self {
+                $name($crate::vector::Coordinates::zeros())
+            }
+
+            /// From bare numbers given in a coherent unit system: an escape hatch — nothing
+            /// checks where the numbers came from.
+            pub fn from_numbers_in(
+                units: &$crate::units::UnitSystem,
+                values: $crate::vector::ArraySi<$shape>,
+            ) -> Self {
+                $name($crate::vector::Coordinates::from_numbers_in(units, values))
+            }
+
+            /// The exponents of component `i`'s dimension, if there is one.
+            pub fn component_exponents(i: usize) -> Option<[i8; 7]> {
+                $crate::vector::component_exponents::<$s, $shape>(i)
+            }
+
+            /// The number of components.
+            pub const LEN: usize = <$shape as $crate::space::Shape>::LEN;
+        }
+
+        /// The methods of every vector ([`Coordinates`](crate::Coordinates)'s).
+        impl<$($p: $b),*> core::ops::Deref for $name<$($p),*> {
+            type Target = $crate::vector::Coordinates<$s, $shape>;
+            #[inline(always)]
+            fn deref(&self) -> &Self::Target {
+                &self.0
+            }
+        }
+
+        impl<$($p: $b),*> core::ops::DerefMut for $name<$($p),*> {
+            #[inline(always)]
+            fn deref_mut(&mut self) -> &mut Self::Target {
+                &mut self.0
+            }
+        }
+
+        impl<$($p: $b),*> $crate::space::TypedVector for $name<$($p),*> {
+            type Scale = $s;
+            type Shape = $shape;
+            #[inline(always)]
+            fn from_si(si: $crate::space::VectorSi<$shape>) -> Self {
+                Self::from_si(si)
+            }
+            #[inline(always)]
+            fn as_si(&self) -> &$crate::space::VectorSi<$shape> {
+                self.0.as_si()
+            }
+        }
+
+        $crate::vector::vector_operators!($name<$($p: $b),*>, scale $s, shape $shape);
+    };
+}
+pub(crate) use vector_kind;
+
+/// The exponents of component `i` of a vector of scale `S` and shape `U`.
+pub(crate) fn component_exponents<S: Dimension, U: Shape>(i: usize) -> Option<[i8; 7]> {
+    U::exponents(i).map(|e| add_exponents(e, S::EXPONENTS))
+}
+
+/// `[1 m/s, 0 m/s, …]`: the components of a vector of scale `S` and shape `U`.
+pub(crate) fn write_components<S: Dimension, U: Shape>(
+    f: &mut core::fmt::Formatter<'_>,
+    si: &[f64],
+) -> core::fmt::Result {
+    write!(f, "[")?;
+    for (i, v) in si.iter().enumerate() {
+        if i > 0 {
+            write!(f, ", ")?;
+        }
+        let e = component_exponents::<S, U>(i).unwrap_or([0; 7]);
+        crate::units::write_value(f, *v, e)?;
+    }
+    write!(f, "]")
+}
+
 /// `Σ aᵢ bᵢ` of two SI slices: the pairing and the Euclidean dot share it; only their type
 /// rules differ.
 #[inline(always)]
-fn si_dot(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn si_dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
@@ -325,139 +657,4 @@ pub(crate) fn add_exponents(a: [i8; 7], b: [i8; 7]) -> [i8; 7] {
         *o = o.saturating_add(e);
     }
     out
-}
-
-impl<S, U: Shape> Clone for Vector<S, U> {
-    #[inline(always)]
-    fn clone(&self) -> Self {
-        *self
-    }
-}
-impl<S, U: Shape> Copy for Vector<S, U> {}
-
-impl<S, U: Shape> PartialEq for Vector<S, U> {
-    fn eq(&self, other: &Self) -> bool {
-        self.si == other.si
-    }
-}
-
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> Add<Vector<S2, U2>> for Vector<S, U> {
-    type Output = Vector<S, U>;
-    #[inline(always)]
-    fn add(self, rhs: Vector<S2, U2>) -> Self::Output {
-        Vector::from_si(self.si + rhs.si)
-    }
-}
-
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> Sub<Vector<S2, U2>> for Vector<S, U> {
-    type Output = Vector<S, U>;
-    #[inline(always)]
-    fn sub(self, rhs: Vector<S2, U2>) -> Self::Output {
-        Vector::from_si(self.si - rhs.si)
-    }
-}
-
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> AddAssign<Vector<S2, U2>> for Vector<S, U> {
-    #[inline(always)]
-    fn add_assign(&mut self, rhs: Vector<S2, U2>) {
-        self.si += rhs.si;
-    }
-}
-
-impl<S, U: Shape, S2: SameScale<S>, U2: SameSpace<U>> SubAssign<Vector<S2, U2>> for Vector<S, U> {
-    #[inline(always)]
-    fn sub_assign(&mut self, rhs: Vector<S2, U2>) {
-        self.si -= rhs.si;
-    }
-}
-
-/// The sum of vectors of one space (`twists.into_iter().sum()`), zero for none.
-impl<S, U: Shape> core::iter::Sum for Vector<S, U> {
-    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
-        iter.fold(Self::zeros(), |a, b| Vector::from_si(a.si + b.si))
-    }
-}
-
-impl<'a, S, U: Shape> core::iter::Sum<&'a Vector<S, U>> for Vector<S, U> {
-    fn sum<I: Iterator<Item = &'a Self>>(iter: I) -> Self {
-        iter.fold(Self::zeros(), |a, b| Vector::from_si(a.si + b.si))
-    }
-}
-
-impl<S, U: Shape> Neg for Vector<S, U> {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        Vector::from_si(-self.si)
-    }
-}
-
-impl<S, U: Shape> Mul<f64> for Vector<S, U> {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, k: f64) -> Self {
-        Vector::from_si(self.si * k)
-    }
-}
-
-impl<S, U: Shape> Div<f64> for Vector<S, U> {
-    type Output = Self;
-    #[inline(always)]
-    fn div(self, k: f64) -> Self {
-        Vector::from_si(self.si * (1.0 / k))
-    }
-}
-
-impl<S, U: Shape> Mul<Vector<S, U>> for f64 {
-    type Output = Vector<S, U>;
-    #[inline(always)]
-    fn mul(self, x: Vector<S, U>) -> Vector<S, U> {
-        Vector::from_si(x.si * self)
-    }
-}
-
-impl<S: Dimension, D: Dimension, U: Shape> Mul<Quantity<D>> for Vector<S, U> {
-    type Output = Vector<Prod<S, D>, U>;
-    #[inline(always)]
-    fn mul(self, k: Quantity<D>) -> Self::Output {
-        Vector::from_si(self.si * k.si())
-    }
-}
-
-impl<S: Dimension, D: Dimension, U: Shape> Div<Quantity<D>> for Vector<S, U> {
-    type Output = Vector<Quot<S, D>, U>;
-    #[inline(always)]
-    fn div(self, k: Quantity<D>) -> Self::Output {
-        Vector::from_si(self.si * (1.0 / k.si()))
-    }
-}
-
-impl<S: Dimension, D: Dimension, U: Shape> Mul<Vector<S, U>> for Quantity<D> {
-    type Output = Vector<Prod<D, S>, U>;
-    #[inline(always)]
-    fn mul(self, x: Vector<S, U>) -> Self::Output {
-        Vector::from_si(x.si * self.si())
-    }
-}
-
-impl<S: Dimension, U: Shape> fmt::Display for Vector<S, U> {
-    /// `[1 m/s, 0 m/s, 0 m/s, 0.5 rad/s, 0 rad/s, 0 rad/s]`: each component with its units.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[")?;
-        for (i, v) in self.si.as_slice().iter().enumerate() {
-            if i > 0 {
-                write!(f, ", ")?;
-            }
-            let e = Self::component_exponents(i).unwrap_or([0; 7]);
-            crate::units::write_value(f, *v, e)?;
-        }
-        write!(f, "]")
-    }
-}
-
-impl<S: Dimension, U: Shape> fmt::Debug for Vector<S, U> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Vector")?;
-        fmt::Display::fmt(self, f)
-    }
 }

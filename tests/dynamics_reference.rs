@@ -19,7 +19,7 @@ use kinestat::robot::{Base, JointAccelerations, JointForces, JointPositions, Joi
 use kinestat::screw::Wrench;
 use kinestat::typelevel::{MatrixStorage, VectorStorage};
 use kinestat::units::{kg, m, mm, rad, s, J, N, W};
-use kinestat::{Quantity, Vector};
+use kinestat::{Coordinates, Quantity};
 use serde_json::Value;
 
 fn reference() -> Value {
@@ -507,10 +507,14 @@ fn joint_forces_do_not_depend_on_the_length_unit() {
     )
     .unwrap();
     let q: JointPositions<Scara> =
-        Vector::from_components((0.4 * rad, -0.9 * rad, 0.3 * rad, 120.0 * mm)).tagged();
-    let v: JointRates<Scara> =
-        Vector::from_components((0.5 * rad / s, 1.0 * rad / s, -2.0 * rad / s, 250.0 * mm / s))
-            .tagged();
+        Coordinates::from_components((0.4 * rad, -0.9 * rad, 0.3 * rad, 120.0 * mm)).tagged();
+    let v: JointRates<Scara> = Coordinates::from_components((
+        0.5 * rad / s,
+        1.0 * rad / s,
+        -2.0 * rad / s,
+        250.0 * mm / s,
+    ))
+    .tagged();
     let a = JointAccelerations::<Scara>::from_si_array([1.0, -0.5, 3.0, -2.0]);
     let t1 = metres.inverse_dynamics(&q, &v, &a).unwrap();
     let t2 = millimetres.inverse_dynamics(&q, &v, &a).unwrap();
@@ -620,7 +624,7 @@ fn bad_inputs_are_typed_errors() {
     wrenches[1] = Wrench::from_si_array([f64::INFINITY, 0.0, 0.0, 0.0, 0.0, 0.0]);
     assert_eq!(
         arm.inverse_dynamics_with(&q, &v, &a, &wrenches),
-        Err(DynamicsError::Wrench { link: 2 })
+        Err(DynamicsError::ExternalWrench { link: 2 })
     );
     assert_eq!(
         arm.clone()

@@ -13,7 +13,9 @@ use kinestat::robot::{Base, JointPositions, JointRates, Joints, Robot};
 use kinestat::screw::{Twist, TwistShape};
 use kinestat::units::{m, mA, ms, s, A, V};
 use kinestat::Dimension;
-use kinestat::{shape, Inv, LinalgError, Matrix, Metric, Prod, Shape, UniformShape, Vector};
+use kinestat::{
+    shape, Coordinates, Inv, LinalgError, Matrix, Metric, Prod, Shape, UniformShape, Vector,
+};
 
 /// Issue 11, item 8: an Euler step for any arm. `JointList` carries `rate × time = position`.
 fn euler_step<R: Robot>(
@@ -106,7 +108,7 @@ fn generic_solve_for_the_polynomial_fit() {
         [1.0, 1.0, 1.0],
         [1.0, 2.0, 4.0],
     ]);
-    let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
+    let y = Coordinates::from_components((3.0 * m, 4.0 * m, 5.0 * m));
     let mu = Metric::<Dimensionless, UniformShape<3>>::identity();
     let mx = Metric::<Mass, Coefficients>::from_diagonal_si([1.0, 1.0, 1.0]).unwrap();
     let x = weighted_solve(&f, &y, &mu, &mx).unwrap();
@@ -119,7 +121,7 @@ fn generic_solve_for_the_two_port() {
     type Inputs = shape![Dimensionless, Resistance];
     type Outputs = shape![Dimensionless, Conductance];
     let h = Matrix::<Resistance, Outputs, Inputs>::from_si_rows([[1e3, 2.5e-4], [50.0, 25e-6]]);
-    let u = Vector::from_components((11.25e-3 * V, 0.625e-3 * A));
+    let u = Coordinates::from_components((11.25e-3 * V, 0.625e-3 * A));
     let mu = Metric::<Resistance, Outputs>::from_diagonal_si([1.0, 1e6]).unwrap();
     let mx = Metric::<MomentOfInertia, Inputs>::from_diagonal_si([1.0, 1.0]).unwrap();
     let x = weighted_solve(&h, &u, &mu, &mx).unwrap();
@@ -178,7 +180,7 @@ fn generic_weighted_least_squares_fits_a_line_in_any_units() {
         [1.0, 1.0],
         [1.0, 2.0],
     ]);
-    let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
+    let y = Coordinates::from_components((3.0 * m, 4.0 * m, 5.0 * m));
     let w: Metric<Dimensionless, UniformShape<3>> = unit_diagonal().unwrap();
     let x = weighted_least_squares(&f, &y, &w).unwrap();
     assert!((x.get::<0>().value_in(m) - 3.0).abs() < 1e-12);

@@ -5,7 +5,7 @@ use kinestat::dimension::{
     Dimensionless, Energy, InverseLength, Length, Mass, MomentOfInertia, Velocity,
 };
 use kinestat::units::{deg, ft, inch, kg, lbf, m, mm, rad, rpm, s, J, N, W};
-use kinestat::{shape, Dual, LinalgError, Matrix, Metric, Quantity, UniformShape, Vector};
+use kinestat::{shape, Coordinates, Dual, LinalgError, Matrix, Metric, Quantity, UniformShape};
 
 type Planar = shape![Dimensionless, InverseLength];
 type Rp = shape![Dimensionless, Length];
@@ -40,7 +40,7 @@ fn named_units_convert_by_their_definitions() {
 
 #[test]
 fn vector_display_and_component_access_carry_units() {
-    let twist = Vector::from_components((1.0 * m / s, 0.5 * rad / s));
+    let twist = Coordinates::from_components((1.0 * m / s, 0.5 * rad / s));
     assert_eq!(twist.to_string(), "[1 m/s, 0.5 rad/s]");
     let v: Quantity<Velocity> = twist.get::<0>();
     assert_eq!(v.value_in(mm / s), 1000.0);
@@ -183,7 +183,7 @@ fn badly_scaled_but_regular_matrices_invert() {
 fn cholesky_solves_and_inverts() {
     let a = Matrix::<Mass, Dual<Rp>, Rp>::from_si_rows([[4.0, 2.0], [2.0, 3.0]]);
     let c = a.cholesky().unwrap();
-    let b = Vector::from_components((8.0 * N * m, 7.0 * N));
+    let b = Coordinates::from_components((8.0 * N * m, 7.0 * N));
     // M x = b with x of scale N·m/kg = m²/s², shape (1, 1/m) ... solved and checked by M x.
     let x = c.solve(&b);
     let back = a * x;
@@ -205,10 +205,10 @@ fn unit_consistent_inverse_equals_inverse_for_regular_matrices() {
 fn metric_inverse_is_the_dual_metric() {
     let mv = Metric::<Mass, Planar>::from_diagonal_si([2.0, 0.5]).unwrap();
     let dual = mv.inverse();
-    let wrench = Vector::from_components((2.0 * N, 1.0 * N * m));
+    let wrench = Coordinates::from_components((2.0 * N, 1.0 * N * m));
     // |w|²_{M⁻¹} = 2²/2 + 1²/0.5 = 4 N²/kg.
     assert!((dual.norm_squared(&wrench).si() - 4.0).abs() < 1e-12);
-    let twist = Vector::from_components((1.0 * m / s, 2.0 * rad / s));
+    let twist = Coordinates::from_components((1.0 * m / s, 2.0 * rad / s));
     assert!((mv.norm_squared(&twist).value_in(J) - 4.0).abs() < 1e-12);
 }
 

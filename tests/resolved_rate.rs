@@ -54,7 +54,7 @@ fn scara_p50_and_panda_share_one_generic_step() {
     let q = JointPositions::<Scara>::from_si_array([0.3, 0.8, -0.4, 0.1]);
     let mq =
         Metric::<MomentOfInertia, Joints<Scara>>::from_diagonal_si([0.5, 0.3, 0.1, 2.0]).unwrap();
-    let rates: JointRates<Scara> = kinestat::Vector::from_components((
+    let rates: JointRates<Scara> = kinestat::Coordinates::from_components((
         0.2 * rad / s,
         -0.1 * rad / s,
         0.3 * rad / s,

@@ -2,7 +2,7 @@
 
 use kinestat::dimension::{Dimensionless, Frequency, Resistance, Time};
 use kinestat::units::{kOhm, m, mA, min, mm, s, Ohm, UnitSystem, A, S, V};
-use kinestat::{shape, Matrix, Prod, Quantity, UniformShape, Vector};
+use kinestat::{shape, Coordinates, Matrix, Prod, Quantity, UniformShape, Vector};
 
 /// Polynomial coefficients `(x₀, x₁, x₂)` in m, m/s, m/s²: scale m, shape (1, 1/s, 1/s²).
 type Coefficients = shape![Dimensionless, Frequency, Prod<Frequency, Frequency>];
@@ -19,7 +19,7 @@ fn polynomial_fit_has_units_m_m_per_s_m_per_s2() {
     // Entry units read back from the type: 1, s, s².
     assert_eq!(f.get::<1, 1>().value_in(s), 1.0);
     assert_eq!(f.get::<2, 2>().value_in(s * s), 4.0);
-    let y = Vector::from_components((3.0 * m, 4.0 * m, 5.0 * m));
+    let y = Coordinates::from_components((3.0 * m, 4.0 * m, 5.0 * m));
     let x = f.try_inverse().unwrap() * y;
     // y(t) = 3 m + 1 m/s · t exactly fits 3, 4, 5 m at t = 0, 1, 2 s.
     assert!((x.get::<0>().value_in(m) - 3.0).abs() < 1e-12);
@@ -81,7 +81,7 @@ fn two_port_h_parameters_forward() {
     assert_eq!(h.get::<1, 1>().value_in(S), 25e-6);
     let dimensionless: Quantity<Dimensionless> = h.get::<1, 0>();
     assert_eq!(dimensionless.value(), 50.0);
-    let x = Vector::from_components((10e-3 * mA, 5.0 * V));
+    let x = Coordinates::from_components((10e-3 * mA, 5.0 * V));
     let u = h * x;
     // V₁ = 1 kΩ · 10 µA + 2.5e-4 · 5 V = 11.25 mV; I₂ = 50 · 10 µA + 25 µS · 5 V = 0.625 mA.
     assert!((u.get::<0>().value_in(V) - 0.01125).abs() < 1e-15);
@@ -95,7 +95,7 @@ fn two_port_h_parameters_inverse_and_determinant() {
     let det: Quantity<Dimensionless> = h.determinant();
     assert!((det.value() - 0.0125).abs() < 1e-15);
     // Solve for the inputs that give V₁ = 11.25 mV, I₂ = 0.625 mA.
-    let u = Vector::from_components((11.25e-3 * V, 0.625e-3 * A));
+    let u = Coordinates::from_components((11.25e-3 * V, 0.625e-3 * A));
     let x = h.try_inverse().unwrap() * u;
     assert!((x.get::<0>().value_in(mA) - 0.01).abs() < 1e-12);
     assert!((x.get::<1>().value_in(V) - 5.0).abs() < 1e-9);

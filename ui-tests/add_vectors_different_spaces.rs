@@ -1,9 +1,9 @@
 // Joint rates of an R-P arm (rad/s, m/s) and of a P-R arm (m/s, rad/s) are different spaces.
 use kinestat::units::{m, rad, s};
-use kinestat::Vector;
+use kinestat::Coordinates;
 
 fn main() {
-    let rp = Vector::from_components((1.0 * rad / s, 1.0 * m / s));
-    let pr = Vector::from_components((1.0 * m / s, 1.0 * rad / s));
+    let rp = Coordinates::from_components((1.0 * rad / s, 1.0 * m / s));
+    let pr = Coordinates::from_components((1.0 * m / s, 1.0 * rad / s));
     let _ = rp + pr;
 }
