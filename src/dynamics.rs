@@ -232,7 +232,7 @@ impl From<ChainError> for DynamicsError {
 // The link states are crate-private; the trait that hands them over is sealed, so no user
 // ever sees them.
 #[allow(private_interfaces, private_bounds)]
-mod sealed {
+pub(crate) mod sealed {
     /// Where the dynamics gets its link poses and joint screws from.
     pub trait States<R: crate::robot::Robot> {
         /// Link 1 to n, outward.
@@ -255,17 +255,6 @@ impl<R: Robot> sealed::States<R> for SerialChain<R> {
     }
 }
 impl<R: Robot> Kinematics<R> for SerialChain<R> {}
-
-#[cfg(feature = "urdf")]
-#[allow(private_interfaces)]
-impl<R: Robot> sealed::States<R> for crate::urdf::UrdfChain<R> {
-    #[inline(always)]
-    fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
-        crate::urdf::UrdfChain::walk(self, q)
-    }
-}
-#[cfg(feature = "urdf")]
-impl<R: Robot> Kinematics<R> for crate::urdf::UrdfChain<R> {}
 
 /// Joint forces and `M(q)` on bare numbers.
 type Sweep<R> = (VectorSi<Joints<R>>, MatrixSi<Joints<R>, Joints<R>>);

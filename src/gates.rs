@@ -105,11 +105,6 @@ impl<T: Shape> Pairing<T> for T {}
 pub trait ActsOn<C: Shape>: Shape<Len = C::Len> {}
 impl<C: Shape> ActsOn<C> for C {}
 
-/// A right factor — a vector or a matrix — that a matrix with columns `C` multiplies: a
-/// vector whose shape the matrix acts on ([`ActsOn`]), a matrix whose rows are `C`
-/// ([`Composable`]). Each kind asks its own gate, so the error says which rule failed.
-pub trait RightFactor<C: Shape>: crate::space::Operand<Rows: Shape<Len = C::Len>> {}
-
 /// Matrices whose inner units agree, for `A B`.
 #[diagnostic::on_unimplemented(
     message = "cannot multiply these matrices: the rows of the right factor are not in the units (or frame) of the columns of the left",

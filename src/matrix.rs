@@ -11,9 +11,8 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
-use crate::gates::RightFactor;
 use crate::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
-use crate::space::{Columns, Operand, TypedVector};
+use crate::space::{Columns, Operand, RightFactor, TypedVector};
 use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};

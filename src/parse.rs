@@ -19,7 +19,8 @@
 use core::fmt;
 use core::str::FromStr;
 
-use crate::dimension::{Dimension, Quantity};
+use crate::analysis::{DecoupleSet, DecoupleSetIn};
+use crate::dimension::{Dimension, Length, Quantity};
 use crate::units::symbol;
 
 /// Why a quantity or a unit could not be read.
@@ -346,5 +347,30 @@ impl fmt::Display for InUnits<'_> {
             Some(p) => write!(f, "{:.*} {}", p, self.value, self.unit),
             None => write!(f, "{} {}", self.value, self.unit),
         }
+    }
+}
+
+// A method of the analysis layer's decouple sets, here because it reads a unit's name.
+impl DecoupleSet {
+    /// A [`Display`](fmt::Display) with points in the length unit `unit` (`"mm"`, `"in"`);
+    /// an error if `unit` is not a length.
+    ///
+    /// ```
+    /// use kinestat::analysis::DecoupleSet;
+    /// let set = DecoupleSet::Point([0.25, 0.0, -0.5]);
+    /// assert_eq!(set.to_string(), "the point (0.2500, 0.0000, -0.5000) m");
+    /// assert_eq!(
+    ///     set.display_in("mm").unwrap().to_string(),
+    ///     "the point (250.0000, 0.0000, -500.0000) mm"
+    /// );
+    /// assert!(set.display_in("s").is_err());
+    /// ```
+    pub fn display_in<'a>(&self, unit: &'a str) -> Result<DecoupleSetIn<'a>, ParseError> {
+        let factor = factor_of::<Length>(unit)?;
+        Ok(DecoupleSetIn {
+            set: *self,
+            factor,
+            unit: unit.trim(),
+        })
     }
 }

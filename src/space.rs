@@ -77,7 +77,7 @@ pub trait Shape: 'static + Sealed + Sized {
     /// (`Vector<Prod<K, S>, R>`); its bounds are what generic code knows of a vector.
     type Vector<S: Dimension>: TypedVector<Scale = S, Shape = Self>
         + Operand<Scale = S, Rows = Self, Columns = NoColumns>
-        + crate::gates::RightFactor<Self>
+        + RightFactor<Self>
         + Add<Output = Self::Vector<S>>
         + Sub<Output = Self::Vector<S>>
         + AddAssign
@@ -131,7 +131,7 @@ pub trait TypedVector: Copy + PartialEq + fmt::Debug + fmt::Display + 'static {
 /// What a matrix multiplies from the right — a vector or a matrix — by its scale, its rows
 /// and its columns (none for a vector). `A x` and `A B` are one operator over this trait, so
 /// that a mistake is reported by the right factor's own rule
-/// ([`RightFactor`](crate::gates::RightFactor)) and `A x` compiles in code generic over the
+/// ([`RightFactor`]) and `A x` compiles in code generic over the
 /// shapes.
 pub trait Operand: Sized {
     /// The scale: of a vector, the units of its first component; of a matrix, its `K`.
@@ -143,6 +143,12 @@ pub trait Operand: Sized {
     /// The SI values.
     fn storage(&self) -> &<Self::Columns as Columns>::Storage<<Self::Rows as Shape>::Len>;
 }
+
+/// A right factor — a vector or a matrix — that a matrix with columns `C` multiplies: a
+/// vector whose shape the matrix acts on ([`ActsOn`](crate::gates::ActsOn)), a matrix whose
+/// rows are `C` ([`Composable`](crate::gates::Composable)). Each kind asks its own gate, so
+/// the error says which rule failed.
+pub trait RightFactor<C: Shape>: Operand<Rows: Shape<Len = C::Len>> {}
 
 /// The columns of a right factor ([`Operand`]): what its storage is and what `A x` gives.
 pub trait Columns: 'static {

@@ -362,7 +362,7 @@ macro_rules! vector_operators {
         }
 
         /// `A x` needs the matrix's columns to be the vector's shape (eq. 2.6–2.8).
-        impl<$($p: $b,)* C: $crate::space::Shape> $crate::gates::RightFactor<C> for $name<$($p),*>
+        impl<$($p: $b,)* C: $crate::space::Shape> $crate::space::RightFactor<C> for $name<$($p),*>
         where
             $shape: $crate::gates::ActsOn<C>,
         {

@@ -82,40 +82,13 @@ impl DecoupleSet {
     }
 }
 
-impl DecoupleSet {
-    /// A [`Display`](fmt::Display) with points in the length unit `unit` (`"mm"`, `"in"`);
-    /// an error if `unit` is not a length.
-    ///
-    /// ```
-    /// use kinestat::analysis::DecoupleSet;
-    /// let set = DecoupleSet::Point([0.25, 0.0, -0.5]);
-    /// assert_eq!(set.to_string(), "the point (0.2500, 0.0000, -0.5000) m");
-    /// assert_eq!(
-    ///     set.display_in("mm").unwrap().to_string(),
-    ///     "the point (250.0000, 0.0000, -500.0000) mm"
-    /// );
-    /// assert!(set.display_in("s").is_err());
-    /// ```
-    pub fn display_in<'a>(
-        &self,
-        unit: &'a str,
-    ) -> Result<DecoupleSetIn<'a>, crate::parse::ParseError> {
-        let factor = crate::parse::factor_of::<crate::dimension::Length>(unit)?;
-        Ok(DecoupleSetIn {
-            set: *self,
-            factor,
-            unit: unit.trim(),
-        })
-    }
-}
-
 /// A decouple set shown with its points in a chosen length unit, from
 /// [`DecoupleSet::display_in`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DecoupleSetIn<'a> {
-    set: DecoupleSet,
-    factor: f64,
-    unit: &'a str,
+    pub(crate) set: DecoupleSet,
+    pub(crate) factor: f64,
+    pub(crate) unit: &'a str,
 }
 
 impl fmt::Display for DecoupleSet {
