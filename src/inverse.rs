@@ -175,7 +175,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// for the method and the rank tolerance).
     ///
     /// ```
-    /// use kinestat::{Matrix, Metric, Coordinates, Vector, shape, Dual};
+    /// use kinestat::{shape, Coordinates, Dual, Matrix, Metric};
     /// use kinestat::dimension::{Dimensionless, Length, Mass, InverseLength, Time, Inv};
     /// use kinestat::units::{m, s, kg, rad};
     /// type Rp = shape![Dimensionless, Length];                 // joint rates: rad/s, m/s
@@ -309,7 +309,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// `Aᵀ M_u A + λ M_x` is not positive definite to working precision.
     ///
     /// ```
-    /// use kinestat::{shape, Matrix, Metric, Quantity, Coordinates, Vector};
+    /// use kinestat::{shape, Coordinates, Matrix, Metric, Quantity};
     /// use kinestat::dimension::{Dimensionless, InverseLength, Length, Mass, MomentOfInertia};
     /// use kinestat::units::{m, rad, s};
     /// type Rp = shape![Dimensionless, Length];

@@ -22,12 +22,14 @@
 //! assert_eq!(v.to_string(), "0.25 m/s");
 //! ```
 //!
-//! **Units spaces.** A [`Vector`] lives in a units space: a scale dimension and a [`Shape`]
-//! in normal form (first entry dimensionless). The space of a vector built from quantities
-//! is inferred:
+//! **Units spaces.** A vector lives in a units space: a scale dimension and a [`Shape`] in
+//! normal form (first entry dimensionless). The shape chooses the vector's kind — a
+//! [`screw::Twist`], a [`robot::JointVector`], [`Coordinates`] for a shape written as a list
+//! — and generic code names any of them [`Vector<S, U>`]. The space of a vector built from
+//! quantities is inferred:
 //!
 //! ```
-//! use kinestat::{Coordinates, Vector};
+//! use kinestat::Coordinates;
 //! use kinestat::units::{m, rad, s};
 //! let rates = Coordinates::from_components((1.0 * rad / s, 0.5 * m / s)); // joint rates of an R-P arm
 //! assert_eq!(rates.to_string(), "[1 rad/s, 0.5 m/s]");

@@ -104,7 +104,7 @@ pub type Det<K, R, C> = Quot<
 /// A physically consistent matrix: entry `(i, j)` has units `K · Rᵢ / Cⱼ`.
 ///
 /// ```
-/// use kinestat::{Matrix, Coordinates, Vector, UniformShape, shape};
+/// use kinestat::{shape, Coordinates, Matrix, UniformShape};
 /// use kinestat::dimension::{Dimensionless, Time};
 /// use kinestat::units::{m, s};
 /// // Polynomial fit y(t) = x₀ + x₁ t + x₂ t² at t = 0, 1, 2 s: F has units 1, s, s².
