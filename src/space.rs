@@ -72,9 +72,9 @@ pub trait Shape: 'static + Sealed + Sized {
     type Units: Shape;
     /// The vectors of scale `S` in this space: [`crate::screw::Twist<F, S>`] for
     /// `TwistShape<F>`, [`crate::screw::Wrench<F, S>`], [`crate::robot::JointVector<R, S>`]
-    /// for a joint space, [`Coordinates<S, U>`](crate::Coordinates) for a list or an [`InFrame`]. Chosen by the
-    /// shape alone, so that a product's type is known in generic code
-    /// (`Vector<Prod<K, S>, R>`); its bounds are what generic code knows of a vector.
+    /// for a joint space, [`Coordinates<S, U>`](crate::Coordinates) for a list or an
+    /// [`InFrame`]. Chosen by the shape alone, so that a product's type is known in generic
+    /// code (`Vector<Prod<K, S>, R>`); its bounds are what generic code knows of a vector.
     type Vector<S: Dimension>: TypedVector<Scale = S, Shape = Self>
         + Operand<Scale = S, Rows = Self, Columns = NoColumns>
         + RightFactor<Self>
@@ -130,9 +130,8 @@ pub trait TypedVector: Copy + PartialEq + fmt::Debug + fmt::Display + 'static {
 
 /// What a matrix multiplies from the right — a vector or a matrix — by its scale, its rows
 /// and its columns (none for a vector). `A x` and `A B` are one operator over this trait, so
-/// that a mistake is reported by the right factor's own rule
-/// ([`RightFactor`]) and `A x` compiles in code generic over the
-/// shapes.
+/// that a mistake is reported by the right factor's own rule ([`RightFactor`]) and `A x`
+/// compiles in code generic over the shapes.
 pub trait Operand: Sized {
     /// The scale: of a vector, the units of its first component; of a matrix, its `K`.
     type Scale: Dimension;
