@@ -431,7 +431,8 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             let mut w = b;
             let mut v: MatrixSi<C, C> = C::Len::identity();
             let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
-            for (j, &s) in sigma.values().iter().enumerate() {
+            for j in sigma.descending() {
+                let s = sigma.values().get(j).copied().unwrap_or(0.0);
                 let u: Vec<f64> = column(w.as_slice(), m, j).iter().map(|x| x / s).collect();
                 pairs.push((
                     s,
@@ -443,7 +444,8 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             let mut w = b.transpose();
             let mut v: MatrixSi<R, R> = R::Len::identity();
             let sigma = jacobi_svd(w.as_mut_slice(), n, m, v.as_mut_slice())?;
-            for (j, &s) in sigma.values().iter().enumerate() {
+            for j in sigma.descending() {
+                let s = sigma.values().get(j).copied().unwrap_or(0.0);
                 let x: Vec<f64> = column(w.as_slice(), n, j).iter().map(|x| x / s).collect();
                 pairs.push((
                     s,
@@ -452,7 +454,6 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
                 ));
             }
         }
-        pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
         // Back from the metrics' coordinates: x = L_x⁻ᵀ x̄, y = L_u⁻ᵀ ȳ.
         let (mut inputs, mut outputs, mut values) = (Vec::new(), Vec::new(), Vec::new());
         for (s, x, y) in pairs {

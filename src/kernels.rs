@@ -180,6 +180,14 @@ impl SingularValues {
     pub(crate) fn max(&self) -> f64 {
         self.values().iter().copied().fold(0.0, f64::max)
     }
+    /// The indices of the values, largest first. Sorted here, in code that is not generic, so
+    /// that the sort is compiled once rather than once per matrix type that asks for it.
+    pub(crate) fn descending(&self) -> Vec<usize> {
+        let values = self.values();
+        let mut order: Vec<usize> = (0..values.len()).collect();
+        order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+        order
+    }
 }
 
 /// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`

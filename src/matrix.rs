@@ -542,8 +542,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         };
         let mut v = nalgebra::DMatrix::<f64>::identity(cols, cols);
         let sigma = crate::kernels::jacobi_svd(w.as_mut_slice(), rows, cols, v.as_mut_slice())?;
-        let mut order: Vec<usize> = (0..cols).collect();
-        order.sort_by(|&a, &b| sigma.values()[b].total_cmp(&sigma.values()[a]));
+        let order = sigma.descending();
         let k = m.min(n);
         let mut left = nalgebra::DMatrix::<f64>::zeros(rows, k);
         let mut right = nalgebra::DMatrix::<f64>::zeros(cols, k);

@@ -44,7 +44,7 @@ use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
 use crate::joint::{JointKind, JointList, Prismatic, Revolute};
 use crate::metric::Metric;
-use crate::robot::{Base, JointPositions, Joints, Robot};
+use crate::robot::{JointPositions, Joints, Robot};
 use crate::screw::TwistShape;
 use crate::space::Shape;
 use crate::table::DhTable;
@@ -202,7 +202,7 @@ impl crate::space::Tag for General {
 }
 impl Frame for General {}
 
-fn general<R: Robot>() -> TwistTransform<Base<R>, General> {
+fn general() -> TwistTransform<Expressing, General> {
     TwistTransform::new(
         nalgebra::Rotation3::from_euler_angles(0.3, -0.2, 0.5),
         nalgebra::Vector3::new(0.31, -0.47, 0.23),
@@ -425,12 +425,14 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
             }
         })
         .collect();
+    // One frame type for every matrix below: the analysis is instantiated once per joint
+    // list (35 lists), and each further frame type would instantiate it again.
     let base = frames.first().map(|(_, c)| c.as_slice()).unwrap_or(&[]);
-    let j0 = typed::<S, Base<S>>(base);
-    let jg = j0.expressed_in(&general::<S>());
+    let j0 = typed::<S, Expressing>(base);
+    let jg = typed::<S, Expressing>(&columns_of(&j0.expressed_in(&general())));
     out.push(FrameAnalysis {
         frame: FrameName::General,
-        det_units: det(&typed::<S, Expressing>(&columns_of(&jg))),
+        det_units: det(&jg),
         pseudo_inverse_consistent: pseudo_inverse_witness(&jg).is_ok(),
     });
     let set = decouple_set(&j0)?;
@@ -442,7 +444,7 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
     };
     let point = set.point();
     let det_at_decouple_point = point.map(|p| {
-        let g = TwistTransform::<Base<S>, Expressing>::new(
+        let g = TwistTransform::<Expressing, Expressing>::new(
             nalgebra::Rotation3::identity(),
             -nalgebra::Vector3::from(p),
         );
@@ -521,8 +523,8 @@ fn sharp_sorted<S: Robot>(
     m_v: [f64; 6],
     m_q: &[f64],
 ) -> Result<Vec<[f64; 6]>, RuntimeError> {
-    let j = typed::<S, Base<S>>(columns);
-    let mv = Metric::<Mass, TwistShape<Base<S>>>::from_diagonal_si(m_v)?;
+    let j = typed::<S, Expressing>(columns);
+    let mv = Metric::<Mass, TwistShape<Expressing>>::from_diagonal_si(m_v)?;
     let mq = Metric::<MomentOfInertia, Joints<S>>::from_diagonal_si_fn(|k| {
         m_q.get(k).copied().unwrap_or(f64::NAN)
     })?;

@@ -13,11 +13,11 @@ use crate::dimension::{Dimension, Dimensionless};
 use crate::error::LinalgError;
 use crate::inverse::RANK_TOLERANCE;
 use crate::kernels::{balance, jacobi_svd};
-use crate::matrix::{Matrix, MatrixSi};
+use crate::matrix::Matrix;
 use crate::space::Shape;
 use crate::space::TypedVector;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
-use crate::vector::{Vector, VectorSi};
+use crate::vector::Vector;
 
 /// Bases of the range and the null space of a matrix.
 pub struct Subspaces<K: Dimension, R: Shape, C: Shape> {
@@ -33,60 +33,64 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// For a Jacobian, `range` holds the twists of freedom (per unit joint rate) and
     /// `j.transpose().subspaces()?.null` the wrenches of constraint; every twist of freedom
     /// pairs to zero power with every wrench of constraint (Theorem 2).
-    #[allow(clippy::indexing_slicing)] // The order is a permutation of the singular values' indices.
     pub fn subspaces(&self) -> Result<Subspaces<K, R, C>, LinalgError> {
         self.check_finite()?;
-        let (m, n) = (R::LEN, C::LEN);
-        // The rank, on the balanced matrix (independent of the units).
-        let (mut d, mut e): (VectorSi<R>, VectorSi<C>) =
-            (VectorStorage::zeros(), VectorStorage::zeros());
-        balance(
-            self.as_si().as_slice(),
-            R::LEN,
-            C::LEN,
-            d.as_mut_slice(),
-            e.as_mut_slice(),
-        )?;
-        let mut b: MatrixSi<R, C> = self.as_si().scale_rows_columns(&d, &e);
-        let mut vb: MatrixSi<C, C> = C::Len::identity();
-        let balanced = jacobi_svd(b.as_mut_slice(), m, n, vb.as_mut_slice())?;
-        let top = balanced.max();
-        let rank = balanced
-            .values()
-            .iter()
-            .filter(|&&s| s > RANK_TOLERANCE * top)
-            .count();
-        // The bases, from an orthogonal decomposition of the SI numbers themselves: with the
-        // rank known, the r largest singular directions span the range whatever the units,
-        // and mapping back from the balanced matrix would amplify round-off by its scaling.
-        let mut w: MatrixSi<R, C> = *self.as_si();
-        let mut v: MatrixSi<C, C> = C::Len::identity();
-        let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&i, &j| sigma.values()[j].total_cmp(&sigma.values()[i]));
-        let mut range = Vec::new();
-        let mut null = Vec::new();
-        for (position, &j) in order.iter().enumerate() {
-            if position < rank {
-                let s = sigma.values()[j];
-                let mut u: VectorSi<R> = VectorStorage::zeros();
-                for (i, ui) in u.as_mut_slice().iter_mut().enumerate() {
-                    *ui = w.get(i, j).unwrap_or(0.0) / s;
-                }
-                range.push(TypedVector::from_si(u));
-            } else {
-                let mut x: VectorSi<C> = VectorStorage::zeros();
-                for (i, xi) in x.as_mut_slice().iter_mut().enumerate() {
-                    *xi = v.get(i, j).unwrap_or(0.0);
-                }
-                null.push(TypedVector::from_si(x));
-            }
-        }
-        Ok(Subspaces { range, null })
+        let (range, null) = subspaces_si::<R::Len, C::Len>(self.as_si())?;
+        Ok(Subspaces {
+            range: range.into_iter().map(TypedVector::from_si).collect(),
+            null: null.into_iter().map(TypedVector::from_si).collect(),
+        })
     }
 
     /// The numerical rank, decided unit-invariantly as in [`Matrix::subspaces`].
     pub fn rank(&self) -> Result<usize, LinalgError> {
         self.subspaces().map(|s| s.range.len())
     }
+}
+
+/// The SI numbers of bases of the range (`M` components each) and of the null space (`N`).
+type Bases<M, N> = (Vec<<M as Size>::Vector>, Vec<<N as Size>::Vector>);
+
+/// [`Matrix::subspaces`] on the SI numbers of an `M × N` matrix. Generic over the sizes only,
+/// so it is compiled once per size rather than once per pair of units spaces.
+#[allow(clippy::indexing_slicing)] // The order is a permutation of the singular values' indices.
+fn subspaces_si<M: Size, N: Size>(a: &M::Matrix<N>) -> Result<Bases<M, N>, LinalgError> {
+    let (m, n) = (M::N, N::N);
+    // The rank, on the balanced matrix (independent of the units).
+    let (mut d, mut e): (M::Vector, N::Vector) = (VectorStorage::zeros(), VectorStorage::zeros());
+    balance(a.as_slice(), m, n, d.as_mut_slice(), e.as_mut_slice())?;
+    let mut b: M::Matrix<N> = a.scale_rows_columns(&d, &e);
+    let mut vb: N::Matrix<N> = N::identity();
+    let balanced = jacobi_svd(b.as_mut_slice(), m, n, vb.as_mut_slice())?;
+    let top = balanced.max();
+    let rank = balanced
+        .values()
+        .iter()
+        .filter(|&&s| s > RANK_TOLERANCE * top)
+        .count();
+    // The bases, from an orthogonal decomposition of the SI numbers themselves: with the
+    // rank known, the r largest singular directions span the range whatever the units,
+    // and mapping back from the balanced matrix would amplify round-off by its scaling.
+    let mut w: M::Matrix<N> = *a;
+    let mut v: N::Matrix<N> = N::identity();
+    let sigma = jacobi_svd(w.as_mut_slice(), m, n, v.as_mut_slice())?;
+    let mut range = Vec::new();
+    let mut null = Vec::new();
+    for (position, j) in sigma.descending().into_iter().enumerate() {
+        if position < rank {
+            let s = sigma.values()[j];
+            let mut u: M::Vector = VectorStorage::zeros();
+            for (i, ui) in u.as_mut_slice().iter_mut().enumerate() {
+                *ui = w.get(i, j).unwrap_or(0.0) / s;
+            }
+            range.push(u);
+        } else {
+            let mut x: N::Vector = VectorStorage::zeros();
+            for (i, xi) in x.as_mut_slice().iter_mut().enumerate() {
+                *xi = v.get(i, j).unwrap_or(0.0);
+            }
+            null.push(x);
+        }
+    }
+    Ok((range, null))
 }

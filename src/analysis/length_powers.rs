@@ -22,35 +22,59 @@ const POINTS: usize = 128;
 /// Coefficients below this fraction of the largest are round-off.
 const NEGLIGIBLE: f64 = 1e-9;
 
+/// Which Gram matrix of `A` the determinant is taken of.
+#[derive(Clone, Copy)]
+enum Gram {
+    /// `AᵀA`.
+    TransposeFirst,
+    /// `A Aᵀ`.
+    TransposeSecond,
+}
+
 impl LengthPowers {
     /// The naive units of `det(AᵀA)`, the manipulability measure of a non-redundant arm
     /// (Table 3.2). `A` is any typed matrix; only the length exponents of its entries matter.
     pub fn of_det_jtj<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
-        Self::of(a, |m| m.transpose() * m)
+        Self::of(a, Gram::TransposeFirst)
     }
 
     /// The naive units of `det(A Aᵀ)` (Table 3.3, redundant arms).
     pub fn of_det_jjt<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
-        Self::of(a, |m| m * m.transpose())
+        Self::of(a, Gram::TransposeSecond)
     }
 
-    fn of<K: Dimension, R: Shape, C: Shape>(
-        a: &Matrix<K, R, C>,
-        gram: impl Fn(&DMatrix<Complex<f64>>) -> DMatrix<Complex<f64>>,
-    ) -> Self {
+    /// Only the entries' length exponents and numbers depend on the types; the rest is
+    /// `of_numbers`, compiled once rather than once per matrix type.
+    fn of<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>, gram: Gram) -> Self {
         let (m, n) = (R::LEN, C::LEN);
-        let exponent = |i: usize, j: usize| {
-            Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| i32::from(e[0]))
-        };
         let values = a.as_si();
+        let mut exponents = Vec::with_capacity(m * n);
+        let mut numbers = Vec::with_capacity(m * n);
+        for i in 0..m {
+            for j in 0..n {
+                let e = Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| i32::from(e[0]));
+                exponents.push(e);
+                numbers.push(values.get(i, j).unwrap_or(0.0));
+            }
+        }
+        Self::of_numbers(m, n, &exponents, &numbers, gram)
+    }
+
+    /// The powers of length in `det` of the Gram matrix of the `m × n` matrix whose entry
+    /// `(i, j)` (row-major in both slices) is `numbers` times length to `exponents`.
+    fn of_numbers(m: usize, n: usize, exponents: &[i32], numbers: &[f64], gram: Gram) -> Self {
+        let exponent = |i: usize, j: usize| exponents.get(i * n + j).copied().unwrap_or(0);
+        let number = |i: usize, j: usize| numbers.get(i * n + j).copied().unwrap_or(0.0);
         let samples: Vec<Complex<f64>> = (0..POINTS)
             .map(|k| {
                 let lambda =
                     Complex::from_polar(1.0, core::f64::consts::TAU * k as f64 / POINTS as f64);
-                let scaled = DMatrix::from_fn(m, n, |i, j| {
-                    lambda.powi(exponent(i, j)) * values.get(i, j).unwrap_or(0.0)
-                });
-                gram(&scaled).determinant()
+                let scaled =
+                    DMatrix::from_fn(m, n, |i, j| lambda.powi(exponent(i, j)) * number(i, j));
+                match gram {
+                    Gram::TransposeFirst => (scaled.transpose() * &scaled).determinant(),
+                    Gram::TransposeSecond => (&scaled * scaled.transpose()).determinant(),
+                }
             })
             .collect();
         // c_p = (1/N) Σ_k f(ω^k) ω^{−kp}.
