@@ -1,8 +1,9 @@
 // The consistent counterparts of the robot rejections: two arms meet in a shared frame after
 // each one's own transform; a robot's Jacobian takes its own joint rates; dot products and
 // pairings in one frame; metrics of the arm's own frame and joint space; joints are the
-// crate's own.
+// crate's own; a function of the Jacobian in one link frame takes it from that frame.
 use kinestat::catalogue::{self, Panda, Puma560, Rrrp2, Scara};
+use kinestat::chain::Jacobian;
 use kinestat::dimension::{Mass, MomentOfInertia, Velocity};
 use kinestat::frame::TwistTransform;
 use kinestat::joint::Rrrp;
@@ -46,4 +47,14 @@ fn main() {
     let _ = j.weighted_inverse(&mv, &mq);
     let total: JointRates<Scara> = [JointRates::<Scara>::zeros(); 3].iter().sum();
     let _next: JointPositions<Scara> = JointPositions::<Scara>::zeros() + total * (10.0 * ms);
+    // A Jacobian in link frame 2: the chain's own, or the base frame's after G (eq. 1.4).
+    let arm = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
+    let q = JointPositions::<Rrrp2>::zeros();
+    let g02 = TwistTransform::<Link<Rrrp2, 0>, Link<Rrrp2, 2>>::new(Rotation3::identity(), Vector3::zeros());
+    let _ = first_column_speed(&arm.jacobian::<2>(&q).unwrap());
+    let _ = first_column_speed(&(g02 * arm.jacobian::<0>(&q).unwrap()));
+}
+
+fn first_column_speed(j: &Jacobian<Rrrp2, Link<Rrrp2, 2>>) -> f64 {
+    j.get_si(0, 0).unwrap_or(0.0)
 }
