@@ -425,8 +425,10 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
             }
         })
         .collect();
-    // One frame type for every matrix below: the analysis is instantiated once per joint
-    // list (35 lists), and each further frame type would instantiate it again.
+    // One frame type for every matrix below, although they are in three frames (the base, the
+    // general frame, the one at the decouple point): the analysis is instantiated once per
+    // joint list (35 lists), and each further frame type would instantiate it again, so here
+    // the values, not the types, tell the frames apart. Nothing leaves this function typed.
     let base = frames.first().map(|(_, c)| c.as_slice()).unwrap_or(&[]);
     let j0 = typed::<S, Expressing>(base);
     let jg = typed::<S, Expressing>(&columns_of(&j0.expressed_in(&general())));
