@@ -285,14 +285,23 @@ pub struct SerialChain<R: Robot> {
     robot: PhantomData<fn() -> R>,
 }
 
-/// Where link `k` is and how joint `k` moves it, in the base frame: the pose of link frame
-/// `k` and joint `k`'s unit screw `[v; ω]` at the base origin (a column of `⁰J`). What the
-/// dynamics needs of a chain.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct LinkState {
-    pub(crate) rotation: Matrix3<f64>,
-    pub(crate) origin: Vector3<f64>,
-    pub(crate) screw: (Vector3<f64>, Vector3<f64>),
+pub(crate) use state::LinkState;
+
+// `pub` in a private module: the sealed `Kinematics` trait hands link states over in its
+// signature, which must not name a crate-private type (E0446 on newer toolchains), yet no
+// user can name or build one.
+mod state {
+    use nalgebra::{Matrix3, Vector3};
+
+    /// Where link `k` is and how joint `k` moves it, in the base frame: the pose of link frame
+    /// `k` and joint `k`'s unit screw `[v; ω]` at the base origin (a column of `⁰J`). What the
+    /// dynamics needs of a chain.
+    #[derive(Clone, Copy, Debug)]
+    pub struct LinkState {
+        pub(crate) rotation: Matrix3<f64>,
+        pub(crate) origin: Vector3<f64>,
+        pub(crate) screw: (Vector3<f64>, Vector3<f64>),
+    }
 }
 /// The links of a chain at a configuration, outward: a [`LinkState`] per link, each from
 /// the last by one closed-form DH transform.

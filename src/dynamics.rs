@@ -229,9 +229,8 @@ impl From<ChainError> for DynamicsError {
     }
 }
 
-// The link states are crate-private; the trait that hands them over is sealed, so no user
-// ever sees them.
-#[allow(private_interfaces, private_bounds)]
+// The trait that hands link states over is sealed: it lives in a module no user can name, so
+// no user sees the states or implements it.
 pub(crate) mod sealed {
     /// Where the dynamics gets its link poses and joint screws from.
     pub trait States<R: crate::robot::Robot> {
@@ -247,7 +246,6 @@ pub(crate) mod sealed {
 /// feature. Sealed.
 pub trait Kinematics<R: Robot>: sealed::States<R> {}
 
-#[allow(private_interfaces)]
 impl<R: Robot> sealed::States<R> for SerialChain<R> {
     #[inline(always)]
     fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {

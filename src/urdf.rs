@@ -620,7 +620,6 @@ fn unsupported(joint: &urdf_rs::Joint, kind: &'static str) -> UrdfError {
 
 // The dynamics runs on a URDF chain too; the impls are here because the dynamics comes
 // first in the layers.
-#[allow(private_interfaces)]
 impl<R: Robot> crate::dynamics::sealed::States<R> for UrdfChain<R> {
     #[inline(always)]
     fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
