@@ -24,6 +24,7 @@
 //! assert_eq!(inverses[7].unwrap(), single); // bit for bit the single call
 //! ```
 
+use alloc::vec::Vec;
 use rayon::prelude::*;
 
 /// The smallest run of items a thread takes at a time: enough that the scheduling costs

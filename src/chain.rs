@@ -14,6 +14,8 @@
 
 use core::fmt;
 use core::marker::PhantomData;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -249,7 +251,7 @@ impl fmt::Display for ChainError {
     }
 }
 
-impl std::error::Error for ChainError {}
+impl core::error::Error for ChainError {}
 
 /// An error naming the first joint value that is NaN or infinite.
 fn check_joint_values<R: Robot>(q: &JointPositions<R>) -> Result<(), ChainError> {

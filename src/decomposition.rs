@@ -56,6 +56,9 @@ use crate::kernels::jacobi_svd;
 use crate::matrix::Matrix;
 use crate::screw::{Twist, TwistShape, Wrench};
 use crate::space::Shape;
+use alloc::vec::Vec;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 /// The decomposition of an arm's twist and wrench spaces at one configuration, in frame `F`;
 /// from [`decompose`].

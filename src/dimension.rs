@@ -24,6 +24,8 @@ use core::cmp::Ordering;
 use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::typelevel::dim::{step, ByLength, Cont};
 pub use crate::typelevel::dim::{Dimension, SquareRoot};

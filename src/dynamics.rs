@@ -97,7 +97,12 @@ impl<F> Clone for Gravity<F> {
 impl<F> Copy for Gravity<F> {}
 impl<F: Frame> fmt::Debug for Gravity<F> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Gravity<{}>({:?} m/s²)", F::name(), self.acceleration)
+        write!(
+            f,
+            "Gravity<{}>({:?} m/s²)",
+            crate::space::TagName::of::<F>(),
+            self.acceleration
+        )
     }
 }
 
@@ -216,7 +221,7 @@ impl fmt::Display for DynamicsError {
     }
 }
 
-impl std::error::Error for DynamicsError {}
+impl core::error::Error for DynamicsError {}
 
 impl From<LinalgError> for DynamicsError {
     fn from(e: LinalgError) -> Self {

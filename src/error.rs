@@ -101,4 +101,4 @@ impl fmt::Display for LinalgError {
     }
 }
 
-impl std::error::Error for LinalgError {}
+impl core::error::Error for LinalgError {}

@@ -52,8 +52,10 @@ macro_rules! frame {
         #[derive(Debug)]
         $vis enum $name {}
         impl $crate::space::Tag for $name {
-            fn name() -> ::std::string::String {
-                ::std::string::String::from(stringify!($name))
+            fn write_name(
+                out: &mut ::core::fmt::Formatter<'_>,
+            ) -> ::core::fmt::Result {
+                out.write_str(stringify!($name))
             }
         }
         impl $crate::frame::Frame for $name {}

@@ -90,12 +90,12 @@ impl fmt::Display for InertiaError {
     }
 }
 
-impl std::error::Error for InertiaError {}
+impl core::error::Error for InertiaError {}
 
 enum Principal {}
 impl crate::space::Tag for Principal {
-    fn name() -> String {
-        String::from("principal frame")
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        out.write_str("principal frame")
     }
 }
 impl Frame for Principal {}
@@ -441,7 +441,10 @@ impl<F> PartialEq for SpatialInertia<F> {
 impl<F: Frame> fmt::Debug for SpatialInertia<F> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("SpatialInertia")
-            .field("frame", &F::name())
+            .field(
+                "frame",
+                &format_args!("{}", crate::space::TagName::of::<F>()),
+            )
             .field("mass", &self.raw.mass)
             .field("first_moment", &self.raw.first_moment)
             .field("rotational", &self.raw.rotational)

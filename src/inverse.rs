@@ -41,16 +41,23 @@
 //! 11.2 approaching the PUMA 560's wrist and the SCARA's elbow singularities up to
 //! `κ = 1.2e10` (`tests/accuracy.rs`). Beyond `1/τ` the rank is truncated.
 
-use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot, Sqrt, SquareRoot};
+use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot};
+#[cfg(feature = "alloc")]
+use crate::dimension::{Sqrt, SquareRoot};
 use crate::error::LinalgError;
 use crate::gates::MetricOn;
 use crate::kernels::{balance, check_finite_si, jacobi_svd, SingularValues};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
+#[cfg(feature = "alloc")]
 use crate::space::TypedVector;
 use crate::space::{Shape, Uniform};
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
+#[cfg(feature = "alloc")]
+use alloc::vec::Vec;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 /// Default relative tolerance on singular values for rank decisions: `1e-10`.
 pub const RANK_TOLERANCE: f64 = 1e-10;
@@ -69,6 +76,7 @@ pub type WeightedSingularSquared<K, Ku, Kx> = Quot<Prod<Ku, Prod<K, K>>, Kx>;
 /// with a mass metric on twists and a moment-of-inertia metric on joint rates).
 pub type Damping<K, Ku, Kx> = WeightedSingularSquared<K, Ku, Kx>;
 
+#[cfg(feature = "alloc")]
 /// The weighted singular value decomposition of a `Matrix<K, R, C>` with metrics of scales
 /// `Ku` on its rows and `Kx` on its columns: `A xᵢ = σᵢ yᵢ` with the `xᵢ` orthonormal in
 /// `M_x` and the `yᵢ` orthonormal in `M_u` (ch. 5: the consistent form of the manipulability
@@ -83,6 +91,7 @@ pub struct WeightedSvd<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: 
     outputs: Vec<VectorSi<R>>,
 }
 
+#[cfg(feature = "alloc")]
 impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> core::fmt::Debug
     for WeightedSvd<K, Ku, Kx, R, C>
 {
@@ -93,6 +102,7 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> core::fmt::
     }
 }
 
+#[cfg(feature = "alloc")]
 impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd<K, Ku, Kx, R, C> {
     /// `σᵢ`, where the dimension has a square root (as when both metrics have the same scale).
     pub fn singular_values(&self) -> Vec<Quantity<Sqrt<WeightedSingularSquared<K, Ku, Kx>>>>
@@ -161,10 +171,11 @@ pub struct WeightedManipulability {
 }
 
 impl core::fmt::Display for WeightedManipulability {
-    /// `1.5e-3 kg⁰…`: the value and its SI units.
+    /// `0.0015 kg·m²`: the value and its SI units, formatted as a `Quantity` is.
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         let e = self.exponents.map(|x| x.clamp(-127, 127) as i8);
-        write!(f, "{} {}", self.value, crate::units::symbol(e))
+        let unit = crate::units::symbol(e);
+        crate::units::write_value(f, self.value, unit, crate::units::Notation::Readable)
     }
 }
 
@@ -404,6 +415,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         self.weighted_left_inverse(&Metric::<crate::dimension::Dimensionless, R>::identity())
     }
 
+    #[cfg(feature = "alloc")]
     /// The singular values of `A` measured by metrics on both spaces: those of
     /// `Q_u A Q_x⁻¹` with `M = QᵀQ`. Consistent for any units; unchanged by a change of
     /// units or frame with the metrics transformed.
@@ -498,6 +510,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
 }
 
 /// `B = L_uᵀ A L_x⁻ᵀ`.
+#[cfg(feature = "alloc")]
 fn normalised<R: Shape, C: Shape>(
     a: &MatrixSi<R, C>,
     lu: &MatrixSi<R, R>,

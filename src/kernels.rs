@@ -10,7 +10,11 @@
 // so no index can panic, and after unrolling the compiler drops the checks.
 #![allow(clippy::indexing_slicing)]
 
+#[cfg(feature = "alloc")]
+use alloc::vec::Vec;
 use nalgebra::SMatrix;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::error::LinalgError;
 
@@ -153,6 +157,7 @@ pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
 }
 
 /// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
+#[cfg(feature = "alloc")]
 pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
 
 /// The first non-finite entry of a column-major matrix with `rows` rows, as an error.
@@ -180,6 +185,7 @@ impl SingularValues {
     pub(crate) fn max(&self) -> f64 {
         self.values().iter().copied().fold(0.0, f64::max)
     }
+    #[cfg(feature = "alloc")]
     /// The indices of the values, largest first. Sorted here, in code that is not generic, so
     /// that the sort is compiled once rather than once per matrix type that asks for it.
     pub(crate) fn descending(&self) -> Vec<usize> {
@@ -373,10 +379,10 @@ fn balance_with(
     })
 }
 
-/// Index of the first pivot at which an unpivoted Cholesky factorisation fails.
+/// Index of the first pivot at which an unpivoted Cholesky factorisation fails; `l` is
+/// scratch space of `n × n` values.
 #[allow(clippy::indexing_slicing)] // Indices run over 0..n of an n × n column-major slice, checked by the callers.
-pub(crate) fn first_bad_pivot(a: &[f64], n: usize) -> usize {
-    let mut l = vec![0.0; n * n];
+pub(crate) fn first_bad_pivot(a: &[f64], l: &mut [f64], n: usize) -> usize {
     for j in 0..n {
         let mut d = a[j * n + j];
         for k in 0..j {

@@ -190,6 +190,10 @@
 //!
 //! Converting a quantity to another unit ([`Quantity::value_in`] with a unit, `format_in`) is
 //! not an escape: the unit's dimension is checked.
+#![no_std]
+// docs.rs (and `.ci/run` on nightly) build with `--cfg docsrs`: items of optional features are
+// marked with the feature they need.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 // No panics from the library: each exception is allowed where it occurs, with the reason.
 #![cfg_attr(
@@ -208,11 +212,21 @@
 // `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+#[cfg(any(feature = "std", test))]
+extern crate std;
+
+#[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod analysis;
 #[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
 pub mod batch;
 pub mod catalogue;
 pub mod chain;
+#[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod decomposition;
 pub mod dimension;
 pub mod dynamics;
@@ -222,25 +236,33 @@ pub mod frame;
 pub mod gates;
 pub mod inertia;
 #[cfg(feature = "uom")]
+#[cfg_attr(docsrs, doc(cfg(feature = "uom")))]
 pub mod interop_uom;
 pub mod inverse;
 pub mod joint;
 mod kernels;
 pub mod matrix;
 pub mod metric;
+#[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod parse;
 pub mod robot;
 #[cfg(feature = "runtime")]
+#[cfg_attr(docsrs, doc(cfg(feature = "runtime")))]
 pub mod runtime;
 pub mod screw;
 #[cfg(feature = "serde")]
+#[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub mod serialize;
 pub mod space;
 pub mod subspace;
+#[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod table;
 pub mod typelevel;
 pub mod units;
 #[cfg(feature = "urdf")]
+#[cfg_attr(docsrs, doc(cfg(feature = "urdf")))]
 pub mod urdf;
 pub mod vector;
 

@@ -5,6 +5,8 @@
 //! those rules; the ones that are not physically consistent have no impl and fail to
 //! compile with a message that says why.
 
+#[cfg(feature = "alloc")]
+use alloc::vec::Vec;
 use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -12,8 +14,10 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 use crate::dimension::{Dimension, Dimensionless, Inv, Prod, Quantity, Quot};
 use crate::error::LinalgError;
 use crate::gates::{ActsOn, Composable, SameMatrixSpace, SameScale};
+#[cfg(feature = "alloc")]
+use crate::space::Squarable;
 use crate::space::{Columns, Operand, RightFactor, TypedVector};
-use crate::space::{DimensionallySymmetric, Dual, Shape, Squarable, Uniform};
+use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::list::Component;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::units::UnitSystem;
@@ -373,6 +377,7 @@ fn norm1(a: &[f64], n: usize) -> f64 {
 /// accepts: `1e-14`, about fifty times machine epsilon.
 pub const INVERSE_TOLERANCE: f64 = 1e-14;
 
+#[cfg(feature = "alloc")]
 /// A real eigenvalue pair `re ± i·im` of a squarable matrix, in the matrix's scale.
 #[derive(Clone, Copy, PartialEq)]
 pub struct Eigenvalue<K> {
@@ -382,12 +387,14 @@ pub struct Eigenvalue<K> {
     pub im: Quantity<K>,
 }
 
+#[cfg(feature = "alloc")]
 impl<K: Dimension> fmt::Debug for Eigenvalue<K> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{} + {}·i", self.re, self.im)
     }
 }
 
+#[cfg(feature = "alloc")]
 /// The eigen-decomposition `A = V Λ Vᵀ` of a symmetric matrix of uniform units.
 pub struct SymmetricEigen<K: Dimension, U: Shape> {
     /// The eigenvalues, each of the matrix's scale `K`, in nalgebra's order.
@@ -396,6 +403,7 @@ pub struct SymmetricEigen<K: Dimension, U: Shape> {
     pub vectors: Matrix<Dimensionless, U, <U as Shape>::Ones>,
 }
 
+#[cfg(feature = "alloc")]
 /// Squarable matrices (`R = C`, Theorem 3): trace and eigen-decompositions.
 impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// `tr A`, of the matrix's scale; only for squarable matrices.
@@ -504,6 +512,7 @@ pub(crate) fn check_symmetric(a: &[f64], n: usize) -> Result<(), LinalgError> {
     Ok(())
 }
 
+#[cfg(feature = "alloc")]
 /// The iteration limit of nalgebra's eigen-decompositions (QR sweeps); its default, 0,
 /// means no limit.
 const MAX_ITERATIONS: usize = 10_000;
@@ -511,6 +520,7 @@ const MAX_ITERATIONS: usize = 10_000;
 /// Relative tolerance of the symmetry checks: `1e-10`.
 pub const SYMMETRY_TOLERANCE: f64 = 1e-10;
 
+#[cfg(feature = "alloc")]
 /// The singular value decomposition of a uniform matrix.
 pub struct Svd<K> {
     /// Singular values in decreasing order, of the matrix's scale.
@@ -521,6 +531,7 @@ pub struct Svd<K> {
     pub v_t: nalgebra::DMatrix<f64>,
 }
 
+#[cfg(feature = "alloc")]
 impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// The SVD, only for uniform rows and columns (Theorem 4: a noncommensurate system never
     /// has a physically consistent SVD). For any units use [`Matrix::weighted_svd`].
@@ -601,9 +612,12 @@ pub(crate) fn definite_cholesky<U: Shape>(
 ) -> Result<MatrixSi<U, U>, LinalgError> {
     crate::kernels::check_finite_si(m.as_slice(), U::LEN)?;
     check_symmetric(m.as_slice(), U::LEN)?;
-    // The failing pivot is looked for only on failure (its search allocates).
-    let l = U::Len::cholesky(m).ok_or_else(|| LinalgError::NotPositiveDefinite {
-        pivot: crate::kernels::first_bad_pivot(m.as_slice(), U::LEN),
+    // The failing pivot is looked for only on failure.
+    let l = U::Len::cholesky(m).ok_or_else(|| {
+        let mut scratch = *m;
+        LinalgError::NotPositiveDefinite {
+            pivot: crate::kernels::first_bad_pivot(m.as_slice(), scratch.as_mut_slice(), U::LEN),
+        }
     })?;
     for i in 0..U::LEN {
         let (pivot, diagonal) = (l.get(i, i).unwrap_or(0.0), m.get(i, i).unwrap_or(0.0));
@@ -845,9 +859,12 @@ impl<K: Dimension, R: Shape, C: Shape> Operand for Matrix<K, R, C> {
 /// `A B` needs `C(A) = R(B)`.
 impl<C: Shape, K2: Dimension, R2: Composable<C>, C2: Shape> RightFactor<C> for Matrix<K2, R2, C2> {}
 
-impl<K: Dimension, R: Shape, C: Shape> fmt::Display for Matrix<K, R, C> {
-    /// One row per line, each entry with its units.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
+    fn write_rows(
+        &self,
+        f: &mut fmt::Formatter<'_>,
+        notation: crate::units::Notation,
+    ) -> fmt::Result {
         for i in 0..R::LEN {
             write!(f, "[")?;
             for j in 0..C::LEN {
@@ -855,11 +872,26 @@ impl<K: Dimension, R: Shape, C: Shape> fmt::Display for Matrix<K, R, C> {
                     write!(f, ", ")?;
                 }
                 let v = self.si.get(i, j).unwrap_or(f64::NAN);
-                crate::units::write_value(f, v, Self::entry_exponents(i, j).unwrap_or([0; 7]))?;
+                let unit = crate::units::symbol(Self::entry_exponents(i, j).unwrap_or([0; 7]));
+                crate::units::write_value(f, v, unit, notation)?;
             }
             writeln!(f, "]")?;
         }
         Ok(())
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> fmt::Display for Matrix<K, R, C> {
+    /// One row per line, each entry with its units, formatted as a `Quantity` is.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_rows(f, crate::units::Notation::Readable)
+    }
+}
+
+impl<K: Dimension, R: Shape, C: Shape> fmt::LowerExp for Matrix<K, R, C> {
+    /// Each entry in scientific notation (`{:e}`, `{:.3e}`).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_rows(f, crate::units::Notation::LowerExp)
     }
 }
 

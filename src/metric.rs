@@ -2,6 +2,8 @@
 //! vectors of one units space (eq. 1.83) and move by congruence (eq. 1.84).
 
 use core::fmt;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
 use crate::error::LinalgError;

@@ -16,8 +16,12 @@
 //! Unit expressions are products and quotients of the symbols of [`crate::units`] with
 //! integer powers: `N·m`, `N*m`, `kg m^2`, `m/s²`, `1/s`, `rad/s`, `lbf·ft`.
 
+use alloc::string::String;
+use alloc::string::ToString;
 use core::fmt;
 use core::str::FromStr;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::analysis::{DecoupleSet, DecoupleSetIn};
 use crate::dimension::{Dimension, Length, Quantity};
@@ -81,7 +85,7 @@ impl fmt::Display for ParseError {
     }
 }
 
-impl std::error::Error for ParseError {}
+impl core::error::Error for ParseError {}
 
 /// Unit symbols: name, size in SI, exponents (L, M, T, I, Θ, N, J).
 const SYMBOLS: &[(&str, f64, [i8; 7])] = &[
@@ -284,8 +288,8 @@ pub(crate) fn factor_of<D: Dimension>(unit: &str) -> Result<f64, ParseError> {
     if exponents != D::EXPONENTS {
         return Err(ParseError::Dimension {
             unit: unit.trim().into(),
-            found: symbol(exponents),
-            expected: symbol(D::EXPONENTS),
+            found: symbol(exponents).to_string(),
+            expected: symbol(D::EXPONENTS).to_string(),
         });
     }
     Ok(factor)
@@ -342,11 +346,16 @@ pub struct InUnits<'a> {
 }
 
 impl fmt::Display for InUnits<'_> {
+    /// Formatted as a `Quantity` is: precision and sign on the number, width on the whole.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match f.precision() {
-            Some(p) => write!(f, "{:.*} {}", p, self.value, self.unit),
-            None => write!(f, "{} {}", self.value, self.unit),
-        }
+        crate::units::write_value(f, self.value, self.unit, crate::units::Notation::Readable)
+    }
+}
+
+impl fmt::LowerExp for InUnits<'_> {
+    /// The number in scientific notation: `format!("{:e}", q.display_in("mm")?)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        crate::units::write_value(f, self.value, self.unit, crate::units::Notation::LowerExp)
     }
 }
 

@@ -88,8 +88,8 @@ impl<R: Robot> Tag for R {
     fn kind() -> &'static str {
         "joints"
     }
-    fn name() -> String {
-        String::from(R::NAME)
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        out.write_str(R::NAME)
     }
     fn is_angle(i: usize) -> bool {
         <R::Joints as JointList>::KINDS.get(i) == Some(&JointKind::Revolute)
@@ -104,8 +104,8 @@ pub struct Link<R, const I: usize> {
 }
 
 impl<R: Robot, const I: usize> Tag for Link<R, I> {
-    fn name() -> String {
-        format!("{} link {I}", R::NAME)
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(out, "{} link {I}", R::NAME)
     }
 }
 impl<R: Robot, const I: usize> Frame for Link<R, I> {}
@@ -123,8 +123,8 @@ macro_rules! robot_frame {
         }
 
         impl<R: Robot> Tag for $name<R> {
-            fn name() -> String {
-                format!(concat!("{} ", $suffix), R::NAME)
+            fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                write!(out, concat!("{} ", $suffix), R::NAME)
             }
         }
         impl<R: Robot> Frame for $name<R> {}
@@ -195,8 +195,8 @@ impl<R: Robot, S: Side> Shape for Joints<R, S> {
     fn exponents(i: usize) -> Option<[i8; 7]> {
         <S::Units<JointShape<R>> as Shape>::exponents(i)
     }
-    fn tag() -> Option<(&'static str, String)> {
-        Some((R::kind(), R::name()))
+    fn tag() -> Option<crate::space::TagName> {
+        Some(crate::space::TagName::of::<R>())
     }
     fn is_angle(i: usize) -> bool {
         R::is_angle(i)

@@ -33,6 +33,10 @@
 //! assert_eq!(analysis.decouple_set.class(), "plane");
 //! ```
 
+use alloc::string::String;
+use alloc::string::ToString;
+use alloc::vec;
+use alloc::vec::Vec;
 use core::fmt;
 use core::marker::PhantomData;
 
@@ -159,7 +163,7 @@ impl fmt::Display for RuntimeError {
     }
 }
 
-impl std::error::Error for RuntimeError {}
+impl core::error::Error for RuntimeError {}
 
 impl From<ChainError> for RuntimeError {
     fn from(e: ChainError) -> Self {
@@ -187,8 +191,8 @@ impl<J: JointList> Robot for AtRunTime<J> {
 /// The frame a set of columns is expressed in, whichever it is.
 enum Expressing {}
 impl crate::space::Tag for Expressing {
-    fn name() -> String {
-        String::from("frame of a run-time analysis")
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        out.write_str("frame of a run-time analysis")
     }
 }
 impl Frame for Expressing {}
@@ -196,8 +200,8 @@ impl Frame for Expressing {}
 /// The frame translated and turned from the base, as the tests and the report use it.
 enum General {}
 impl crate::space::Tag for General {
-    fn name() -> String {
-        String::from("general frame")
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        out.write_str("general frame")
     }
 }
 impl Frame for General {}
@@ -503,7 +507,9 @@ pub fn weighted_inverse(
                 JointKind::Revolute => (per_metre_second, per_radian_second),
                 JointKind::Prismatic => ([0; 7], [1, 0, 0, 0, 0, 0, 0]),
             };
-            core::array::from_fn(|r| crate::units::symbol(if r < 3 { linear } else { angular }))
+            core::array::from_fn(|r| {
+                crate::units::symbol(if r < 3 { linear } else { angular }).to_string()
+            })
         })
         .collect();
     Ok(RuntimeInverse { si, units })

@@ -25,6 +25,8 @@
 //! ```
 
 use nalgebra::Vector3;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::dimension::{
     Acceleration, AngularVelocity, Dimension, Dimensionless, Force, InverseLength, Length, Prod,
@@ -337,6 +339,7 @@ impl<F: Frame> Line<F> {
 
 /// The Klein form `aᵀ Δ b` on bare numbers (eq. 1.33): the first three of each against the
 /// last three of the other — the same for axis and for ray coordinates.
+#[cfg(feature = "alloc")]
 #[inline(always)]
 pub(crate) fn klein_si(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2]

@@ -27,6 +27,10 @@
 //! # }
 //! ```
 
+use alloc::format;
+use alloc::string::String;
+use alloc::string::ToString;
+use alloc::vec::Vec;
 use serde::de::{self, Deserializer};
 use serde::ser::{SerializeStruct, Serializer};
 use serde::{Deserialize, Serialize};
@@ -49,16 +53,65 @@ use crate::vector::Coordinates;
 use crate::vector::{component_exponents, VectorSi};
 
 /// The serialised form of one component: a value and its unit.
-#[derive(Serialize, Deserialize)]
+#[derive(Serialize)]
 struct Written {
     value: f64,
     unit: String,
 }
 
+/// By hand rather than derived, so that a bare number or a string where a quantity is
+/// expected is reported in the user's terms, not as the internal struct's name.
+impl<'de> Deserialize<'de> for Written {
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        deserializer.deserialize_struct("Quantity", WRITTEN_FIELDS, WrittenVisitor)
+    }
+}
+
+const WRITTEN_FIELDS: &[&str] = &["value", "unit"];
+
+struct WrittenVisitor;
+
+impl<'de> de::Visitor<'de> for WrittenVisitor {
+    type Value = Written;
+
+    fn expecting(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(r#"a quantity with its unit, such as {"value": 0.25, "unit": "m/s"}"#)
+    }
+
+    fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Written, A::Error> {
+        let (mut value, mut unit) = (None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "value" if value.is_none() => value = Some(map.next_value::<f64>()?),
+                "unit" if unit.is_none() => unit = Some(map.next_value::<String>()?),
+                "value" | "unit" => {
+                    return Err(de::Error::custom(format!("field `{key}` given twice")))
+                }
+                other => return Err(de::Error::unknown_field(other, WRITTEN_FIELDS)),
+            }
+        }
+        Ok(Written {
+            value: value.ok_or_else(|| de::Error::missing_field("value"))?,
+            unit: unit.ok_or_else(|| de::Error::missing_field("unit"))?,
+        })
+    }
+
+    // Formats that write structs as sequences (bincode, postcard): value, then unit.
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Written, A::Error> {
+        let value = seq
+            .next_element::<f64>()?
+            .ok_or_else(|| de::Error::invalid_length(0, &self))?;
+        let unit = seq
+            .next_element::<String>()?
+            .ok_or_else(|| de::Error::invalid_length(1, &self))?;
+        Ok(Written { value, unit })
+    }
+}
+
 fn write<S: Serializer>(serializer: S, si: f64, exponents: [i8; 7]) -> Result<S::Ok, S::Error> {
     let mut s = serializer.serialize_struct("Quantity", 2)?;
     s.serialize_field("value", &si)?;
-    s.serialize_field("unit", &symbol(exponents))?;
+    s.serialize_field("unit", &symbol(exponents).to_string())?;
     s.end()
 }
 
@@ -68,8 +121,8 @@ fn read(w: &Written, expected: [i8; 7]) -> Result<f64, ParseError> {
     if exponents != expected {
         return Err(ParseError::Dimension {
             unit: w.unit.clone(),
-            found: symbol(exponents),
-            expected: symbol(expected),
+            found: symbol(exponents).to_string(),
+            expected: symbol(expected).to_string(),
         });
     }
     if !w.value.is_finite() {
@@ -144,15 +197,15 @@ impl core::fmt::Display for SpaceMismatch {
     }
 }
 
-impl std::error::Error for SpaceMismatch {}
+impl core::error::Error for SpaceMismatch {}
 
 /// Checks a written tag against the one a shape expects.
 fn check_tag<U: Shape>(prefix: &str, found: Option<&String>) -> Result<(), SpaceMismatch> {
     match U::tag() {
         None => Ok(()),
-        Some((kind, expected)) if found != Some(&expected) => Err(SpaceMismatch {
-            what: format!("{prefix}{kind}"),
-            expected,
+        Some(tag) if found != Some(&tag.to_string()) => Err(SpaceMismatch {
+            what: format!("{prefix}{}", tag.kind()),
+            expected: tag.to_string(),
             found: found.cloned(),
         }),
         Some(_) => Ok(()),
@@ -189,9 +242,10 @@ fn serialize_vector<V: TypedVector, Se: Serializer>(
         .collect();
     match U::<V>::tag() {
         None => components.serialize(serializer),
-        Some((kind, name)) => {
+        Some(tag) => {
             let mut s = serializer.serialize_struct("Vector", 2)?;
-            match kind {
+            let name = tag.to_string();
+            match tag.kind() {
                 "joints" => s.serialize_field("joints", &name)?,
                 _ => s.serialize_field("frame", &name)?,
             }
@@ -207,9 +261,13 @@ fn deserialize_vector<'de, V: TypedVector, De: Deserializer<'de>>(
     type U<V> = <V as TypedVector>::Shape;
     let components = match U::<V>::tag() {
         None => Vec::<Written>::deserialize(deserializer)?,
-        Some((kind, _)) => {
+        Some(tag) => {
             let t = TaggedVector::deserialize(deserializer)?;
-            let found = if kind == "joints" { t.joints } else { t.frame };
+            let found = if tag.kind() == "joints" {
+                t.joints
+            } else {
+                t.frame
+            };
             check_tag::<U<V>>("", found.as_ref()).map_err(de::Error::custom)?;
             t.components
         }
@@ -283,14 +341,16 @@ impl<K: Dimension, R: Shape, C: Shape> Serialize for Matrix<K, R, C> {
             return rows.serialize(serializer);
         }
         let mut s = serializer.serialize_struct("Matrix", 3)?;
-        if let Some((kind, name)) = R::tag() {
-            match kind {
+        if let Some(tag) = R::tag() {
+            let name = tag.to_string();
+            match tag.kind() {
                 "joints" => s.serialize_field("row_joints", &name)?,
                 _ => s.serialize_field("row_frame", &name)?,
             }
         }
-        if let Some((kind, name)) = C::tag() {
-            match kind {
+        if let Some(tag) = C::tag() {
+            let name = tag.to_string();
+            match tag.kind() {
                 "joints" => s.serialize_field("column_joints", &name)?,
                 _ => s.serialize_field("column_frame", &name)?,
             }
@@ -306,8 +366,8 @@ impl<'de, K: Dimension, R: Shape, C: Shape> Deserialize<'de> for Matrix<K, R, C>
             Vec::<Vec<Written>>::deserialize(deserializer)?
         } else {
             let t = TaggedMatrix::deserialize(deserializer)?;
-            let pick = |kind: Option<(&'static str, String)>, frame, joints| match kind {
-                Some(("joints", _)) => joints,
+            let pick = |tag: Option<crate::space::TagName>, frame, joints| match tag {
+                Some(tag) if tag.kind() == "joints" => joints,
                 _ => frame,
             };
             let row = pick(R::tag(), t.row_frame, t.row_joints);

@@ -93,7 +93,7 @@ pub trait Shape: 'static + Sealed + Sized {
     fn exponents(i: usize) -> Option<[i8; 7]>;
     /// The identity of the space, if it is tagged: its kind (`"frame"` or `"joints"`) and
     /// name (`"Scara link 2"`, `"Scara"`).
-    fn tag() -> Option<(&'static str, String)> {
+    fn tag() -> Option<TagName> {
         None
     }
     /// Whether dimensionless component `i` is an angle (a revolute joint's position), so
@@ -190,11 +190,54 @@ pub trait Tag: 'static {
     fn kind() -> &'static str {
         "frame"
     }
-    /// The name written with serialized data and checked on reading (`"Scara link 2"`).
-    fn name() -> String;
+    /// Writes the name that serialized data carries and that is checked on reading
+    /// (`"Scara link 2"`); [`TagName::of`] makes it a value that prints it.
+    fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result;
     /// Whether dimensionless component `i` of a space with this tag is an angle.
     fn is_angle(_i: usize) -> bool {
         false
+    }
+}
+
+/// The identity of a tagged space as data: the kind of its [`Tag`] (`"frame"` or `"joints"`)
+/// and, through `Display`, its name. Needs no allocation.
+///
+/// ```
+/// use kinestat::catalogue::Scara;
+/// use kinestat::robot::Link;
+/// use kinestat::space::TagName;
+/// let tag = TagName::of::<Link<Scara, 2>>();
+/// assert_eq!((tag.kind(), tag.to_string().as_str()), ("frame", "Scara link 2"));
+/// ```
+#[derive(Clone, Copy)]
+pub struct TagName {
+    kind: &'static str,
+    write: fn(&mut core::fmt::Formatter<'_>) -> core::fmt::Result,
+}
+
+impl TagName {
+    /// The identity of the tag `T`.
+    pub fn of<T: Tag>() -> Self {
+        TagName {
+            kind: T::kind(),
+            write: T::write_name,
+        }
+    }
+    /// What the tag names: `"frame"` or `"joints"`.
+    pub fn kind(&self) -> &'static str {
+        self.kind
+    }
+}
+
+impl core::fmt::Display for TagName {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        (self.write)(f)
+    }
+}
+
+impl core::fmt::Debug for TagName {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{}({:?})", self.kind, format_args!("{self}"))
     }
 }
 
@@ -227,8 +270,8 @@ impl<T: Tag, U: Shape> Shape for InFrame<T, U> {
     fn exponents(i: usize) -> Option<[i8; 7]> {
         U::exponents(i)
     }
-    fn tag() -> Option<(&'static str, String)> {
-        Some((T::kind(), T::name()))
+    fn tag() -> Option<TagName> {
+        Some(TagName::of::<T>())
     }
     fn is_angle(i: usize) -> bool {
         T::is_angle(i)
@@ -272,8 +315,8 @@ macro_rules! tagged_space {
             fn exponents(i: usize) -> Option<[i8; 7]> {
                 <$untagged as $crate::space::Shape>::exponents(i)
             }
-            fn tag() -> Option<(&'static str, String)> {
-                Some((<$p as $crate::space::Tag>::kind(), <$p as $crate::space::Tag>::name()))
+            fn tag() -> Option<$crate::space::TagName> {
+                Some($crate::space::TagName::of::<$p>())
             }
             fn is_angle(i: usize) -> bool {
                 <$p as $crate::space::Tag>::is_angle(i)

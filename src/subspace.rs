@@ -9,17 +9,25 @@
 //! decomposition, so no round-off is amplified). The subspaces are the same in any units;
 //! only the particular basis vectors are not.
 
-use crate::dimension::{Dimension, Dimensionless};
+#[cfg(feature = "alloc")]
+use alloc::vec::Vec;
+
+use crate::dimension::Dimension;
+#[cfg(feature = "alloc")]
+use crate::dimension::Dimensionless;
 use crate::error::LinalgError;
 use crate::inverse::RANK_TOLERANCE;
 use crate::kernels::{balance, jacobi_svd};
 use crate::matrix::Matrix;
 use crate::space::Shape;
+#[cfg(feature = "alloc")]
 use crate::space::TypedVector;
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
+#[cfg(feature = "alloc")]
 use crate::vector::Vector;
 
 /// Bases of the range and the null space of a matrix.
+#[cfg(feature = "alloc")]
 pub struct Subspaces<K: Dimension, R: Shape, C: Shape> {
     /// A basis of `Range A`: vectors `A x` for `x` of unit scale, so of scale `K`.
     pub range: Vec<Vector<K, R>>,
@@ -29,6 +37,7 @@ pub struct Subspaces<K: Dimension, R: Shape, C: Shape> {
 
 impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// Bases of `Range A` and `Null A`, unit-consistent (see the [module docs](crate::subspace)).
+    #[cfg(feature = "alloc")]
     ///
     /// For a Jacobian, `range` holds the twists of freedom (per unit joint rate) and
     /// `j.transpose().subspaces()?.null` the wrenches of constraint; every twist of freedom
@@ -44,30 +53,39 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
 
     /// The numerical rank, decided unit-invariantly as in [`Matrix::subspaces`].
     pub fn rank(&self) -> Result<usize, LinalgError> {
-        self.subspaces().map(|s| s.range.len())
+        self.check_finite()?;
+        rank_si::<R::Len, C::Len>(self.as_si())
     }
 }
 
-/// The SI numbers of bases of the range (`M` components each) and of the null space (`N`).
-type Bases<M, N> = (Vec<<M as Size>::Vector>, Vec<<N as Size>::Vector>);
-
-/// [`Matrix::subspaces`] on the SI numbers of an `M × N` matrix. Generic over the sizes only,
-/// so it is compiled once per size rather than once per pair of units spaces.
-#[allow(clippy::indexing_slicing)] // The order is a permutation of the singular values' indices.
-fn subspaces_si<M: Size, N: Size>(a: &M::Matrix<N>) -> Result<Bases<M, N>, LinalgError> {
+/// The rank of the SI numbers of an `M × N` matrix, on the balanced matrix (independent of
+/// the units).
+fn rank_si<M: Size, N: Size>(a: &M::Matrix<N>) -> Result<usize, LinalgError> {
     let (m, n) = (M::N, N::N);
-    // The rank, on the balanced matrix (independent of the units).
     let (mut d, mut e): (M::Vector, N::Vector) = (VectorStorage::zeros(), VectorStorage::zeros());
     balance(a.as_slice(), m, n, d.as_mut_slice(), e.as_mut_slice())?;
     let mut b: M::Matrix<N> = a.scale_rows_columns(&d, &e);
     let mut vb: N::Matrix<N> = N::identity();
     let balanced = jacobi_svd(b.as_mut_slice(), m, n, vb.as_mut_slice())?;
     let top = balanced.max();
-    let rank = balanced
+    Ok(balanced
         .values()
         .iter()
         .filter(|&&s| s > RANK_TOLERANCE * top)
-        .count();
+        .count())
+}
+
+/// The SI numbers of bases of the range (`M` components each) and of the null space (`N`).
+#[cfg(feature = "alloc")]
+type Bases<M, N> = (Vec<<M as Size>::Vector>, Vec<<N as Size>::Vector>);
+
+/// [`Matrix::subspaces`] on the SI numbers of an `M × N` matrix. Generic over the sizes only,
+/// so it is compiled once per size rather than once per pair of units spaces.
+#[cfg(feature = "alloc")]
+#[allow(clippy::indexing_slicing)] // The order is a permutation of the singular values' indices.
+fn subspaces_si<M: Size, N: Size>(a: &M::Matrix<N>) -> Result<Bases<M, N>, LinalgError> {
+    let (m, n) = (M::N, N::N);
+    let rank = rank_si::<M, N>(a)?;
     // The bases, from an orthogonal decomposition of the SI numbers themselves: with the
     // rank known, the r largest singular directions span the range whatever the units,
     // and mapping back from the balanced matrix would amplify round-off by its scaling.

@@ -65,6 +65,11 @@
 //! assert_eq!(err.to_string(), "joint 4 is declared Revolute but the table gives a Prismatic joint");
 //! ```
 
+use alloc::format;
+use alloc::string::String;
+use alloc::string::ToString;
+use alloc::vec;
+use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
 
@@ -190,7 +195,7 @@ impl fmt::Display for TableError {
     }
 }
 
-impl std::error::Error for TableError {}
+impl core::error::Error for TableError {}
 
 impl DhTable {
     /// A table from its rows; an error if it is empty or longer than [`MAX_JOINTS`]. (The

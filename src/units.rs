@@ -20,6 +20,8 @@
 #![allow(non_upper_case_globals)]
 
 use core::fmt;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::dimension::*;
 
@@ -199,69 +201,236 @@ const BASE: [&str; 7] = ["m", "kg", "s", "A", "K", "mol", "cd"];
 /// Order in which base symbols are written: kg, m, s, A, K, mol, cd.
 const ORDER: [usize; 7] = [1, 0, 2, 3, 4, 5, 6];
 
-fn superscript(e: u8, out: &mut String) {
-    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-    if e > 1 {
-        for c in e.to_string().chars() {
-            if let Some(d) = c.to_digit(10).and_then(|d| DIGITS.get(d as usize)) {
-                out.push(*d);
+/// The symbol of a dimension: `m/s`, `N·m`, `kg·m²`, `1/m`, and nothing for a pure number.
+/// A value that prints it (no allocation); `symbol(e).to_string()` gives the text.
+///
+/// ```
+/// use kinestat::units::symbol;
+/// assert_eq!(symbol([2, 1, -2, 0, 0, 0, 0]).to_string(), "N·m");
+/// assert_eq!(symbol([-1, 0, 0, 0, 0, 0, 0]), "1/m");
+/// assert!(symbol([0; 7]).is_empty());
+/// ```
+pub fn symbol(exponents: [i8; 7]) -> Symbol {
+    Symbol(exponents)
+}
+
+/// The symbol of the dimension with these exponents (L, M, T, I, Θ, N, J), from [`symbol`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Symbol([i8; 7]);
+
+impl Symbol {
+    /// Whether it prints nothing: the dimension of a pure number.
+    pub fn is_empty(&self) -> bool {
+        self.0 == [0; 7]
+    }
+}
+
+impl PartialEq<&str> for Symbol {
+    fn eq(&self, other: &&str) -> bool {
+        let mut rest = *other;
+        let mut matches = Matches(&mut rest);
+        fmt::write(&mut matches, format_args!("{self}")).is_ok() && rest.is_empty()
+    }
+}
+
+/// A writer that consumes a text it must equal, failing at the first difference.
+struct Matches<'a, 'b>(&'a mut &'b str);
+
+impl fmt::Write for Matches<'_, '_> {
+    fn write_str(&mut self, text: &str) -> fmt::Result {
+        *self.0 = self.0.strip_prefix(text).ok_or(fmt::Error)?;
+        Ok(())
+    }
+}
+
+impl fmt::Display for Symbol {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let exponents = self.0;
+        if let Some((_, name)) = NAMED.iter().find(|(e, _)| *e == exponents) {
+            return f.write_str(name);
+        }
+        let part = |f: &mut fmt::Formatter<'_>, positive: bool| -> fmt::Result {
+            let mut first = true;
+            for &i in &ORDER {
+                let (Some(&e), Some(name)) = (exponents.get(i), BASE.get(i)) else {
+                    continue;
+                };
+                if e == 0 || (e > 0) != positive {
+                    continue;
+                }
+                if !first {
+                    f.write_str("·")?;
+                }
+                first = false;
+                f.write_str(name)?;
+                superscript(e.unsigned_abs(), f)?;
+            }
+            Ok(())
+        };
+        let (num, den) = (
+            exponents.iter().any(|&e| e > 0),
+            exponents.iter().any(|&e| e < 0),
+        );
+        match (num, den) {
+            (_, false) => part(f, true),
+            (false, true) => {
+                f.write_str("1/")?;
+                part(f, false)
+            }
+            (true, true) => {
+                part(f, true)?;
+                f.write_str("/")?;
+                part(f, false)
             }
         }
     }
 }
 
-/// The symbol of a dimension, `""` for a pure number: `m/s`, `N·m`, `kg·m²`, `1/m`.
-pub fn symbol(exponents: [i8; 7]) -> String {
-    if let Some((_, name)) = NAMED.iter().find(|(e, _)| *e == exponents) {
-        return (*name).to_string();
+fn superscript(e: u8, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    if e <= 1 {
+        return Ok(());
     }
-    let mut num = String::new();
-    let mut den = String::new();
-    for &i in &ORDER {
-        let (Some(&e), Some(name)) = (exponents.get(i), BASE.get(i)) else {
-            continue;
-        };
-        let (part, mag) = match e.cmp(&0) {
-            core::cmp::Ordering::Greater => (&mut num, e.unsigned_abs()),
-            core::cmp::Ordering::Less => (&mut den, e.unsigned_abs()),
-            core::cmp::Ordering::Equal => continue,
-        };
-        if !part.is_empty() {
-            part.push('·');
+    let digits = [e / 100, e / 10 % 10, e % 10];
+    let skip = if e >= 100 {
+        0
+    } else if e >= 10 {
+        1
+    } else {
+        2
+    };
+    for d in digits.iter().skip(skip) {
+        if let Some(c) = DIGITS.get(usize::from(*d)) {
+            fmt::Write::write_char(f, *c)?;
         }
-        part.push_str(name);
-        superscript(mag, part);
     }
-    match (num.is_empty(), den.is_empty()) {
-        (_, true) => num,
-        (true, false) => format!("1/{den}"),
-        (false, false) => format!("{num}/{den}"),
-    }
+    Ok(())
 }
 
 // Here rather than with `Quantity`: the symbols are the units', and dimensions come first.
-impl<D: Dimension> core::fmt::Display for Quantity<D> {
-    /// The SI value and a readable symbol (`1.5 m/s`, `2 N·m`, `3 rad/s`); the formatter's
-    /// precision applies to the number.
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write_value(f, self.si(), D::EXPONENTS)
+impl<D: Dimension> fmt::Display for Quantity<D> {
+    /// The SI value and a readable symbol (`1.5 m/s`, `2 N·m`, `3 rad/s`). The standard
+    /// options apply: precision and sign to the number (`{:.3}`, `{:+}`), width, fill and
+    /// alignment to the whole (`{:>12}`); `{:e}` ([`fmt::LowerExp`]) writes the number in
+    /// scientific notation. Without a precision the number is the shortest that reads back
+    /// to the same value, in plain decimals from 1e-4 to 1e16 and in scientific notation
+    /// outside (`1.908e-17 rad/s`, not seventeen zeros).
+    ///
+    /// ```
+    /// use kinestat::units::{m, rad, s};
+    /// assert_eq!((1.5 * m / s).to_string(), "1.5 m/s");
+    /// assert_eq!((1.908e-17 * rad / s).to_string(), "1.908e-17 rad/s");
+    /// assert_eq!(format!("{:.2}", 2.0 / 3.0 * m), "0.67 m");
+    /// assert_eq!(format!("{:e}", 1234.5 * m), "1.2345e3 m");
+    /// assert_eq!(format!("{:>8}", 2.0 * m), "     2 m");
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_value(f, self.si(), symbol(D::EXPONENTS), Notation::Readable)
     }
 }
 
-/// Writes `value` and the symbol of its dimension, honouring the formatter's precision.
+impl<D: Dimension> fmt::LowerExp for Quantity<D> {
+    /// The number in scientific notation (`{:e}`, `{:.3e}`): `1.2345e3 m`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_value(f, self.si(), symbol(D::EXPONENTS), Notation::LowerExp)
+    }
+}
+
+impl<D: Dimension> fmt::UpperExp for Quantity<D> {
+    /// The number in scientific notation with a capital `E` (`{:E}`): `1.2345E3 m`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_value(f, self.si(), symbol(D::EXPONENTS), Notation::UpperExp)
+    }
+}
+
+/// How [`write_value`] writes the number.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Notation {
+    /// `{}`: plain decimals where they are short (1e-4 ≤ |x| < 1e16 or a precision given),
+    /// else scientific.
+    Readable,
+    /// `{:e}`.
+    LowerExp,
+    /// `{:E}`.
+    UpperExp,
+}
+
+/// Writes `value` and its unit `unit` (after a space, if any) with the formatter's options:
+/// precision and `+` on the number, width, fill and alignment on the whole.
 pub(crate) fn write_value(
     f: &mut fmt::Formatter<'_>,
     value: f64,
-    exponents: [i8; 7],
+    unit: impl fmt::Display,
+    notation: Notation,
 ) -> fmt::Result {
-    match f.precision() {
-        Some(p) => write!(f, "{value:.p$}")?,
-        None => write!(f, "{value}")?,
-    }
-    let sym = symbol(exponents);
-    if sym.is_empty() {
+    let (precision, plus) = (f.precision(), f.sign_plus());
+    let body = |out: &mut dyn fmt::Write| -> fmt::Result {
+        if plus && value.is_sign_positive() && !value.is_nan() {
+            out.write_char('+')?;
+        }
+        write_number(out, value, precision, notation)?;
+        let mut unit_text = Counter(0);
+        let _ = fmt::write(&mut unit_text, format_args!("{unit}"));
+        if unit_text.0 > 0 {
+            write!(out, " {unit}")?;
+        }
         Ok(())
-    } else {
-        write!(f, " {sym}")
+    };
+    let Some(width) = f.width() else {
+        return body(f);
+    };
+    let mut counter = Counter(0);
+    body(&mut counter)?;
+    let pad = width.saturating_sub(counter.0);
+    let (before, after) = match f.align() {
+        Some(fmt::Alignment::Left) => (0, pad),
+        Some(fmt::Alignment::Center) => (pad / 2, pad - pad / 2),
+        // Numbers align right by default.
+        Some(fmt::Alignment::Right) | None => (pad, 0),
+    };
+    let fill = f.fill();
+    for _ in 0..before {
+        fmt::Write::write_char(f, fill)?;
+    }
+    body(f)?;
+    for _ in 0..after {
+        fmt::Write::write_char(f, fill)?;
+    }
+    Ok(())
+}
+
+/// The number alone, as [`write_value`] writes it.
+fn write_number(
+    out: &mut dyn fmt::Write,
+    value: f64,
+    precision: Option<usize>,
+    notation: Notation,
+) -> fmt::Result {
+    let scientific = match notation {
+        Notation::Readable => {
+            precision.is_none()
+                && value.is_finite()
+                && value != 0.0
+                && !(1e-4..1e16).contains(&value.abs())
+        }
+        Notation::LowerExp | Notation::UpperExp => true,
+    };
+    match (scientific, notation == Notation::UpperExp, precision) {
+        (false, _, Some(p)) => write!(out, "{value:.p$}"),
+        (false, _, None) => write!(out, "{value}"),
+        (true, false, Some(p)) => write!(out, "{value:.p$e}"),
+        (true, false, None) => write!(out, "{value:e}"),
+        (true, true, Some(p)) => write!(out, "{value:.p$E}"),
+        (true, true, None) => write!(out, "{value:E}"),
+    }
+}
+
+/// Counts the characters written to it.
+struct Counter(usize);
+
+impl fmt::Write for Counter {
+    fn write_str(&mut self, text: &str) -> fmt::Result {
+        self.0 += text.chars().count();
+        Ok(())
     }
 }

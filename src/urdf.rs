@@ -30,6 +30,9 @@
 //! assert_eq!(j.as_si().column(0).as_slice(), &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
 //! ```
 
+use alloc::string::String;
+use alloc::string::ToString;
+use alloc::vec::Vec;
 use core::fmt;
 use core::marker::PhantomData;
 
@@ -156,7 +159,7 @@ impl fmt::Display for UrdfError {
     }
 }
 
-impl std::error::Error for UrdfError {}
+impl core::error::Error for UrdfError {}
 
 /// A joint's screw at the zero configuration, in the base link's frame.
 #[derive(Clone, Copy, Debug)]

@@ -61,6 +61,8 @@
 //! ```
 
 use core::marker::PhantomData;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Prod, Quantity};
 use crate::gates::{Pairing, SameTag, SameUnits, UnitsOf};
@@ -517,13 +519,27 @@ macro_rules! vector_operators {
 
         impl<$($p: $b),*> core::fmt::Display for $name<$($p),*> {
             /// `[1 m/s, 0 m/s, 0 m/s, 0.5 rad/s, 0 rad/s, 0 rad/s]`: each component with
-            /// its units.
+            /// its units, formatted as a `Quantity` is (precision, sign, width apply to each).
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
                 $crate::vector::write_components::<$s, $shape>(
                     f,
                     $crate::typelevel::storage::VectorStorage::as_slice(
                         $crate::space::TypedVector::as_si(self),
                     ),
+                    $crate::units::Notation::Readable,
+                )
+            }
+        }
+
+        impl<$($p: $b),*> core::fmt::LowerExp for $name<$($p),*> {
+            /// Each component in scientific notation (`{:e}`, `{:.3e}`).
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                $crate::vector::write_components::<$s, $shape>(
+                    f,
+                    $crate::typelevel::storage::VectorStorage::as_slice(
+                        $crate::space::TypedVector::as_si(self),
+                    ),
+                    $crate::units::Notation::LowerExp,
                 )
             }
         }
@@ -632,6 +648,7 @@ pub(crate) fn component_exponents<S: Dimension, U: Shape>(i: usize) -> Option<[i
 pub(crate) fn write_components<S: Dimension, U: Shape>(
     f: &mut core::fmt::Formatter<'_>,
     si: &[f64],
+    notation: crate::units::Notation,
 ) -> core::fmt::Result {
     write!(f, "[")?;
     for (i, v) in si.iter().enumerate() {
@@ -639,7 +656,7 @@ pub(crate) fn write_components<S: Dimension, U: Shape>(
             write!(f, ", ")?;
         }
         let e = component_exponents::<S, U>(i).unwrap_or([0; 7]);
-        crate::units::write_value(f, *v, e)?;
+        crate::units::write_value(f, *v, crate::units::symbol(e), notation)?;
     }
     write!(f, "]")
 }

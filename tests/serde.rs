@@ -329,3 +329,32 @@ fn a_matrix_tagged_on_one_side_round_trips() {
     kinestat::frame!(Elsewhere);
     assert!(serde_json::from_str::<Basis<Elsewhere>>(&text).is_err());
 }
+
+/// Bare numbers where quantities are expected: the error says what was expected, in the
+/// user's terms (it named the internal struct `Written` before).
+#[test]
+fn bare_numbers_where_quantities_are_expected_say_what_was_expected() {
+    let err = serde_json::from_str::<Quantity<Length>>("0.25").unwrap_err();
+    let text = err.to_string();
+    assert!(
+        text.contains(
+            r#"expected a quantity with its unit, such as {"value": 0.25, "unit": "m/s"}"#
+        ),
+        "{text}"
+    );
+    assert!(!text.contains("Written"), "{text}");
+    let err = serde_json::from_str::<Twist<Base<Scara>>>(
+        r#"{"frame": "Scara link 0", "components": [0.1, 0, 0, 0, 0, 1.5]}"#,
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string().contains("a quantity with its unit"),
+        "{err}"
+    );
+    let err = serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "unit": "m", "unit": "m"}"#)
+        .unwrap_err();
+    assert!(err.to_string().contains("given twice"), "{err}");
+    let err =
+        serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "units": "m"}"#).unwrap_err();
+    assert!(err.to_string().contains("unknown field `units`"), "{err}");
+}

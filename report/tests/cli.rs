@@ -1,6 +1,6 @@
-//! The report as a command: every bad input is an error with a one-line message and a
-//! non-zero exit status (2 for usage, 1 for an analysis that cannot be done), and good input
-//! prints the tables.
+//! The report as a command: every bad input is an error whose first line says what went wrong
+//! and a non-zero exit status (2 for a bad command line, 1 for a failure while running: a file
+//! that cannot be read, an analysis that cannot be done), and good input prints the tables.
 
 use std::process::{Command, Output};
 
@@ -29,7 +29,7 @@ fn fails(args: &[&str], status: i32) -> String {
 #[test]
 fn unknown_options_and_bad_values_are_usage_errors() {
     assert!(fails(&["--bogus"], 2).contains("'--bogus'"));
-    assert!(fails(&["--format", "json"], 2).contains("'json'"));
+    assert!(fails(&["--format", "xml"], 2).contains("'xml'"));
     assert!(fails(&["--units"], 2).contains("--units"));
     assert!(fails(&["--dh"], 2).contains("--dh"));
     assert!(fails(&["--units", "s"], 2).contains("not a unit of length"));
@@ -40,11 +40,22 @@ fn unknown_options_and_bad_values_are_usage_errors() {
 #[test]
 fn a_frame_or_manipulator_that_does_not_exist_is_an_error() {
     assert!(fails(&["--frame", "99"], 2).contains("frame \"99\""));
-    let message = fails(&["--manipulator", "nosuch"], 2);
+    // A short first line, then the catalogue, one arm per line.
+    let out = report(&["--manipulator", "nosuch"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let first = stderr.lines().next().unwrap();
     assert!(
-        message.contains("\"nosuch\"") && message.contains("SCARA (RRRP)"),
-        "{message}"
+        first.starts_with("error: ") && first.contains("\"nosuch\""),
+        "{stderr}"
     );
+    assert!(first.chars().count() <= 80, "{first}");
+    assert!(
+        stderr.lines().any(|l| l.trim() == "SCARA (RRRP)"),
+        "{stderr}"
+    );
+    assert!(stderr.lines().all(|l| l.chars().count() <= 80), "{stderr}");
     // Frame 5 exists for the P50 but not for the SCARA.
     assert!(fails(&["--manipulator", "scara", "--frame", "5"], 2).contains("frame \"5\""));
 }
@@ -75,11 +86,12 @@ fn an_arm_whose_numbers_overflow_is_an_analysis_error() {
     .unwrap();
     let message = fails(&["--dh", huge.to_str().unwrap()], 1);
     assert!(message.contains("not finite"), "{message}");
-    // A file that does not exist, and one that is not a DH table.
-    assert!(fails(&["--dh", dir.join("none.csv").to_str().unwrap()], 2).contains("none.csv"));
+    // A file that does not exist, and one that is not a DH table: failures while running
+    // (status 1), not usage errors.
+    assert!(fails(&["--dh", dir.join("none.csv").to_str().unwrap()], 1).contains("none.csv"));
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "kind, d, a, theta, alpha\nR, 1, 0 m, 0 rad, 0 rad\n").unwrap();
-    assert!(fails(&["--dh", bad.to_str().unwrap()], 2).contains("line 2"));
+    assert!(fails(&["--dh", bad.to_str().unwrap()], 1).contains("line 2"));
     // Exporting into a place that cannot be written: a file where a folder is wanted.
     let file = dir.join("a-file");
     std::fs::write(&file, "").unwrap();
@@ -121,4 +133,123 @@ fn tsv_has_every_row_of_table_3_2() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.lines().filter(|l| l.starts_with("3.2\t")).count() > 50);
     assert!(text.starts_with("section\tmanipulator\tframe\tquantity\tvalue\n"));
+}
+
+#[test]
+fn version_is_an_answer() {
+    let out = report(&["--version"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        text.trim_end(),
+        format!("kinestat-report {}", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+/// `--format json`: numbers are JSON numbers and units fields of their own, where the TSV
+/// writes prose (`5.205263e10 (L^4, lengths in mm)`); the rows are the TSV's rows.
+#[test]
+fn json_gives_numbers_and_units_as_data() {
+    let out = report(&["--format", "json", "--units", "mm"]);
+    assert_eq!(out.status.code(), Some(0));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["length_unit"], "mm");
+    let rows = doc["rows"].as_array().unwrap();
+    let find = |manipulator: &str, quantity: &str| {
+        rows.iter()
+            .find(|r| r["manipulator"] == manipulator && r["quantity"] == quantity)
+            .unwrap_or_else(|| panic!("{manipulator}: {quantity}"))
+    };
+    // The RRRP-2 decouples on a plane; at a point of it Det[JᵀJ] is of units L^2 (Table
+    // 3.2, frame 0), here in mm².
+    let det = find("RRRP-2", "Det[JᵀJ] at a decouple point");
+    assert_eq!(det["units"], "L^2");
+    assert_eq!(det["length_unit"], "mm");
+    assert_eq!(det["frames"], serde_json::json!(["t"]));
+    assert!(det["value"].as_f64().unwrap() > 0.0);
+    // Joint values: numbers, each with its unit.
+    let joints = find("SCARA (RRRP)", "joint values");
+    assert_eq!(
+        joints["value"],
+        serde_json::json!([0.37, -0.81, 1.23, 0.52])
+    );
+    assert_eq!(
+        joints["units"],
+        serde_json::json!(["rad", "rad", "rad", "mm"])
+    );
+    // Decouple frames: booleans. Frame 0 of the RRRP-2 is one (eq. 4.39), frame 2 not (4.40).
+    let flags: Vec<&serde_json::Value> = rows
+        .iter()
+        .filter(|r| {
+            r["manipulator"] == "RRRP-2" && r["quantity"] == "J† consistent (decouple frame)"
+        })
+        .collect();
+    let frame_of = |f: &str| {
+        flags
+            .iter()
+            .find(|r| r["frames"].as_array().unwrap().iter().any(|x| x == f))
+            .unwrap()["value"]
+            .clone()
+    };
+    assert_eq!(frame_of("0"), serde_json::json!(true));
+    assert_eq!(frame_of("2"), serde_json::json!(false));
+    // As many rows, frames split, as the TSV (which leaves out the rules).
+    let tsv = report(&["--format", "tsv", "--units", "mm"]);
+    let tsv_rows = String::from_utf8_lossy(&tsv.stdout).lines().count() - 1;
+    let json_rows: usize = rows
+        .iter()
+        .filter(|r| r["section"] != "rules")
+        .map(|r| r["frames"].as_array().unwrap().len().max(1))
+        .sum();
+    assert_eq!(json_rows, tsv_rows);
+}
+
+/// `--manipulator` filters every section, the type rules (shown on a planar R-P arm) too.
+#[test]
+fn manipulator_filters_every_section() {
+    let text = |args: &[&str]| String::from_utf8_lossy(&report(args).stdout).into_owned();
+    let scara = text(&["--manipulator", "scara"]);
+    assert!(!scara.contains("The type rules"), "{scara}");
+    assert!(scara.contains("SCARA (RRRP)"));
+    let rules = text(&["--manipulator", "r-p arm"]);
+    assert!(rules.contains("The type rules"), "{rules}");
+    assert!(!rules.contains("Table 3.2"), "{rules}");
+}
+
+/// The commands the example data files tell users to run do run.
+#[test]
+fn the_example_files_commands_run() {
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/data");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(data).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for line in text.lines().filter(|l| l.starts_with('#')) {
+            let Some((_, command)) = line.split_once("Run: ") else {
+                continue;
+            };
+            let (program, args) = command.split_once(" -- ").unwrap_or((command, ""));
+            assert_eq!(
+                program.trim(),
+                "cargo run --release -p kinestat-report",
+                "{}: {line}",
+                path.display()
+            );
+            let args: Vec<&str> = args.split_whitespace().collect();
+            let out = Command::new(env!("CARGO_BIN_EXE_kinestat-report"))
+                .args(&args)
+                .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+                .output()
+                .unwrap();
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "{}: {line}: {}",
+                path.display(),
+                String::from_utf8_lossy(&out.stderr)
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 1);
 }

@@ -3,6 +3,9 @@
 use crate::dimension::Dimension;
 use crate::matrix::Matrix;
 use crate::space::Shape;
+use alloc::vec::Vec;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 use super::length_powers::LengthPowers;
 

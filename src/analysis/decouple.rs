@@ -6,6 +6,8 @@ use crate::kernels::jacobi_svd;
 use crate::matrix::Matrix;
 use crate::space::Shape;
 use crate::typelevel::storage::MatrixStorage;
+use alloc::format;
+use alloc::vec::Vec;
 use core::fmt;
 
 use super::witness::{in_working_length, pseudo_inverse_witness, WitnessError};

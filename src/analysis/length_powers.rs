@@ -5,8 +5,11 @@ use crate::dimension::Dimension;
 use crate::matrix::Matrix;
 use crate::space::Shape;
 use crate::typelevel::storage::MatrixStorage;
+use alloc::vec::Vec;
 use core::fmt;
 use nalgebra::{Complex, DMatrix};
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 /// The powers of length that the terms of a scalar carry, with their share of the value.
 #[derive(Clone, Debug, PartialEq)]
@@ -67,8 +70,7 @@ impl LengthPowers {
         let number = |i: usize, j: usize| numbers.get(i * n + j).copied().unwrap_or(0.0);
         let samples: Vec<Complex<f64>> = (0..POINTS)
             .map(|k| {
-                let lambda =
-                    Complex::from_polar(1.0, core::f64::consts::TAU * k as f64 / POINTS as f64);
+                let lambda = unit_complex(core::f64::consts::TAU * k as f64 / POINTS as f64);
                 let scaled =
                     DMatrix::from_fn(m, n, |i, j| lambda.powi(exponent(i, j)) * number(i, j));
                 match gram {
@@ -85,7 +87,7 @@ impl LengthPowers {
                     .enumerate()
                     .map(|(k, f)| {
                         let angle = -core::f64::consts::TAU * (k * p) as f64 / POINTS as f64;
-                        f * Complex::from_polar(1.0, angle)
+                        f * unit_complex(angle)
                     })
                     .sum();
                 let power = if p > POINTS / 2 {
@@ -150,4 +152,10 @@ impl fmt::Display for LengthPowers {
         }
         Ok(())
     }
+}
+
+/// `e^{iθ}` (num-complex's `from_polar` needs `std`).
+fn unit_complex(angle: f64) -> Complex<f64> {
+    let (sin, cos) = angle.sin_cos();
+    Complex::new(cos, sin)
 }

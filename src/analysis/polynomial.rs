@@ -2,6 +2,13 @@
 //! closed form).
 
 use crate::error::LinalgError;
+use alloc::format;
+use alloc::string::String;
+use alloc::string::ToString;
+use alloc::vec;
+use alloc::vec::Vec;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 /// A polynomial in named parameters, as found by [`fit_polynomial`]: `(exponents, coefficient)`
 /// per monomial, exponents in the order of the parameters.

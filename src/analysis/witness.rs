@@ -8,7 +8,10 @@ use crate::matrix::{Matrix, MatrixSi};
 use crate::space::Shape;
 use crate::typelevel::storage::{MatrixStorage, Size};
 use crate::units::UnitSystem;
+use alloc::vec::Vec;
 use core::fmt;
+#[cfg(not(feature = "std"))]
+use num_traits::Float as _;
 
 /// A pseudo-inverse entry that does not scale as its units say it must.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,7 +53,7 @@ impl fmt::Display for WitnessError {
     }
 }
 
-impl std::error::Error for WitnessError {}
+impl core::error::Error for WitnessError {}
 
 impl From<LinalgError> for WitnessError {
     fn from(e: LinalgError) -> Self {

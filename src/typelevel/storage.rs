@@ -7,7 +7,9 @@
 //! implemented once, generically, for every `Const<N>`: after inlining, the typed
 //! operations are exactly nalgebra's.
 
-use nalgebra::{Const, DMatrix, SMatrix, SVector};
+#[cfg(feature = "alloc")]
+use nalgebra::DMatrix;
+use nalgebra::{Const, SMatrix, SVector};
 
 /// A length of a units space, `Const<N>` for some `N`; carries the fixed-size storage.
 pub trait Size: Copy + 'static + Send + Sync {
@@ -122,6 +124,7 @@ pub trait VectorStorage<L: Size>:
     fn dot(&self, b: &Self) -> f64;
     /// Componentwise product.
     fn component_mul(&self, b: &Self) -> Self;
+    #[cfg(feature = "alloc")]
     /// A dynamic copy.
     fn to_dvector(&self) -> nalgebra::DVector<f64>;
 }
@@ -166,6 +169,7 @@ pub trait MatrixStorage<R: Size, C: Size>:
     fn tr_mul_matrix<P: Size>(&self, b: &R::Matrix<P>) -> C::Matrix<P>;
     /// Column `j`.
     fn column(&self, j: usize) -> R::Vector;
+    #[cfg(feature = "alloc")]
     /// A dynamic copy.
     fn to_dmatrix(&self) -> DMatrix<f64>;
     /// From a dynamic matrix of the same size, column-major.
@@ -362,6 +366,7 @@ impl<const N: usize> VectorStorage<Const<N>> for SVector<f64, N> {
     fn component_mul(&self, b: &Self) -> Self {
         nalgebra::Matrix::component_mul(self, b)
     }
+    #[cfg(feature = "alloc")]
     fn to_dvector(&self) -> nalgebra::DVector<f64> {
         nalgebra::DVector::from_column_slice(nalgebra::Matrix::as_slice(self))
     }
@@ -420,6 +425,7 @@ impl<const M: usize, const N: usize> MatrixStorage<Const<M>, Const<N>> for SMatr
     fn column(&self, j: usize) -> SVector<f64, M> {
         nalgebra::Matrix::column(self, j).into_owned()
     }
+    #[cfg(feature = "alloc")]
     fn to_dmatrix(&self) -> DMatrix<f64> {
         DMatrix::from_column_slice(M, N, nalgebra::Matrix::as_slice(self))
     }
