@@ -57,7 +57,7 @@ use crate::matrix::Matrix;
 use crate::screw::{Twist, TwistShape, Wrench};
 use crate::space::Shape;
 use alloc::vec::Vec;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 /// The decomposition of an arm's twist and wrench spaces at one configuration, in frame `F`;

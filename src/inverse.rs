@@ -56,7 +56,7 @@ use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::{Vector, VectorSi};
 #[cfg(feature = "alloc")]
 use alloc::vec::Vec;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 /// Default relative tolerance on singular values for rank decisions: `1e-10`.

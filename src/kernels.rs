@@ -13,7 +13,7 @@
 #[cfg(feature = "alloc")]
 use alloc::vec::Vec;
 use nalgebra::SMatrix;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::error::LinalgError;
@@ -407,6 +407,7 @@ pub(crate) fn first_bad_pivot(a: &[f64], l: &mut [f64], n: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::vec::Vec;
 
     /// The largest magnitude wherever it sits (in the four lanes or the remainder), NaN
     /// ignored as `f64::max` ignores it, and 0 for no values.

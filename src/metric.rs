@@ -2,7 +2,7 @@
 //! vectors of one units space (eq. 1.83) and move by congruence (eq. 1.84).
 
 use core::fmt;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};

@@ -20,7 +20,7 @@ use alloc::string::String;
 use alloc::string::ToString;
 use core::fmt;
 use core::str::FromStr;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::analysis::{DecoupleSet, DecoupleSetIn};

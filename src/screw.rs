@@ -25,7 +25,7 @@
 //! ```
 
 use nalgebra::Vector3;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::dimension::{

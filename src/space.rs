@@ -177,7 +177,7 @@ impl Columns for NoColumns {
     }
 }
 
-/// A coordinate frame, used as a phantom type. Its [`Tag::name`] is written with serialized
+/// A coordinate frame, used as a phantom type. Its name ([`Tag::write_name`]) is written with serialized
 /// twists, wrenches and matrices and checked when they are read back. Declare one with
 /// [`frame!`](crate::frame!).
 pub trait Frame: Tag {}

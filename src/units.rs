@@ -20,7 +20,7 @@
 #![allow(non_upper_case_globals)]
 
 use core::fmt;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::dimension::*;

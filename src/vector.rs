@@ -61,7 +61,7 @@
 //! ```
 
 use core::marker::PhantomData;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Prod, Quantity};

@@ -3,15 +3,19 @@
 //! is its consistent replacement, which must compile and run.
 //!
 //! Regenerate the snapshots after a deliberate change of message with
-//! `TRYBUILD=overwrite cargo test --test ui`, and read the diff.
+//! `TRYBUILD=overwrite cargo test --all-features --test ui`, and read the diff.
 
-/// The snapshots are taken as the README's test command builds the crate: the workspace
-/// turns on `runtime` (the report needs it) and no other optional feature. rustc shortens or
-/// spells out the paths it prints depending on the items the build has, so the same errors
-/// differ in spelling between feature sets; this test runs in that one set only.
+/// The snapshots are taken as the README's test command builds the crate: every feature on
+/// (`cargo test --all-features`). rustc shortens or spells out the paths it prints depending
+/// on the items the build has, so the same errors differ in spelling between feature sets;
+/// this test runs in that one set only.
 #[cfg(all(
+    feature = "std",
     feature = "runtime",
-    not(any(feature = "serde", feature = "uom", feature = "urdf"))
+    feature = "serde",
+    feature = "uom",
+    feature = "urdf",
+    feature = "rayon"
 ))]
 #[test]
 fn inconsistent_operations_do_not_compile() {

@@ -4,7 +4,7 @@ use crate::dimension::Dimension;
 use crate::matrix::Matrix;
 use crate::space::Shape;
 use alloc::vec::Vec;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 use super::length_powers::LengthPowers;

@@ -8,7 +8,7 @@ use crate::typelevel::storage::MatrixStorage;
 use alloc::vec::Vec;
 use core::fmt;
 use nalgebra::{Complex, DMatrix};
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 /// The powers of length that the terms of a scalar carry, with their share of the value.

@@ -10,7 +10,7 @@ use crate::typelevel::storage::{MatrixStorage, Size};
 use crate::units::UnitSystem;
 use alloc::vec::Vec;
 use core::fmt;
-#[cfg(not(feature = "std"))]
+#[cfg(not(any(feature = "std", test)))]
 use num_traits::Float as _;
 
 /// A pseudo-inverse entry that does not scale as its units say it must.
