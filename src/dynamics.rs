@@ -181,8 +181,15 @@ pub enum DynamicsError {
     /// `M(q)` is not positive definite: a joint moves no mass (a massless distal chain)
     /// and its acceleration is undetermined.
     SingularInertia,
-    /// A linear-algebra failure (the task-space inertia of a Jacobian without full row
-    /// rank).
+    /// The Jacobian given to [`Dynamics::task_inertia`] does not have full row rank (fewer
+    /// than six joints, or a singular configuration), so `J M⁻¹ Jᵀ` has no inverse.
+    TaskRank {
+        /// The Jacobian's numerical rank.
+        rank: usize,
+        /// The rank `Λ` needs: the number of the Jacobian's rows.
+        required: usize,
+    },
+    /// A linear-algebra failure.
     Linalg(LinalgError),
     /// The chain refused the request.
     Chain(ChainError),
@@ -210,6 +217,10 @@ impl fmt::Display for DynamicsError {
             DynamicsError::SingularInertia => write!(
                 f,
                 "the joint-space inertia is not positive definite: a joint moves no mass"
+            ),
+            DynamicsError::TaskRank { rank, required } => write!(
+                f,
+                "the Jacobian has rank {rank}, not full row rank {required}: no task-space inertia (fewer than six joints, or a singular configuration)"
             ),
             DynamicsError::Linalg(e) => write!(f, "{e}"),
             DynamicsError::Chain(e) => write!(f, "{e}"),
@@ -558,8 +569,8 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// in frame `F` (the tool frame, usually): the kinetic-energy metric of the twists of
     /// `F`, so that `|V|²_Λ` is twice the least kinetic energy of the arm moving `F` with
     /// twist `V` (Khatib 1987). It equals `(J#)ᵀ M J#` for Khatib's dynamically consistent
-    /// inverse `J# = J.weighted_right_inverse(&M)` (eq. 5.31). An error if `J` does not have
-    /// full row rank (fewer than six joints, or a singular configuration).
+    /// inverse `J# = J.weighted_right_inverse(&M)` (eq. 5.31). [`DynamicsError::TaskRank`] if
+    /// `J` does not have full row rank (fewer than six joints, or a singular configuration).
     pub fn task_inertia<F: Frame>(
         &self,
         q: &JointPositions<R>,
@@ -571,7 +582,15 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         let jt = jacobian.as_si().transpose();
         let y = <JointCount<R> as Len>::solve_lower(m.cholesky_si(), &jt);
         let mobility =
-            Metric::<crate::dimension::Inv<Mass>, WrenchShape<F>>::from_si(y.tr_mul_matrix(&y))?;
+            Metric::<crate::dimension::Inv<Mass>, WrenchShape<F>>::from_si(y.tr_mul_matrix(&y))
+                .map_err(|e| match e {
+                    // Positive semi-definite by construction: not definite means J loses rank.
+                    LinalgError::NotPositiveDefinite { .. } => DynamicsError::TaskRank {
+                        rank: jacobian.rank().unwrap_or(0),
+                        required: 6,
+                    },
+                    e => DynamicsError::Linalg(e),
+                })?;
         Ok(mobility.inverse())
     }
 

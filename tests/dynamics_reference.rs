@@ -747,3 +747,31 @@ fn spatial_inertia_centre_of_mass_moves_with_the_frame() {
         .centre_of_mass()
         .is_none());
 }
+
+/// At the UR5's wrist singularity (θ₅ = 0: the axes of joints 4 and 6 parallel) its Jacobian
+/// has rank 5, so `J M⁻¹ Jᵀ` is singular and there is no task-space inertia: the error says
+/// so, with the rank, rather than that some pivot of a Cholesky factorisation failed.
+#[test]
+fn task_inertia_at_a_singularity_says_the_jacobian_lost_rank() {
+    let arm = Dynamics::new(
+        catalogue::ur5(),
+        &catalogue::ur5_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let q = JointPositions::<Ur5>::from_si_array([0.3, -1.1, 1.4, -0.6, 0.0, 0.7]);
+    let j = arm.kinematics().jacobian_tool(&q).unwrap();
+    let err = arm.task_inertia(&q, &j).unwrap_err();
+    assert_eq!(
+        err,
+        DynamicsError::TaskRank {
+            rank: 5,
+            required: 6
+        }
+    );
+    assert!(err.to_string().contains("not full row rank"), "{err}");
+    // Away from it, Λ exists.
+    let q = JointPositions::<Ur5>::from_si_array([0.3, -1.1, 1.4, -0.6, 0.5, 0.7]);
+    let j = arm.kinematics().jacobian_tool(&q).unwrap();
+    assert!(arm.task_inertia(&q, &j).is_ok());
+}
