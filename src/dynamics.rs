@@ -189,6 +189,13 @@ pub enum DynamicsError {
         /// The rank `Λ` needs: the number of the Jacobian's rows.
         required: usize,
     },
+    /// A result is beyond the range of `f64` although every input is finite (joint rates of
+    /// 1e155 rad/s make forces of 1e310): an error, never an infinite or NaN answer.
+    Overflow {
+        /// What overflowed: `"joint forces"`, `"joint-space inertia"`, `"bias forces"`,
+        /// `"kinetic energy"`, `"potential energy"`.
+        output: &'static str,
+    },
     /// A linear-algebra failure.
     Linalg(LinalgError),
     /// The chain refused the request.
@@ -221,6 +228,10 @@ impl fmt::Display for DynamicsError {
             DynamicsError::TaskRank { rank, required } => write!(
                 f,
                 "the Jacobian has rank {rank}, not full row rank {required}: no task-space inertia (fewer than six joints, or a singular configuration)"
+            ),
+            DynamicsError::Overflow { output } => write!(
+                f,
+                "{output} beyond the range of f64, though every input is finite"
             ),
             DynamicsError::Linalg(e) => write!(f, "{e}"),
             DynamicsError::Chain(e) => write!(f, "{e}"),
@@ -321,6 +332,17 @@ fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
             joint,
             value,
         }),
+    }
+}
+
+/// An output of finite inputs that is not finite is an overflow (checked as [`check`] checks
+/// inputs, in one branch-free pass).
+#[inline(always)]
+fn finite_output(values: &[f64], output: &'static str) -> Result<(), DynamicsError> {
+    if values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0 {
+        Ok(())
+    } else {
+        Err(DynamicsError::Overflow { output })
     }
 }
 
@@ -467,13 +489,15 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         if let Some(w) = external {
             check_wrenches::<R>(w)?;
         }
-        Ok(JointForces::from_si(self.newton_euler(
+        let tau = self.newton_euler(
             q,
             rates,
             q_ddot.map(|a| a.as_si().as_slice()),
             gravity,
             external,
-        )))
+        );
+        finite_output(tau.as_slice(), "joint forces")?;
+        Ok(JointForces::from_si(tau))
     }
 
     /// The joint-space inertia `M(q)`, the kinetic-energy metric of the joint space
@@ -483,7 +507,9 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// moves no mass).
     pub fn joint_inertia(&self, q: &JointPositions<R>) -> Result<JointInertia<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
-        JointInertia::<R>::from_si(self.composite(q)).map_err(|e| match e {
+        let m = self.composite(q);
+        finite_output(m.as_slice(), "joint-space inertia")?;
+        JointInertia::<R>::from_si(m).map_err(|e| match e {
             LinalgError::NotPositiveDefinite { .. } => DynamicsError::SingularInertia,
             e => DynamicsError::Linalg(e),
         })
@@ -496,7 +522,9 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         q: &JointPositions<R>,
     ) -> Result<JointInertiaMatrix<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
-        Ok(crate::Matrix::from_si(self.composite(q)))
+        let m = self.composite(q);
+        finite_output(m.as_slice(), "joint-space inertia")?;
+        Ok(crate::Matrix::from_si(m))
     }
 
     /// Forward dynamics: the accelerations `q̈ = M(q)⁻¹ (τ − h(q, q̇) − g(q))` the joint
@@ -543,6 +571,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
                 .placed(inertia, &state.rotation, &state.origin)
                 .kinetic_energy(&twist);
         }
+        finite_output(&[energy.si()], "kinetic energy")?;
         Ok(energy)
     }
 
@@ -562,6 +591,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
                 -self.gravity.acceleration.dot(&placed.first_moment)
             })
             .sum();
+        finite_output(&[u], "potential energy")?;
         Ok(Quantity::from_si(u))
     }
 
@@ -751,11 +781,14 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         self.check_inputs(q, q_dot)?;
         check(tau.as_si().as_slice(), "joint force")?;
         let (bias, m) = self.sweep(q, q_dot.as_si().as_slice(), None, true, external, true);
+        finite_output(m.as_slice(), "joint-space inertia")?;
+        finite_output(bias.as_slice(), "bias forces")?;
         let l = <JointCount<R> as Len>::cholesky(&m).ok_or(DynamicsError::SingularInertia)?;
         let mut rhs = *tau.as_si();
         for (r, b) in rhs.as_mut_slice().iter_mut().zip(bias.as_slice()) {
             *r -= b;
         }
+        finite_output(rhs.as_slice(), "joint forces less the bias forces")?;
         let y = <JointCount<R> as Len>::solve_lower_vector(&l, &rhs);
         let x = <JointCount<R> as Len>::solve_lower_transpose_vector(&l, &y);
         if !x.as_slice().iter().all(|v| v.is_finite()) {

@@ -179,3 +179,59 @@ fn dynamics_keeps_its_bodies_and_gravity_prints_its_frame() {
         "{shown}"
     );
 }
+
+/// Joint rates of 1e155 rad/s make Coriolis forces of order (1e155)² = 1e310 and a kinetic
+/// energy as large, beyond `f64`: every call says so, none answers inf or NaN, and forward
+/// dynamics does not blame a massless joint. At 1e150 the same calls still answer, and the
+/// Coriolis forces are quadratic in the rates (h(q, k q̇) = k² h(q, q̇)).
+#[test]
+fn rates_whose_results_overflow_are_errors_not_infinities() {
+    use kinestat::dynamics::{Dynamics, DynamicsError, Gravity};
+    use kinestat::robot::{JointAccelerations, JointForces};
+    let arm = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::standard(),
+    )
+    .unwrap();
+    let q = JointPositions::<Panda>::from_si_array([0.1, -0.4, 0.2, -2.0, 0.3, 1.8, 0.8]);
+    let rates = [0.3, -0.2, 0.4, 0.1, -0.5, 0.2, 0.6];
+    let at = |k: f64| JointRates::<Panda>::from_si_array(rates.map(|r| r * k));
+    let overflow = |output| DynamicsError::Overflow { output };
+    let fast = at(1e155);
+    let zero = JointAccelerations::<Panda>::zeros();
+    assert_eq!(
+        arm.coriolis_forces(&q, &fast),
+        Err(overflow("joint forces"))
+    );
+    assert_eq!(arm.bias_forces(&q, &fast), Err(overflow("joint forces")));
+    assert_eq!(
+        arm.inverse_dynamics(&q, &fast, &zero),
+        Err(overflow("joint forces"))
+    );
+    assert_eq!(
+        arm.kinetic_energy(&q, &fast),
+        Err(overflow("kinetic energy"))
+    );
+    assert_eq!(
+        arm.forward_dynamics(&q, &fast, &JointForces::zeros()),
+        Err(overflow("bias forces"))
+    );
+    let message = overflow("joint forces").to_string();
+    assert!(message.contains("beyond the range of f64"), "{message}");
+    // Still in range: the answers obey the scaling law of a quadratic form.
+    let (h1, h) = (
+        arm.coriolis_forces(&q, &at(1.0)).unwrap(),
+        arm.coriolis_forces(&q, &at(1e150)).unwrap(),
+    );
+    let size = h1.as_si().amax();
+    assert!(size > 0.0);
+    for (a, b) in h1.as_si().iter().zip(h.as_si().iter()) {
+        assert!((b / 1e300 - a).abs() <= 1e-12 * size, "{a} {b}");
+    }
+    let (e1, e) = (
+        arm.kinetic_energy(&q, &at(1.0)).unwrap(),
+        arm.kinetic_energy(&q, &at(1e150)).unwrap(),
+    );
+    assert!((e.si() / 1e300 - e1.si()).abs() <= 1e-12 * e1.si());
+}
