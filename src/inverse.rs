@@ -46,7 +46,7 @@ use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot};
 use crate::dimension::{Sqrt, SquareRoot};
 use crate::error::LinalgError;
 use crate::gates::MetricOn;
-use crate::kernels::{balance, check_finite_si, jacobi_svd, SingularValues};
+use crate::kernels::{balance, check_finite_si, jacobi_svd, times_power_of_two, SingularValues};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 #[cfg(feature = "alloc")]
@@ -468,8 +468,21 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         }
         // Back from the metrics' coordinates: x = L_x⁻ᵀ x̄, y = L_u⁻ᵀ ȳ.
         let (mut inputs, mut outputs, mut values) = (Vec::new(), Vec::new(), Vec::new());
+        let largest = pairs.first().map_or(0.0, |p| p.0);
         for (s, x, y) in pairs {
-            values.push(Quantity::from_si(s * s));
+            // σ² of a matrix of 1e160 (or 1e-170) does not fit an f64: an error, not ∞ or 0;
+            // but a σ at round-off of σ₁ is a zero whose square may underflow.
+            let squared = s * s;
+            let squared = if squared.is_normal() || s == 0.0 {
+                squared
+            } else if squared.is_finite() && s <= RANK_TOLERANCE * largest {
+                0.0
+            } else {
+                return Err(LinalgError::Overflow {
+                    algorithm: "weighted SVD (a σ² beyond the range of f64)",
+                });
+            };
+            values.push(Quantity::from_si(squared));
             if s > 0.0 && s.is_finite() {
                 inputs.push(C::Len::solve_lower_transpose_vector(&lx, &x));
                 outputs.push(R::Len::solve_lower_transpose_vector(&lu, &y));
@@ -706,13 +719,6 @@ fn in_range<R: Shape, C: Shape>(
         None => kernel(a, out),
         Some((scaled, e)) => kernel(&scaled, out) && unscaled::<C, R>(out, e),
     }
-}
-
-/// `x 2ⁿ`, in two steps where `2ⁿ` alone would not be a normal `f64`.
-#[inline(always)]
-fn times_power_of_two(x: f64, n: i32) -> f64 {
-    let half = n / 2;
-    x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
 }
 
 /// The inverse of `2ᵉ A'` from that of `A'` in place: `2⁻ᵉ A'#`, and whether it is finite

@@ -196,6 +196,14 @@ impl SingularValues {
     }
 }
 
+/// `x · 2ⁿ`, in two steps so that `2ⁿ` itself need not fit an `f64` (|n| up to about 2 000):
+/// exact unless the result leaves the normal range.
+#[inline(always)]
+pub(crate) fn times_power_of_two(x: f64, n: i32) -> f64 {
+    let half = n / 2;
+    x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
+}
+
 /// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`
 /// matrix `w` until they are mutually orthogonal, accumulating the rotations in the `n × n`
 /// matrix `v` (which must start as the identity), so that `B V = W` and `σⱼ = |wⱼ|`.
@@ -214,6 +222,21 @@ pub(crate) fn jacobi_svd(
     const SWEEPS: usize = 60;
     let tolerance = f64::EPSILON * m.max(1) as f64;
     let col = |j: usize| j * m..(j + 1) * m;
+    // The sweeps square entries (column norms and their products), which leave the range of
+    // f64 for entries beyond about 1e±77 although the SVD is scale-invariant: they run on
+    // 2ᵉ W with the largest entry in [1, 2) — exact, a power of two — and W and the σⱼ are
+    // scaled back.
+    let largest = largest_magnitude(w);
+    let e = if largest > 0.0 && largest.is_finite() {
+        -(largest.log2().floor() as i32)
+    } else {
+        0
+    };
+    if e != 0 {
+        for x in w.iter_mut() {
+            *x = times_power_of_two(*x, e);
+        }
+    }
     // Columns this small are round-off of a zero singular value: rotating them against the
     // others only shuffles noise and would never converge.
     let total: f64 = w.iter().map(|x| x * x).sum();
@@ -250,7 +273,19 @@ pub(crate) fn jacobi_svd(
         if !rotated {
             let mut values = [0.0; 16];
             for (j, out) in values.iter_mut().enumerate().take(n) {
-                *out = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
+                let scaled = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
+                *out = times_power_of_two(scaled, -e);
+            }
+            if e != 0 {
+                for x in w.iter_mut() {
+                    *x = times_power_of_two(*x, -e);
+                }
+            }
+            // σ ≤ √(mn) max|aᵢⱼ|: beyond f64 only for entries within √(mn) of its largest.
+            if values.iter().any(|s| !s.is_finite()) {
+                return Err(LinalgError::Overflow {
+                    algorithm: "singular value decomposition",
+                });
             }
             return Ok(SingularValues {
                 values,
