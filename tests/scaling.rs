@@ -48,12 +48,13 @@ fn panda_jacobian() -> kinestat::chain::Jacobian<Panda, Base<Panda>> {
     catalogue::panda().jacobian::<0>(&q).unwrap()
 }
 
-fn metrics(
-    twist_scale: f64,
-) -> (
+/// A twist metric (kg: mass on the linear rows) and a joint metric (kg·m²) of the Panda.
+type Metrics = (
     Metric<Mass, TwistShape<Base<Panda>>>,
     Metric<MomentOfInertia, Joints<Panda>>,
-) {
+);
+
+fn metrics(twist_scale: f64) -> Metrics {
     (
         Metric::from_diagonal_si([2.0, 2.0, 2.0, 0.05, 0.05, 0.05].map(|x| x * twist_scale))
             .unwrap(),
