@@ -120,20 +120,40 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
     /// energy for a kinetic-energy metric), since "unit length" in a metric is no physical
     /// size — and what `A` makes of it, `A x = σᵢ yᵢ`, of `M_u`-size `σᵢ² · size`. The
     /// principal axes of the manipulability ellipsoid `{A x : |x|²_{M_x} ≤ size}` are the
-    /// second vectors (eq. 5.24–5.31 with the metrics made explicit). `None` past the rank
-    /// found (`σᵢ > 0`).
+    /// second vectors (eq. 5.24–5.31 with the metrics made explicit).
+    ///
+    /// [`LinalgError::RankDeficient`] past the rank found (`σᵢ > 0`),
+    /// [`LinalgError::InvalidParameter`] for a size that is not positive and finite, and
+    /// [`LinalgError::Overflow`] where the axis does not fit an `f64`.
     pub fn principal_axis<S: Dimension>(
         &self,
         i: usize,
         size: Quantity<Prod<Kx, Prod<S, S>>>,
-    ) -> Option<PrincipalAxis<K, S, R, C>> {
-        let (x, y) = (self.inputs.get(i)?, self.outputs.get(i)?);
-        let sigma = self.singular_values_squared.get(i)?.si().sqrt();
+    ) -> Result<PrincipalAxis<K, S, R, C>, LinalgError> {
+        if !(size.si() > 0.0 && size.si().is_finite()) {
+            return Err(LinalgError::InvalidParameter {
+                parameter: "size of a principal axis",
+                value: size.si(),
+            });
+        }
+        let (Some(x), Some(y), Some(sigma_squared)) = (
+            self.inputs.get(i),
+            self.outputs.get(i),
+            self.singular_values_squared.get(i),
+        ) else {
+            return Err(LinalgError::RankDeficient {
+                rank: self.inputs.len(),
+                required: i + 1,
+            });
+        };
         let scale = size.si().sqrt();
-        Some((
-            TypedVector::from_si(*x * scale),
-            TypedVector::from_si(*y * (scale * sigma)),
-        ))
+        let (x, y) = (*x * scale, *y * (scale * sigma_squared.si().sqrt()));
+        check_finite_si(x.as_slice(), C::LEN)
+            .and_then(|()| check_finite_si(y.as_slice(), R::LEN))
+            .map_err(|_| LinalgError::Overflow {
+                algorithm: "principal axis",
+            })?;
+        Ok((TypedVector::from_si(x), TypedVector::from_si(y)))
     }
 
     /// The consistent manipulability: the product of the weighted singular values squared,

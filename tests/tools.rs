@@ -147,6 +147,29 @@ fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability()
     let axes: Vec<_> = (0..6)
         .map(|i| svd.principal_axis::<AngularVelocity>(i, size).unwrap())
         .collect();
+    // Past the rank, and sizes that are no size: typed errors, not axes of NaN.
+    assert_eq!(
+        svd.principal_axis::<AngularVelocity>(6, size).unwrap_err(),
+        kinestat::LinalgError::RankDeficient {
+            rank: 6,
+            required: 7
+        }
+    );
+    for bad in [-1.0, 0.0, f64::NAN, f64::INFINITY] {
+        let err = svd
+            .principal_axis::<AngularVelocity>(0, Quantity::from_si(bad))
+            .unwrap_err();
+        assert!(
+            matches!(err, kinestat::LinalgError::InvalidParameter { .. }),
+            "{bad}: {err}"
+        );
+    }
+    // The largest size there is: finite axes (√1e308 = 1e154 times unit ones), or an overflow
+    // error, never infinite entries.
+    match svd.principal_axis::<AngularVelocity>(0, Quantity::from_si(f64::MAX)) {
+        Ok((x, y)) => assert!(x.as_si().amax().is_finite() && y.as_si().amax().is_finite()),
+        Err(e) => assert!(matches!(e, kinestat::LinalgError::Overflow { .. }), "{e}"),
+    }
     for (i, (x, y)) in axes.iter().enumerate() {
         let s2 = svd.singular_values_squared[i].si();
         assert!(((j * *x) - *y).as_si().norm() < 1e-12 * y.as_si().norm());
