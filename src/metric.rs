@@ -27,8 +27,9 @@ type Inner<K, X, Y> = Prod<K, Prod<<X as TypedVector>::Scale, <Y as TypedVector>
 /// a rigid body (`K` = kg) on twists (`S` = m/s) it is an energy, in joules.
 ///
 /// A metric is checked when built: finite, symmetric (relative tolerance
-/// [`crate::matrix::SYMMETRY_TOLERANCE`]) and positive definite (Cholesky). Its Cholesky
-/// factor is kept, so norms and generalized inverses reuse it.
+/// [`crate::matrix::SYMMETRY_TOLERANCE`]), positive definite (Cholesky), and with an inverse
+/// that fits an `f64` (entries down to about 1e-308, the smallest normal numbers). Its
+/// Cholesky factor and inverse are kept, so norms and generalized inverses reuse them.
 ///
 /// ```
 /// use kinestat::{Metric, Coordinates, Matrix, shape, Dual};
@@ -65,6 +66,12 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         let matrix: Matrix<K, Dual<U>, U> = Matrix::from_si(matrix.into_si());
         let l = crate::matrix::definite_cholesky::<U>(matrix.as_si())?;
         let inverse = inverse_from_factor::<U>(&l);
+        // Entries below about 1e-308 (subnormal) have an inverse beyond f64.
+        if !inverse.as_slice().iter().all(|v| v.is_finite()) {
+            return Err(LinalgError::Overflow {
+                algorithm: "inverse of the metric",
+            });
+        }
         let n = U::LEN;
         let diagonal = (matrix.as_si().as_slice().iter().enumerate())
             .all(|(k, v)| *v == 0.0 || k % (n + 1) == 0);

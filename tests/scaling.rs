@@ -142,3 +142,82 @@ fn weighted_svd_follows_the_metric_scale() {
         }
     }
 }
+
+/// `J#` does not depend on the scale of either metric (eq. 1.80: scaling `M_u` by c scales
+/// `L_u` by √c and `B†` by 1/√c). With the metrics of the SCARA (tall: the left-inverse
+/// path) and of the Panda (wide: the right-inverse path) scaled by 10ᵏ, k from −300 to 300,
+/// and down to the last normal numbers, `J#` is the unscaled one. Below, a metric with
+/// subnormal entries (1e-310), whose inverse is beyond `f64`, is refused: it was accepted,
+/// and `J#` with it was `Ok(NaN)` for the SCARA and 88 % off for the Panda.
+#[test]
+fn weighted_inverse_does_not_depend_on_the_metrics_scale() {
+    // A macro, not a generic function: the storage of a generic robot's matrices is a type
+    // the test cannot do arithmetic on.
+    macro_rules! check {
+        ($robot:ty, $j:expr, $twist:expr, $joints:expr) => {{
+            let (j, twist, joints) = ($j, $twist, $joints);
+            let metric_v = |scale: f64| {
+                Metric::<Mass, TwistShape<Base<$robot>>>::from_diagonal_si(
+                    twist.map(|x: f64| x * scale),
+                )
+            };
+            let metric_q = |scale: f64| {
+                Metric::<MomentOfInertia, Joints<$robot>>::from_diagonal_si(
+                    joints.map(|x: f64| x * scale),
+                )
+            };
+            let reference = j
+                .weighted_inverse(&metric_v(1.0).unwrap(), &metric_q(1.0).unwrap())
+                .unwrap();
+            let size = reference.as_si().amax();
+            // Powers of ten, and the last decades above the subnormal range for the smallest
+            // entry (0.05): 5e-307 · 0.05 = 2.5e-308 is still a normal number.
+            let scales = (-300..=300)
+                .map(|k| 10f64.powi(k))
+                .chain([1e-303, 1e-304, 1e-305, 1e-306, 5e-307]);
+            for scale in scales {
+                for (mv, mq) in [
+                    (metric_v(scale), metric_q(1.0)),
+                    (metric_v(1.0), metric_q(scale)),
+                    (metric_v(scale), metric_q(scale)),
+                ] {
+                    let (mv, mq) = (mv.unwrap(), mq.unwrap());
+                    let inverse = j
+                        .weighted_inverse(&mv, &mq)
+                        .unwrap_or_else(|e| panic!("scale {scale:e}: {e}"));
+                    let error = (inverse.as_si() - reference.as_si()).amax();
+                    assert!(
+                        error <= 1e-9 * size,
+                        "scale {scale:e}: off by {error} of {size}"
+                    );
+                }
+            }
+            // Below the normal range the metric itself is refused: its inverse is no f64.
+            assert!(matches!(
+                metric_v(1e-310),
+                Err(LinalgError::Overflow { .. })
+            ));
+            assert!(matches!(
+                metric_q(1e-310),
+                Err(LinalgError::Overflow { .. })
+            ));
+        }};
+    }
+    let q4 = JointPositions::<catalogue::Scara>::from_si_array([0.3, 0.8, -0.4, 0.1]);
+    let scara = catalogue::scara(0.4 * kinestat::units::m, 0.3 * kinestat::units::m)
+        .unwrap()
+        .jacobian::<0>(&q4)
+        .unwrap();
+    check!(
+        catalogue::Scara,
+        scara,
+        [2.0, 2.0, 2.0, 0.05, 0.05, 0.05],
+        [0.5, 0.3, 0.1, 2.0]
+    );
+    check!(
+        Panda,
+        panda_jacobian(),
+        [2.0, 2.0, 2.0, 0.05, 0.05, 0.05],
+        [0.5, 0.4, 0.3, 0.3, 0.1, 0.1, 0.05]
+    );
+}
