@@ -373,18 +373,33 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
                 value: lambda,
             });
         }
-        let v = self.as_si().tr_mul_matrix::<R::Len>(mu.matrix().as_si());
-        let h = v.mul_matrix::<C::Len>(self.as_si()) + *mx.matrix().as_si() * lambda;
+        let overflow = LinalgError::Overflow {
+            algorithm: "damped inverse",
+        };
+        // A = 2ᵉ A' with A' near 1 (exact): (AᵀMA + λM_x)⁻¹AᵀM = 2⁻ᵉ (A'ᵀMA' + 2⁻²ᵉλ M_x)⁻¹A'ᵀM,
+        // so the Gram matrix neither overflows nor underflows for any finite A (A of 1e-160
+        // squared to subnormal numbers and an answer 1 % off).
+        // Where 2⁻²ᵉλ leaves f64 the damping outweighs A'ᵀMA' beyond working precision, and
+        // the unscaled numbers are as good.
+        let (a, e, lambda) = match binary_scaled::<R, C>(self.as_si()) {
+            Some((a, e)) if times_power_of_two(lambda, -2 * e).is_finite() => {
+                (a, e, times_power_of_two(lambda, -2 * e))
+            }
+            _ => (*self.as_si(), 0, lambda),
+        };
+        let v = a.tr_mul_matrix::<R::Len>(mu.matrix().as_si());
+        let h = v.mul_matrix::<C::Len>(&a) + *mx.matrix().as_si() * lambda;
         // Symmetrise the round-off of the product before the positive-definiteness check.
         let h = MatrixStorage::from_fn(|i, j| {
             0.5 * (h.get(i, j).unwrap_or(f64::NAN) + h.get(j, i).unwrap_or(f64::NAN))
         });
         let l = crate::matrix::definite_cholesky::<C>(&h)?;
         let y = C::Len::solve_lower::<R::Len>(&l, &v);
-        let x = C::Len::solve_lower_transpose::<R::Len>(&l, &y);
-        check_finite_si(x.as_slice(), C::LEN).map_err(|_| LinalgError::Overflow {
-            algorithm: "damped inverse",
-        })?;
+        let mut x = C::Len::solve_lower_transpose::<R::Len>(&l, &y);
+        if e != 0 && !unscaled::<C, R>(&mut x, e) {
+            return Err(overflow);
+        }
+        check_finite_si(x.as_slice(), C::LEN).map_err(|_| overflow)?;
         Ok(Matrix::from_si(x))
     }
 

@@ -151,8 +151,12 @@ fn unit_symbols_print_without_allocating_and_compare_with_text() {
     assert_eq!(symbol([2, 1, -2, 0, 0, 0, 0]), "N·m");
     assert_eq!(symbol([-3, 0, 0, 0, 0, 0, 0]), "1/m³");
     assert_eq!(symbol([12, 0, 0, 0, 0, 0, 0]), "m¹²");
+    assert_eq!(symbol([120, 0, 0, 0, 0, 0, 0]), "m¹²⁰");
+    assert_eq!(symbol([i8::MIN, 0, 0, 0, 0, 0, 0]), "1/m¹²⁸");
     assert_eq!(symbol([2, 1, 0, 0, 0, 0, 0]), "kg·m²");
     assert!(symbol([0; 7]).is_empty());
+    assert!(!symbol([1, 0, 0, 0, 0, 0, 0]).is_empty());
+    assert!(!symbol([0, 0, 0, 0, 0, 0, -1]).is_empty());
     assert_eq!(symbol([0; 7]), "");
     assert!(symbol([1, 0, 0, 0, 0, 0, 0]) != "m/s");
     assert!(symbol([1, 0, -1, 0, 0, 0, 0]) != "m");

@@ -221,3 +221,67 @@ fn weighted_inverse_does_not_depend_on_the_metrics_scale() {
         [0.5, 0.4, 0.3, 0.3, 0.1, 0.1, 0.05]
     );
 }
+
+/// The damped inverse `D(A, λ) = (AᵀM_uA + λM_x)⁻¹AᵀM_u` obeys `D(cA, c²λ) = D(A, λ)/c`.
+/// For the SCARA with λ = 0 (its weighted left inverse, eq. 4.8) and the Panda with λ > 0,
+/// c = 10ᵏ from 1e-300 to 1e300: right, or an error. With J × 1e-160 and λ = 0 it was `Ok`
+/// and 0.8 % off (a Gram matrix of subnormal numbers).
+#[test]
+fn damped_inverse_obeys_its_scaling_law() {
+    use kinestat::chain::JacobianDamping;
+    use kinestat::Quantity;
+    macro_rules! check {
+        ($robot:ty, $j:expr, $twist:expr, $joints:expr, $lambda:expr) => {{
+            let j = $j;
+            let mv = Metric::<Mass, TwistShape<Base<$robot>>>::from_diagonal_si($twist).unwrap();
+            let mq = Metric::<MomentOfInertia, Joints<$robot>>::from_diagonal_si($joints).unwrap();
+            let lambda: f64 = $lambda;
+            let damping = |c: f64| {
+                Quantity::<JacobianDamping<$robot, Mass, MomentOfInertia>>::from_si(lambda * c * c)
+            };
+            let reference = j.damped_inverse(&mv, &mq, damping(1.0)).unwrap();
+            let size = reference.as_si().amax();
+            let mut ok = 0;
+            for k in -300..=300 {
+                let c = 10f64.powi(k);
+                // c²λ itself must be a number for the law to be asked.
+                if !(lambda * c * c).is_finite()
+                    || (lambda > 0.0 && (lambda * c * c) < f64::MIN_POSITIVE)
+                {
+                    continue;
+                }
+                match (j * c).damped_inverse(&mv, &mq, damping(c)) {
+                    Ok(d) => {
+                        let error = (d.as_si() * c - reference.as_si()).amax();
+                        assert!(error <= 1e-9 * size, "k = {k}: off by {error} of {size}");
+                        ok += 1;
+                    }
+                    Err(e) => assert!(matches!(e, LinalgError::Overflow { .. }), "k = {k}: {e}"),
+                }
+            }
+            ok
+        }};
+    }
+    let q4 = JointPositions::<catalogue::Scara>::from_si_array([0.3, 0.8, -0.4, 0.1]);
+    let scara = catalogue::scara(0.4 * kinestat::units::m, 0.3 * kinestat::units::m)
+        .unwrap()
+        .jacobian::<0>(&q4)
+        .unwrap();
+    let ok = check!(
+        catalogue::Scara,
+        scara,
+        [2.0, 2.0, 2.0, 0.05, 0.05, 0.05],
+        [0.5, 0.3, 0.1, 2.0],
+        0.0
+    );
+    // D(cA) = D(A)/c fits an f64 from 1e-300 to 1e300: every scale answers.
+    assert_eq!(ok, 601);
+    let ok = check!(
+        Panda,
+        panda_jacobian(),
+        [2.0, 2.0, 2.0, 0.05, 0.05, 0.05],
+        [0.5, 0.4, 0.3, 0.3, 0.1, 0.1, 0.05],
+        1e-3
+    );
+    assert!(ok > 250, "{ok}");
+}
