@@ -140,6 +140,13 @@
 //! the `urdf` feature, serial chains load from URDF; with the `runtime` feature, arms whose
 //! joints are known only at run time are analysed (`runtime`).
 //!
+//! **Without `std`.** The crate is `#![no_std]`. With `default-features = false` it keeps
+//! quantities, vectors, matrices, metrics, twists and wrenches, frames, DH chains (forward
+//! kinematics, Jacobians), `J#` and the other inverses, filters and the dynamics, none of
+//! which allocate; the feature `alloc` adds what returns lists or text (eigenvalues, SVDs,
+//! subspaces, the analysis, parsing, DH table files, serde), and `std` (the default) the
+//! features that read files or use threads. Items that need a feature say so in these docs.
+//!
 //! ## What is rejected at compile time
 //!
 //! Each line is a compile-fail test in `ui-tests/` whose first error line is quoted.
