@@ -1,5 +1,7 @@
 //! The numeric entry points with arbitrary `f64` input (NaN, ±∞, subnormals, 1e±300):
-//! never a panic; an answer given for finite input is finite.
+//! never a panic; an answer given for finite input is finite. Linear algebra (`J#`, the
+//! damped inverse, the weighted SVD, filters, subspaces, eigen-decompositions), chains, the
+//! dynamics of the Panda and the run-time analysis of a DH table.
 #![no_main]
 
 use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, LengthPowers};
@@ -10,7 +12,7 @@ use kinestat::joint::{JointKind};
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::units::{m, rad};
-use kinestat::{Matrix, Metric};
+use kinestat::{Matrix, Metric, Quantity};
 use libfuzzer_sys::fuzz_target;
 
 // Robots of these joint lists, for the typed chains below.
@@ -52,6 +54,19 @@ fuzz_target!(|data: &[u8]| {
             assert!(inverse.check_finite().is_ok() || !finite);
         }
         let _ = j.kinestatic_filters(mv, mq);
+        if let Ok(svd) = j.weighted_svd(mv, mq) {
+            let finite_values = svd.singular_values_squared.iter().all(|s| s.si().is_finite());
+            assert!(finite_values || !finite);
+            let _ = svd.manipulability_squared();
+            for i in 0..5 {
+                if let Ok((a, b)) = svd.principal_axis::<Dimensionless>(i, Quantity::from_si(x[5])) {
+                    assert!(a.as_si().iter().chain(b.as_si().iter()).all(|v| v.is_finite()));
+                }
+            }
+        }
+        if let Ok(damped) = j.damped_inverse(mv, mq, Quantity::from_si(x[59])) {
+            assert!(damped.check_finite().is_ok() || !finite);
+        }
     }
     let _ = j.subspaces();
     let _ = j.rank();
@@ -97,6 +112,37 @@ fuzz_target!(|data: &[u8]| {
             let _ = chain.jacobian::<2>(&q);
             let _ = chain.jacobian::<9>(&q);
             let _ = chain.screw_system_class(&q);
+            // The run-time analysis of the same table.
+            let dh = kinestat::table::DhTable::from(&chain);
+            let _ = kinestat::runtime::analyse_table(&dh, &[x[16], x[17], x[18], x[19]]);
+        }
+    }
+
+    // The Panda's dynamics at joint values, rates, accelerations and torques from the numbers:
+    // an answer for finite input is finite (an overflow is an error).
+    use kinestat::catalogue::{self, Panda};
+    use kinestat::dynamics::{Dynamics, Gravity};
+    use kinestat::robot::{JointAccelerations, JointForces, JointRates};
+    if let Ok(panda) = Dynamics::new(catalogue::panda(), &catalogue::panda_bodies(), Gravity::standard()) {
+        let q = JointPositions::<Panda>::from_si_array(core::array::from_fn(|i| x[20 + i]));
+        let q_dot = JointRates::<Panda>::from_si_array(core::array::from_fn(|i| x[27 + i]));
+        let q_ddot = JointAccelerations::<Panda>::from_si_array(core::array::from_fn(|i| x[34 + i]));
+        let tau = JointForces::<Panda>::from_si_array(core::array::from_fn(|i| x[41 + i]));
+        let finite_vector = |v: &[f64]| v.iter().all(|v| v.is_finite());
+        if let Ok(t) = panda.inverse_dynamics(&q, &q_dot, &q_ddot) {
+            assert!(finite_vector(t.as_si().as_slice()));
+        }
+        if let Ok(a) = panda.forward_dynamics(&q, &q_dot, &tau) {
+            assert!(finite_vector(a.as_si().as_slice()));
+        }
+        if let Ok(e) = panda.kinetic_energy(&q, &q_dot) {
+            assert!(e.si().is_finite());
+        }
+        if let Ok(inertia) = panda.joint_inertia(&q) {
+            assert!(finite_vector(inertia.matrix().as_si().as_slice()));
+        }
+        if let Ok(j) = panda.kinematics().jacobian_tool(&q) {
+            let _ = panda.task_inertia(&q, &j);
         }
     }
 });
