@@ -146,6 +146,23 @@ fn display_in_a_chosen_unit_takes_the_options_too() {
 }
 
 #[test]
+fn the_weighted_manipulability_prints_with_its_units() {
+    use kinestat::inverse::WeightedManipulability;
+    let w = WeightedManipulability {
+        value: 0.0015,
+        exponents: [2, 1, 0, 0, 0, 0, 0],
+    };
+    assert_eq!(w.to_string(), "0.0015 kg·m²");
+    assert_eq!(format!("{w:.1}"), "0.0 kg·m²");
+    // Exponents beyond an i8 are clamped for the symbol (a product of many σ²).
+    let w = WeightedManipulability {
+        value: 2.0,
+        exponents: [-300, 0, 0, 0, 0, 0, 0],
+    };
+    assert_eq!(w.to_string(), "2 1/m¹²⁷");
+}
+
+#[test]
 fn unit_symbols_print_without_allocating_and_compare_with_text() {
     assert_eq!(symbol([1, 0, -1, 0, 0, 0, 0]), "m/s");
     assert_eq!(symbol([2, 1, -2, 0, 0, 0, 0]), "N·m");

@@ -285,3 +285,21 @@ fn damped_inverse_obeys_its_scaling_law() {
     );
     assert!(ok > 250, "{ok}");
 }
+
+/// With J × 1e-160 and a damping of 1 the damping outweighs `JᵀM_uJ` by 1e320: the answer is
+/// `λ⁻¹ M_x⁻¹ JᵀM_u` (the first term of `(λM_x + JᵀM_uJ)⁻¹` in powers of `J`) to rounding,
+/// of order 1e-160 — a number, so it must be given, not refused because the damping scaled
+/// with J would overflow.
+#[test]
+fn damped_inverse_of_a_tiny_jacobian_with_a_large_damping_is_the_damping_term() {
+    use kinestat::chain::JacobianDamping;
+    use kinestat::Quantity;
+    let j = panda_jacobian() * 1e-160;
+    let (mv, mq) = metrics(1.0);
+    let lambda = Quantity::<JacobianDamping<Panda, Mass, MomentOfInertia>>::from_si(1.0);
+    let d = j.damped_inverse(&mv, &mq, lambda).unwrap();
+    let expected = mq.inverse_si() * j.as_si().transpose() * mv.matrix().as_si();
+    let size = expected.amax();
+    assert!(size > 1e-161 && size < 1e-158, "{size}");
+    assert!((d.as_si() - expected).amax() <= 1e-12 * size);
+}
