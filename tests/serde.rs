@@ -354,6 +354,12 @@ fn bare_numbers_where_quantities_are_expected_say_what_was_expected() {
     let err = serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "unit": "m", "unit": "m"}"#)
         .unwrap_err();
     assert!(err.to_string().contains("given twice"), "{err}");
+    let err = serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "value": 2, "unit": "m"}"#)
+        .unwrap_err();
+    assert!(
+        err.to_string().contains("field `value` given twice"),
+        "{err}"
+    );
     let err =
         serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "units": "m"}"#).unwrap_err();
     assert!(err.to_string().contains("unknown field `units`"), "{err}");
