@@ -464,3 +464,15 @@ fn diagonal_metrics_give_eq_4_7_and_4_8() {
         .unwrap();
     assert_eq!(into, y);
 }
+
+/// The zero matrix has rank 0 (no singular value above the tolerance relative to the largest,
+/// which is 0 itself); a rank-one outer product has rank 1 in any units.
+#[test]
+fn rank_of_the_zero_matrix_and_of_an_outer_product() {
+    let zero = Matrix::<Length, UniformShape<3>, UniformShape<4>>::from_si_rows([[0.0; 4]; 3]);
+    assert_eq!(zero.rank().unwrap(), 0);
+    let outer = Matrix::<Length, UniformShape<3>, UniformShape<4>>::from_si_rows(
+        [1.0, -2.0, 0.5].map(|a| [3.0, 1.0, -1.0, 2.0].map(|b| a * b)),
+    );
+    assert_eq!(outer.rank().unwrap(), 1);
+}
