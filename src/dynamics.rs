@@ -335,11 +335,23 @@ fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
     }
 }
 
-/// An output of finite inputs that is not finite is an overflow (checked as [`check`] checks
-/// inputs, in one branch-free pass).
+/// An output of finite inputs that is not finite is an overflow. Branch-free, as [`check`]
+/// (`x · 0` is 0 for finite `x`, NaN otherwise), on four independent sums: a 7 × 7 `M(q)` is
+/// 49 numbers, and one chain of dependent additions cost the CRBA 6 %.
 #[inline(always)]
 fn finite_output(values: &[f64], output: &'static str) -> Result<(), DynamicsError> {
-    if values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0 {
+    let mut lanes = [0.0_f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane += x * 0.0;
+        }
+    }
+    for (lane, x) in lanes.iter_mut().zip(rest) {
+        *lane += x * 0.0;
+    }
+    if (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0 {
         Ok(())
     } else {
         Err(DynamicsError::Overflow { output })
