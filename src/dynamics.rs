@@ -320,9 +320,8 @@ impl<R: Robot, K> fmt::Debug for Dynamics<R, K> {
 /// An error naming the first value that is NaN or infinite.
 #[inline(always)]
 fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
-    // The common case in one branch-free pass: `x · 0` is 0 for a finite `x` and NaN for an
-    // infinite or NaN one, so the sum is 0 exactly when every value is finite.
-    if values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0 {
+    // The common case in one branch-free pass; the culprit is looked for only on failure.
+    if crate::kernels::all_finite(values) {
         return Ok(());
     }
     match values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
@@ -335,23 +334,10 @@ fn check(values: &[f64], input: &'static str) -> Result<(), DynamicsError> {
     }
 }
 
-/// An output of finite inputs that is not finite is an overflow. Branch-free, as [`check`]
-/// (`x · 0` is 0 for finite `x`, NaN otherwise), on four independent sums: a 7 × 7 `M(q)` is
-/// 49 numbers, and one chain of dependent additions cost the CRBA 6 %.
+/// An output of finite inputs that is not finite is an overflow.
 #[inline(always)]
 fn finite_output(values: &[f64], output: &'static str) -> Result<(), DynamicsError> {
-    let mut lanes = [0.0_f64; 4];
-    let chunks = values.chunks_exact(4);
-    let rest = chunks.remainder();
-    for chunk in chunks {
-        for (lane, x) in lanes.iter_mut().zip(chunk) {
-            *lane += x * 0.0;
-        }
-    }
-    for (lane, x) in lanes.iter_mut().zip(rest) {
-        *lane += x * 0.0;
-    }
-    if (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0 {
+    if crate::kernels::all_finite(values) {
         Ok(())
     } else {
         Err(DynamicsError::Overflow { output })

@@ -46,7 +46,9 @@ use crate::dimension::{Dimension, Inv, Prod, Quantity, Quot};
 use crate::dimension::{Sqrt, SquareRoot};
 use crate::error::LinalgError;
 use crate::gates::MetricOn;
-use crate::kernels::{balance, check_finite_si, jacobi_svd, times_power_of_two, SingularValues};
+use crate::kernels::{
+    balance, check_finite_si, jacobi_svd, scale_by_power_of_two, times_power_of_two, SingularValues,
+};
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
 #[cfg(feature = "alloc")]
@@ -732,9 +734,7 @@ fn binary_scaled<R: Shape, C: Shape>(a: &MatrixSi<R, C>) -> Option<(MatrixSi<R, 
     }
     let e = largest.log2().ceil() as i32;
     let mut scaled = *a;
-    for v in scaled.as_mut_slice() {
-        *v = times_power_of_two(*v, -e);
-    }
+    scale_by_power_of_two(scaled.as_mut_slice(), -e);
     Some((scaled, e))
 }
 
@@ -761,11 +761,7 @@ fn in_range<R: Shape, C: Shape>(
 /// ∞ or 0).
 #[inline(always)]
 fn unscaled<C: Shape, R: Shape>(x: &mut MatrixSi<C, R>, e: i32) -> bool {
-    if e != 0 {
-        for v in x.as_mut_slice() {
-            *v = times_power_of_two(*v, -e);
-        }
-    }
+    scale_by_power_of_two(x.as_mut_slice(), -e);
     let largest = crate::kernels::largest_magnitude(x.as_slice());
     largest.is_finite() && largest >= f64::MIN_POSITIVE
 }

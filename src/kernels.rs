@@ -156,6 +156,26 @@ pub(crate) fn largest_magnitude(values: &[f64]) -> f64 {
     lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]))
 }
 
+/// Whether every value is finite, branch-free: `x · 0` is 0 for a finite `x` and NaN for an
+/// infinite or NaN one, summed on four independent lanes (as [`largest_magnitude`]) so that
+/// the additions do not wait on each other (one dependent chain over a 7 × 7 `M(q)` cost the
+/// CRBA 6 %).
+#[inline(always)]
+pub(crate) fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0_f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane += x * 0.0;
+        }
+    }
+    for (lane, x) in lanes.iter_mut().zip(rest) {
+        *lane += x * 0.0;
+    }
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0
+}
+
 /// Convergence tolerance handed to nalgebra's symmetric eigen-decomposition (its default).
 #[cfg(feature = "alloc")]
 pub(crate) const EIGEN_EPSILON: f64 = 5.0 * f64::EPSILON;
@@ -204,6 +224,17 @@ pub(crate) fn times_power_of_two(x: f64, n: i32) -> f64 {
     x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
 }
 
+/// Every value times `2ⁿ` in place ([`times_power_of_two`]): the exact rescaling the kernels
+/// use to bring a matrix near 1 and back.
+#[inline(always)]
+pub(crate) fn scale_by_power_of_two(values: &mut [f64], n: i32) {
+    if n != 0 {
+        for x in values {
+            *x = times_power_of_two(*x, n);
+        }
+    }
+}
+
 /// One-sided Jacobi SVD (Hestenes): rotates the `n` columns of the column-major `m × n`
 /// matrix `w` until they are mutually orthogonal, accumulating the rotations in the `n × n`
 /// matrix `v` (which must start as the identity), so that `B V = W` and `σⱼ = |wⱼ|`.
@@ -232,11 +263,7 @@ pub(crate) fn jacobi_svd(
     } else {
         0
     };
-    if e != 0 {
-        for x in w.iter_mut() {
-            *x = times_power_of_two(*x, e);
-        }
-    }
+    scale_by_power_of_two(w, e);
     // Columns this small are round-off of a zero singular value: rotating them against the
     // others only shuffles noise and would never converge.
     let total: f64 = w.iter().map(|x| x * x).sum();
@@ -276,11 +303,7 @@ pub(crate) fn jacobi_svd(
                 let scaled = w[col(j)].iter().map(|x| x * x).sum::<f64>().sqrt();
                 *out = times_power_of_two(scaled, -e);
             }
-            if e != 0 {
-                for x in w.iter_mut() {
-                    *x = times_power_of_two(*x, -e);
-                }
-            }
+            scale_by_power_of_two(w, -e);
             // σ ≤ √(mn) max|aᵢⱼ|: beyond f64 only for entries within √(mn) of its largest.
             if values.iter().any(|s| !s.is_finite()) {
                 return Err(LinalgError::Overflow {

@@ -54,6 +54,25 @@ type Metrics = (
     Metric<MomentOfInertia, Joints<Panda>>,
 );
 
+/// The Panda's ⁰J and its weighted σᵢ² with the metrics of [`metrics`], checked against a
+/// sum that needs no SVD: Σσᵢ² = ‖B‖²_F = tr(M_u J M_x⁻¹ Jᵀ) for B = L_uᵀ J L_x⁻ᵀ (eq. 1.80).
+fn panda_reference() -> (kinestat::chain::Jacobian<Panda, Base<Panda>>, Vec<f64>) {
+    let j = panda_jacobian();
+    let (mv, mq) = metrics(1.0);
+    let reference: Vec<f64> = j
+        .weighted_svd(&mv, &mq)
+        .unwrap()
+        .singular_values_squared
+        .iter()
+        .map(|s| s.si())
+        .collect();
+    let a = j.as_si();
+    let trace = (mv.matrix().as_si() * a * mq.inverse_si() * a.transpose()).trace();
+    let sum: f64 = reference.iter().sum();
+    assert!((sum - trace).abs() <= 1e-12 * trace, "{sum} vs {trace}");
+    (j, reference)
+}
+
 fn metrics(twist_scale: f64) -> Metrics {
     (
         Metric::from_diagonal_si([2.0, 2.0, 2.0, 0.05, 0.05, 0.05].map(|x| x * twist_scale))
@@ -66,15 +85,8 @@ fn metrics(twist_scale: f64) -> Metrics {
 /// 10²ᵏ σ₆² are normal numbers (|k| ≤ 150 here), an error where they are not.
 #[test]
 fn weighted_svd_obeys_its_scaling_law_or_is_an_error() {
-    let j = panda_jacobian();
+    let (j, reference) = panda_reference();
     let (mv, mq) = metrics(1.0);
-    let reference: Vec<f64> = j
-        .weighted_svd(&mv, &mq)
-        .unwrap()
-        .singular_values_squared
-        .iter()
-        .map(|s| s.si())
-        .collect();
     // A 6 × 7 Jacobian of full row rank: six σ², all well away from zero here.
     assert_eq!(reference.len(), 6);
     assert!(reference[5] > 1e-6 * reference[0], "{reference:?}");
@@ -113,19 +125,12 @@ fn weighted_svd_obeys_its_scaling_law_or_is_an_error() {
     assert!((156..=300).all(|k| err.contains(&k)), "{ok:?}");
 }
 
-/// The twist metric scaled: M_u × 10ᵏ gives σᵢ² × 10ᵏ (eq. 1.80), over the whole range where
-/// the metric itself is accepted.
+/// The twist metric scaled: M_u × 10ᵏ gives σᵢ² × 10ᵏ (eq. 1.80), for |k| ≤ 150 (where
+/// 10ᵏ σᵢ² stays a normal number).
 #[test]
 fn weighted_svd_follows_the_metric_scale() {
-    let j = panda_jacobian();
-    let (mv, mq) = metrics(1.0);
-    let reference: Vec<f64> = j
-        .weighted_svd(&mv, &mq)
-        .unwrap()
-        .singular_values_squared
-        .iter()
-        .map(|s| s.si())
-        .collect();
+    let (j, reference) = panda_reference();
+    let (_, mq) = metrics(1.0);
     for k in -150..=150 {
         let scale = 10f64.powi(k);
         let (mv_k, _) = metrics(scale);
