@@ -16,6 +16,8 @@ use crate::chain::{ChainError, Convention, DhRow, SerialChain};
 use crate::dimension::{Angle, Length, Mass, MomentOfInertia, Quantity};
 use crate::inertia::RigidBody;
 use crate::joint::{Prismatic, Prp, Revolute, Rr, Rrr, Rrrp, R5, R6, R7};
+use crate::limits::JointLimits;
+use crate::robot::{JointForces, JointPositions, JointRates};
 
 const ZERO: Quantity<Length> = Quantity::from_si(0.0);
 const fn angle(rad: f64) -> Quantity<Angle> {
@@ -471,7 +473,12 @@ pub fn puma560() -> SerialChain<Puma560> {
         r(ZERO, ZERO, -FRAC_PI_2),
         r(ZERO, ZERO, 0.0),
     ];
-    finite(SerialChain::new(Convention::Standard, rows))
+    let deg = core::f64::consts::PI / 180.0;
+    finite(SerialChain::new(Convention::Standard, rows)).with_limits(limits(
+        [-160.0, -45.0, -225.0, -110.0, -100.0, -266.0].map(|v| v * deg),
+        [160.0, 225.0, 45.0, 170.0, 100.0, 266.0].map(|v| v * deg),
+        None,
+    ))
 }
 
 /// The UR5 in standard DH parameters (the ROS-Industrial `ur_description` values):
@@ -487,7 +494,16 @@ pub fn ur5() -> SerialChain<Ur5> {
         r(m(0.09465), ZERO, -FRAC_PI_2),
         r(m(0.0823), ZERO, 0.0),
     ];
-    finite(SerialChain::new(Convention::Standard, rows))
+    let tau = core::f64::consts::TAU;
+    let pi = core::f64::consts::PI;
+    finite(SerialChain::new(Convention::Standard, rows)).with_limits(limits(
+        [-tau, -tau, -pi, -tau, -tau, -tau],
+        [tau, tau, pi, tau, tau, tau],
+        Some((
+            [3.15, 3.15, 3.15, 3.2, 3.2, 3.2],
+            [150.0, 150.0, 150.0, 28.0, 28.0, 28.0],
+        )),
+    ))
 }
 
 /// The Franka Emika Panda in modified DH parameters (the manufacturer's values): rows
@@ -505,7 +521,40 @@ pub fn panda() -> SerialChain<Panda> {
         r(ZERO, ZERO, FRAC_PI_2),
         r(ZERO, m(0.088), FRAC_PI_2),
     ];
-    finite(SerialChain::new(Convention::Modified, rows))
+    finite(SerialChain::new(Convention::Modified, rows)).with_limits(limits(
+        [
+            -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973,
+        ],
+        [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973],
+        Some((
+            [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61],
+            [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0],
+        )),
+    ))
+}
+
+/// The limits of a built-in arm, in SI: positions, then velocities and efforts if published.
+fn limits<R: crate::robot::Robot, const N: usize>(
+    lower: [f64; N],
+    upper: [f64; N],
+    rates: Option<([f64; N], [f64; N])>,
+) -> JointLimits<R> {
+    let at = |v: &[f64; N]| {
+        let v = *v;
+        move |i: usize| v.get(i).copied().unwrap_or(f64::NAN)
+    };
+    let positions = JointLimits::new(
+        JointPositions::from_si_fn(at(&lower)),
+        JointPositions::from_si_fn(at(&upper)),
+    );
+    let limits = match rates {
+        None => positions,
+        Some((velocity, effort)) => positions
+            .and_then(|l| l.with_velocity(JointRates::from_si_fn(at(&velocity))))
+            .and_then(|l| l.with_effort(JointForces::<R>::from_si_fn(at(&effort)))),
+    };
+    // The tables above are ordered and positive (every built-in arm is built in the tests).
+    limits.unwrap_or_else(|_| JointLimits::unlimited())
 }
 
 /// The built-in real arms have finite constant tables, so construction cannot fail; this

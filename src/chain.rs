@@ -23,6 +23,7 @@ use crate::dimension::{Angle, Length, Quantity};
 use crate::frame::Frame;
 use crate::frame::TwistTransform;
 use crate::joint::{JointKind, JointList};
+use crate::limits::JointLimits;
 use crate::matrix::Matrix;
 use crate::robot::{Base, JointPositions, Joints, Link, Robot, Tool, ToolAligned};
 use crate::screw::TwistShape;
@@ -284,6 +285,7 @@ pub struct SerialChain<R: Robot> {
     twist_trig: Trig<R>,
     /// The pose of the tool frame in the last link frame.
     tool: Pose,
+    limits: JointLimits<R>,
     robot: PhantomData<fn() -> R>,
 }
 
@@ -363,6 +365,7 @@ impl<R: Robot> fmt::Debug for SerialChain<R> {
             .field("convention", &self.convention)
             .field("rows", &self.rows.as_ref())
             .field("tool", &self.tool_transform())
+            .field("limits", &self.limits)
             .finish()
     }
 }
@@ -409,6 +412,7 @@ impl<R: Robot> SerialChain<R> {
             rows,
             twist_trig,
             tool: Pose::IDENTITY,
+            limits: JointLimits::unlimited(),
             robot: PhantomData,
         })
     }
@@ -428,8 +432,30 @@ impl<R: Robot> SerialChain<R> {
             rows: self.rows,
             twist_trig: self.twist_trig,
             tool: self.tool,
+            limits: self.limits.as_robot(),
             robot: PhantomData,
         }
+    }
+
+    /// The chain with joint limits (a chain from [`SerialChain::new`] has none).
+    ///
+    /// ```
+    /// use kinestat::{catalogue, limits::JointLimits, Coordinates};
+    /// use kinestat::units::{m, rad};
+    /// let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap().with_limits(JointLimits::new(
+    ///     Coordinates::from_components((-2.0 * rad, -2.5 * rad, -3.0 * rad, 0.0 * m)).tagged(),
+    ///     Coordinates::from_components((2.0 * rad, 2.5 * rad, 3.0 * rad, 0.2 * m)).tagged(),
+    /// ).unwrap());
+    /// assert_eq!(scara.limits().lower().as_si()[1], -2.5);
+    /// ```
+    pub fn with_limits(mut self, limits: JointLimits<R>) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// The joint limits.
+    pub fn limits(&self) -> &JointLimits<R> {
+        &self.limits
     }
 
     /// The chain with a tool: the pose of [`Tool<R>`] (a flange, a gripper's centre point) in
@@ -457,6 +483,11 @@ impl<R: Robot> SerialChain<R> {
         }
         self.tool = Pose { r, p };
         Ok(self)
+    }
+
+    /// The tool's rotation and translation in the last link frame.
+    pub(crate) fn tool_parts(&self) -> (Matrix3<f64>, Vector3<f64>) {
+        (self.tool.r, self.tool.p)
     }
 
     /// The pose of the tool frame in the last link frame (the identity unless set).

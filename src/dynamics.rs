@@ -266,6 +266,10 @@ pub(crate) mod sealed {
             &'a self,
             q: &'a crate::robot::JointPositions<R>,
         ) -> impl Iterator<Item = crate::chain::LinkState> + 'a;
+        /// The tool frame's pose in the last link state's frame.
+        fn tool(&self) -> (nalgebra::Matrix3<f64>, nalgebra::Vector3<f64>);
+        /// The joint limits.
+        fn limits(&self) -> &crate::limits::JointLimits<R>;
     }
 }
 
@@ -277,6 +281,12 @@ impl<R: Robot> sealed::States<R> for SerialChain<R> {
     #[inline(always)]
     fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
         SerialChain::walk(self, q)
+    }
+    fn tool(&self) -> (nalgebra::Matrix3<f64>, nalgebra::Vector3<f64>) {
+        self.tool_parts()
+    }
+    fn limits(&self) -> &crate::limits::JointLimits<R> {
+        SerialChain::limits(self)
     }
 }
 impl<R: Robot> Kinematics<R> for SerialChain<R> {}

@@ -367,17 +367,54 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         Ru: MetricOn<R>,
         Cx: MetricOn<C>,
     {
+        let DampedSolver { l, v, e } = self.damped_factor(mu, mx, lambda.si())?;
+        let y = C::Len::solve_lower::<R::Len>(&l, &v);
+        let mut x = C::Len::solve_lower_transpose::<R::Len>(&l, &y);
+        let overflow = LinalgError::Overflow {
+            algorithm: "damped inverse",
+        };
+        if e != 0 && !unscaled::<C, R>(&mut x, e) {
+            return Err(overflow);
+        }
+        check_finite_si(x.as_slice(), C::LEN).map_err(|_| overflow)?;
+        Ok(Matrix::from_si(x))
+    }
+
+    /// [`Matrix::damped_inverse`] applied to one vector, `(Aᵀ M_u A + λ M_x)⁻¹ Aᵀ M_u u`, on SI
+    /// numbers: one right-hand side instead of the inverse's columns (the inverse kinematics'
+    /// step). Also returns a solver for more right-hand sides of the same matrix.
+    pub(crate) fn damped_solve_si<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+        lambda: f64,
+    ) -> Result<DampedSolver<R, C>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
+        self.damped_factor(mu, mx, lambda)
+    }
+
+    /// The Cholesky factor `L` of `A'ᵀ M_u A' + 2⁻²ᵉλ M_x` and `A'ᵀ M_u`, for `A = 2ᵉ A'`.
+    #[inline]
+    fn damped_factor<Ku: Dimension, Kx: Dimension, Ru, Cx>(
+        &self,
+        mu: &Metric<Ku, Ru>,
+        mx: &Metric<Kx, Cx>,
+        lambda: f64,
+    ) -> Result<DampedSolver<R, C>, LinalgError>
+    where
+        Ru: MetricOn<R>,
+        Cx: MetricOn<C>,
+    {
         self.check_finite()?;
-        let lambda = lambda.si();
         if !(lambda >= 0.0 && lambda.is_finite()) {
             return Err(LinalgError::InvalidParameter {
                 parameter: "the damping λ",
                 value: lambda,
             });
         }
-        let overflow = LinalgError::Overflow {
-            algorithm: "damped inverse",
-        };
         // A = 2ᵉ A' with A' near 1 (exact): (AᵀMA + λM_x)⁻¹AᵀM = 2⁻ᵉ (A'ᵀMA' + 2⁻²ᵉλ M_x)⁻¹A'ᵀM,
         // so the Gram matrix neither overflows nor underflows for any finite A (A of 1e-160
         // squared to subnormal numbers and an answer 1 % off).
@@ -389,20 +426,29 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             }
             _ => (*self.as_si(), 0, lambda),
         };
-        let v = a.tr_mul_matrix::<R::Len>(mu.matrix().as_si());
-        let h = v.mul_matrix::<C::Len>(&a) + *mx.matrix().as_si() * lambda;
+        let m = mu.matrix().as_si();
+        // A diagonal metric (the usual one) scales A's rows: no full product.
+        let v = if mu.is_diagonal() {
+            let d = <<R as Shape>::Len as Size>::Vector::from_array(R::Len::array_from_fn(|i| {
+                m.get(i, i).unwrap_or(0.0)
+            }));
+            let ones = <<C as Shape>::Len as Size>::Vector::from_array(C::Len::array_filled(1.0));
+            a.scale_rows_columns(&d, &ones).transpose()
+        } else {
+            a.tr_mul_matrix::<R::Len>(m)
+        };
+        let mut h = v.mul_matrix::<C::Len>(&a);
+        let mxs = mx.matrix().as_si();
+        for (i, hij) in h.as_mut_slice().iter_mut().enumerate() {
+            let (row, column) = (i % C::LEN, i / C::LEN);
+            *hij += lambda * mxs.get(row, column).unwrap_or(0.0);
+        }
         // Symmetrise the round-off of the product before the positive-definiteness check.
         let h = MatrixStorage::from_fn(|i, j| {
             0.5 * (h.get(i, j).unwrap_or(f64::NAN) + h.get(j, i).unwrap_or(f64::NAN))
         });
         let l = crate::matrix::definite_cholesky::<C>(&h)?;
-        let y = C::Len::solve_lower::<R::Len>(&l, &v);
-        let mut x = C::Len::solve_lower_transpose::<R::Len>(&l, &y);
-        if e != 0 && !unscaled::<C, R>(&mut x, e) {
-            return Err(overflow);
-        }
-        check_finite_si(x.as_slice(), C::LEN).map_err(|_| overflow)?;
-        Ok(Matrix::from_si(x))
+        Ok(DampedSolver { l, v, e })
     }
 
     /// Why a full-rank formula failed: a non-finite entry, or the rank it found.
@@ -939,5 +985,24 @@ fn accumulate_pinv(
                 }
             }
         }
+    }
+}
+
+/// The damped normal equations of a matrix, factored once: `x = (Aᵀ M_u A + λ M_x)⁻¹ Aᵀ M_u u`
+/// for any number of `u`, on SI numbers.
+pub(crate) struct DampedSolver<R: Shape, C: Shape> {
+    l: MatrixSi<C, C>,
+    v: MatrixSi<C, R>,
+    e: i32,
+}
+
+impl<R: Shape, C: Shape> DampedSolver<R, C> {
+    /// `x` for `u`; `None` if it is not finite.
+    #[inline]
+    pub(crate) fn solve(&self, u: &VectorSi<R>) -> Option<VectorSi<C>> {
+        let y = C::Len::solve_lower_vector(&self.l, &self.v.mul_vector(u));
+        let mut x = C::Len::solve_lower_transpose_vector(&self.l, &y);
+        scale_by_power_of_two(x.as_mut_slice(), -self.e);
+        crate::kernels::all_finite(x.as_slice()).then_some(x)
     }
 }

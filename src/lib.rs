@@ -241,6 +241,7 @@ pub mod error;
 pub mod filter;
 pub mod frame;
 pub mod gates;
+pub mod ik;
 pub mod inertia;
 #[cfg(feature = "uom")]
 #[cfg_attr(docsrs, doc(cfg(feature = "uom")))]
@@ -248,6 +249,7 @@ pub mod interop_uom;
 pub mod inverse;
 pub mod joint;
 mod kernels;
+pub mod limits;
 pub mod matrix;
 pub mod metric;
 #[cfg(feature = "alloc")]

@@ -40,9 +40,11 @@ use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::chain::{Jacobian, LinkState};
 use crate::dimension::{Mass, MomentOfInertia, Quantity};
+use crate::frame::{Frame, TwistTransform};
 use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{JointKind, JointList};
-use crate::robot::{Base, JointPositions, Robot};
+use crate::limits::JointLimits;
+use crate::robot::{Base, JointForces, JointPositions, JointRates, Robot, Tool, ToolAligned};
 use crate::typelevel::storage::{MatrixStorage, Size as Len, VectorStorage};
 
 /// The length of robot `R`'s joint space, as a type.
@@ -116,6 +118,14 @@ pub enum UrdfError {
         /// The joint.
         joint: String,
     },
+    /// A joint's `<limit>` has its lower limit above its upper one, or a negative or NaN
+    /// velocity or effort.
+    BadLimit {
+        /// The joint.
+        joint: String,
+    },
+    /// A tool pose that is not finite.
+    BadTool,
 }
 
 impl fmt::Display for UrdfError {
@@ -152,6 +162,11 @@ impl fmt::Display for UrdfError {
             UrdfError::Loop { link } => {
                 write!(f, "the joints through link {link:?} form a loop, not a tree")
             }
+            UrdfError::BadLimit { joint } => write!(
+                f,
+                "joint {joint:?} has a <limit> whose lower limit is above its upper one, or a negative velocity or effort"
+            ),
+            UrdfError::BadTool => write!(f, "the tool pose is not finite"),
             UrdfError::BadGeometry { joint } => {
                 write!(f, "joint {joint:?} has a zero axis or a non-finite origin")
             }
@@ -220,6 +235,9 @@ pub struct UrdfArm {
     /// The body each movable joint moves, in its child link's frame: that link's
     /// `<inertial>` and those of the links fixed to it on the path.
     bodies: Vec<RigidBody>,
+    /// Each movable joint's `<limit>` in SI: lower, upper, velocity, effort (infinite where
+    /// there is none).
+    limits: Vec<[f64; 4]>,
 }
 
 /// A link's `<inertial>` as a body in the link's frame (a missing one is massless).
@@ -300,6 +318,7 @@ impl UrdfArm {
         path.reverse();
 
         let mut names = Vec::new();
+        let mut limits = Vec::new();
         let mut screws = Vec::new();
         let mut links = Vec::new();
         let mut bodies: Vec<RigidBody> = Vec::new();
@@ -352,6 +371,7 @@ impl UrdfArm {
                 point: pose.translation.vector,
             });
             names.push(joint.name.clone());
+            limits.push(limit_of(joint)?);
             links.push(pose);
             bodies.push(child);
             fixed_to_last = Isometry3::identity();
@@ -362,6 +382,7 @@ impl UrdfArm {
             home: pose,
             links,
             bodies,
+            limits,
         })
     }
 
@@ -407,8 +428,33 @@ impl UrdfArm {
                 found: self.screws.len(),
             });
         }
+        let at = |k: usize| {
+            move |i: usize| {
+                self.limits
+                    .get(i)
+                    .and_then(|l| l.get(k))
+                    .copied()
+                    .unwrap_or(f64::NAN)
+            }
+        };
+        let limits = JointLimits::new(
+            JointPositions::from_si_fn(at(0)),
+            JointPositions::from_si_fn(at(1)),
+        )
+        .and_then(|l| l.with_velocity(JointRates::from_si_fn(at(2))))
+        .and_then(|l| l.with_effort(JointForces::<R>::from_si_fn(at(3))))
+        // Checked joint by joint on reading.
+        .unwrap_or_else(|_| JointLimits::unlimited());
+        // The tip link in the frame of the last movable joint's child link.
+        let tip = self
+            .links
+            .last()
+            .map_or(self.home, |last| last.inverse() * self.home);
         Ok(UrdfChain {
             arm: self.clone(),
+            tip,
+            tool: Isometry3::identity(),
+            limits,
             robot: PhantomData,
         })
     }
@@ -477,8 +523,17 @@ impl UrdfArm {
 
 /// A serial chain of robot `R` read from URDF, as a product of exponentials: a [`UrdfArm`]
 /// whose joints are checked against `R`'s.
+///
+/// Its [`Tool<R>`] frame is the `tip` link it was read to, moved by a tool pose if one is set
+/// ([`UrdfChain::with_tool`]); its link frames `Link<R, k>` are the child links of its movable
+/// joints; its joint limits are the file's `<limit>`s.
 pub struct UrdfChain<R: Robot> {
     arm: UrdfArm,
+    /// The tip link in the last movable joint's child link.
+    tip: Isometry3<f64>,
+    /// The tool in the tip link.
+    tool: Isometry3<f64>,
+    limits: JointLimits<R>,
     robot: PhantomData<fn() -> R>,
 }
 
@@ -486,6 +541,9 @@ impl<R: Robot> Clone for UrdfChain<R> {
     fn clone(&self) -> Self {
         UrdfChain {
             arm: self.arm.clone(),
+            tip: self.tip,
+            tool: self.tool,
+            limits: self.limits,
             robot: PhantomData,
         }
     }
@@ -496,6 +554,8 @@ impl<R: Robot> fmt::Debug for UrdfChain<R> {
         f.debug_struct("UrdfChain")
             .field("robot", &R::NAME)
             .field("arm", &self.arm)
+            .field("tool", &self.tool)
+            .field("limits", &self.limits)
             .finish()
     }
 }
@@ -509,6 +569,97 @@ impl<R: Robot> UrdfChain<R> {
     /// The chain from a parsed [`urdf_rs::Robot`], from link `base` to link `tip`.
     pub fn from_robot(robot: &urdf_rs::Robot, base: &str, tip: &str) -> Result<Self, UrdfError> {
         UrdfArm::from_robot(robot, base, tip)?.typed()
+    }
+
+    /// The joint limits, from the file's `<limit>`s (none for a continuous joint).
+    pub fn limits(&self) -> &JointLimits<R> {
+        &self.limits
+    }
+
+    /// The chain with other joint limits.
+    pub fn with_limits(mut self, limits: JointLimits<R>) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// The chain with a tool: the pose of [`Tool<R>`] (a tool centre point) in the tip link's
+    /// frame. An error if the pose is not finite.
+    ///
+    /// ```
+    /// use kinestat::robot::JointPositions;
+    /// use kinestat::urdf::UrdfChain;
+    /// use kinestat::nalgebra::{Isometry3, Point3};
+    /// kinestat::robot!(pub One: (kinestat::joint::Revolute,));
+    /// let text = r#"<robot name="one"><link name="base"/><link name="arm"/>
+    ///   <joint name="shoulder" type="continuous"><parent link="base"/><child link="arm"/>
+    ///     <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
+    /// let chain = UrdfChain::<One>::from_urdf_str(text, "base", "arm").unwrap()
+    ///     .with_tool(Isometry3::translation(0.2, 0.0, 0.0)).unwrap();
+    /// let q = JointPositions::from_si_array([std::f64::consts::FRAC_PI_2]);
+    /// let tcp = chain.tool_pose(&q).unwrap() * Point3::origin();
+    /// assert!((tcp - Point3::new(0.0, 0.2, 0.5)).norm() < 1e-15);
+    /// ```
+    pub fn with_tool(mut self, pose_in_tip: Isometry3<f64>) -> Result<Self, UrdfError> {
+        let finite = pose_in_tip.translation.vector.iter().all(|v| v.is_finite())
+            && pose_in_tip.rotation.coords.iter().all(|v| v.is_finite());
+        if !finite {
+            return Err(UrdfError::BadTool);
+        }
+        self.tool = pose_in_tip;
+        Ok(self)
+    }
+
+    /// The pose of the tool frame in the tip link's frame (the identity unless set).
+    pub fn tool_transform(&self) -> Isometry3<f64> {
+        self.tool
+    }
+
+    /// The pose `⁰T_tool` of the tool frame in the base link's frame; an error if a joint
+    /// value is NaN or infinite.
+    pub fn tool_pose(&self, q: &JointPositions<R>) -> Result<Isometry3<f64>, UrdfError> {
+        Ok(self.arm.forward_kinematics(q.as_si().as_slice())? * self.tool)
+    }
+
+    /// The Jacobian in the tool frame, referenced to its origin (Pinocchio's `LOCAL`).
+    pub fn jacobian_tool(&self, q: &JointPositions<R>) -> Result<Jacobian<R, Tool<R>>, UrdfError> {
+        let pose = self.tool_pose(q)?;
+        self.jacobian_in(q, &pose)
+    }
+
+    /// The Jacobian referenced to the tool point in the base's axes (Pinocchio's
+    /// `LOCAL_WORLD_ALIGNED`).
+    pub fn jacobian_tool_aligned(
+        &self,
+        q: &JointPositions<R>,
+    ) -> Result<Jacobian<R, ToolAligned<R>>, UrdfError> {
+        let tool = self.tool_pose(q)?;
+        self.jacobian_in(
+            q,
+            &Isometry3::from_parts(tool.translation, UnitQuaternion::identity()),
+        )
+    }
+
+    /// The Jacobian expressed in any frame `F` whose pose in the base link's frame is
+    /// `pose_in_base`, referenced to its origin: `ᶠJ = G ⁰J` (eq. 1.4), as
+    /// [`SerialChain::jacobian_in`](crate::chain::SerialChain::jacobian_in).
+    pub fn jacobian_in<F: Frame>(
+        &self,
+        q: &JointPositions<R>,
+        pose_in_base: &Isometry3<f64>,
+    ) -> Result<Jacobian<R, F>, UrdfError> {
+        self.arm.check(q.as_si().as_slice())?;
+        let g = TwistTransform::<Base<R>, F>::from_pose(&pose_in_base.inverse());
+        Ok(self.jacobian(q).expressed_in(&g))
+    }
+
+    /// Inverse kinematics: [`crate::ik::solve`] on this chain.
+    pub fn inverse_kinematics<F: crate::ik::ChainFrame<R>>(
+        &self,
+        target: &crate::ik::Target<F>,
+        seed: &JointPositions<R>,
+        options: &crate::ik::IkOptions<R>,
+    ) -> Result<crate::ik::Solution<R>, crate::ik::IkError<R>> {
+        crate::ik::solve(self, target, seed, options)
     }
 
     /// The run-time form.
@@ -614,6 +765,34 @@ impl Iterator for UrdfWalk<'_> {
     }
 }
 
+/// A movable joint's `<limit>` in SI: `[lower, upper, velocity, effort]`. A continuous joint has
+/// no position limits; a velocity or effort of 0 (or none) is read as none. URDF's own default
+/// for a missing `lower` or `upper` is 0.
+fn limit_of(joint: &urdf_rs::Joint) -> Result<[f64; 4], UrdfError> {
+    let l = &joint.limit;
+    let none_if_zero = |v: f64| if v > 0.0 { v } else { f64::INFINITY };
+    let (lower, upper) = match joint.joint_type {
+        urdf_rs::JointType::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
+        _ => (l.lower, l.upper),
+    };
+    if !(lower <= upper)
+        || l.velocity.is_nan()
+        || l.effort.is_nan()
+        || l.velocity < 0.0
+        || l.effort < 0.0
+    {
+        return Err(UrdfError::BadLimit {
+            joint: joint.name.clone(),
+        });
+    }
+    Ok([
+        lower,
+        upper,
+        none_if_zero(l.velocity),
+        none_if_zero(l.effort),
+    ])
+}
+
 fn unsupported(joint: &urdf_rs::Joint, kind: &'static str) -> UrdfError {
     UrdfError::Unsupported {
         joint: joint.name.clone(),
@@ -627,6 +806,16 @@ impl<R: Robot> crate::dynamics::sealed::States<R> for UrdfChain<R> {
     #[inline(always)]
     fn walk<'a>(&'a self, q: &'a JointPositions<R>) -> impl Iterator<Item = LinkState> + 'a {
         UrdfChain::walk(self, q)
+    }
+    fn tool(&self) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+        let tool = self.tip * self.tool;
+        (
+            *tool.rotation.to_rotation_matrix().matrix(),
+            tool.translation.vector,
+        )
+    }
+    fn limits(&self) -> &JointLimits<R> {
+        &self.limits
     }
 }
 impl<R: Robot> crate::dynamics::Kinematics<R> for UrdfChain<R> {}

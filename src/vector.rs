@@ -203,6 +203,21 @@ impl<S: Dimension, U: Shape> Coordinates<S, U> {
         &self.si
     }
 
+    /// The SI values as a slice, component 0 first: readable in code generic over the space,
+    /// where [`Coordinates::as_si`]'s nalgebra type is not named.
+    ///
+    /// ```
+    /// use kinestat::{catalogue::Panda, robot::JointPositions};
+    /// fn largest<R: kinestat::robot::Robot>(q: &JointPositions<R>) -> f64 {
+    ///     q.as_si_slice().iter().fold(0.0, |m, x| x.abs().max(m))
+    /// }
+    /// assert_eq!(largest(&JointPositions::<Panda>::from_si_array([0.1, -0.7, 0.0, -2.0, 0.0, 1.5, 0.0])), 2.0);
+    /// ```
+    #[inline(always)]
+    pub fn as_si_slice(&self) -> &[f64] {
+        self.si.as_slice()
+    }
+
     /// The SI values, by value.
     #[inline(always)]
     pub fn into_si(self) -> VectorSi<U> {
