@@ -14,9 +14,11 @@
 //!   the least-squares cost `|e_p|² + L²|e_ω|²` on displacements and `L²|Δθ|² + |Δd|²` on joint
 //!   steps, both in m², with one **characteristic length** `L`: that is the choice the seed says
 //!   a weighting of mixed units must make (ch. 4), and it is the user's
-//!   ([`IkOptions::characteristic_length`]). Its default is the ratio of the two tolerances,
-//!   which makes each tolerance cost the same (1 m for 10 µm and 10 µrad); a length of the
-//!   arm's own size (0.1–0.3 m for the Panda) takes about a fifth fewer iterations there. The
+//!   ([`IkOptions::characteristic_length`]). Its default is the arm's own at the seed,
+//!   `L² = Σ|vᵢ|² / Σ|ωᵢ|²` over the revolute joints' screws at the frame's origin (Angeles'
+//!   characteristic length: the one that makes the Jacobian's displacement and turn rows alike),
+//!   0.44 m for the Panda at the middle of its ranges; it took a sixth fewer iterations than the ratio of the two
+//!   tolerances (1 m for TRAC-IK's 10 µm and 10 µrad), the other natural choice. The
 //!   damping is `λ = μ (λ₀ + cost / L²)` (Sugihara's rule, made dimensionless), its factor `μ`
 //!   raised tenfold on a step that does not lower the cost and lowered fourfold (to no less than
 //!   a tenth) on one that does.
@@ -266,7 +268,8 @@ impl<R: Robot> IkOptions<R> {
 
     /// The characteristic length `L` that weighs a turn against a displacement (a turn of
     /// `1 rad` costs as much as `L` of displacement) and a joint's turn against a joint's
-    /// slide. Default: position tolerance / orientation tolerance.
+    /// slide. Default: the arm's at the seed (see the [module docs](self)), or, for an arm
+    /// without revolute joints, position tolerance / orientation tolerance.
     pub fn characteristic_length(mut self, length: Quantity<Length>) -> Self {
         self.length = Some(length);
         self
@@ -503,7 +506,13 @@ where
     K: Kinematics<R>,
     F: ChainFrame<R>,
 {
-    let problem = Problem::new(chain, target, options)?;
+    if let Some(&value) = seed.as_si_slice().iter().find(|v| !v.is_finite()) {
+        return Err(IkError::NotFinite {
+            input: "seed",
+            value,
+        });
+    }
+    let problem = Problem::new(chain, target, options, seed)?;
     problem.solve(seed)
 }
 
@@ -541,6 +550,7 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
         chain: &'a K,
         target: &'a Target<F>,
         options: &'a IkOptions<R>,
+        seed: &JointPositions<R>,
     ) -> Result<Self, IkError<R>> {
         let invalid = |option, value| Err(IkError::InvalidOption { option, value });
         let (tp, to) = (
@@ -553,7 +563,11 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
         if !(to > 0.0 && to.is_finite()) {
             return invalid("orientation tolerance", to);
         }
-        let length = options.length.map_or(tp / to, |l| l.si());
+        let length = match options.length {
+            Some(l) => l.si(),
+            None => characteristic_length(chain, &chain.limits().clamp(seed), F::LINK)
+                .unwrap_or(tp / to),
+        };
         let length2 = length * length;
         if !(length > 0.0 && length2.is_finite() && length2 > 0.0) {
             return invalid("characteristic length", length);
@@ -693,12 +707,6 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
     }
 
     fn solve(&self, seed: &JointPositions<R>) -> Result<Solution<R>, IkError<R>> {
-        if let Some(&value) = seed.as_si().as_slice().iter().find(|v| !v.is_finite()) {
-            return Err(IkError::NotFinite {
-                input: "seed",
-                value,
-            });
-        }
         #[cfg(feature = "std")]
         let deadline = self
             .options
@@ -903,6 +911,39 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
             }
         })
     }
+}
+
+/// The characteristic length of the arm at `q` for the frame at `link` (the tool for `None`):
+/// `L² = Σ|vᵢ|² / Σ|ωᵢ|²` over the revolute joints' screws at the frame's origin — the length
+/// that makes the Jacobian's rows of displacement and of turn alike in size (Angeles' notion of
+/// a characteristic length), `None` without a revolute joint that moves the frame.
+fn characteristic_length<R: Robot, K: Kinematics<R>>(
+    chain: &K,
+    q: &JointPositions<R>,
+    link: Option<usize>,
+) -> Option<f64> {
+    let count = link.unwrap_or(usize::MAX);
+    let mut screws =
+        <<Joints<R> as Shape>::Len as Size>::array_filled((Vector3::zeros(), Vector3::zeros()));
+    let (mut rotation, mut origin) = (Matrix3::identity(), Vector3::zeros());
+    for (state, screw) in chain.walk(q).zip(screws.as_mut()).take(count) {
+        *screw = state.screw;
+        rotation = state.rotation;
+        origin = state.origin;
+    }
+    if link.is_none() {
+        origin += rotation * chain.tool().1;
+    }
+    let (mut linear, mut angular) = (0.0, 0.0);
+    for (v, w) in screws.as_ref().iter().take(count) {
+        let at = v + w.cross(&origin);
+        if w.norm_squared() > 0.0 {
+            linear += at.norm_squared();
+            angular += w.norm_squared();
+        }
+    }
+    let length = (linear / angular).sqrt();
+    (length > 0.0 && length.is_finite()).then_some(length)
 }
 
 /// The rotation vector `θ a` of a rotation matrix, accurate at every angle: from the

@@ -36,7 +36,7 @@ use alloc::vec::Vec;
 use core::fmt;
 use core::marker::PhantomData;
 
-use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::chain::{Jacobian, LinkState};
 use crate::dimension::{Mass, MomentOfInertia, Quantity};
@@ -187,6 +187,21 @@ struct Screw {
 }
 
 impl Screw {
+    /// `e^[S]q` as a rotation matrix and a translation (Rodrigues' formula): the form the
+    /// walk composes, without quaternions.
+    #[inline(always)]
+    fn exp_matrix(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        match self.kind {
+            JointKind::Revolute => {
+                let (s, c) = q.sin_cos();
+                let k = self.axis.cross_matrix();
+                let r = Matrix3::identity() + k * s + k * k * (1.0 - c);
+                (r, self.point - r * self.point)
+            }
+            JointKind::Prismatic => (Matrix3::identity(), self.axis * q),
+        }
+    }
+
     /// `e^[S]q`.
     fn exp(&self, q: f64) -> Isometry3<f64> {
         match self.kind {
@@ -232,6 +247,8 @@ pub struct UrdfArm {
     home: Isometry3<f64>,
     /// The pose of each movable joint's child link at the zero configuration.
     links: Vec<Isometry3<f64>>,
+    /// The same as rotation matrices and translations, for the walk.
+    link_matrices: Vec<(Matrix3<f64>, Vector3<f64>)>,
     /// The body each movable joint moves, in its child link's frame: that link's
     /// `<inertial>` and those of the links fixed to it on the path.
     bodies: Vec<RigidBody>,
@@ -380,10 +397,35 @@ impl UrdfArm {
             names,
             screws,
             home: pose,
+            link_matrices: links
+                .iter()
+                .map(|l| {
+                    (
+                        *l.rotation.to_rotation_matrix().matrix(),
+                        l.translation.vector,
+                    )
+                })
+                .collect(),
             links,
             bodies,
             limits,
         })
+    }
+
+    /// The frame of each movable joint at the zero configuration, in the base link's frame (a
+    /// URDF joint's frame is its child link's), with its axis in that frame, base to tip: the
+    /// joint placements a model such as Pinocchio's is built from.
+    pub fn joint_frames(&self) -> Vec<(Isometry3<f64>, Vector3<f64>)> {
+        self.links
+            .iter()
+            .zip(&self.screws)
+            .map(|(frame, screw)| (*frame, frame.rotation.inverse() * screw.axis))
+            .collect()
+    }
+
+    /// The tip link's pose at the zero configuration, in the base link's frame.
+    pub fn tip_at_zero(&self) -> Isometry3<f64> {
+        self.home
     }
 
     /// The kinds of the movable joints, base to tip.
@@ -712,7 +754,8 @@ impl<R: Robot> UrdfChain<R> {
             arm: &self.arm,
             values: q.as_si().as_slice(),
             k: 0,
-            motion: Isometry3::identity(),
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
         }
     }
 
@@ -730,36 +773,41 @@ impl<R: Robot> UrdfChain<R> {
     }
 }
 
-/// The links of a URDF chain at a configuration, outward (for the dynamics).
+/// The links of a URDF chain at a configuration, outward (for the dynamics and the inverse
+/// kinematics), composed as rotation matrices and translations.
 pub(crate) struct UrdfWalk<'a> {
     arm: &'a UrdfArm,
     values: &'a [f64],
     k: usize,
     /// `e^[S₁]q₁ ⋯ e^[Sₖ₋₁]qₖ₋₁`.
-    motion: Isometry3<f64>,
+    rotation: Matrix3<f64>,
+    translation: Vector3<f64>,
 }
 
 impl Iterator for UrdfWalk<'_> {
     type Item = LinkState;
 
+    #[inline]
     fn next(&mut self) -> Option<LinkState> {
         let screw = self.arm.screws.get(self.k)?;
-        let home = self.arm.links.get(self.k)?;
+        let home = self.arm.link_matrices.get(self.k)?;
         let qk = self.values.get(self.k).copied().unwrap_or(0.0);
-        let axis = self.motion.rotation * screw.axis;
+        let axis = self.rotation * screw.axis;
         let twist = match screw.kind {
+            // The velocity of the point at the base origin: ω × (0 − p).
             JointKind::Revolute => (
-                axis.cross(&-(self.motion * nalgebra::Point3::from(screw.point)).coords),
+                axis.cross(&-(self.rotation * screw.point + self.translation)),
                 axis,
             ),
             JointKind::Prismatic => (axis, Vector3::zeros()),
         };
-        self.motion *= screw.exp(qk);
+        let (r, p) = screw.exp_matrix(qk);
+        self.translation += self.rotation * p;
+        self.rotation *= r;
         self.k += 1;
-        let pose = self.motion * home;
         Some(LinkState {
-            rotation: *pose.rotation.to_rotation_matrix().matrix(),
-            origin: pose.translation.vector,
+            rotation: self.rotation * home.0,
+            origin: self.rotation * home.1 + self.translation,
             screw: twist,
         })
     }
@@ -775,12 +823,8 @@ fn limit_of(joint: &urdf_rs::Joint) -> Result<[f64; 4], UrdfError> {
         urdf_rs::JointType::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
         _ => (l.lower, l.upper),
     };
-    if !(lower <= upper)
-        || l.velocity.is_nan()
-        || l.effort.is_nan()
-        || l.velocity < 0.0
-        || l.effort < 0.0
-    {
+    let bad = !(lower <= upper) || !(l.velocity >= 0.0) || !(l.effort >= 0.0);
+    if bad {
         return Err(UrdfError::BadLimit {
             joint: joint.name.clone(),
         });

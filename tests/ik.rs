@@ -33,7 +33,10 @@ fn random_within<R: Robot>(chain: &SerialChain<R>, random: &mut Lcg) -> JointPos
         chain.limits().upper().as_si_slice().to_vec(),
     );
     JointPositions::from_si_fn(|i| {
-        let (l, u) = (lower[i].max(-3.14), upper[i].min(3.14));
+        let (l, u) = (
+            lower[i].max(-std::f64::consts::PI),
+            upper[i].min(std::f64::consts::PI),
+        );
         l + (u - l) * random.unit()
     })
 }

@@ -35,15 +35,23 @@ pub fn k_chain<R: Robot>(chain: &SerialChain<R>) -> k::SerialChain<f64> {
             }
         }
     }
+    let (lower, upper) = (
+        chain.limits().lower().as_si_slice(),
+        chain.limits().upper().as_si_slice(),
+    );
     let mut nodes: Vec<k::Node<f64>> = origins
         .into_iter()
         .enumerate()
         .map(|(i, origin)| {
+            // The chain's joint limits, where it has them (for k's clamping in its IK).
+            let limits = (lower[i].is_finite() && upper[i].is_finite())
+                .then(|| k::joint::Range::new(lower[i], upper[i]));
             k::NodeBuilder::new()
                 .name(&format!("joint{i}"))
                 .joint_type(k::JointType::Rotational {
                     axis: kna::Vector3::z_axis(),
                 })
+                .limits(limits)
                 .origin(origin)
                 .into_node()
         })
