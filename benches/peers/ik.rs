@@ -455,6 +455,33 @@ fn arms(count: usize) -> Arms {
     }
 }
 
+/// One solver's rounds on one arm: the best round (by mean) is printed, with the median
+/// round's mean beside it.
+fn report(runs: Vec<Run>) -> Option<String> {
+    let means: Vec<f64> = runs.iter().map(Run::mean).collect();
+    let best = runs
+        .into_iter()
+        .min_by(|a, b| a.mean().total_cmp(&b.mean()))?;
+    Some(best.row(&means))
+}
+
+/// Pinocchio's output split by arm: `arm NAME` then a line per target.
+fn pinocchio_blocks(text: &str) -> std::collections::HashMap<String, Vec<String>> {
+    let mut blocks = std::collections::HashMap::new();
+    let mut current: Option<String> = None;
+    for line in text.lines() {
+        if let Some(name) = line.strip_prefix("arm ") {
+            current = Some(name.to_string());
+            blocks.insert(name.to_string(), Vec::new());
+        } else if let Some(name) = &current {
+            if let Some(block) = blocks.get_mut(name) {
+                block.push(line.to_string());
+            }
+        }
+    }
+    blocks
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let flag = |name: &str| {
@@ -473,13 +500,16 @@ fn main() {
         iiwa,
         puma,
     } = arms(count);
-    if let Some(path) = flag("--export") {
+    let export = |path: &str| {
         let mut out = String::new();
         panda.export(&mut out);
         ur5.export(&mut out);
         iiwa.export(&mut out);
         puma.export(&mut out);
         std::fs::write(path, out).unwrap();
+    };
+    if let Some(path) = flag("--export") {
+        export(&path);
         return;
     }
     if !benchmark {
@@ -496,70 +526,79 @@ fn main() {
         return;
     }
     let rounds: usize = flag("--rounds").map(|n| n.parse().unwrap()).unwrap_or(3);
-    let pinocchio = flag("--compare").map(|p| std::fs::read_to_string(p).unwrap());
+    // Pinocchio's CLIK, a separate program given the exported arms and targets, runs in the
+    // same rounds, between kinestat's and k's.
+    let pinocchio = flag("--pinocchio");
+    let arms_file =
+        std::env::temp_dir().join(format!("kinestat-ik-arms-{}.txt", std::process::id()));
+    if pinocchio.is_some() {
+        export(arms_file.to_str().unwrap());
+    }
     println!(
-        "TRAC-IK's protocol: {count} random reachable targets per arm, seed mid-range, 5 ms, 1e-5 m and 1e-5 rad checked by k's forward kinematics; {rounds} alternated rounds, the best round's mean first"
+        "TRAC-IK's protocol: {count} random reachable targets per arm (k's forward kinematics of configurations uniform within the limits, revolute joints within ±π), seed mid-range, 5 ms, success = 1e-5 m and 1e-5 rad checked by k's forward kinematics and within the limits; {rounds} alternated rounds (kinestat, k, Pinocchio), the best round's mean first"
     );
     println!(
-        "machine: {} cores; load {}",
+        "machine: {} cores, {}; load {}",
         std::thread::available_parallelism().map_or(0, |n| n.get()),
+        std::fs::read_to_string("/proc/cpuinfo")
+            .unwrap_or_default()
+            .lines()
+            .find(|l| l.starts_with("model name"))
+            .and_then(|l| l.split(':').nth(1))
+            .unwrap_or("")
+            .trim(),
         std::fs::read_to_string("/proc/loadavg")
             .unwrap_or_default()
             .trim()
     );
-    macro_rules! table {
-        ($arm:expr, $index:expr) => {{
-            let arm = &$arm;
-            let mut ours = Vec::new();
-            let mut theirs = Vec::new();
-            let (mut best_ours, mut best_theirs) = (None::<Run>, None::<Run>);
-            for _ in 0..rounds {
-                let a = arm.kinestat();
-                ours.push(a.mean());
-                if best_ours.as_ref().is_none_or(|b| a.mean() < b.mean()) {
-                    best_ours = Some(a);
-                }
-                let b = arm.k();
-                theirs.push(b.mean());
-                if best_theirs.as_ref().is_none_or(|x| b.mean() < x.mean()) {
-                    best_theirs = Some(b);
-                }
-            }
-            println!();
-            println!("{}", arm.name);
-            println!(
-                "| solver | success | mean | median | worst | iterations | limit violations |"
+    let names = [panda.name, ur5.name, iiwa.name, puma.name];
+    let mut results: Vec<[Vec<Run>; 3]> = (0..4)
+        .map(|_| [Vec::new(), Vec::new(), Vec::new()])
+        .collect();
+    for _ in 0..rounds {
+        results[0][0].push(panda.kinestat());
+        results[1][0].push(ur5.kinestat());
+        results[2][0].push(iiwa.kinestat());
+        results[3][0].push(puma.kinestat());
+        results[0][1].push(panda.k());
+        results[1][1].push(ur5.k());
+        results[2][1].push(iiwa.k());
+        results[3][1].push(puma.k());
+        if let Some(program) = &pinocchio {
+            let output = std::process::Command::new(program)
+                .arg(&arms_file)
+                .output()
+                .expect("the Pinocchio program runs");
+            assert!(
+                output.status.success(),
+                "{}",
+                String::from_utf8_lossy(&output.stderr)
             );
-            println!("|---|---|---|---|---|---|---|");
-            println!("{}", best_ours.unwrap().row(&ours));
-            println!("{}", best_theirs.unwrap().row(&theirs));
-            if let Some(text) = &pinocchio {
-                // Pinocchio's file: "arm NAME" then one line per target, per round.
-                let mut runs = Vec::new();
-                let mut lines = text.lines().peekable();
-                while let Some(line) = lines.next() {
-                    if line == format!("arm {}", arm.name) {
-                        let block: Vec<&str> = (0..arm.targets.len())
-                            .filter_map(|_| lines.next())
-                            .collect();
-                        runs.push(arm.pinocchio(&block));
-                    }
-                }
-                let means: Vec<f64> = runs.iter().map(Run::mean).collect();
-                if let Some(best) = runs
-                    .into_iter()
-                    .min_by(|a, b| a.mean().total_cmp(&b.mean()))
-                {
-                    println!("{}", best.row(&means));
-                }
-            }
-            let _ = $index;
-        }};
+            let blocks = pinocchio_blocks(&String::from_utf8_lossy(&output.stdout));
+            let lines = |name: &str| -> Vec<&str> {
+                blocks
+                    .get(name)
+                    .map(|b| b.iter().map(String::as_str).collect())
+                    .unwrap_or_default()
+            };
+            results[0][2].push(panda.pinocchio(&lines(panda.name)));
+            results[1][2].push(ur5.pinocchio(&lines(ur5.name)));
+            results[2][2].push(iiwa.pinocchio(&lines(iiwa.name)));
+            results[3][2].push(puma.pinocchio(&lines(puma.name)));
+        }
     }
-    table!(panda, 0);
-    table!(ur5, 1);
-    table!(iiwa, 2);
-    table!(puma, 3);
+    let _ = std::fs::remove_file(&arms_file);
+    for (name, runs) in names.iter().zip(results) {
+        println!();
+        println!("{name}");
+        println!("| solver | success | mean | median | worst | iterations | limit violations |");
+        println!("|---|---|---|---|---|---|---|");
+        for solver in runs {
+            if let Some(row) = report(solver) {
+                println!("{row}");
+            }
+        }
+    }
     println!();
-    println!("Published anchors (TRAC-IK README, v1.4.6, same protocol): Franka Panda TRAC-IK 99.70 % at 0.38 ms, KDL 61.77 %; KUKA LBR iiwa 14 R820 TRAC-IK 99.84 % at 0.31 ms, KDL 37.64 %.");
+    println!("Published anchors (TRAC-IK README, v1.4.6, same protocol, its own machine): Franka Panda TRAC-IK 99.70 % at 0.38 ms, KDL 61.77 %; KUKA LBR iiwa 14 R820 TRAC-IK 99.84 % at 0.31 ms, KDL 37.64 %.");
 }
