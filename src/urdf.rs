@@ -126,6 +126,8 @@ pub enum UrdfError {
     },
     /// A tool pose that is not finite.
     BadTool,
+    /// No joint of this name (a joint to lock).
+    NoJoint(String),
 }
 
 impl fmt::Display for UrdfError {
@@ -167,6 +169,7 @@ impl fmt::Display for UrdfError {
                 "joint {joint:?} has a <limit> whose lower limit is above its upper one, or a negative velocity or effort"
             ),
             UrdfError::BadTool => write!(f, "the tool pose is not finite"),
+            UrdfError::NoJoint(joint) => write!(f, "no joint named {joint:?}"),
             UrdfError::BadGeometry { joint } => {
                 write!(f, "joint {joint:?} has a zero axis or a non-finite origin")
             }
@@ -285,22 +288,71 @@ fn inertial(link: Option<&urdf_rs::Link>) -> RigidBody {
 impl UrdfArm {
     /// The chain from URDF text, from link `base` to link `tip`.
     pub fn from_urdf_str(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
-        // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer
-        // panics on an attribute whose namespace has no prefix (found by the `urdf` fuzz
-        // target): a document it cannot read is a parse error here, not a panic. (The panic's
-        // message still reaches stderr through the default panic hook.)
-        let robot = std::panic::catch_unwind(|| urdf_rs::read_from_string(text))
-            .map_err(|_| {
-                UrdfError::Parse(
-                    "urdf-rs's XML layer failed on this document (a namespaced attribute)".into(),
-                )
-            })?
-            .map_err(|e| UrdfError::Parse(e.to_string()))?;
+        let robot = parse(text)?;
         Self::from_robot(&robot, base, tip)
     }
 
     /// The chain from a parsed [`urdf_rs::Robot`], from link `base` to link `tip`.
     pub fn from_robot(robot: &urdf_rs::Robot, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        Self::from_robot_locked(robot, base, tip, &[])
+    }
+
+    /// [`UrdfArm::from_urdf_str`] with joints locked at given values (rad or m), as Pinocchio's
+    /// `buildReducedModel`: a locked joint is a fixed one at that value. Locked joints off the
+    /// path (a gripper's fingers) carry their links into the body they hang on; locked joints on
+    /// it leave the chain. An error if a name is not a joint of the document or a value is not
+    /// finite.
+    ///
+    /// ```
+    /// use kinestat::urdf::UrdfArm;
+    /// let text = r#"<robot name="gripper">
+    ///   <link name="base"/><link name="palm"><inertial><mass value="1"/>
+    ///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+    ///   <link name="finger"><inertial><mass value="0.5"/>
+    ///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+    ///   <joint name="wrist" type="continuous"><parent link="base"/><child link="palm"/>
+    ///     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
+    ///   <joint name="slide" type="prismatic"><parent link="palm"/><child link="finger"/>
+    ///     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    ///     <limit lower="0" upper="0.1" effort="1" velocity="1"/></joint></robot>"#;
+    /// // Locked open at 0.06 m, the finger's 0.5 kg is part of the palm's body, 0.02 m off its axis.
+    /// let arm = UrdfArm::from_urdf_str_locked(text, "base", "palm", &[("slide", 0.06)]).unwrap();
+    /// let body = arm.bodies()[0];
+    /// assert_eq!(body.mass().si(), 1.5);
+    /// assert!((body.centre_of_mass()[0].si() - 0.02).abs() < 1e-15);
+    /// ```
+    pub fn from_urdf_str_locked(
+        text: &str,
+        base: &str,
+        tip: &str,
+        locked: &[(&str, f64)],
+    ) -> Result<Self, UrdfError> {
+        let robot = parse(text)?;
+        Self::from_robot_locked(&robot, base, tip, locked)
+    }
+
+    /// [`UrdfArm::from_robot`] with joints locked at given values (rad or m), as
+    /// [`UrdfArm::from_urdf_str_locked`].
+    pub fn from_robot_locked(
+        robot: &urdf_rs::Robot,
+        base: &str,
+        tip: &str,
+        locked: &[(&str, f64)],
+    ) -> Result<Self, UrdfError> {
+        for &(name, value) in locked {
+            if !robot.joints.iter().any(|j| j.name == name) {
+                return Err(UrdfError::NoJoint(name.into()));
+            }
+            if !value.is_finite() {
+                return Err(UrdfError::NotFinite { joint: name.into() });
+            }
+        }
+        let locked_at = |joint: &urdf_rs::Joint| {
+            locked
+                .iter()
+                .find(|(name, _)| *name == joint.name)
+                .map(|&(_, value)| value)
+        };
         for link in [base, tip] {
             if !robot.links.iter().any(|l| l.name == link) {
                 return Err(UrdfError::NoLink(link.into()));
@@ -333,6 +385,7 @@ impl UrdfArm {
             link = &joint.parent.link;
         }
         path.reverse();
+        let on_path: Vec<&str> = path.iter().map(|j| j.name.as_str()).collect();
 
         let mut names = Vec::new();
         let mut limits = Vec::new();
@@ -356,18 +409,37 @@ impl UrdfArm {
                 Translation3::from(Vector3::from(xyz)),
                 UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
             );
+            let fixed_at = match joint.joint_type {
+                urdf_rs::JointType::Fixed => Some(Isometry3::identity()),
+                _ => locked_at(joint)
+                    .map(|value| joint_motion(joint, value))
+                    .transpose()?,
+            };
+            let origin = fixed_at.map_or(origin, |motion| origin * motion);
             pose *= origin;
             let child = inertial(link_named(&joint.child.link));
-            let kind = match joint.joint_type {
-                urdf_rs::JointType::Fixed => {
-                    // A link fixed to the last moving one moves with it (links fixed to the
-                    // base before the first movable joint do not move).
-                    fixed_to_last *= origin;
-                    if let Some(last) = bodies.last_mut() {
-                        *last = last.combined(&child.moved(&fixed_to_last));
-                    }
-                    continue;
+            if fixed_at.is_some() {
+                // A link fixed (or locked) to the last moving one moves with it, and so does
+                // all that hangs on it (links fixed to the base before the first movable joint
+                // do not move).
+                fixed_to_last *= origin;
+                if let Some(last) = bodies.last_mut() {
+                    *last = last.combined(&child.moved(&fixed_to_last));
+                    fold(
+                        robot,
+                        &joint.child.link,
+                        &fixed_to_last,
+                        &on_path,
+                        &locked_at,
+                        last,
+                        0,
+                    )?;
                 }
+                continue;
+            }
+            let kind = match joint.joint_type {
+                // Taken above, with the locked joints.
+                urdf_rs::JointType::Fixed => continue,
                 // A continuous joint is a revolute joint without limits.
                 urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
                     JointKind::Revolute
@@ -390,7 +462,17 @@ impl UrdfArm {
             names.push(joint.name.clone());
             limits.push(limit_of(joint)?);
             links.push(pose);
-            bodies.push(child);
+            let mut body = child;
+            fold(
+                robot,
+                &joint.child.link,
+                &Isometry3::identity(),
+                &on_path,
+                &locked_at,
+                &mut body,
+                0,
+            )?;
+            bodies.push(body);
             fixed_to_last = Isometry3::identity();
         }
         Ok(UrdfArm {
@@ -444,9 +526,12 @@ impl UrdfArm {
     }
 
     /// The body each movable joint moves, base to tip, in its child link's frame: that link's
-    /// `<inertial>` (origin, mass, inertia) and those of the links fixed to it along the path
-    /// to the tip (a flange, a hand), combined. A link without `<inertial>` is massless.
-    /// Branches off the path (fingers) are not part of the chain.
+    /// `<inertial>` (origin, mass, inertia) and those of every link that hangs on it through
+    /// fixed joints — on the path to the tip or off it (a flange, a hand and its grasp frame
+    /// beyond the tip) — and through the joints locked by
+    /// [`UrdfArm::from_urdf_str_locked`] (fingers), combined. A link without `<inertial>` is
+    /// massless. A subtree behind a movable joint that is not locked moves on its own and is
+    /// not part of the chain.
     pub fn bodies(&self) -> &[RigidBody] {
         &self.bodies
     }
@@ -611,6 +696,17 @@ impl<R: Robot> UrdfChain<R> {
     /// The chain from a parsed [`urdf_rs::Robot`], from link `base` to link `tip`.
     pub fn from_robot(robot: &urdf_rs::Robot, base: &str, tip: &str) -> Result<Self, UrdfError> {
         UrdfArm::from_robot(robot, base, tip)?.typed()
+    }
+
+    /// The chain with joints locked at given values ([`UrdfArm::from_urdf_str_locked`]),
+    /// checked against `R`.
+    pub fn from_urdf_str_locked(
+        text: &str,
+        base: &str,
+        tip: &str,
+        locked: &[(&str, f64)],
+    ) -> Result<Self, UrdfError> {
+        UrdfArm::from_urdf_str_locked(text, base, tip, locked)?.typed()
     }
 
     /// The joint limits, from the file's `<limit>`s (none for a continuous joint).
@@ -811,6 +907,97 @@ impl Iterator for UrdfWalk<'_> {
             screw: twist,
         })
     }
+}
+
+/// The motion of a locked joint at `value` (rad or m), in its own frame.
+fn joint_motion(joint: &urdf_rs::Joint, value: f64) -> Result<Isometry3<f64>, UrdfError> {
+    let axis = Vector3::from(*joint.axis.xyz)
+        .try_normalize(1e-12)
+        .filter(|a| a.iter().all(|v| v.is_finite()))
+        .ok_or_else(|| UrdfError::BadGeometry {
+            joint: joint.name.clone(),
+        })?;
+    match joint.joint_type {
+        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+            Ok(Isometry3::rotation(axis * value))
+        }
+        urdf_rs::JointType::Prismatic => Ok(Isometry3::translation(
+            axis.x * value,
+            axis.y * value,
+            axis.z * value,
+        )),
+        urdf_rs::JointType::Fixed => Ok(Isometry3::identity()),
+        urdf_rs::JointType::Floating => Err(unsupported(joint, "floating")),
+        urdf_rs::JointType::Planar => Err(unsupported(joint, "planar")),
+        urdf_rs::JointType::Spherical => Err(unsupported(joint, "spherical")),
+    }
+}
+
+/// Adds to `body` the links hanging on `link` off the path through fixed or locked joints,
+/// `pose` being `link`'s pose in the body's frame; a subtree behind a movable joint that is not
+/// locked moves on its own and is left out.
+fn fold(
+    robot: &urdf_rs::Robot,
+    link: &str,
+    pose: &Isometry3<f64>,
+    on_path: &[&str],
+    locked_at: &dyn Fn(&urdf_rs::Joint) -> Option<f64>,
+    body: &mut RigidBody,
+    depth: usize,
+) -> Result<(), UrdfError> {
+    if depth > robot.joints.len() {
+        return Err(UrdfError::Loop { link: link.into() });
+    }
+    for joint in robot.joints.iter().filter(|j| j.parent.link == link) {
+        if on_path.contains(&joint.name.as_str()) {
+            continue;
+        }
+        let value = match joint.joint_type {
+            urdf_rs::JointType::Fixed => 0.0,
+            _ => match locked_at(joint) {
+                Some(value) => value,
+                None => continue,
+            },
+        };
+        let (xyz, rpy) = (*joint.origin.xyz, *joint.origin.rpy);
+        if xyz.iter().chain(&rpy).any(|v| !v.is_finite()) {
+            return Err(UrdfError::BadGeometry {
+                joint: joint.name.clone(),
+            });
+        }
+        let origin = Isometry3::from_parts(
+            Translation3::from(Vector3::from(xyz)),
+            UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+        );
+        let child_pose = pose * origin * joint_motion(joint, value)?;
+        let child = robot.links.iter().find(|l| l.name == joint.child.link);
+        *body = body.combined(&inertial(child).moved(&child_pose));
+        fold(
+            robot,
+            &joint.child.link,
+            &child_pose,
+            on_path,
+            locked_at,
+            body,
+            depth + 1,
+        )?;
+    }
+    Ok(())
+}
+
+/// The document, parsed by urdf-rs.
+fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer
+    // panics on an attribute whose namespace has no prefix (found by the `urdf` fuzz
+    // target): a document it cannot read is a parse error here, not a panic. (The panic's
+    // message still reaches stderr through the default panic hook.)
+    std::panic::catch_unwind(|| urdf_rs::read_from_string(text))
+        .map_err(|_| {
+            UrdfError::Parse(
+                "urdf-rs's XML layer failed on this document (a namespaced attribute)".into(),
+            )
+        })?
+        .map_err(|e| UrdfError::Parse(e.to_string()))
 }
 
 /// A movable joint's `<limit>` in SI: `[lower, upper, velocity, effort]`. A continuous joint has

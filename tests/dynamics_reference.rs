@@ -144,25 +144,87 @@ fn urdf_inertials_of_the_ur5_and_panda_match_pinocchio_on_the_same_urdfs() {
     assert_eq!(bodies[1].mass().value_in(kg), 8.393);
     let ur5 = Dynamics::new(ur5, &bodies, pinocchio_gravity::<Ur5Urdf>()).unwrap();
     against_pinocchio(&ur5, "ur5");
-    // The Panda to link 8 (link 7's flange, massless): the hand is off the reference too.
-    let panda = UrdfChain::<PandaUrdf>::from_urdf_str(
-        include_str!("data/panda_inertial.urdf"),
-        "panda_link0",
-        "panda_link8",
-    )
-    .unwrap();
+    // The Panda's arm alone (the reference without hand and fingers): the file with the hand's
+    // joint taken out, so that nothing hangs on link 8.
+    let text = include_str!("data/panda_inertial.urdf");
+    let start = text.find(r#"<joint name="panda_hand_joint""#).unwrap();
+    let end = start + text[start..].find("</joint>").unwrap() + "</joint>".len();
+    let arm_only = format!("{}{}", &text[..start], &text[end..]);
+    let panda =
+        UrdfChain::<PandaUrdf>::from_urdf_str(&arm_only, "panda_link0", "panda_link8").unwrap();
     let bodies = panda.bodies();
     let panda = Dynamics::new(panda, &bodies, pinocchio_gravity::<PandaUrdf>()).unwrap();
     against_pinocchio(&panda, "panda");
-    // To the hand, its 0.73 kg is folded into link 7's body.
-    let with_hand = UrdfChain::<PandaUrdf>::from_urdf_str(
-        include_str!("data/panda_inertial.urdf"),
+}
+
+/// Issue 25: a URDF robot as a whole model. The Panda with its hand, grasp frame and fingers,
+/// the finger joints locked at 0.02 m, against Pinocchio's `buildReducedModel` of the same file
+/// with the same joints locked: everything that hangs on link 7 is folded into its body, off
+/// the path to the tip as well as on it, so the chain to the flange and the chain to the grasp
+/// frame have the same dynamics.
+#[cfg(feature = "urdf")]
+#[test]
+fn the_panda_with_its_hand_and_locked_fingers_matches_pinocchios_reduced_model() {
+    use kinestat::urdf::{UrdfChain, UrdfError};
+    kinestat::robot!(PandaUrdf: kinestat::joint::R7);
+    let text = include_str!("data/panda_inertial.urdf");
+    let opening = reference()["finger_opening"].as_f64().unwrap();
+    let locked = [
+        ("panda_finger_joint1", opening),
+        ("panda_finger_joint2", opening),
+    ];
+    for tip in ["panda_link8", "panda_hand", "panda_hand_tcp"] {
+        let chain = UrdfChain::<PandaUrdf>::from_urdf_str_locked(text, "panda_link0", tip, &locked)
+            .unwrap();
+        let bodies = chain.bodies();
+        // Link 7 carries 0.735522 kg, the hand 0.73 kg, each finger 0.015 kg.
+        let total = bodies[6].mass().value_in(kg);
+        assert!(
+            (total - (0.735522 + 0.73 + 0.03)).abs() < 1e-12,
+            "{tip}: {total}"
+        );
+        let arm = Dynamics::new(chain, &bodies, pinocchio_gravity::<PandaUrdf>()).unwrap();
+        against_pinocchio(&arm, "panda_hand");
+    }
+    // Without locking, the fingers move on their own and are not part of the chain's bodies.
+    let free = UrdfChain::<PandaUrdf>::from_urdf_str(text, "panda_link0", "panda_link8").unwrap();
+    let hand_only = free.bodies()[6].mass().value_in(kg);
+    assert!((hand_only - (0.735522 + 0.73)).abs() < 1e-12);
+    // A name that is not a joint, or a value that is not finite, is an error.
+    assert_eq!(
+        UrdfChain::<PandaUrdf>::from_urdf_str_locked(
+            text,
+            "panda_link0",
+            "panda_link8",
+            &[("thumb", 0.0)]
+        )
+        .unwrap_err(),
+        UrdfError::NoJoint("thumb".into())
+    );
+    assert!(matches!(
+        UrdfChain::<PandaUrdf>::from_urdf_str_locked(
+            text,
+            "panda_link0",
+            "panda_link8",
+            &[("panda_finger_joint1", f64::NAN)]
+        ),
+        Err(UrdfError::NotFinite { .. })
+    ));
+    // Locking a joint of the path takes it out of the chain: six joints are left.
+    kinestat::robot!(SixOfPanda: kinestat::joint::R6);
+    let six = UrdfChain::<SixOfPanda>::from_urdf_str_locked(
+        text,
         "panda_link0",
-        "panda_hand",
+        "panda_link8",
+        &[("panda_joint7", 0.5)],
     )
     .unwrap();
-    let heavier = with_hand.bodies()[6].mass() - bodies[6].mass();
-    assert!((heavier.value_in(kg) - 0.73).abs() < 1e-12);
+    let q7 = JointPositions::<PandaUrdf>::from_si_array([0.1, -0.3, 0.2, -1.5, 0.4, 1.2, 0.5]);
+    let q6 = JointPositions::<SixOfPanda>::from_si_array([0.1, -0.3, 0.2, -1.5, 0.4, 1.2]);
+    let seven = UrdfChain::<PandaUrdf>::from_urdf_str(text, "panda_link0", "panda_link8").unwrap();
+    let (a, b) = (seven.forward_kinematics(&q7), six.forward_kinematics(&q6));
+    assert!((a.translation.vector - b.translation.vector).norm() < 1e-12);
+    assert!(a.rotation.angle_to(&b.rotation) < 1e-12);
 }
 
 kinestat::robot!(Planar2r: Rr);

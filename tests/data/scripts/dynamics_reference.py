@@ -98,6 +98,24 @@ def panda_model():
     return pin.buildReducedModel(full, locked, pin.neutral(full))
 
 
+def panda_hand_model():
+    """The whole Panda of the same URDF, hand and fingers with their inertials, the finger
+    joints locked at 0.02 m (half open): Pinocchio's reduced model, against which kinestat's
+    folding of fixed and locked subtrees into link 7 is checked."""
+    full = pin.buildModelFromUrdf(os.path.join(MODELS, "panda_description/urdf/panda.urdf"))
+    q = pin.neutral(full)
+    locked = []
+    for name in ("panda_finger_joint1", "panda_finger_joint2"):
+        joint = full.getJointId(name)
+        q[full.idx_qs[joint]] = FINGER_OPENING
+        locked.append(joint)
+    return pin.buildReducedModel(full, locked, q)
+
+
+# The finger opening of the Panda-with-hand reference, m.
+FINGER_OPENING = 0.02
+
+
 def ur5_model():
     return pin.buildModelFromUrdf(os.path.join(MODELS, "ur_description/urdf/ur5_robot.urdf"))
 
@@ -212,7 +230,9 @@ def main():
             "puma560": cases(puma, 4, 1),
             "panda": cases(panda, 4, 2),
             "ur5": cases(ur5, 4, 3),
+            "panda_hand": cases(panda_hand_model(), 4, 4),
         },
+        "finger_opening": FINGER_OPENING,
     }
     with open("tests/data/dynamics_reference.json", "w") as f:
         json.dump(out, f, indent=1)
