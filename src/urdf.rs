@@ -985,6 +985,32 @@ fn fold(
     Ok(())
 }
 
+/// The ends of a document's chains: its root links (no parent joint) and its leaf links (no
+/// child joint), in document order — the `base` and `tip` to read a chain between when there is
+/// one of each.
+///
+/// ```
+/// let text = r#"<robot name="v"><link name="base"/><link name="a"/><link name="b"/>
+///   <joint name="ja" type="fixed"><parent link="base"/><child link="a"/></joint>
+///   <joint name="jb" type="fixed"><parent link="base"/><child link="b"/></joint></robot>"#;
+/// let (roots, leaves) = kinestat::urdf::chain_ends(text).unwrap();
+/// assert_eq!((roots, leaves), (vec!["base".to_string()], vec!["a".to_string(), "b".to_string()]));
+/// ```
+pub fn chain_ends(text: &str) -> Result<(Vec<String>, Vec<String>), UrdfError> {
+    let robot = parse(text)?;
+    let names = |keep: &dyn Fn(&str) -> bool| -> Vec<String> {
+        robot
+            .links
+            .iter()
+            .filter(|l| keep(&l.name))
+            .map(|l| l.name.clone())
+            .collect()
+    };
+    let roots = names(&|link| !robot.joints.iter().any(|j| j.child.link == link));
+    let leaves = names(&|link| !robot.joints.iter().any(|j| j.parent.link == link));
+    Ok((roots, leaves))
+}
+
 /// The document, parsed by urdf-rs.
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
     // urdf-rs re-writes the document with RustyXML 0.3 before parsing it, and that writer

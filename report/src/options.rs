@@ -23,6 +23,9 @@ pub struct Options {
     pub length: LengthUnit,
     /// DH table files to analyse instead of the catalogue.
     pub dh: Vec<PathBuf>,
+    /// A URDF file to analyse instead of the catalogue, with the chain's base and tip links
+    /// if given.
+    pub urdf: Option<Urdf>,
     /// Write the catalogue's DH tables to this folder, and nothing else.
     pub export_dh: Option<PathBuf>,
 }
@@ -36,9 +39,21 @@ impl Default for Options {
             joints: Joints::default(),
             length: LengthUnit::metre(),
             dh: Vec::new(),
+            urdf: None,
             export_dh: None,
         }
     }
+}
+
+/// `--urdf FILE [--base LINK] [--tip LINK]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Urdf {
+    /// The file.
+    pub path: PathBuf,
+    /// The chain's base link (default: the file's root).
+    pub base: Option<String>,
+    /// The chain's tip link (default: the file's only leaf).
+    pub tip: Option<String>,
 }
 
 /// The output format (`--format`).
@@ -165,6 +180,27 @@ fn command() -> clap::Command {
                 .help("analyse the arm in FILE (a DH table: format in kinestat::table) instead of the catalogue; repeatable"),
         )
         .arg(
+            Arg::new("urdf")
+                .long("urdf")
+                .value_name("FILE")
+                .conflicts_with("dh")
+                .help("analyse the arm in the URDF file FILE (its movable joints between --base and --tip) instead of the catalogue"),
+        )
+        .arg(
+            Arg::new("base")
+                .long("base")
+                .value_name("LINK")
+                .requires("urdf")
+                .help("with --urdf: the chain's base link (default: the file's root link)"),
+        )
+        .arg(
+            Arg::new("tip")
+                .long("tip")
+                .value_name("LINK")
+                .requires("urdf")
+                .help("with --urdf: the chain's tip link (default: the file's only leaf link; needed where the file has more than one)"),
+        )
+        .arg(
             Arg::new("export-dh")
                 .long("export-dh")
                 .value_name("DIR")
@@ -184,7 +220,14 @@ pub fn parse<I: IntoIterator<Item = String>>(args: I) -> Result<Parsed, Failure>
         // clap's message in one line: its first, with the pointer to `--help`.
         Err(e) => {
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("error: bad arguments");
+            let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+            let mut first = lines.next().unwrap_or("error: bad arguments").to_string();
+            // "… were not provided:" names them on the next line.
+            if first.ends_with(':') {
+                if let Some(next) = lines.next() {
+                    first = format!("{first} {next}");
+                }
+            }
             return Err(Failure::Usage(format!("{first} (see --help)")));
         }
     };
@@ -198,6 +241,11 @@ pub fn parse<I: IntoIterator<Item = String>>(args: I) -> Result<Parsed, Failure>
         manipulator: get("manipulator"),
         frame: get("frame"),
         export_dh: get("export-dh").map(PathBuf::from),
+        urdf: get("urdf").map(|path| Urdf {
+            path: PathBuf::from(path),
+            base: get("base"),
+            tip: get("tip"),
+        }),
         dh: matches
             .get_many::<String>("dh")
             .map(|v| v.map(PathBuf::from).collect())

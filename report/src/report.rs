@@ -125,7 +125,11 @@ impl Failure {
 /// The rows the options ask for.
 pub fn build(options: &Options) -> Result<Report, Failure> {
     let mut report = Report::default();
-    if options.dh.is_empty() {
+    if let Some(urdf) = &options.urdf {
+        let (name, arm) = read_urdf(urdf)?;
+        sections::tables::add_urdf(&mut report, options, &name, &arm)
+            .map_err(|e| Failure::Run(vec![format!("--urdf {}: {e}", urdf.path.display())]))?;
+    } else if options.dh.is_empty() {
         sections::rules::add(&mut report);
         catalogue::each_arm(&mut catalogue::Tables {
             report: &mut report,
@@ -146,6 +150,44 @@ pub fn build(options: &Options) -> Result<Report, Failure> {
         }
     }
     select(report, options)
+}
+
+/// A URDF file's chain between its base and tip links (the file's root and only leaf unless
+/// given), and the name its rows go by: `ur5 base_link-tool0 (RRRRRR)`.
+fn read_urdf(urdf: &crate::options::Urdf) -> Result<(String, kinestat::urdf::UrdfArm), Failure> {
+    let path = &urdf.path;
+    let fail =
+        |e: &dyn std::fmt::Display| Failure::Run(vec![format!("--urdf {}: {e}", path.display())]);
+    let text = std::fs::read_to_string(path).map_err(|e| fail(&e))?;
+    let (roots, leaves) = kinestat::urdf::chain_ends(&text).map_err(|e| fail(&e))?;
+    let pick =
+        |given: &Option<String>, found: &[String], what: &str, option: &str| match (given, found) {
+            (Some(link), _) => Ok(link.clone()),
+            (None, [only]) => Ok(only.clone()),
+            (None, _) => {
+                let list: String = found.iter().map(|n| format!("\n  {n}")).collect();
+                Err(Failure::Usage(format!(
+                    "error: --urdf {}: {} {what} links; give {option} LINK:{list}",
+                    path.display(),
+                    found.len()
+                )))
+            }
+        };
+    let base = pick(&urdf.base, &roots, "root", "--base")?;
+    let tip = pick(&urdf.tip, &leaves, "leaf", "--tip")?;
+    let arm = kinestat::urdf::UrdfArm::from_urdf_str(&text, &base, &tip).map_err(|e| fail(&e))?;
+    let kinds: String = arm
+        .kinds()
+        .iter()
+        .map(|k| match k {
+            kinestat::joint::JointKind::Revolute => 'R',
+            kinestat::joint::JointKind::Prismatic => 'P',
+        })
+        .collect();
+    let stem = path.file_stem().map_or(path.display().to_string(), |s| {
+        s.to_string_lossy().into_owned()
+    });
+    Ok((format!("{stem} {base}-{tip} ({kinds})"), arm))
 }
 
 /// A DH table file and the name its rows go by: `scara (RRRP)`.

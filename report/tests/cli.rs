@@ -253,3 +253,57 @@ fn the_example_files_commands_run() {
     }
     assert!(checked >= 1);
 }
+
+/// Issue 25: the report analyses an arm read from URDF (the base frame and a general frame).
+#[test]
+fn a_urdf_arm_is_analysed_and_its_chain_chosen() {
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/");
+    let ur5 = format!("{data}ur5.urdf");
+    let out = report(&["--urdf", &ur5, "--format", "tsv"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // One root (world) and one leaf (tool0): the chain between them, six revolute joints.
+    assert!(
+        stdout.contains("ur5 world-tool0 (RRRRRR)\t0\tunits of Det[JᵀJ]\tL^6"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("\tgeneral\tdeterminant\tconsistent"),
+        "{stdout}"
+    );
+    // A file with three leaves asks for --tip, listing them one per line.
+    let panda = format!("{data}panda_inertial.urdf");
+    let out = report(&["--urdf", &panda]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let first = stderr.lines().next().unwrap();
+    assert!(
+        first.starts_with("error: --urdf") && first.contains("--tip"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.lines().any(|l| l.trim() == "panda_hand_tcp"),
+        "{stderr}"
+    );
+    let out = report(&[
+        "--urdf",
+        &panda,
+        "--base",
+        "panda_link0",
+        "--tip",
+        "panda_hand_tcp",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("panda_link0-panda_hand_tcp (RRRRRRR)"));
+    // A tip that does not exist, a file that does not exist: failures at run time.
+    assert!(fails(&["--urdf", &ur5, "--tip", "nosuch"], 1).contains("no link named \"nosuch\""));
+    assert!(fails(&["--urdf", "/no/such.urdf"], 1).contains("/no/such.urdf"));
+    // --tip without --urdf, or --urdf with --dh, is a usage error.
+    assert!(fails(&["--tip", "tool0"], 2).contains("--urdf"));
+    assert!(fails(&["--urdf", &ur5, "--dh", &ur5], 2).contains("--dh"));
+}

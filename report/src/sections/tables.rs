@@ -23,7 +23,45 @@ pub fn add(
     let kinds: Vec<JointKind> = table.rows().iter().map(|r| r.kind).collect();
     joints_row(report, options, name, &kinds);
     let q = joint_values(options, &kinds);
-    let analysis = match kinestat::runtime::analyse_table(table, &q) {
+    analysis_rows(
+        report,
+        options,
+        name,
+        &kinds,
+        kinestat::runtime::analyse_table(table, &q),
+    )
+}
+
+/// The rows of an arm read from URDF: the analysis of its base-frame Jacobian (the base frame
+/// and a general frame: a URDF has no DH link frames).
+pub fn add_urdf(
+    report: &mut Report,
+    options: &Options,
+    name: &str,
+    arm: &kinestat::urdf::UrdfArm,
+) -> Result<(), String> {
+    let kinds = arm.kinds();
+    joints_row(report, options, name, &kinds);
+    let q = joint_values(options, &kinds);
+    let columns = arm.jacobian_columns(&q).map_err(|e| e.to_string())?;
+    analysis_rows(
+        report,
+        options,
+        name,
+        &kinds,
+        kinestat::runtime::analyse_base_columns(&kinds, &columns),
+    )
+}
+
+/// The rows of an analysis, or its problem.
+fn analysis_rows(
+    report: &mut Report,
+    options: &Options,
+    name: &str,
+    kinds: &[JointKind],
+    analysis: Result<kinestat::runtime::ArmAnalysis, RuntimeError>,
+) -> Result<(), String> {
+    let analysis = match analysis {
         Ok(analysis) => analysis,
         Err(RuntimeError::TooManyJoints(n)) => {
             return Err(format!(
