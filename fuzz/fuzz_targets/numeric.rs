@@ -1,7 +1,7 @@
 //! The numeric entry points with arbitrary `f64` input (NaN, ±∞, subnormals, 1e±300):
 //! never a panic; an answer given for finite input is finite. Linear algebra (`J#`, the
 //! damped inverse, the weighted SVD, filters, subspaces, eigen-decompositions), chains, the
-//! dynamics of the Panda and the run-time analysis of a DH table.
+//! dynamics of the Panda, the run-time analysis of a DH table and the inverse kinematics.
 #![no_main]
 
 use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, LengthPowers};
@@ -115,6 +115,26 @@ fuzz_target!(|data: &[u8]| {
             // The run-time analysis of the same table.
             let dh = kinestat::table::DhTable::from(&chain);
             let _ = kinestat::runtime::analyse_table(&dh, &[x[16], x[17], x[18], x[19]]);
+            // Inverse kinematics of the arbitrary table towards an arbitrary pose, from an
+            // arbitrary seed: an answer is finite, within the limits and within tolerance.
+            use kinestat::ik::{IkError, IkOptions, Target};
+            use kinestat::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+            let goal = Isometry3::from_parts(
+                Translation3::new(x[20], x[21], x[22]),
+                UnitQuaternion::from_scaled_axis(Vector3::new(x[23], x[24], x[25])),
+            );
+            let options = IkOptions::<Rrrp>::default().budget(None).attempts(3);
+            match chain.inverse_kinematics(&Target::<kinestat::robot::Tool<Rrrp>>::pose(&goal), &q, &options) {
+                Ok(s) => {
+                    assert!(s.joints.as_si_slice().iter().all(|v| v.is_finite()));
+                    assert!(chain.limits().contains(&s.joints));
+                    assert!(s.position_error.si() <= 1e-5 && s.orientation_error.si() <= 1e-5);
+                }
+                Err(IkError::NotReached(best)) => {
+                    assert!(best.joints.as_si_slice().iter().all(|v| v.is_finite()));
+                }
+                Err(_) => {}
+            }
         }
     }
 
