@@ -122,7 +122,7 @@ pub enum Parsed {
     /// Text to print, with exit status 0.
     Answer(String),
     /// The report with these options.
-    Run(Options),
+    Run(Box<Options>),
 }
 
 /// What the report's notation means, printed once (and in `--help`).
@@ -264,7 +264,7 @@ pub fn parse<I: IntoIterator<Item = String>>(args: I) -> Result<Parsed, Failure>
             ))
         })?;
     }
-    Ok(Parsed::Run(options))
+    Ok(Parsed::Run(Box::new(options)))
 }
 
 /// `--joints`: comma-separated finite numbers, at most 7, each at most 1e6 in size (rad or the
