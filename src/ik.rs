@@ -20,8 +20,9 @@
 //!   0.44 m for the Panda at the middle of its ranges; it took a sixth fewer iterations than the ratio of the two
 //!   tolerances (1 m for TRAC-IK's 10 µm and 10 µrad), the other natural choice. The
 //!   damping is `λ = μ (λ₀ + cost / L²)` (Sugihara's rule, made dimensionless), its factor `μ`
-//!   raised tenfold on a step that does not lower the cost and lowered fourfold (to no less than
-//!   a tenth) on one that does.
+//!   starting at a tenth, raised tenfold on a step that does not lower the cost and lowered
+//!   fourfold (to no less than a tenth) on one that does; an attempt ends after four steps in a
+//!   row that lower the cost by less than 1 %.
 //! - **Limits.** A joint that the step would push past a limit is set at the limit and the
 //!   other joints take the error that leaves (one pass of an active set: clamping the whole step
 //!   turns it away from the target near the limits, and cost the Panda 0.3 % of TRAC-IK's
@@ -725,7 +726,7 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
                 q = self.random_configuration(seed, &mut random);
             }
             let mut error = self.error(self.pose_and_jacobian(&q, Some(&mut jacobian)));
-            let mut mu = 1.0;
+            let mut mu = 0.1;
             let mut stalled = 0;
             for _ in 0..self.options.iterations {
                 if self.converged(&error) {

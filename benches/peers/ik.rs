@@ -193,9 +193,14 @@ impl<R: Robot, K: Kinematics<R>> Arm<R, K> {
         (dp <= TOLERANCE && da <= TOLERANCE && within, !within)
     }
 
-    fn kinestat(&self) -> Run {
+    /// kinestat's solver with its defaults: the 5 ms budget, or (`timed` false: a debug build in
+    /// `cargo test`) 400 attempts.
+    fn kinestat(&self, timed: bool) -> Run {
         let seed = JointPositions::<R>::from_si_fn(|i| self.middle()[i]);
-        let options = IkOptions::<R>::default().budget(Some(BUDGET));
+        let options = match timed {
+            true => IkOptions::<R>::default().budget(Some(BUDGET)),
+            false => IkOptions::<R>::default().budget(None).attempts(400),
+        };
         let mut run = Run::new("kinestat");
         for target in &self.targets {
             let start = Instant::now();
@@ -515,10 +520,10 @@ fn main() {
     if !benchmark {
         // As a test: kinestat solves every target, checked by k.
         for run in [
-            panda.kinestat(),
-            ur5.kinestat(),
-            iiwa.kinestat(),
-            puma.kinestat(),
+            panda.kinestat(false),
+            ur5.kinestat(false),
+            iiwa.kinestat(false),
+            puma.kinestat(false),
         ] {
             assert_eq!(run.solved, count, "{}", run.solver);
             assert_eq!(run.violations, 0);
@@ -556,10 +561,10 @@ fn main() {
         .map(|_| [Vec::new(), Vec::new(), Vec::new()])
         .collect();
     for _ in 0..rounds {
-        results[0][0].push(panda.kinestat());
-        results[1][0].push(ur5.kinestat());
-        results[2][0].push(iiwa.kinestat());
-        results[3][0].push(puma.kinestat());
+        results[0][0].push(panda.kinestat(true));
+        results[1][0].push(ur5.kinestat(true));
+        results[2][0].push(iiwa.kinestat(true));
+        results[3][0].push(puma.kinestat(true));
         results[0][1].push(panda.k());
         results[1][1].push(ur5.k());
         results[2][1].push(iiwa.k());
