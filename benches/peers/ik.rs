@@ -59,6 +59,7 @@ struct Arms {
     panda: Arm<Panda, UrdfChain<Panda>>,
     ur5: Arm<Ur5, UrdfChain<Ur5>>,
     iiwa: Arm<Iiwa14, UrdfChain<Iiwa14>>,
+    iiwa_datasheet: Arm<Iiwa14, UrdfChain<Iiwa14>>,
     puma: Arm<Puma560, kinestat::chain::SerialChain<Puma560>>,
 }
 
@@ -396,14 +397,18 @@ fn arms(count: usize) -> Arms {
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/");
     fn urdf<R: Robot>(
         name: &'static str,
-        path: &str,
+        text: &str,
         base: &str,
         tip: &str,
         count: usize,
     ) -> Arm<R, UrdfChain<R>> {
-        let text = std::fs::read_to_string(path).unwrap();
-        let chain = UrdfChain::<R>::from_urdf_str(&text, base, tip).unwrap();
-        let tree = k::Chain::<f64>::from_urdf_file(path).unwrap();
+        let chain = UrdfChain::<R>::from_urdf_str(text, base, tip).unwrap();
+        // k reads the same text from a file of its own.
+        let path =
+            std::env::temp_dir().join(format!("kinestat-ik-{name}-{}.urdf", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        let tree = k::Chain::<f64>::from_urdf_file(&path).unwrap();
+        let _ = std::fs::remove_file(&path);
         let k = k::SerialChain::from_end(tree.find_link(tip).unwrap());
         let frames = chain.arm().joint_frames();
         let last = frames.last().unwrap().0;
@@ -413,27 +418,34 @@ fn arms(count: usize) -> Arms {
             c.tool_pose(q).unwrap()
         })
     }
+    let read = |file: &str| std::fs::read_to_string(format!("{data}{file}")).unwrap();
     let panda = urdf::<Panda>(
         "panda",
-        &format!("{data}panda.urdf"),
+        &read("panda.urdf"),
         "panda_link0",
         "panda_link8",
         count,
     );
-    let ur5 = urdf::<Ur5>(
-        "ur5",
-        &format!("{data}ur5.urdf"),
-        "base_link",
-        "tool0",
-        count,
-    );
-    let iiwa = urdf::<Iiwa14>(
-        "iiwa14",
-        &format!("{data}iiwa14.urdf"),
+    let ur5 = urdf::<Ur5>("ur5", &read("ur5.urdf"), "base_link", "tool0", count);
+    // tests/data/iiwa14.urdf gives every joint ±6.28 rad; KUKA's data sheet for the LBR iiwa 14
+    // R820 (the arm of TRAC-IK's table) gives ±170°, ±120°, ±170°, ±120°, ±170°, ±120°, ±175°.
+    let mut datasheet = read("iiwa14.urdf");
+    for degrees in [170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0] {
+        let limit = f64::to_radians(degrees);
+        datasheet = datasheet.replacen(
+            r#"lower="-6.28" upper="6.28""#,
+            &format!(r#"lower="{}" upper="{limit}""#, -limit),
+            1,
+        );
+    }
+    let iiwa_datasheet = urdf::<Iiwa14>(
+        "iiwa14-datasheet-limits",
+        &datasheet,
         "base_link",
         "flange",
         count,
     );
+    let iiwa = urdf::<Iiwa14>("iiwa14", &read("iiwa14.urdf"), "base_link", "flange", count);
     let puma = catalogue::puma560();
     let k = k_chain::k_chain(&puma);
     // Standard DH: joint k turns about z of frame k − 1.
@@ -456,6 +468,7 @@ fn arms(count: usize) -> Arms {
         panda,
         ur5,
         iiwa,
+        iiwa_datasheet,
         puma,
     }
 }
@@ -503,6 +516,7 @@ fn main() {
         panda,
         ur5,
         iiwa,
+        iiwa_datasheet,
         puma,
     } = arms(count);
     let export = |path: &str| {
@@ -510,6 +524,7 @@ fn main() {
         panda.export(&mut out);
         ur5.export(&mut out);
         iiwa.export(&mut out);
+        iiwa_datasheet.export(&mut out);
         puma.export(&mut out);
         std::fs::write(path, out).unwrap();
     };
@@ -523,6 +538,7 @@ fn main() {
             panda.kinestat(false),
             ur5.kinestat(false),
             iiwa.kinestat(false),
+            iiwa_datasheet.kinestat(false),
             puma.kinestat(false),
         ] {
             assert_eq!(run.solved, count, "{}", run.solver);
@@ -556,19 +572,27 @@ fn main() {
             .unwrap_or_default()
             .trim()
     );
-    let names = [panda.name, ur5.name, iiwa.name, puma.name];
-    let mut results: Vec<[Vec<Run>; 3]> = (0..4)
+    let names = [
+        panda.name,
+        ur5.name,
+        iiwa.name,
+        iiwa_datasheet.name,
+        puma.name,
+    ];
+    let mut results: Vec<[Vec<Run>; 3]> = (0..5)
         .map(|_| [Vec::new(), Vec::new(), Vec::new()])
         .collect();
     for _ in 0..rounds {
         results[0][0].push(panda.kinestat(true));
         results[1][0].push(ur5.kinestat(true));
         results[2][0].push(iiwa.kinestat(true));
-        results[3][0].push(puma.kinestat(true));
+        results[3][0].push(iiwa_datasheet.kinestat(true));
+        results[4][0].push(puma.kinestat(true));
         results[0][1].push(panda.k());
         results[1][1].push(ur5.k());
         results[2][1].push(iiwa.k());
-        results[3][1].push(puma.k());
+        results[3][1].push(iiwa_datasheet.k());
+        results[4][1].push(puma.k());
         if let Some(program) = &pinocchio {
             let output = std::process::Command::new(program)
                 .arg(&arms_file)
@@ -589,7 +613,8 @@ fn main() {
             results[0][2].push(panda.pinocchio(&lines(panda.name)));
             results[1][2].push(ur5.pinocchio(&lines(ur5.name)));
             results[2][2].push(iiwa.pinocchio(&lines(iiwa.name)));
-            results[3][2].push(puma.pinocchio(&lines(puma.name)));
+            results[3][2].push(iiwa_datasheet.pinocchio(&lines(iiwa_datasheet.name)));
+            results[4][2].push(puma.pinocchio(&lines(puma.name)));
         }
     }
     let _ = std::fs::remove_file(&arms_file);
