@@ -423,23 +423,66 @@ struct Table {
     robot: Option<String>,
     convention: Convention,
     rows: Vec<DhRow>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tool: Option<ToolPose>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    limits: Option<Limits>,
 }
 
-/// A chain is `{"robot": "Scara", "convention": …, "rows": […]}`. On reading, `"robot"` may be
-/// left out (a description of an arm, not yet of one robot); if it is given, it must be the
-/// name of the robot read into.
+/// A tool's pose in the last link frame: a translation in m and a unit quaternion
+/// `[w, x, y, z]`.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ToolPose {
+    translation_m: [f64; 3],
+    rotation_wxyz: [f64; 4],
+}
+
+/// Joint limits in SI (rad or m, rad/s or m/s, N·m or N), `null` for none.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Limits {
+    lower: Vec<Option<f64>>,
+    upper: Vec<Option<f64>>,
+    velocity: Vec<Option<f64>>,
+    effort: Vec<Option<f64>>,
+}
+
+fn written(values: &[f64]) -> Vec<Option<f64>> {
+    values.iter().map(|v| v.is_finite().then_some(*v)).collect()
+}
+
+/// A chain is `{"robot": "Scara", "convention": …, "rows": […]}`, with `"tool"` and `"limits"`
+/// when it has them. On reading, `"robot"` may be left out (a description of an arm, not yet
+/// of one robot); if it is given, it must be the name of the robot read into.
 impl<R: Robot> Serialize for SerialChain<R> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
-        let mut table = serializer.serialize_struct("Table", 3)?;
-        table.serialize_field("robot", R::NAME)?;
-        table.serialize_field("convention", &self.convention())?;
-        table.serialize_field("rows", self.rows())?;
-        table.end()
+        let tool = self.tool_transform();
+        let q = tool.rotation.quaternion();
+        let limits = self.limits();
+        let table = Table {
+            robot: Some(R::NAME.into()),
+            convention: self.convention(),
+            rows: self.rows().to_vec(),
+            tool: (tool != nalgebra::Isometry3::identity()).then(|| ToolPose {
+                translation_m: tool.translation.vector.into(),
+                rotation_wxyz: [q.w, q.i, q.j, q.k],
+            }),
+            limits: (*limits != crate::limits::JointLimits::unlimited()).then(|| Limits {
+                lower: written(limits.lower().as_si_slice()),
+                upper: written(limits.upper().as_si_slice()),
+                velocity: written(limits.velocity().as_si_slice()),
+                effort: written(limits.effort().as_si_slice()),
+            }),
+        };
+        table.serialize(serializer)
     }
 }
 
 /// Read as a table, then checked like [`SerialChain::new`]: the number of rows and each row's
-/// joint kind must be those of `J`, and the parameters finite.
+/// joint kind must be those of `J`, and the parameters finite; a tool like
+/// [`SerialChain::with_tool`] (a rotation that is not a unit quaternion is an error), limits
+/// like [`JointLimits::new`](crate::limits::JointLimits::new).
 impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
     fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
         let table = Table::deserialize(deserializer)?;
@@ -466,6 +509,55 @@ impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
                 alpha: Quantity::from_si(0.0),
             })
         });
-        SerialChain::new(table.convention, rows).map_err(de::Error::custom)
+        let mut chain = SerialChain::new(table.convention, rows).map_err(de::Error::custom)?;
+        if let Some(tool) = table.tool {
+            let [w, x, y, z] = tool.rotation_wxyz;
+            let q = nalgebra::Quaternion::new(w, x, y, z);
+            if !((q.norm() - 1.0).abs() <= 1e-9) {
+                return Err(de::Error::custom(format!(
+                    "the tool's rotation [{w}, {x}, {y}, {z}] is not a unit quaternion"
+                )));
+            }
+            let pose = nalgebra::Isometry3::from_parts(
+                nalgebra::Translation3::from(nalgebra::Vector3::from(tool.translation_m)),
+                nalgebra::UnitQuaternion::from_quaternion(q),
+            );
+            chain = chain.with_tool(pose).map_err(de::Error::custom)?;
+        }
+        if let Some(limits) = table.limits {
+            let read = |values: &[Option<f64>], none: f64, what: &str| {
+                if values.len() != n {
+                    return Err(de::Error::custom(format!(
+                        "the {what} limits have {} values, the joint list declares {n} joints",
+                        values.len()
+                    )));
+                }
+                Ok(crate::robot::JointPositions::<R>::from_si_fn(|i| {
+                    values.get(i).copied().flatten().unwrap_or(none)
+                }))
+            };
+            let (lower, upper) = (
+                read(&limits.lower, f64::NEG_INFINITY, "lower")?,
+                read(&limits.upper, f64::INFINITY, "upper")?,
+            );
+            let (velocity, effort) = (
+                read(&limits.velocity, f64::INFINITY, "velocity")?,
+                read(&limits.effort, f64::INFINITY, "effort")?,
+            );
+            let limits = crate::limits::JointLimits::new(lower, upper)
+                .and_then(|l| {
+                    l.with_velocity(crate::robot::JointRates::from_si_fn(|i| {
+                        velocity.as_si_slice().get(i).copied().unwrap_or(f64::NAN)
+                    }))
+                })
+                .and_then(|l| {
+                    l.with_effort(crate::robot::JointForces::<R>::from_si_fn(|i| {
+                        effort.as_si_slice().get(i).copied().unwrap_or(f64::NAN)
+                    }))
+                })
+                .map_err(de::Error::custom)?;
+            chain = chain.with_limits(limits);
+        }
+        Ok(chain)
     }
 }

@@ -364,3 +364,44 @@ fn bare_numbers_where_quantities_are_expected_say_what_was_expected() {
         serde_json::from_str::<Quantity<Length>>(r#"{"value": 1, "units": "m"}"#).unwrap_err();
     assert!(err.to_string().contains("unknown field `units`"), "{err}");
 }
+
+/// Issue 26's hole, and issue 25's limits: a chain written and read back keeps its tool and
+/// its joint limits (the Panda's flange, 0.107 m beyond frame 7, was lost with `Ok`).
+#[test]
+fn a_chain_keeps_its_tool_and_limits_through_serde() {
+    use kinestat::catalogue::Panda;
+    use kinestat::nalgebra::{Isometry3, UnitQuaternion, Vector3};
+    let flange = Isometry3::from_parts(
+        Vector3::new(0.0, 0.0, 0.107).into(),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -0.785),
+    );
+    let panda = catalogue::panda().with_tool(flange).unwrap();
+    let text = serde_json::to_string(&panda).unwrap();
+    let back: SerialChain<Panda> = serde_json::from_str(&text).unwrap();
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);
+    let (a, b) = (panda.tool_pose(&q).unwrap(), back.tool_pose(&q).unwrap());
+    assert!((a.translation.vector - b.translation.vector).norm() < 1e-15);
+    assert!(a.rotation.angle_to(&b.rotation) < 1e-15);
+    assert_eq!(back.limits(), panda.limits());
+    // A chain without a tool or limits writes neither.
+    let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
+    let plain = serde_json::to_string(&scara).unwrap();
+    assert!(
+        !plain.contains("tool") && !plain.contains("limits"),
+        "{plain}"
+    );
+    // Unlimited joints are written as null, and read back as unlimited.
+    let ur5: SerialChain<Ur5> = catalogue::ur5();
+    let mut value: serde_json::Value = serde_json::to_value(&ur5).unwrap();
+    value["limits"]["lower"][0] = serde_json::Value::Null;
+    let read: SerialChain<Ur5> = serde_json::from_value(value.clone()).unwrap();
+    assert_eq!(read.limits().lower().as_si_slice()[0], f64::NEG_INFINITY);
+    // A rotation that is not a unit quaternion, or limits out of order, are errors.
+    let mut bad = serde_json::to_value(&panda).unwrap();
+    bad["tool"]["rotation_wxyz"] = serde_json::json!([2.0, 0.0, 0.0, 0.0]);
+    let err = serde_json::from_value::<SerialChain<Panda>>(bad).unwrap_err();
+    assert!(err.to_string().contains("not a unit quaternion"), "{err}");
+    value["limits"]["upper"][1] = serde_json::json!(-10.0);
+    let err = serde_json::from_value::<SerialChain<Ur5>>(value).unwrap_err();
+    assert!(err.to_string().contains("joint 2"), "{err}");
+}

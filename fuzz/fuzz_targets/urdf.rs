@@ -34,5 +34,20 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(chain) = UrdfChain::<Rrr>::from_urdf_str(document, base, tip) {
         let q = JointPositions::<Rrr>::from_si_array([0.1, -0.2, 0.3]);
         assert!(chain.jacobian(&q).check_finite().is_ok());
+        // The file's limits are ordered, and the middle of them is within them.
+        assert!(chain.limits().contains(&chain.limits().middle()));
+    }
+    // The ends of the document's chains, and a chain with the third name (if any) locked at
+    // 0.01: whole models of the same text.
+    let _ = kinestat::urdf::chain_ends(document);
+    if let Some(locked) = names.next() {
+        if let Ok(arm) = kinestat::urdf::UrdfArm::from_urdf_str_locked(document, base, tip, &[(locked, 0.01)]) {
+            // (Bodies are checked where they are used: `Dynamics::new` refuses non-finite ones.)
+            assert_eq!(arm.bodies().len(), arm.joints());
+            let q = vec![0.1; arm.joints()];
+            if let Ok(pose) = arm.forward_kinematics(&q) {
+                assert!(pose.translation.vector.iter().all(|x| x.is_finite()));
+            }
+        }
     }
 });
