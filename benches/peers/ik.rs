@@ -363,7 +363,9 @@ impl Run {
     fn mean(&self) -> f64 {
         self.times.iter().sum::<f64>() / self.times.len().max(1) as f64
     }
-    fn row(&self, rounds: &[f64]) -> String {
+    /// The row of the best round, with the means of all rounds, the fewest targets solved in
+    /// a round and the limit violations of all rounds.
+    fn row(&self, rounds: &[f64], lowest: usize, violations: usize) -> String {
         let mut sorted = self.times.clone();
         sorted.sort_by(f64::total_cmp);
         let median = sorted.get(sorted.len() / 2).copied().unwrap_or(f64::NAN);
@@ -380,15 +382,16 @@ impl Run {
             )
         };
         format!(
-            "| {} | {:.2} % | {:.1} µs (median round {:.1}) | {:.1} µs | {:.0} µs | {} | {} |",
+            "| {} | {:.2} % (lowest round {:.2} %) | {:.1} µs (median round {:.1}) | {:.1} µs | {:.0} µs | {} | {} |",
             self.solver,
             100.0 * self.solved as f64 / self.times.len().max(1) as f64,
+            100.0 * lowest as f64 / self.times.len().max(1) as f64,
             means.first().copied().unwrap_or(f64::NAN),
             means.get(means.len() / 2).copied().unwrap_or(f64::NAN),
             median,
             worst,
             iterations,
-            self.violations
+            violations
         )
     }
 }
@@ -477,10 +480,12 @@ fn arms(count: usize) -> Arms {
 /// round's mean beside it.
 fn report(runs: Vec<Run>) -> Option<String> {
     let means: Vec<f64> = runs.iter().map(Run::mean).collect();
+    let lowest = runs.iter().map(|r| r.solved).min()?;
+    let violations: usize = runs.iter().map(|r| r.violations).sum();
     let best = runs
         .into_iter()
         .min_by(|a, b| a.mean().total_cmp(&b.mean()))?;
-    Some(best.row(&means))
+    Some(best.row(&means, lowest, violations))
 }
 
 /// Pinocchio's output split by arm: `arm NAME` then a line per target.
