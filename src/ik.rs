@@ -122,6 +122,22 @@ impl<F: Frame> fmt::Debug for Target<F> {
     }
 }
 
+impl<R: Robot> Target<Tool<R>> {
+    /// The whole pose of robot `R`'s tool in its base frame, the robot inferred from the chain
+    /// the target is solved on: `panda.inverse_kinematics(&Target::tool(&pose), …)`.
+    ///
+    /// ```
+    /// use kinestat::{catalogue, ik::{IkOptions, Target}, robot::JointPositions};
+    /// let ur5 = catalogue::ur5();
+    /// let goal = ur5.tool_pose(&JointPositions::from_si_array([0.4, -1.1, 1.3, -0.5, 1.2, 0.2])).unwrap();
+    /// let solution = ur5.inverse_kinematics(&Target::tool(&goal), &ur5.limits().middle(), &IkOptions::default());
+    /// assert!(solution.is_ok());
+    /// ```
+    pub fn tool(pose_in_base: &Isometry3<f64>) -> Self {
+        Self::pose(pose_in_base)
+    }
+}
+
 impl<F: Frame> Target<F> {
     /// The whole pose of frame `F` in the base frame.
     pub fn pose(pose_in_base: &Isometry3<f64>) -> Self {
