@@ -212,10 +212,13 @@ pub trait ChainFrame<R: Robot>: Frame + sealed::Sealed {
 }
 
 impl<R: Robot> sealed::Sealed for Tool<R> {}
+// Not listed as "other types that implement" it: the error's note says what a target is.
+#[diagnostic::do_not_recommend]
 impl<R: Robot> ChainFrame<R> for Tool<R> {
     const LINK: Option<usize> = None;
 }
 impl<R: Robot, const I: usize> sealed::Sealed for Link<R, I> {}
+#[diagnostic::do_not_recommend]
 impl<R: Robot, const I: usize> ChainFrame<R> for Link<R, I> {
     const LINK: Option<usize> = Some(I);
 }
