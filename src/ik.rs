@@ -775,7 +775,8 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
                     mu *= 10.0;
                     stalled += 1;
                 }
-                if stalled > 3 || mu > 1e8 {
+                // (A growing damping shortens the steps until they stall too.)
+                if stalled > 3 {
                     break;
                 }
             }
@@ -1025,5 +1026,76 @@ impl<R: Robot> crate::chain::SerialChain<R> {
         options: &IkOptions<R>,
     ) -> Result<Solution<R>, IkError<R>> {
         solve(self, target, seed, options)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Rotation3, Unit};
+
+    fn log_of(axis: Vector3<f64>, angle: f64) -> Vector3<f64> {
+        let r = Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle);
+        rotation_log(r.matrix())
+    }
+
+    #[test]
+    fn the_rotation_log_is_accurate_at_every_angle() {
+        for axis in [
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 0.6, 0.8),
+            Vector3::new(0.3, -0.5, 0.2),
+        ] {
+            let axis = axis.normalize();
+            // Near 0 the skew part (where acos of the trace keeps half the digits), near π
+            // the symmetric part with the largest diagonal (a column of a aᵀ with a zero
+            // component would lose the axis).
+            for angle in [
+                1e-9,
+                1e-5,
+                0.3,
+                1.5,
+                2.0,
+                3.0,
+                3.1,
+                core::f64::consts::PI - 1e-9,
+            ] {
+                let w = log_of(axis, angle);
+                let error = (w - axis * angle).norm();
+                assert!(
+                    error <= 1e-14 * angle.max(1e-3) * 1e3,
+                    "{axis:?} {angle}: {error}"
+                );
+            }
+        }
+        assert_eq!(rotation_log(&Matrix3::identity()), Vector3::zeros());
+    }
+
+    #[test]
+    fn restarts_draw_revolute_joints_within_a_turn_and_prismatic_ones_near_the_seed() {
+        // A SCARA without limits: restarts in ±π for the three revolute joints, within the
+        // characteristic length of the seed for the prismatic one.
+        let scara = crate::catalogue::scara(Quantity::from_si(0.4), Quantity::from_si(0.3))
+            .unwrap_or_else(|_| unreachable!());
+        let target = Target::<Tool<crate::catalogue::Scara>>::pose(&Isometry3::identity());
+        let options = IkOptions::default().characteristic_length(Quantity::from_si(0.05));
+        let seed = JointPositions::from_si_array([0.0, 0.0, 0.0, 2.0]);
+        let problem =
+            Problem::new(&scara, &target, &options, &seed).unwrap_or_else(|_| unreachable!());
+        let mut random = SplitMix64(7);
+        let mut spread = [0.0f64; 4];
+        for _ in 0..500 {
+            let q = problem.random_configuration(&seed, &mut random);
+            for (k, (x, s)) in q.as_si_slice().iter().zip(seed.as_si_slice()).enumerate() {
+                spread[k] = spread[k].max((x - s).abs());
+            }
+        }
+        for revolute in &spread[..3] {
+            assert!(
+                *revolute <= core::f64::consts::PI && *revolute > 3.0,
+                "{spread:?}"
+            );
+        }
+        assert!(spread[3] <= 0.05 && spread[3] > 0.045, "{spread:?}");
     }
 }
