@@ -16,7 +16,8 @@
 //!   runs kinestat and `k` in alternated rounds, reads what Pinocchio wrote (its joint
 //!   positions and times per target) and checks its answers the same way, and prints the
 //!   table: success, mean, median and worst time per solve (failures included), the best
-//!   round's mean beside the median round's, iterations, and limit violations.
+//!   round's mean beside the median round's, iterations, and limit violations (`--without-k`
+//!   leaves `k` out).
 //!
 //! Without flags (as `cargo test --all-targets` runs it) it solves 20 targets per arm with
 //! kinestat and checks them.
@@ -555,6 +556,8 @@ fn main() {
     // Pinocchio's CLIK, a separate program given the exported arms and targets, runs in the
     // same rounds, between kinestat's and k's.
     let pinocchio = flag("--pinocchio");
+    // `--without-k`: kinestat (and Pinocchio if given) alone, for quick reruns.
+    let with_k = !args.iter().any(|a| a == "--without-k");
     let arms_file =
         std::env::temp_dir().join(format!("kinestat-ik-arms-{}.txt", std::process::id()));
     if pinocchio.is_some() {
@@ -593,11 +596,13 @@ fn main() {
         results[2][0].push(iiwa.kinestat(true));
         results[3][0].push(iiwa_datasheet.kinestat(true));
         results[4][0].push(puma.kinestat(true));
-        results[0][1].push(panda.k());
-        results[1][1].push(ur5.k());
-        results[2][1].push(iiwa.k());
-        results[3][1].push(iiwa_datasheet.k());
-        results[4][1].push(puma.k());
+        if with_k {
+            results[0][1].push(panda.k());
+            results[1][1].push(ur5.k());
+            results[2][1].push(iiwa.k());
+            results[3][1].push(iiwa_datasheet.k());
+            results[4][1].push(puma.k());
+        }
         if let Some(program) = &pinocchio {
             let output = std::process::Command::new(program)
                 .arg(&arms_file)
