@@ -1044,6 +1044,7 @@ mod tests {
         for axis in [
             Vector3::new(1.0, 0.0, 0.0),
             Vector3::new(0.0, 0.6, 0.8),
+            Vector3::new(0.6, 0.0, 0.8),
             Vector3::new(0.3, -0.5, 0.2),
         ] {
             let axis = axis.normalize();
