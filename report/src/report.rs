@@ -126,9 +126,7 @@ impl Failure {
 pub fn build(options: &Options) -> Result<Report, Failure> {
     let mut report = Report::default();
     if let Some(urdf) = &options.urdf {
-        let (name, arm) = read_urdf(urdf)?;
-        sections::tables::add_urdf(&mut report, options, &name, &arm)
-            .map_err(|e| Failure::Run(vec![format!("--urdf {}: {e}", urdf.path.display())]))?;
+        add_urdf(&mut report, options, urdf)?;
     } else if options.dh.is_empty() {
         sections::rules::add(&mut report);
         catalogue::each_arm(&mut catalogue::Tables {
@@ -152,8 +150,34 @@ pub fn build(options: &Options) -> Result<Report, Failure> {
     select(report, options)
 }
 
+/// The rows of a URDF arm (`--urdf`, feature `urdf`).
+#[cfg(feature = "urdf")]
+fn add_urdf(
+    report: &mut Report,
+    options: &Options,
+    urdf: &crate::options::Urdf,
+) -> Result<(), Failure> {
+    let (name, arm) = read_urdf(urdf)?;
+    sections::tables::add_urdf(report, options, &name, &arm)
+        .map_err(|e| Failure::Run(vec![format!("--urdf {}: {e}", urdf.path.display())]))
+}
+
+/// Without the feature, `--urdf` says how to build the report that has it.
+#[cfg(not(feature = "urdf"))]
+fn add_urdf(
+    _report: &mut Report,
+    _options: &Options,
+    urdf: &crate::options::Urdf,
+) -> Result<(), Failure> {
+    Err(Failure::Usage(format!(
+        "error: --urdf needs the report built with its feature urdf: cargo run --release -p kinestat-report --features urdf -- --urdf {}",
+        urdf.path.display()
+    )))
+}
+
 /// A URDF file's chain between its base and tip links (the file's root and only leaf unless
 /// given), and the name its rows go by: `ur5 base_link-tool0 (RRRRRR)`.
+#[cfg(feature = "urdf")]
 fn read_urdf(urdf: &crate::options::Urdf) -> Result<(String, kinestat::urdf::UrdfArm), Failure> {
     let path = &urdf.path;
     let fail =

@@ -254,7 +254,9 @@ fn the_example_files_commands_run() {
     assert!(checked >= 1);
 }
 
-/// Issue 25: the report analyses an arm read from URDF (the base frame and a general frame).
+/// Issue 25: the report analyses an arm read from URDF (the base frame and a general frame),
+/// with its feature `urdf` (the README's test command turns every feature on).
+#[cfg(feature = "urdf")]
 #[test]
 fn a_urdf_arm_is_analysed_and_its_chain_chosen() {
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/");
@@ -306,4 +308,11 @@ fn a_urdf_arm_is_analysed_and_its_chain_chosen() {
     // --tip without --urdf, or --urdf with --dh, is a usage error.
     assert!(fails(&["--tip", "tool0"], 2).contains("--urdf"));
     assert!(fails(&["--urdf", &ur5, "--dh", &ur5], 2).contains("--dh"));
+}
+
+/// Without the feature, `--urdf` is a usage error that gives the command that has it.
+#[cfg(not(feature = "urdf"))]
+#[test]
+fn urdf_without_the_feature_says_how_to_build_it() {
+    assert!(fails(&["--urdf", "arm.urdf"], 2).contains("--features urdf"));
 }

@@ -32,6 +32,7 @@ pub fn add(
     )
 }
 
+#[cfg(feature = "urdf")]
 /// The rows of an arm read from URDF: the analysis of its base-frame Jacobian (the base frame
 /// and a general frame: a URDF has no DH link frames).
 pub fn add_urdf(
