@@ -177,7 +177,10 @@ impl<F: Frame> Target<F> {
     }
 
     /// The same target, satisfied by any orientation whose rotation vector from the target,
-    /// in the target's axes, is within `±bounds` (a bound of infinity frees the axis).
+    /// in the target's axes, is within `±bounds` (a bound of infinity frees the axis). The
+    /// components of a rotation vector are exact turns about the target's axes only where the
+    /// other components vanish: a freed axis is exact at a solution, a finite box of large
+    /// angles on several axes is an approximation of "within these turns".
     pub fn with_orientation_bounds(mut self, bounds: [Quantity<Angle>; 3]) -> Self {
         self.orientation_bounds = bounds.map(|b| b.si());
         self
