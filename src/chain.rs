@@ -44,6 +44,22 @@ pub type Jacobian<R, F> =
 pub type JacobianDamping<R, Kv, Kq> =
     crate::inverse::Damping<crate::robot::JacobianScale<R>, Kv, Kq>;
 
+/// `ᶠJ = G ⁰J` for a frame `F` whose pose in the base frame is `pose_in_base` (eq. 1.4): the
+/// Jacobian in any frame, for every kind of chain.
+pub(crate) fn expressed_at<R: Robot, F: Frame>(
+    base: &Jacobian<R, Base<R>>,
+    pose_in_base: &Isometry3<f64>,
+) -> Jacobian<R, F> {
+    base.expressed_in(&TwistTransform::<Base<R>, F>::from_pose(
+        &pose_in_base.inverse(),
+    ))
+}
+
+/// A pose's origin with the base's axes: where [`ToolAligned`] sits.
+pub(crate) fn with_base_axes(pose: &Isometry3<f64>) -> Isometry3<f64> {
+    Isometry3::from_parts(pose.translation, UnitQuaternion::identity())
+}
+
 /// The Denavit–Hartenberg convention of a table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -519,11 +535,7 @@ impl<R: Robot> SerialChain<R> {
         &self,
         q: &JointPositions<R>,
     ) -> Result<Jacobian<R, ToolAligned<R>>, ChainError> {
-        let tool = self.tool_pose(q)?;
-        self.jacobian_in(
-            q,
-            &Isometry3::from_parts(tool.translation, UnitQuaternion::identity()),
-        )
+        self.jacobian_in(q, &with_base_axes(&self.tool_pose(q)?))
     }
 
     /// The Jacobian expressed in any frame `F` whose pose in the base frame is `pose_in_base`
@@ -535,9 +547,7 @@ impl<R: Robot> SerialChain<R> {
         q: &JointPositions<R>,
         pose_in_base: &Isometry3<f64>,
     ) -> Result<Jacobian<R, F>, ChainError> {
-        let j0 = self.jacobian::<0>(q)?;
-        let g = TwistTransform::<Base<R>, F>::from_pose(&pose_in_base.inverse());
-        Ok(j0.expressed_in(&g))
+        Ok(expressed_at(&self.jacobian::<0>(q)?, pose_in_base))
     }
 
     /// The number of joints.

@@ -655,23 +655,7 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
         jacobian: Option<&mut Columns<R, F>>,
     ) -> (Matrix3<f64>, Vector3<f64>) {
         let link = F::LINK.unwrap_or(usize::MAX);
-        let mut rotation = Matrix3::identity();
-        let mut origin = Vector3::zeros();
-        let mut screws =
-            <<Joints<R> as Shape>::Len as Size>::array_filled((Vector3::zeros(), Vector3::zeros()));
-        for (k, (state, screw)) in self.chain.walk(q).zip(screws.as_mut()).enumerate() {
-            if k >= link {
-                break;
-            }
-            *screw = state.screw;
-            rotation = state.rotation;
-            origin = state.origin;
-        }
-        if F::LINK.is_none() {
-            let (r, p) = self.tool;
-            origin += rotation * p;
-            rotation *= r;
-        }
+        let (rotation, origin, screws) = frame_and_screws(self.chain, self.tool, q, F::LINK);
         if let Some(jacobian) = jacobian {
             let rt = self.target.rotation.transpose();
             for (k, (column, (v, w))) in jacobian
@@ -937,6 +921,35 @@ impl<'a, R: Robot, K: Kinematics<R>, F: ChainFrame<R>> Problem<'a, R, K, F> {
     }
 }
 
+/// The joints' screws at the base origin (zero beyond `link`), and the pose of frame `link`
+/// (the tool for `None`, `tool` being its pose in the last link) — one walk of the chain.
+#[inline]
+fn frame_and_screws<R: Robot, K: Kinematics<R>>(
+    chain: &K,
+    tool: (Matrix3<f64>, Vector3<f64>),
+    q: &JointPositions<R>,
+    link: Option<usize>,
+) -> (Matrix3<f64>, Vector3<f64>, Screws<R>) {
+    let mut screws =
+        <<Joints<R> as Shape>::Len as Size>::array_filled((Vector3::zeros(), Vector3::zeros()));
+    let (mut rotation, mut origin) = (Matrix3::identity(), Vector3::zeros());
+    let count = link.unwrap_or(usize::MAX);
+    for (state, screw) in chain.walk(q).zip(screws.as_mut()).take(count) {
+        *screw = state.screw;
+        rotation = state.rotation;
+        origin = state.origin;
+    }
+    if link.is_none() {
+        let (r, p) = tool;
+        origin += rotation * p;
+        rotation *= r;
+    }
+    (rotation, origin, screws)
+}
+
+/// Each joint's screw `(v, ω)` at the base origin.
+type Screws<R> = <<Joints<R> as Shape>::Len as Size>::Array<(Vector3<f64>, Vector3<f64>)>;
+
 /// The characteristic length of the arm at `q` for the frame at `link` (the tool for `None`):
 /// `L² = Σ|vᵢ|² / Σ|ωᵢ|²` over the revolute joints' screws at the frame's origin — the length
 /// that makes the Jacobian's rows of displacement and of turn alike in size (Angeles' notion of
@@ -947,17 +960,7 @@ fn characteristic_length<R: Robot, K: Kinematics<R>>(
     link: Option<usize>,
 ) -> Option<f64> {
     let count = link.unwrap_or(usize::MAX);
-    let mut screws =
-        <<Joints<R> as Shape>::Len as Size>::array_filled((Vector3::zeros(), Vector3::zeros()));
-    let (mut rotation, mut origin) = (Matrix3::identity(), Vector3::zeros());
-    for (state, screw) in chain.walk(q).zip(screws.as_mut()).take(count) {
-        *screw = state.screw;
-        rotation = state.rotation;
-        origin = state.origin;
-    }
-    if link.is_none() {
-        origin += rotation * chain.tool().1;
-    }
+    let (_, origin, screws) = frame_and_screws(chain, chain.tool(), q, link);
     let (mut linear, mut angular) = (0.0, 0.0);
     for (v, w) in screws.as_ref().iter().take(count) {
         let at = v + w.cross(&origin);

@@ -40,7 +40,7 @@ use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::chain::{Jacobian, LinkState};
 use crate::dimension::{Mass, MomentOfInertia, Quantity};
-use crate::frame::{Frame, TwistTransform};
+use crate::frame::Frame;
 use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{JointKind, JointList};
 use crate::limits::JointLimits;
@@ -770,11 +770,7 @@ impl<R: Robot> UrdfChain<R> {
         &self,
         q: &JointPositions<R>,
     ) -> Result<Jacobian<R, ToolAligned<R>>, UrdfError> {
-        let tool = self.tool_pose(q)?;
-        self.jacobian_in(
-            q,
-            &Isometry3::from_parts(tool.translation, UnitQuaternion::identity()),
-        )
+        self.jacobian_in(q, &crate::chain::with_base_axes(&self.tool_pose(q)?))
     }
 
     /// The Jacobian expressed in any frame `F` whose pose in the base link's frame is
@@ -786,8 +782,7 @@ impl<R: Robot> UrdfChain<R> {
         pose_in_base: &Isometry3<f64>,
     ) -> Result<Jacobian<R, F>, UrdfError> {
         self.arm.check(q.as_si().as_slice())?;
-        let g = TwistTransform::<Base<R>, F>::from_pose(&pose_in_base.inverse());
-        Ok(self.jacobian(q).expressed_in(&g))
+        Ok(crate::chain::expressed_at(&self.jacobian(q), pose_in_base))
     }
 
     /// Inverse kinematics: [`crate::ik::solve`] on this chain.

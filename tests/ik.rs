@@ -139,8 +139,10 @@ fn the_same_arm_and_target_in_other_units_take_the_same_joint_angles() {
 }
 
 #[test]
-fn an_explicit_characteristic_length_in_millimetres_is_the_same_choice() {
-    // `L` is a length, not a number: 200 mm and 0.2 m are one option.
+fn the_characteristic_length_chooses_the_path_not_the_target() {
+    // The seed (ch. 4): a weighting of mixed units is a choice. Another `L` takes the
+    // redundant Panda along another path, to other joint angles, and every path meets the
+    // same tolerances, judged apart. The default (the arm's own length) is one of them.
     let panda = catalogue::panda();
     let goal = panda
         .tool_pose(&JointPositions::from_si_array([
@@ -149,21 +151,22 @@ fn an_explicit_characteristic_length_in_millimetres_is_the_same_choice() {
         .unwrap();
     let target = Target::<Tool<Panda>>::pose(&goal);
     let seed = panda.limits().middle();
-    let a = panda
-        .inverse_kinematics(
-            &target,
-            &seed,
-            &deterministic().characteristic_length(200.0 * mm),
-        )
-        .unwrap();
-    let b = panda
-        .inverse_kinematics(
-            &target,
-            &seed,
-            &deterministic().characteristic_length(0.2 * m),
-        )
-        .unwrap();
-    assert_eq!(a, b);
+    let answers: Vec<_> = [None, Some(20.0 * mm), Some(2.0 * m)]
+        .into_iter()
+        .map(|length| {
+            let options = match length {
+                Some(l) => deterministic().characteristic_length(l),
+                None => deterministic(),
+            };
+            let s = panda.inverse_kinematics(&target, &seed, &options).unwrap();
+            let (dp, da) = pose_errors(&panda.tool_pose(&s.joints).unwrap(), &goal);
+            assert!(dp <= 1e-5 && da <= 1e-5);
+            s.joints
+        })
+        .collect();
+    let gap =
+        |a: &JointPositions<Panda>, b: &JointPositions<Panda>| (a.into_si() - b.into_si()).amax();
+    assert!(gap(&answers[1], &answers[2]) > 1e-6, "{answers:?}");
 }
 
 #[test]
@@ -207,35 +210,33 @@ fn a_time_budget_ends_the_search() {
     assert!(start.elapsed() < std::time::Duration::from_secs(2));
 }
 
+/// Solves for the tool pose of `wanted` from `seed`; asserts the answer by forward kinematics
+/// and the limits.
+fn solved_from<R: Robot>(
+    chain: &SerialChain<R>,
+    wanted: &JointPositions<R>,
+    seed: &JointPositions<R>,
+) -> JointPositions<R> {
+    let goal = chain.tool_pose(wanted).unwrap();
+    let solution = chain
+        .inverse_kinematics(&Target::<Tool<R>>::pose(&goal), seed, &deterministic())
+        .unwrap();
+    let (dp, da) = pose_errors(&chain.tool_pose(&solution.joints).unwrap(), &goal);
+    assert!(dp <= 1e-5 && da <= 1e-5, "{}: {dp} m, {da} rad", R::NAME);
+    assert!(chain.limits().contains(&solution.joints));
+    solution.joints
+}
+
 #[test]
 fn singular_seeds_are_left() {
     // The UR5 at zero has its wrist singular (θ₅ = 0) and its arm stretched; the PUMA at zero
     // has θ₅ = 0 too.
     let ur5 = catalogue::ur5();
     let q = JointPositions::<Ur5>::from_si_array([0.5, -1.2, 1.4, -0.6, 1.1, 0.3]);
-    let goal = ur5.tool_pose(&q).unwrap();
-    let solution = ur5
-        .inverse_kinematics(
-            &Target::<Tool<Ur5>>::pose(&goal),
-            &JointPositions::zeros(),
-            &deterministic(),
-        )
-        .unwrap();
-    let (dp, da) = pose_errors(&ur5.tool_pose(&solution.joints).unwrap(), &goal);
-    assert!(dp <= 1e-5 && da <= 1e-5);
-
+    solved_from(&ur5, &q, &JointPositions::zeros());
     let puma = catalogue::puma560();
     let q = JointPositions::<Puma560>::from_si_array([0.2, 0.5, -0.8, 0.4, 0.9, -0.3]);
-    let goal = puma.tool_pose(&q).unwrap();
-    let solution = puma
-        .inverse_kinematics(
-            &Target::<Tool<Puma560>>::pose(&goal),
-            &JointPositions::zeros(),
-            &deterministic(),
-        )
-        .unwrap();
-    let (dp, da) = pose_errors(&puma.tool_pose(&solution.joints).unwrap(), &goal);
-    assert!(dp <= 1e-5 && da <= 1e-5);
+    solved_from(&puma, &q, &JointPositions::zeros());
 }
 
 #[test]
@@ -243,15 +244,8 @@ fn a_seed_outside_the_limits_is_clamped_and_no_answer_leaves_them() {
     // The Panda's elbow (joint 4) lives in −3.07 … −0.07 rad: zero is outside.
     let panda = catalogue::panda();
     let q = JointPositions::<Panda>::from_si_array([0.1, 0.2, -0.1, -1.0, 0.3, 1.2, 0.2]);
-    let goal = panda.tool_pose(&q).unwrap();
-    let solution = panda
-        .inverse_kinematics(
-            &Target::<Tool<Panda>>::pose(&goal),
-            &JointPositions::zeros(),
-            &deterministic(),
-        )
-        .unwrap();
-    assert!(panda.limits().contains(&solution.joints));
+    assert!(!panda.limits().contains(&JointPositions::zeros()));
+    solved_from(&panda, &q, &JointPositions::zeros());
 }
 
 #[test]

@@ -71,6 +71,7 @@ struct Arm<R: Robot, K> {
     k: k::SerialChain<f64>,
     lower: Vec<f64>,
     upper: Vec<f64>,
+    middle: Vec<f64>,
     targets: Vec<Isometry3<f64>>,
     /// Joint frames at zero in the base, axes in them, and the tool in the last joint frame.
     frames: Vec<(Isometry3<f64>, Vector3<f64>)>,
@@ -167,6 +168,7 @@ impl<R: Robot, K: Kinematics<R>> Arm<R, K> {
             k,
             lower: limits.lower().as_si_slice().to_vec(),
             upper: limits.upper().as_si_slice().to_vec(),
+            middle: limits.middle().as_si_slice().to_vec(),
             targets,
             frames,
             tool,
@@ -174,15 +176,9 @@ impl<R: Robot, K: Kinematics<R>> Arm<R, K> {
         }
     }
 
+    /// The seed of every solver: the middle of the ranges, as kinestat's limits give it.
     fn middle(&self) -> Vec<f64> {
-        self.lower
-            .iter()
-            .zip(&self.upper)
-            .map(|(l, u)| match (l.is_finite(), u.is_finite()) {
-                (true, true) => 0.5 * (l + u),
-                _ => 0.0,
-            })
-            .collect()
+        self.middle.clone()
     }
 
     /// Whether joint positions reach a target (checked by `k`) within the limits.
@@ -198,7 +194,7 @@ impl<R: Robot, K: Kinematics<R>> Arm<R, K> {
     /// kinestat's solver with its defaults: the 5 ms budget, or (`timed` false: a debug build in
     /// `cargo test`) 400 attempts.
     fn kinestat(&self, timed: bool) -> Run {
-        let seed = JointPositions::<R>::from_si_fn(|i| self.middle()[i]);
+        let seed = JointPositions::<R>::from_si_fn(|i| self.middle[i]);
         let options = match timed {
             true => IkOptions::<R>::default().budget(Some(BUDGET)),
             false => IkOptions::<R>::default().budget(None).attempts(400),

@@ -10,30 +10,10 @@
 #   KINESTAT_CPU=x86-64-v3 benches/peers/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-# Absolute: cargo runs the benchmark in its own package's directory.
-work="$PWD/target/peers"
-mkdir -p "$work"
+# Absolute paths (cargo runs the benchmark in its own package's directory).
+. benches/peers/pinocchio_env.sh
 rounds="${ROUNDS:-3}"
-
-if [ ! -x "$work/venv/bin/python" ]; then
-    python3 -m venv "$work/venv"
-    "$work/venv/bin/pip" install --quiet "pin==4.1.0"
-fi
-prefix="$("$work/venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-if [ ! -d /usr/include/eigen3 ]; then
-    (apt-get install -y libeigen3-dev || (apt-get update && apt-get install -y libeigen3-dev)) > "$work/apt.log"
-fi
-if [ ! -x "$work/pinocchio_bench" ] || [ benches/peers/pinocchio_bench.cpp -nt "$work/pinocchio_bench" ]; then
-    echo "building the Pinocchio benchmark (about 2 minutes)" >&2
-    # The definitions are those of Pinocchio's CMake config (boost::variant of 25 joint
-    # types); no PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION, so the algorithms are compiled here
-    # with these flags rather than taken from the wheel's library.
-    g++ -std=c++17 -O3 -march=native -DNDEBUG \
-        -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
-        -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12 \
-        -I"$prefix/include" -I/usr/include/eigen3 \
-        benches/peers/pinocchio_bench.cpp -o "$work/pinocchio_bench"
-fi
+build_pinocchio benches/peers/pinocchio_bench.cpp "$work/pinocchio_bench"
 
 cpu="${KINESTAT_CPU:-}"
 if [ -n "$cpu" ]; then
