@@ -24,7 +24,9 @@ mod length_powers;
 mod polynomial;
 mod witness;
 
-pub use classification::{is_self_reciprocal, manipulability, Manipulability, ScrewSystemClass};
+pub use classification::{
+    is_self_reciprocal, manipulability, Manipulability, ManipulabilityError, ScrewSystemClass,
+};
 pub use decouple::{decouple_set, DecoupleSet, DecoupleSetIn};
 pub use length_powers::LengthPowers;
 pub use polynomial::{fit_polynomial, Polynomial};

@@ -134,6 +134,11 @@ impl<F: Frame> Gravity<F> {
         Self::new([Quantity::from_si(0.0); 3])
     }
 
+    /// Whether there is no gravity (every component zero).
+    pub fn is_none(&self) -> bool {
+        self.acceleration == Vector3::zeros()
+    }
+
     /// The acceleration of gravity in `F`.
     pub fn acceleration(&self) -> [Quantity<Acceleration>; 3] {
         let a = self.acceleration;
@@ -196,6 +201,19 @@ pub enum DynamicsError {
         /// `"kinetic energy"`, `"potential energy"`.
         output: &'static str,
     },
+    /// A body's or the arm's scale is outside the range the dynamics computes in: masses
+    /// (nonzero) from 1e-100 to 1e100 kg, lengths (centres of mass, radii of gyration, the
+    /// link offsets at zero, gravity in m/s²) from 1e-50 to 1e50. Within it no product the
+    /// algorithms form leaves the normal range of `f64`.
+    OutOfRange {
+        /// Which parameter: `"mass"`, `"centre of mass"`, `"radius of gyration"`,
+        /// `"link offset"`, `"gravity"`.
+        parameter: &'static str,
+        /// The link (1-based; 0 for gravity).
+        link: usize,
+        /// Its value in SI.
+        value: f64,
+    },
     /// A linear-algebra failure.
     Linalg(LinalgError),
     /// The chain refused the request.
@@ -233,6 +251,19 @@ impl fmt::Display for DynamicsError {
                 f,
                 "{output} beyond the range of f64, though every input is finite"
             ),
+            DynamicsError::OutOfRange {
+                parameter,
+                link,
+                value,
+            } => {
+                if *link > 0 {
+                    write!(f, "link {link}: ")?;
+                }
+                write!(
+                    f,
+                    "{parameter} {value:e} (SI) is outside the range the dynamics computes in (masses 1e-100 to 1e100 kg, lengths 1e-50 to 1e50 m)"
+                )
+            }
             DynamicsError::Linalg(e) => write!(f, "{e}"),
             DynamicsError::Chain(e) => write!(f, "{e}"),
             DynamicsError::NoBodies => write!(
@@ -354,6 +385,117 @@ fn finite_output(values: &[f64], output: &'static str) -> Result<(), DynamicsErr
     }
 }
 
+/// An output must also be a normal number: a nonzero answer below 2⁻⁹⁶⁹ (53 bits above the
+/// subnormal range) has lost digits to underflow, so it is an error, not a quiet wrong number.
+#[inline(always)]
+fn output_in_range(values: &[f64], output: &'static str) -> Result<(), DynamicsError> {
+    finite_output(values, output)?;
+    let largest = crate::kernels::largest_magnitude(values);
+    if largest == 0.0 || largest >= SMALLEST_OUTPUT {
+        Ok(())
+    } else {
+        Err(DynamicsError::Overflow { output })
+    }
+}
+
+/// 2⁻⁹⁶⁹: below it an answer no longer has all its digits ([`output_in_range`]).
+const SMALLEST_OUTPUT: f64 = f64::MIN_POSITIVE * (1u64 << 53) as f64;
+
+/// Whether an output calls for the time-unit rescaling ([`time_exponent`]): beyond f64, or
+/// below the normal numbers (zero included, which a product of small rates can underflow to).
+#[inline(always)]
+fn out_of_range(values: &[f64]) -> bool {
+    let largest = crate::kernels::largest_magnitude(values);
+    !crate::kernels::all_finite(values) || largest < SMALLEST_OUTPUT
+}
+
+/// The masses (kg) and lengths (m) the dynamics accepts (nonzero values; zero is always
+/// allowed): within them, products of up to two lengths, a mass and squared rates brought
+/// near 1 stay far inside the normal range.
+const MASSES: (f64, f64) = (1e-100, 1e100);
+const LENGTHS: (f64, f64) = (1e-50, 1e50);
+
+fn in_range(
+    parameter: &'static str,
+    link: usize,
+    value: f64,
+    (low, high): (f64, f64),
+) -> Result<(), DynamicsError> {
+    let size = value.abs();
+    if size == 0.0 || (low..=high).contains(&size) {
+        Ok(())
+    } else {
+        Err(DynamicsError::OutOfRange {
+            parameter,
+            link,
+            value,
+        })
+    }
+}
+
+/// The arm's scales against [`MASSES`] and [`LENGTHS`]: every body's mass, centre of mass
+/// and radius of gyration `√(tr I / m)`, the link origins at zero joint values, gravity.
+fn check_scales<R: Robot, K: Kinematics<R>>(
+    kinematics: &K,
+    bodies: &[crate::inertia::RigidBody],
+    gravity: &Gravity<Base<R>>,
+) -> Result<(), DynamicsError> {
+    for (k, body) in bodies.iter().enumerate() {
+        let mass = body.mass().si();
+        in_range("mass", k + 1, mass, MASSES)?;
+        for c in body.centre_of_mass() {
+            in_range("centre of mass", k + 1, c.si(), LENGTHS)?;
+        }
+        let tensor = body.inertia_tensor();
+        let trace = tensor[0][0].si() + tensor[1][1].si() + tensor[2][2].si();
+        if mass > 0.0 {
+            in_range("radius of gyration", k + 1, (trace / mass).sqrt(), LENGTHS)?;
+        }
+    }
+    let zero = JointPositions::<R>::zeros();
+    for (k, state) in kinematics.walk(&zero).enumerate() {
+        for x in state.origin.iter() {
+            in_range("link offset", k + 1, *x, LENGTHS)?;
+        }
+    }
+    in_range("gravity", 0, gravity.acceleration.norm(), LENGTHS)
+}
+
+/// The exponent `e` of the time unit `2⁻ᵉ s` in which the largest of `|q̇ᵢ|` and `√|q̈ᵢ|` is
+/// near 1. A change of time unit is exact in powers of two and scales rates by `2ᵉ`,
+/// accelerations and forces by `2²ᵉ`: `τ(q, 2ᵉq̇, 2²ᵉq̈) = 2²ᵉ τ(q, q̇, q̈)` without gravity or
+/// external wrenches. Where an answer leaves the range of `f64` from rates alone, it is
+/// computed in that unit and scaled back, so that it is right where it is an `f64` and an
+/// error where it is not.
+fn time_exponent(rates: &[f64], accelerations: &[f64]) -> i32 {
+    let rate = crate::kernels::largest_magnitude(rates);
+    let acceleration = crate::kernels::largest_magnitude(accelerations).sqrt();
+    let largest = rate.max(acceleration);
+    if largest > 0.0 && largest.is_finite() {
+        crate::kernels::normalising_exponent(&[largest])
+    } else {
+        0
+    }
+}
+
+/// An answer computed in another time unit, scaled back by `2ⁿ` in place: an error where it
+/// leaves the range on the way (a nonzero answer must stay a normal number).
+fn scale_back(values: &mut [f64], n: i32, output: &'static str) -> Result<(), DynamicsError> {
+    let nonzero = crate::kernels::largest_magnitude(values) > 0.0;
+    crate::kernels::scale_by_power_of_two(values, n);
+    if nonzero && crate::kernels::largest_magnitude(values) < SMALLEST_OUTPUT {
+        return Err(DynamicsError::Overflow { output });
+    }
+    output_in_range(values, output)
+}
+
+/// `values · 2ⁿ`, a copy of a joint vector.
+fn scaled<U: crate::space::Shape>(values: &VectorSi<U>, n: i32) -> VectorSi<U> {
+    let mut out = *values;
+    crate::kernels::scale_by_power_of_two(out.as_mut_slice(), n);
+    out
+}
+
 /// `S x` for a joint screw `S` and a joint variable's rate or acceleration `x` on bare
 /// numbers. The units are right for either kind: a revolute screw is in m (per rad) and its
 /// rate in rad/s, a prismatic screw is dimensionless and its rate in m/s; both make m/s and
@@ -374,6 +516,14 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// `k`), under `gravity` in the base frame. An error names a body whose parameters are
     /// not those of a distribution of mass ([`RigidBody::check`](crate::inertia::RigidBody::check)),
     /// or gravity that is not finite.
+    ///
+    /// **Range.** Masses (nonzero) from 1e-100 to 1e100 kg and lengths — centres of mass,
+    /// radii of gyration, the link offsets at zero joint values, gravity in m/s² — from 1e-50
+    /// to 1e50 are accepted ([`DynamicsError::OutOfRange`] otherwise). Within them every call
+    /// answers right to rounding or with [`DynamicsError::Overflow`] where the answer is not a
+    /// normal `f64`; answers that leave the range through the rates alone (no gravity, no
+    /// external wrenches) are computed again in a time unit that brings the rates near 1, so
+    /// they are right wherever they fit (`tests/range.rs`).
     pub fn new(
         kinematics: K,
         bodies: &Bodies<R>,
@@ -386,6 +536,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         if !gravity.acceleration.iter().all(|a| a.is_finite()) {
             return Err(DynamicsError::Gravity);
         }
+        check_scales(&kinematics, bodies.as_ref(), &gravity)?;
         let list = bodies.as_ref();
         let inertias = <JointCount<R> as Len>::array_from_fn(|k| {
             list.get(k)
@@ -419,6 +570,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         if !gravity.acceleration.iter().all(|a| a.is_finite()) {
             return Err(DynamicsError::Gravity);
         }
+        in_range("gravity", 0, gravity.acceleration.norm(), LENGTHS)?;
         self.gravity = gravity;
         Ok(self)
     }
@@ -497,14 +649,35 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         if let Some(w) = external {
             check_wrenches::<R>(w)?;
         }
-        let tau = self.newton_euler(
+        let mut tau = self.newton_euler(
             q,
             rates,
             q_ddot.map(|a| a.as_si().as_slice()),
             gravity,
             external,
         );
-        finite_output(tau.as_slice(), "joint forces")?;
+        // Out of range from the rates alone: again in the time unit that brings them near 1.
+        if external.is_none()
+            && (!gravity || self.gravity.is_none())
+            && out_of_range(tau.as_slice())
+        {
+            let accelerations = q_ddot.map_or(zero, |a| *a.as_si());
+            let e = time_exponent(rates, accelerations.as_slice());
+            if e != 0 {
+                let mut r = zero;
+                r.as_mut_slice().copy_from_slice(rates);
+                let a = scaled::<Joints<R>>(&accelerations, 2 * e);
+                tau = self.newton_euler(
+                    q,
+                    scaled::<Joints<R>>(&r, e).as_slice(),
+                    Some(a.as_slice()),
+                    gravity,
+                    None,
+                );
+                scale_back(tau.as_mut_slice(), -2 * e, "joint forces")?;
+            }
+        }
+        output_in_range(tau.as_slice(), "joint forces")?;
         Ok(JointForces::from_si(tau))
     }
 
@@ -516,7 +689,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     pub fn joint_inertia(&self, q: &JointPositions<R>) -> Result<JointInertia<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
         let m = self.composite(q);
-        finite_output(m.as_slice(), "joint-space inertia")?;
+        output_in_range(m.as_slice(), "joint-space inertia")?;
         JointInertia::<R>::from_si(m).map_err(|e| match e {
             LinalgError::NotPositiveDefinite { .. } => DynamicsError::SingularInertia,
             e => DynamicsError::Linalg(e),
@@ -531,7 +704,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     ) -> Result<JointInertiaMatrix<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
         let m = self.composite(q);
-        finite_output(m.as_slice(), "joint-space inertia")?;
+        output_in_range(m.as_slice(), "joint-space inertia")?;
         Ok(crate::Matrix::from_si(m))
     }
 
@@ -579,7 +752,18 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
                 .placed(inertia, &state.rotation, &state.origin)
                 .kinetic_energy(&twist);
         }
-        finite_output(&[energy.si()], "kinetic energy")?;
+        // ½ q̇ᵀ M q̇ is homogeneous of degree 2 in the rates: out of range, it is computed
+        // again with the rates near 1 and scaled back.
+        if out_of_range(&[energy.si()]) {
+            let e = time_exponent(q_dot.as_si().as_slice(), &[]);
+            if e != 0 {
+                let rates = JointRates::<R>::from_si(scaled::<Joints<R>>(q_dot.as_si(), e));
+                let mut inner = [self.kinetic_energy(q, &rates)?.si()];
+                scale_back(&mut inner, -2 * e, "kinetic energy")?;
+                energy = Quantity::from_si(inner[0]);
+            }
+        }
+        output_in_range(&[energy.si()], "kinetic energy")?;
         Ok(energy)
     }
 
@@ -599,7 +783,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
                 -self.gravity.acceleration.dot(&placed.first_moment)
             })
             .sum();
-        finite_output(&[u], "potential energy")?;
+        output_in_range(&[u], "potential energy")?;
         Ok(Quantity::from_si(u))
     }
 
@@ -790,6 +974,20 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         check(tau.as_si().as_slice(), "joint force")?;
         let (bias, m) = self.sweep(q, q_dot.as_si().as_slice(), None, true, external, true);
         finite_output(m.as_slice(), "joint-space inertia")?;
+        // Without gravity or external wrenches q̈(q, 2ᵉq̇, 2²ᵉτ) = 2²ᵉ q̈(q, q̇, τ): where the
+        // bias forces or the answer leave the range from the rates and forces alone, solved
+        // again in the time unit that brings them near 1 and scaled back.
+        if external.is_none() && self.gravity.is_none() {
+            let e = time_exponent(q_dot.as_si().as_slice(), tau.as_si().as_slice());
+            if e != 0 && (out_of_range(bias.as_slice()) || out_of_range(tau.as_si().as_slice())) {
+                let rates = JointRates::<R>::from_si(scaled::<Joints<R>>(q_dot.as_si(), e));
+                let forces = JointForces::<R>::from_si(scaled::<Joints<R>>(tau.as_si(), 2 * e));
+                let inner = self.forward(q, &rates, &forces, None)?;
+                let mut x = *inner.as_si();
+                scale_back(x.as_mut_slice(), -2 * e, "joint accelerations")?;
+                return Ok(JointAccelerations::from_si(x));
+            }
+        }
         finite_output(bias.as_slice(), "bias forces")?;
         let l = <JointCount<R> as Len>::cholesky(&m).ok_or(DynamicsError::SingularInertia)?;
         let mut rhs = *tau.as_si();
@@ -802,6 +1000,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         if !x.as_slice().iter().all(|v| v.is_finite()) {
             return Err(DynamicsError::SingularInertia);
         }
+        output_in_range(x.as_slice(), "joint accelerations")?;
         Ok(JointAccelerations::from_si(x))
     }
 }

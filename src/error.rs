@@ -58,7 +58,8 @@ pub enum LinalgError {
         /// Its value in SI.
         value: f64,
     },
-    /// Finite input whose result does not fit in an `f64`.
+    /// Finite input whose result does not fit in an `f64`: beyond its largest number, or
+    /// nonzero but below its smallest normal one (where it would lose its digits or read 0).
     Overflow {
         /// Which computation.
         algorithm: &'static str,
@@ -95,7 +96,7 @@ impl fmt::Display for LinalgError {
                 write!(f, "{parameter} must be finite and not negative, not {value}")
             }
             LinalgError::Overflow { algorithm } => {
-                write!(f, "the {algorithm} of these values overflows f64")
+                write!(f, "the {algorithm} of these values is beyond the range of f64")
             }
         }
     }

@@ -518,6 +518,11 @@ impl<R: Robot> PartialEq for Solution<R> {
 
 /// The joint positions that put frame `F` of the chain at `target`, starting from `seed`
 /// (clamped to the joint limits); see the [module docs](self) for the method.
+///
+/// **Range.** The solver's costs are squares of lengths: it is right (the same joints as in
+/// any other unit, eq. 4.26) for arms whose lengths and tolerances lie within 1e-150 to 1e150
+/// m, and outside that an error ([`IkError::InvalidOption`] for a characteristic length that
+/// is no number, or [`IkError::NotReached`]), never a wrong answer (`tests/range.rs`).
 pub fn solve<R, K, F>(
     chain: &K,
     target: &Target<F>,

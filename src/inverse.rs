@@ -47,7 +47,8 @@ use crate::dimension::{Sqrt, SquareRoot};
 use crate::error::LinalgError;
 use crate::gates::MetricOn;
 use crate::kernels::{
-    balance, check_finite_si, jacobi_svd, scale_by_power_of_two, times_power_of_two, SingularValues,
+    balance, check_finite_si, jacobi_svd, scale_by_power_of_two, times_power_of_two, ScaledProduct,
+    SingularValues,
 };
 use crate::matrix::{Matrix, MatrixSi};
 use crate::metric::Metric;
@@ -163,16 +164,21 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
     /// columns)` values — the volume of the ellipsoid above, squared, in units of
     /// `(Ku k² / Kx)^min(rows, columns)`. Unlike `det(JᵀJ)` it is the same in every system of
     /// units and frame, and it says which metrics it depends on. Zero at a singularity.
+    ///
+    /// A product of six σᵢ² leaves the range of `f64` long before the σᵢ² do (a Jacobian scaled
+    /// by 10²⁶ already), so it is kept as a mantissa and a power of two:
+    /// [`WeightedManipulability::ln`] is a number wherever the σᵢ² are, and
+    /// [`WeightedManipulability::value`] is the product where it is an `f64` and an error where
+    /// it is not.
     pub fn manipulability_squared(&self) -> WeightedManipulability {
-        let value = self
+        let product = self
             .singular_values_squared
             .iter()
-            .map(|s| s.si())
-            .product();
+            .fold(ScaledProduct::ONE, |p, s| p.times(s.si()));
         let factors = self.singular_values_squared.len();
         let per_factor = WeightedSingularSquared::<K, Ku, Kx>::EXPONENTS;
         WeightedManipulability {
-            value,
+            product,
             exponents: per_factor.map(|e| i32::from(e) * factors as i32),
         }
     }
@@ -182,22 +188,67 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
 /// the `A x` it gives (scale `K S`), [`WeightedSvd::principal_axis`].
 pub type PrincipalAxis<K, S, R, C> = (Vector<S, C>, Vector<Prod<K, S>, R>);
 
-/// `Π σᵢ²` of a weighted SVD ([`WeightedSvd::manipulability_squared`]): its SI value and the
-/// exponents of its units (L, M, T, I, Θ, N, J).
+/// `Π σᵢ²` of a weighted SVD ([`WeightedSvd::manipulability_squared`]): its value in SI
+/// units, kept so that it cannot overflow, and the exponents of its units (L, M, T, I, Θ, N, J).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WeightedManipulability {
-    /// The value in SI units.
-    pub value: f64,
+    product: ScaledProduct,
     /// The exponents of its units.
     pub exponents: [i32; 7],
 }
 
+impl WeightedManipulability {
+    /// A manipulability of `value` (SI) in units of the given exponents (for a value computed
+    /// elsewhere, or a test).
+    ///
+    /// ```
+    /// use kinestat::inverse::WeightedManipulability;
+    /// let w = WeightedManipulability::from_si(0.0015, [2, 1, 0, 0, 0, 0, 0]);
+    /// assert_eq!(w.to_string(), "0.0015 kg·m²");
+    /// ```
+    pub fn from_si(value: f64, exponents: [i32; 7]) -> Self {
+        WeightedManipulability {
+            product: ScaledProduct::ONE.times(value),
+            exponents,
+        }
+    }
+
+    /// The value in SI units; [`LinalgError::Overflow`] where the product is beyond the
+    /// normal numbers of `f64` (read [`WeightedManipulability::ln`] there).
+    pub fn value(&self) -> Result<f64, LinalgError> {
+        self.product.value().ok_or(LinalgError::Overflow {
+            algorithm: "manipulability (a product of σ²)",
+        })
+    }
+
+    /// `ln Π σᵢ²` (SI): a number wherever the σᵢ² are, −∞ at a singularity. Scaling the
+    /// matrix by `c` adds `2 min(rows, columns) ln c`.
+    pub fn ln(&self) -> f64 {
+        self.product.ln_abs()
+    }
+}
+
 impl core::fmt::Display for WeightedManipulability {
-    /// `0.0015 kg·m²`: the value and its SI units, formatted as a `Quantity` is.
+    /// `0.0015 kg·m²`: the value and its SI units, formatted as a `Quantity` is; beyond `f64`,
+    /// the decimal form of its logarithm (`3.2e-400 kg·m²`).
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         let e = self.exponents.map(|x| x.clamp(-127, 127) as i8);
         let unit = crate::units::symbol(e);
-        crate::units::write_value(f, self.value, unit, crate::units::Notation::Readable)
+        match self.value() {
+            Ok(value) => {
+                crate::units::write_value(f, value, unit, crate::units::Notation::Readable)
+            }
+            Err(_) => {
+                let log10 = self.ln() / core::f64::consts::LN_10;
+                let exponent = log10.floor();
+                let mantissa = 10f64.powf(log10 - exponent);
+                let sign = if self.product.is_negative() { "-" } else { "" };
+                match f.precision() {
+                    Some(p) => write!(f, "{sign}{mantissa:.p$}e{exponent} {unit}"),
+                    None => write!(f, "{sign}{mantissa:.3}e{exponent} {unit}"),
+                }
+            }
+        }
     }
 }
 
@@ -460,7 +511,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         if rank >= required {
             // Of full rank, but the inverse's entries are beyond `f64` (an `A` of 1e-308).
             return LinalgError::Overflow {
-                algorithm: "weighted inverse (its entries are outside the range of f64)",
+                algorithm: "weighted inverse (its entries)",
             };
         }
         LinalgError::RankDeficient {
@@ -562,7 +613,7 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
                 0.0
             } else {
                 return Err(LinalgError::Overflow {
-                    algorithm: "weighted SVD (a σ² beyond the range of f64)",
+                    algorithm: "weighted SVD (a σ²)",
                 });
             };
             values.push(Quantity::from_si(squared));

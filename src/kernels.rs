@@ -192,6 +192,36 @@ pub(crate) fn check_finite_si(a: &[f64], rows: usize) -> Result<(), LinalgError>
     }
 }
 
+/// `√Σ xᵢ²`, right wherever the norm itself is an `f64`: the plain sum first, and where it
+/// leaves the normal range, again on the values scaled by a power of two (exact).
+#[inline(always)]
+pub(crate) fn euclidean_norm(values: &[f64]) -> f64 {
+    let sum: f64 = values.iter().map(|x| x * x).sum();
+    if sum.is_finite() && sum >= f64::MIN_POSITIVE {
+        return sum.sqrt();
+    }
+    let p = normalising_exponent(values);
+    let scaled: f64 = values
+        .iter()
+        .map(|x| {
+            let y = times_power_of_two(*x, p);
+            y * y
+        })
+        .sum();
+    times_power_of_two(scaled.sqrt(), -p)
+}
+
+/// An answer scaled back from near 1 must be in range: every entry finite, and the largest
+/// (if any is nonzero) a normal number — below that its digits are gone, or it reads 0.
+pub(crate) fn check_in_range(values: &[f64], algorithm: &'static str) -> Result<(), LinalgError> {
+    let largest = largest_magnitude(values);
+    if all_finite(values) && (largest == 0.0 || largest >= f64::MIN_POSITIVE) {
+        Ok(())
+    } else {
+        Err(LinalgError::Overflow { algorithm })
+    }
+}
+
 /// Singular values of a matrix with at most 16 columns, unsorted.
 pub(crate) struct SingularValues {
     values: [f64; 16],
@@ -216,12 +246,112 @@ impl SingularValues {
     }
 }
 
+/// A product of many factors kept as `m · 2ᵉ` (`m` in `[1, 2)` up to sign, or 0), so that no
+/// partial product leaves the range of `f64`: determinants and the manipulability `Π σᵢ²`
+/// whose factors are each an `f64` but whose product need not be. (`pub` in this private
+/// module because the sealed storage trait returns it; no user can name it.)
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScaledProduct {
+    mantissa: f64,
+    exponent: i64,
+}
+
+impl ScaledProduct {
+    /// The empty product.
+    pub(crate) const ONE: ScaledProduct = ScaledProduct {
+        mantissa: 1.0,
+        exponent: 0,
+    };
+
+    /// `self · x`; a factor that is not finite makes the product NaN.
+    #[inline]
+    pub(crate) fn times(self, x: f64) -> ScaledProduct {
+        if !x.is_finite() {
+            return ScaledProduct {
+                mantissa: f64::NAN,
+                exponent: 0,
+            };
+        }
+        let (m, e) = split(x);
+        let (m, f) = split(self.mantissa * m);
+        ScaledProduct {
+            mantissa: m,
+            exponent: self.exponent + e + f,
+        }
+    }
+
+    /// `-self`.
+    #[inline]
+    pub(crate) fn negated(self) -> ScaledProduct {
+        ScaledProduct {
+            mantissa: -self.mantissa,
+            ..self
+        }
+    }
+
+    /// The product as an `f64`, `None` where it is beyond the normal numbers (an exact zero
+    /// factor gives `Some(0)`; NaN for a NaN factor).
+    #[inline]
+    pub(crate) fn value(self) -> Option<f64> {
+        if self.mantissa == 0.0 || self.mantissa.is_nan() {
+            return Some(self.mantissa);
+        }
+        (-1022..=1023)
+            .contains(&self.exponent)
+            .then(|| times_power_of_two(self.mantissa, self.exponent as i32))
+    }
+
+    /// `ln |product|`: a number whatever the exponent, −∞ for a zero factor.
+    #[inline]
+    pub(crate) fn ln_abs(self) -> f64 {
+        self.mantissa.abs().ln() + self.exponent as f64 * core::f64::consts::LN_2
+    }
+
+    /// Whether the product is negative.
+    #[inline]
+    pub(crate) fn is_negative(self) -> bool {
+        self.mantissa < 0.0
+    }
+}
+
+/// `x = m · 2ᵉ` with `|m|` in `[1, 2)` for a finite nonzero `x` (subnormals included); `(x, 0)`
+/// for zero. Exact: only the exponent bits move.
+#[inline]
+fn split(x: f64) -> (f64, i64) {
+    if x == 0.0 || !x.is_finite() {
+        return (x, 0);
+    }
+    // A subnormal number is first brought into the normal range, exactly.
+    let (x, bias) = if x.abs() < f64::MIN_POSITIVE {
+        (x * 2f64.powi(54), -54)
+    } else {
+        (x, 0)
+    };
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let mantissa = f64::from_bits((bits & !(0x7ff_u64 << 52)) | (1023_u64 << 52));
+    (mantissa, exponent + bias)
+}
+
 /// `x · 2ⁿ`, in two steps so that `2ⁿ` itself need not fit an `f64` (|n| up to about 2 000):
 /// exact unless the result leaves the normal range.
 #[inline(always)]
 pub(crate) fn times_power_of_two(x: f64, n: i32) -> f64 {
     let half = n / 2;
     x * 2.0_f64.powi(half) * 2.0_f64.powi(n - half)
+}
+
+/// The `e` for which `2ᵉ max|xᵢ|` lies in `[1, 2)` (0 for all zeros): the exact rescaling
+/// that brings a matrix to numbers near 1, where no product or sum of squares of its entries
+/// leaves the range of `f64`, for the kernels whose answer scales with their input.
+#[inline]
+pub(crate) fn normalising_exponent(values: &[f64]) -> i32 {
+    let largest = largest_magnitude(values);
+    if largest > 0.0 && largest.is_finite() {
+        -(split(largest).1 as i32)
+    } else {
+        0
+    }
 }
 
 /// Every value times `2ⁿ` in place ([`times_power_of_two`]): the exact rescaling the kernels
@@ -257,12 +387,7 @@ pub(crate) fn jacobi_svd(
     // f64 for entries beyond about 1e±77 although the SVD is scale-invariant: they run on
     // 2ᵉ W with the largest entry in [1, 2) — exact, a power of two — and W and the σⱼ are
     // scaled back.
-    let largest = largest_magnitude(w);
-    let e = if largest > 0.0 && largest.is_finite() {
-        -(largest.log2().floor() as i32)
-    } else {
-        0
-    };
+    let e = normalising_exponent(w);
     scale_by_power_of_two(w, e);
     // Columns this small are round-off of a zero singular value: rotating them against the
     // others only shuffles noise and would never converge.
@@ -358,20 +483,87 @@ pub(crate) fn balance(
             None
         }
     };
-    let at = |i: usize, j: usize| get(i, j).map_or(0.0, f64::abs);
+    // The test compares products of two entries, which underflow for a matrix whose entries
+    // span more than 1e±154 (lengths of 1e165 m beside unit rotations); so it compares sums of
+    // logarithms.
+    const MOST: usize = 32;
+    if m > MOST || n > MOST {
+        return Err(LinalgError::InvalidParameter {
+            parameter: "matrix size for the unit-consistent scaling (at most 32)",
+            value: m.max(n) as f64,
+        });
+    }
+    let mut logs = [f64::NEG_INFINITY; MOST * MOST];
+    for j in 0..n {
+        for i in 0..m {
+            let x = get(i, j).map_or(0.0, f64::abs);
+            if let Some(l) = logs.get_mut(j * MOST + i) {
+                *l = if x > 0.0 { x.ln() } else { f64::NEG_INFINITY };
+            }
+        }
+    }
+    let ln = |i: usize, j: usize| logs.get(j * MOST + i).copied().unwrap_or(f64::NEG_INFINITY);
+    // First the largest entries: Ruiz's equilibration (every row's and column's largest entry
+    // brought to 1, in logarithms), which round-off does not move and a change of units moves
+    // with the matrix.
+    let mut row = [0.0_f64; MOST];
+    let mut column = [0.0_f64; MOST];
+    for _ in 0..RUIZ_SWEEPS {
+        for (i, r) in row.iter_mut().enumerate().take(m) {
+            let top = (0..n).fold(f64::NEG_INFINITY, |t, j| {
+                t.max(ln(i, j) + column.get(j).copied().unwrap_or(0.0))
+            });
+            if top > f64::NEG_INFINITY {
+                // ρᵢ ← ρᵢ − ½ max_j (L_ij + ρᵢ + γⱼ); `top` is the max without ρᵢ.
+                *r = 0.5 * (*r - top);
+            }
+        }
+        for (j, c) in column.iter_mut().enumerate().take(n) {
+            let top = (0..m).fold(f64::NEG_INFINITY, |t, i| {
+                t.max(ln(i, j) + row.get(i).copied().unwrap_or(0.0))
+            });
+            if top > f64::NEG_INFINITY {
+                *c = 0.5 * (*c - top);
+            }
+        }
+    }
+    // Then without the round-off: of a 2 × 2 minor whose diagonal product is round-off
+    // against the other one, the smaller entry of that diagonal in the fit above is the
+    // round-off (both were dropped once, and an exact zero at one scale that rounding made
+    // 1e-17 at another dropped true entries with it).
+    let balanced = |i: usize, j: usize| {
+        ln(i, j) + row.get(i).copied().unwrap_or(0.0) + column.get(j).copied().unwrap_or(0.0)
+    };
+    let threshold = (64.0 * f64::EPSILON).ln();
     let significant = |i: usize, j: usize| {
-        let x = at(i, j);
-        x > 0.0
+        let x = ln(i, j);
+        x > f64::NEG_INFINITY
             && !(0..m).any(|k| {
                 k != i
                     && (0..n).any(|l| {
-                        let y = at(k, l);
-                        l != j && y > 0.0 && x * y <= 64.0 * f64::EPSILON * at(i, l) * at(k, j)
+                        let y = ln(k, l);
+                        l != j
+                            && y > f64::NEG_INFINITY
+                            && x + y <= threshold + ln(i, l) + ln(k, j)
+                            && balanced(i, j) <= balanced(k, l)
                     })
             })
     };
+    // The kept entries refine the fit from there: where they fall into groups that share no
+    // row or column, each group keeps the factor the first balance gave it, which moves with
+    // a change of units as a start of 1 would not.
+    for (x, r) in d.iter_mut().zip(row) {
+        *x = r;
+    }
+    for (x, c) in e.iter_mut().zip(column) {
+        *x = c;
+    }
     balance_with(get, m, n, significant, d, e)
 }
+
+/// Sweeps of Ruiz's equilibration in [`balance`]: each halves the distance to its fixed point,
+/// so 64 bring any start within 2⁻⁶⁴ of the 1e±300 a matrix can span.
+const RUIZ_SWEEPS: usize = 64;
 
 fn balance_with(
     get: impl Fn(usize, usize) -> Option<f64>,
@@ -385,8 +577,7 @@ fn balance_with(
         let v = get(i, j)?.abs();
         (v > 0.0 && keep(i, j)).then(|| v.ln())
     };
-    u.fill(0.0);
-    v.fill(0.0);
+    // `u` and `v` hold the logarithms of the starting factors (the caller's).
     const SWEEPS: usize = 500;
     for sweep in 0..SWEEPS {
         let mut change: f64 = 0.0;
@@ -469,6 +660,39 @@ mod tests {
 
     /// The largest magnitude wherever it sits (in the four lanes or the remainder), NaN
     /// ignored as `f64::max` ignores it, and 0 for no values.
+    #[test]
+    fn scaled_products_hold_what_a_plain_product_cannot() {
+        // 1e200 · 1e200 · 1e-300 = 1e100, through a partial product of 1e400.
+        let p = ScaledProduct::ONE.times(1e200).times(1e200).times(1e-300);
+        let v = p.value().unwrap();
+        assert!((v / 1e100 - 1.0).abs() < 1e-14, "{v}");
+        // Beyond f64 either way: no value, but the logarithm.
+        let big = ScaledProduct::ONE.times(1e200).times(1e200);
+        assert_eq!(big.value(), None);
+        assert!((big.ln_abs() - 400.0 * core::f64::consts::LN_10).abs() < 1e-10);
+        let small = ScaledProduct::ONE.times(1e-200).times(-1e-200);
+        assert_eq!(small.value(), None);
+        assert!(small.is_negative());
+        assert!((small.ln_abs() + 400.0 * core::f64::consts::LN_10).abs() < 1e-10);
+        // Subnormal factors, exact zeros, negation, NaN.
+        let p = ScaledProduct::ONE.times(5e-324).times(1e300);
+        assert!((p.value().unwrap() / 4.94e-24 - 1.0).abs() < 1e-2);
+        assert_eq!(
+            ScaledProduct::ONE.times(0.0).times(1e300).value(),
+            Some(0.0)
+        );
+        assert_eq!(ScaledProduct::ONE.times(3.0).negated().value(), Some(-3.0));
+        assert!(ScaledProduct::ONE
+            .times(f64::INFINITY)
+            .value()
+            .unwrap()
+            .is_nan());
+        assert_eq!(split(1.0), (1.0, 0));
+        assert_eq!(split(-6.0), (-1.5, 2));
+        assert_eq!(split(f64::MAX).1, 1023);
+        assert_eq!(split(f64::MIN_POSITIVE), (1.0, -1022));
+    }
+
     #[test]
     fn largest_magnitude_in_every_position() {
         assert_eq!(largest_magnitude(&[]), 0.0);

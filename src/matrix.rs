@@ -325,16 +325,19 @@ impl<K: Dimension, R: Shape, C: Shape<Len = R::Len>> Matrix<K, R, C> {
     /// [`INVERSE_TOLERANCE`]. Otherwise the error says how close to singular it was.
     pub fn try_inverse(&self) -> Result<Matrix<Inv<K>, C, R>, LinalgError> {
         self.check_finite()?;
+        // The balancing brings every row and column near 1 (by powers of two first, so its
+        // own products stay in range at any scale) and the factors are undone at the end.
+        let a = self.si;
         let (mut d, mut e): (VectorSi<R>, VectorSi<C>) =
             (VectorStorage::zeros(), VectorStorage::zeros());
         crate::kernels::balance(
-            self.si.as_slice(),
+            a.as_slice(),
             R::LEN,
             C::LEN,
             d.as_mut_slice(),
             e.as_mut_slice(),
         )?;
-        let b = self.si.scale_rows_columns(&d, &e);
+        let b = a.scale_rows_columns(&d, &e);
         let singular = |rcond| LinalgError::Singular {
             rcond,
             tolerance: INVERSE_TOLERANCE,
@@ -345,7 +348,9 @@ impl<K: Dimension, R: Shape, C: Shape<Len = R::Len>> Matrix<K, R, C> {
             return Err(singular(if rcond.is_nan() { 0.0 } else { rcond }));
         }
         // A = D⁻¹ B E⁻¹  ⇒  A⁻¹ = E B⁻¹ D.
-        Ok(Matrix::from_si(b_inv.scale_rows_columns(&e, &d)))
+        let inverse = b_inv.scale_rows_columns(&e, &d);
+        crate::kernels::check_in_range(inverse.as_slice(), "inverse")?;
+        Ok(Matrix::from_si(inverse))
     }
 
     /// `det A`, of dimension `kⁿ Π rᵢ / Π cᵢ`.
@@ -357,12 +362,24 @@ impl<K: Dimension, R: Shape, C: Shape<Len = R::Len>> Matrix<K, R, C> {
     /// type Shp = shape![Dimensionless, Length];
     /// let a = Matrix::<Quot<Dimensionless, Time>, Shp, kinestat::UniformShape<2>>::from_si_rows(
     ///     [[1.0, 0.0], [0.0, 2.0]]);
-    /// let det: kinestat::Quantity<kinestat::dimension::Quot<Length, kinestat::dimension::Prod<Time, Time>>> = a.determinant();
+    /// let det: kinestat::Quantity<kinestat::dimension::Quot<Length, kinestat::dimension::Prod<Time, Time>>> =
+    ///     a.determinant().unwrap();
     /// assert_eq!(det.to_string(), "2 m/s²");
     /// ```
+    ///
+    /// The pivots' product is kept as a mantissa and a power of two, so no partial product
+    /// overflows: the answer is right (to the LU decomposition's accuracy) wherever `det A` is
+    /// zero or a normal `f64`, and otherwise [`LinalgError::Overflow`] — for a 3 × 3 matrix of
+    /// entries 10ᵏ, |k| ≤ 102 — never ∞ or a 0 for a nonsingular matrix.
     #[inline]
-    pub fn determinant(&self) -> Quantity<Det<K, R, C>> {
-        Quantity::from_si(R::Len::determinant(&self.si))
+    pub fn determinant(&self) -> Result<Quantity<Det<K, R, C>>, LinalgError> {
+        self.check_finite()?;
+        R::Len::determinant(&self.si)
+            .value()
+            .map(Quantity::from_si)
+            .ok_or(LinalgError::Overflow {
+                algorithm: "determinant",
+            })
     }
 }
 
@@ -437,16 +454,21 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
-        let eig = nalgebra::SymmetricEigen::try_new(
-            self.si.to_dmatrix(),
-            crate::kernels::EIGEN_EPSILON,
-            MAX_ITERATIONS,
-        )
-        .ok_or(LinalgError::NoConvergence {
-            algorithm: "symmetric eigen-decomposition",
-        })?;
+        // λ(2ᵖ A) = 2ᵖ λ(A), same eigenvectors: decomposed near 1, where the QR sweeps'
+        // squares stay in range, and the eigenvalues scaled back exactly.
+        let mut a = self.si.to_dmatrix();
+        let p = crate::kernels::normalising_exponent(a.as_slice());
+        crate::kernels::scale_by_power_of_two(a.as_mut_slice(), p);
+        let eig =
+            nalgebra::SymmetricEigen::try_new(a, crate::kernels::EIGEN_EPSILON, MAX_ITERATIONS)
+                .ok_or(LinalgError::NoConvergence {
+                    algorithm: "symmetric eigen-decomposition",
+                })?;
+        let mut values = eig.eigenvalues;
+        crate::kernels::scale_by_power_of_two(values.as_mut_slice(), -p);
+        crate::kernels::check_in_range(values.as_slice(), "eigen-decomposition")?;
         Ok(SymmetricEigen {
-            values: TypedVector::from_si(VectorStorage::from_slice(eig.eigenvalues.as_slice())),
+            values: TypedVector::from_si(VectorStorage::from_slice(values.as_slice())),
             vectors: Matrix::from_si(MatrixStorage::from_column_slice(
                 eig.eigenvectors.as_slice(),
             )),
@@ -466,7 +488,11 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
         // of entries in [-2, 2] from CI, and about one in a million random ones. `Aᵀ` and the
         // reversal `P A P` (P the exchange matrix) have exactly the same eigenvalues — no
         // rounding, only a reordering — and other Hessenberg forms, so they are tried in turn.
-        let a = self.si.to_dmatrix();
+        // λ(2ᵖ A) = 2ᵖ λ(A): the Schur form is computed near 1 (its Householder norms square
+        // the entries) and the eigenvalues scaled back exactly.
+        let mut a = self.si.to_dmatrix();
+        let p = crate::kernels::normalising_exponent(a.as_slice());
+        crate::kernels::scale_by_power_of_two(a.as_mut_slice(), p);
         let n = a.nrows();
         let reversed = || {
             let order: Vec<usize> = (0..n).rev().collect();
@@ -478,14 +504,17 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
             .ok_or(LinalgError::NoConvergence {
                 algorithm: "Schur decomposition (eigenvalues)",
             })?;
-        let values = schur.complex_eigenvalues();
-        Ok(values
+        let values: Vec<Eigenvalue<K>> = schur
+            .complex_eigenvalues()
             .iter()
             .map(|z| Eigenvalue {
-                re: Quantity::from_si(z.re),
-                im: Quantity::from_si(z.im),
+                re: Quantity::from_si(crate::kernels::times_power_of_two(z.re, -p)),
+                im: Quantity::from_si(crate::kernels::times_power_of_two(z.im, -p)),
             })
-            .collect())
+            .collect();
+        let parts: Vec<f64> = values.iter().flat_map(|z| [z.re.si(), z.im.si()]).collect();
+        crate::kernels::check_in_range(&parts, "eigenvalues")?;
+        Ok(values)
     }
 }
 
@@ -647,13 +676,19 @@ impl<K: Dimension, U: Shape> Cholesky<K, U> {
         Matrix::from_si(U::Len::solve_lower_transpose::<U::Len>(&self.l, &y))
     }
 
-    /// `det M = Π Lᵢᵢ²`.
-    pub fn determinant(&self) -> Quantity<Det<K, Dual<U>, U>> {
-        let n = U::LEN;
-        let d: f64 = (0..n)
+    /// `det M = Π Lᵢᵢ²`, kept as a mantissa and a power of two until the end: right wherever
+    /// it is a normal `f64`, [`LinalgError::Overflow`] where it is not.
+    pub fn determinant(&self) -> Result<Quantity<Det<K, Dual<U>, U>>, LinalgError> {
+        (0..U::LEN)
             .map(|i| self.l.get(i, i).unwrap_or(f64::NAN))
-            .product();
-        Quantity::from_si(d * d)
+            .fold(crate::kernels::ScaledProduct::ONE, |p, d| {
+                p.times(d).times(d)
+            })
+            .value()
+            .map(Quantity::from_si)
+            .ok_or(LinalgError::Overflow {
+                algorithm: "determinant",
+            })
     }
 
     /// The lower-triangular factor in SI (its entries have half-integer units in general).

@@ -174,14 +174,29 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     }
 
     /// `|x|_M`, where `K · S²` has a square root. A kinetic-energy metric gives joules,
-    /// which have none (√kg is no dimension): use [`Metric::norm_squared`] there.
+    /// which have none (√kg is no dimension): use [`Metric::norm_squared`] there. Right
+    /// wherever `|x|_M` is an `f64` (`|Lᵀx|` by [`Vector::norm`](crate::Vector::norm)'s
+    /// rescaling); `norm_squared` itself, a square, follows `f64` arithmetic.
     #[inline]
     pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Inner<K, X, X>>>
     where
         X::Shape: MetricOn<U>,
         Inner<K, X, X>: SquareRoot,
     {
-        Quantity::from_si(self.norm_squared(x).si().sqrt())
+        // Lᵀ x, column j of L against x from the diagonal down (as in `norm_squared`).
+        let n = U::LEN;
+        let xs = x.as_si().as_slice();
+        let mut y = [0.0_f64; 16];
+        for ((j, column), yj) in self
+            .l
+            .as_slice()
+            .chunks_exact(n.max(1))
+            .enumerate()
+            .zip(&mut y)
+        {
+            *yj = column.iter().zip(xs).skip(j).map(|(l, xi)| l * xi).sum();
+        }
+        Quantity::from_si(crate::kernels::euclidean_norm(&y))
     }
 
     /// The inner product `xᵀ M y`.

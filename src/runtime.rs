@@ -422,13 +422,13 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
         .iter()
         .map(|(frame, columns)| {
             let j = typed::<S, Expressing>(columns);
-            FrameAnalysis {
+            Ok(FrameAnalysis {
                 frame: *frame,
-                det_units: det(&j),
+                det_units: det(&j)?,
                 pseudo_inverse_consistent: pseudo_inverse_witness(&j).is_ok(),
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, LinalgError>>()?;
     // One frame type for every matrix below, although they are in three frames (the base, the
     // general frame, the one at the decouple point): the analysis is instantiated once per
     // joint list (35 lists), and each further frame type would instantiate it again, so here
@@ -438,7 +438,7 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
     let jg = typed::<S, Expressing>(&columns_of(&j0.expressed_in(&general())));
     out.push(FrameAnalysis {
         frame: FrameName::General,
-        det_units: det(&jg),
+        det_units: det(&jg)?,
         pseudo_inverse_consistent: pseudo_inverse_witness(&jg).is_ok(),
     });
     let set = decouple_set(&j0)?;
@@ -449,13 +449,15 @@ fn analyse_sorted<S: Robot>(frames: &[FrameColumns]) -> Result<ArmAnalysis, Runt
         radical_dimension: d.radical().len(),
     };
     let point = set.point();
-    let det_at_decouple_point = point.map(|p| {
-        let g = TwistTransform::<Expressing, Expressing>::new(
-            nalgebra::Rotation3::identity(),
-            -nalgebra::Vector3::from(p),
-        );
-        det(&j0.expressed_in(&g))
-    });
+    let det_at_decouple_point = point
+        .map(|p| {
+            let g = TwistTransform::<Expressing, Expressing>::new(
+                nalgebra::Rotation3::identity(),
+                -nalgebra::Vector3::from(p),
+            );
+            det(&j0.expressed_in(&g))
+        })
+        .transpose()?;
     Ok(ArmAnalysis {
         kinds: Vec::new(),
         frames: out,

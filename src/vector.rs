@@ -340,13 +340,15 @@ impl<S: Dimension, U: Shape> Coordinates<S, U> {
     }
 
     /// Euclidean norm; only for uniform units: a twist or the joint rates of an R-P arm
-    /// have none (eq. 3.19).
+    /// have none (eq. 3.19). Right wherever the norm is an `f64`: where the sum of squares
+    /// leaves the normal range (entries beyond 1e154 or below 1e-154), it is summed again on
+    /// the entries scaled by a power of two.
     #[inline(always)]
     pub fn norm(&self) -> Quantity<S>
     where
         U: Uniform,
     {
-        Quantity::from_si(self.si.dot(&self.si).sqrt())
+        Quantity::from_si(crate::kernels::euclidean_norm(self.si.as_slice()))
     }
 }
 

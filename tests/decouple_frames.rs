@@ -79,7 +79,9 @@ fn ge_p50_decouples_at_the_point_of_eq_a35() {
         pseudo_inverse_witness(&(g * j3)).expect("the translated frame of eq. A.35 decouples");
     // In that frame det(ᵗJᵀ ᵗJ) is consistent, L⁴ (Table 3.2, eq. A.37).
     assert_eq!(
-        kinestat::analysis::LengthPowers::of_det_jtj(&(g * j3)).to_string(),
+        kinestat::analysis::LengthPowers::of_det_jtj(&(g * j3))
+            .unwrap()
+            .to_string(),
         "L^4"
     );
     let _ = witness;
@@ -98,7 +100,11 @@ fn manipulability_only_where_consistent() {
     assert_eq!(measure.length_power, 2);
     assert!((measure.value - 0.3f64.sin().powi(2)).abs() < 1e-12);
     // Eq. A.27: frame 2 mixes L² and L⁴.
-    let mixed = manipulability(&chain.jacobian::<2>(&q).unwrap()).unwrap_err();
+    let Err(kinestat::analysis::ManipulabilityError::Inconsistent(mixed)) =
+        manipulability(&chain.jacobian::<2>(&q).unwrap())
+    else {
+        panic!("frame 2's det mixes powers of length");
+    };
     assert_eq!(mixed.powers(), vec![2, 4]);
     // A.27 term by term: the L² part is a₂²s₃², the L⁴ part a₁²a₂²s₃² + 2a₁a₂³c₂s₃² + a₂⁴c₂²s₃².
     let (a1, a2, c2, s3) = (0.3f64, 1.0f64, 0.2f64.cos(), 0.3f64.sin());

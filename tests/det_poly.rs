@@ -20,7 +20,7 @@ fn planar_rrr_det_is_a1_squared_a2_squared_s2_squared_eq_a9() {
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::planar_rrr(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
-        LengthPowers::of_det_jtj(&j).value_in(m)
+        LengthPowers::of_det_jtj(&j).unwrap().value_in(m)
     })
     .unwrap();
     assert_eq!(p.terms.len(), 1, "{p:?}");
@@ -37,7 +37,7 @@ fn table_3_2_consistency_is_one_power_of_length() {
     use kinestat::units::mm;
     let q = JointPositions::<PlanarRrr>::from_si_array([0.3, 0.9, -0.4]);
     let chain = catalogue::planar_rrr(0.7 * m, 0.45 * m).unwrap();
-    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap());
+    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap()).unwrap();
     assert!(det.is_consistent(), "{det:?}");
     assert_eq!(det.powers(), vec![4]);
     let ratio = det.value_in(mm) / det.value_in(m);
@@ -45,7 +45,7 @@ fn table_3_2_consistency_is_one_power_of_length() {
 
     let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let chain = catalogue::rrrp2(0.7 * m, 0.45 * m).unwrap();
-    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap());
+    let det = LengthPowers::of_det_jtj(&chain.jacobian::<2>(&q).unwrap()).unwrap();
     assert!(!det.is_consistent(), "{det:?}");
     let ratio = det.value_in(mm) / det.value_in(m);
     for p in [0, 2, 4, 6] {
@@ -63,7 +63,7 @@ fn rrrp2_frame2_det_eq_a27() {
     let p = fit_polynomial(&["a1", "a2"], 4, |x| {
         let chain = catalogue::rrrp2(x[0] * m, x[1] * m).unwrap();
         let j = chain.jacobian::<2>(&q).unwrap();
-        LengthPowers::of_det_jtj(&j).value_in(m)
+        LengthPowers::of_det_jtj(&j).unwrap().value_in(m)
     })
     .unwrap();
     let (c2, s3) = (qv[1].cos(), qv[2].sin());
@@ -88,7 +88,7 @@ fn puma_260_plus_1_det_jjt_polynomial_eq_a45() {
     let p = fit_polynomial(&["a2", "d3", "d4"], 6, |x| {
         let chain = catalogue::puma260_plus_1(x[0] * m, x[1] * m, x[2] * m).unwrap();
         let j = chain.jacobian::<0>(&qs).unwrap();
-        LengthPowers::of_det_jjt(&j).value_in(m)
+        LengthPowers::of_det_jjt(&j).unwrap().value_in(m)
     })
     .unwrap();
     let (c2, c3, s23) = (q[1].cos(), q[2].cos(), (q[1] + q[2]).sin());
@@ -150,7 +150,7 @@ fn det_with_negative_powers_of_length_cauchy_binet() {
     use kinestat::units::{km, mm, um};
     let numbers = [[0.7, -1.3], [0.4, 2.1], [1.9, 0.6]];
     let a = MixedRows::from_si_rows(numbers);
-    let powers = LengthPowers::of_det_jtj(&a);
+    let powers = LengthPowers::of_det_jtj(&a).unwrap();
     assert_eq!(powers.powers(), vec![-2, 0, 2], "{powers}");
     for ((p, c), (rows, expected)) in
         powers
@@ -187,7 +187,7 @@ fn det_keeps_a_small_genuine_term_near_the_threshold() {
     // largest term (minor(0, 1)² ≈ 7.7).
     let numbers = [[0.7, -1.3], [1.0, 2.1], [1.0, 2.1 + 4e-4]];
     let a = MixedRows::from_si_rows(numbers);
-    let powers = LengthPowers::of_det_jtj(&a);
+    let powers = LengthPowers::of_det_jtj(&a).unwrap();
     assert_eq!(powers.powers(), vec![-2, 0, 2], "{powers}");
     let largest = powers
         .terms

@@ -148,17 +148,11 @@ fn display_in_a_chosen_unit_takes_the_options_too() {
 #[test]
 fn the_weighted_manipulability_prints_with_its_units() {
     use kinestat::inverse::WeightedManipulability;
-    let w = WeightedManipulability {
-        value: 0.0015,
-        exponents: [2, 1, 0, 0, 0, 0, 0],
-    };
+    let w = WeightedManipulability::from_si(0.0015, [2, 1, 0, 0, 0, 0, 0]);
     assert_eq!(w.to_string(), "0.0015 kg·m²");
     assert_eq!(format!("{w:.1}"), "0.0 kg·m²");
     // Exponents beyond an i8 are clamped for the symbol (a product of many σ²).
-    let w = WeightedManipulability {
-        value: 2.0,
-        exponents: [-300, 0, 0, 0, 0, 0, 0],
-    };
+    let w = WeightedManipulability::from_si(2.0, [-300, 0, 0, 0, 0, 0, 0]);
     assert_eq!(w.to_string(), "2 1/m¹²⁷");
 }
 

@@ -97,7 +97,7 @@ fn svd_of_full_rank_integer_matrix_from_nalgebra_1172() {
         .iter()
         .map(|x: &Quantity<Length>| x.si())
         .product();
-    assert!((prod - a.determinant().si().abs()).abs() < 1e-12);
+    assert!((prod - a.determinant().unwrap().si().abs()).abs() < 1e-12);
 }
 
 #[test]
@@ -175,8 +175,19 @@ fn badly_scaled_but_regular_matrices_invert() {
     // balancing removes the units before the rank check.
     let a = Matrix::<Length, Planar, Rp>::from_si_rows([[1e-12, 3.0], [2.0, 1e12]]);
     let inv = a.try_inverse().unwrap();
-    let id = a * inv;
-    assert!((id.as_si() - nalgebra::Matrix2::identity()).norm() < 1e-9);
+    // Entry by entry against the closed form (1/det)[[d, −b], [−c, a]], det = 1 − 6 = −5:
+    // each to its own rounding. (A·A⁻¹ is no test here: its (1, 0) entry is −4e11 + 4e11,
+    // whose rounding is 1e-4 whatever the inverse.)
+    let exact = [[-2e11, 0.6], [0.4, -2e-13]];
+    for (i, row) in exact.iter().enumerate() {
+        for (j, x) in row.iter().enumerate() {
+            let got = inv.as_si()[(i, j)];
+            assert!(
+                (got - x).abs() <= 1e-14 * x.abs(),
+                "({i}, {j}): {got} vs {x}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -190,7 +201,7 @@ fn cholesky_solves_and_inverts() {
     assert!((back.as_si() - b.as_si()).norm() < 1e-12);
     let id = a * c.inverse();
     assert!((id.as_si() - nalgebra::Matrix2::identity()).norm() < 1e-12);
-    assert!((c.determinant().si() - 8.0).abs() < 1e-12);
+    assert!((c.determinant().unwrap().si() - 8.0).abs() < 1e-12);
 }
 
 #[test]

@@ -219,12 +219,12 @@ proptest! {
         let scale = a.as_si().norm().max(1e-3);
         prop_assert!((a.trace().si() - sum_re).abs() < 1e-9 * scale);
         prop_assert!(sum_im.abs() < 1e-9 * scale);
-        let det = a.determinant();
+        let det = a.determinant().unwrap();
         prop_assert!((det.si() - prod.re).abs() < 1e-8 * scale.powi(4));
         prop_assert!(prod.im.abs() < 1e-8 * scale.powi(4));
         // The determinant has units s⁻⁴ (the shape's factors cancel): rescale and compare.
         let a2 = Matrix::<AngularVelocity, Joints, Joints>::from_si(a.numbers_in(&sys));
-        let det2 = a2.determinant().si();
+        let det2 = a2.determinant().unwrap().si();
         prop_assert!((det2 - sys.value_of(det)).abs() <= 1e-8 * det2.abs().max(sys.value_of(det).abs()).max(1e-300) + 1e-12 * scale.powi(4) * sys.factor([0, 0, -4, 0, 0, 0, 0]).recip());
     }
 

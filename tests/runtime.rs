@@ -30,7 +30,7 @@ fn same_as_typed<R: Robot>(name: &str, chain: &SerialChain<R>) {
         ($($i:literal),*) => {
             $(if let Ok(j) = chain.jacobian::<$i>(&q) {
                 let f = analysis.frame(FrameName::LinkFrame($i)).unwrap();
-                let det = if redundant { LengthPowers::of_det_jjt(&j) } else { LengthPowers::of_det_jtj(&j) };
+                let det = if redundant { LengthPowers::of_det_jjt(&j).unwrap() } else { LengthPowers::of_det_jtj(&j).unwrap() };
                 assert_eq!(f.det_units.to_string(), det.to_string(), "{name} frame {}", $i);
                 assert_eq!(f.pseudo_inverse_consistent, pseudo_inverse_witness(&j).is_ok(), "{name} frame {}", $i);
             })*
@@ -146,7 +146,7 @@ fn a_urdf_arm_read_at_run_time_is_analysed() {
     let base = analysis.frame(FrameName::LinkFrame(0)).unwrap();
     assert_eq!(
         base.det_units.to_string(),
-        LengthPowers::of_det_jjt(&j).to_string()
+        LengthPowers::of_det_jjt(&j).unwrap().to_string()
     );
     assert_eq!(
         analysis.decouple_set.class(),
@@ -183,6 +183,6 @@ fn the_determinant_at_an_off_origin_decouple_point_is_consistent() {
     assert!(det.is_consistent(), "{det}");
     // The same arm's determinant in the base frame mixes powers of length.
     let q = JointPositions::<GeneralRrr>::from_si_array([Q[0], Q[1], Q[2]]);
-    let at_origin = LengthPowers::of_det_jtj(&arm.jacobian::<0>(&q).unwrap());
+    let at_origin = LengthPowers::of_det_jtj(&arm.jacobian::<0>(&q).unwrap()).unwrap();
     assert!(!at_origin.is_consistent(), "{at_origin}");
 }

@@ -50,9 +50,9 @@ fn det_units<J: Robot, F: kinestat::frame::Frame>(
     redundant: bool,
 ) -> String {
     let powers = if redundant {
-        LengthPowers::of_det_jjt(j)
+        LengthPowers::of_det_jjt(j).unwrap()
     } else {
-        LengthPowers::of_det_jtj(j)
+        LengthPowers::of_det_jtj(j).unwrap()
     };
     powers.to_string()
 }

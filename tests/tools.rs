@@ -185,11 +185,12 @@ fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability()
     let a = j.as_si();
     let jmj = a * m_q.inverse_si() * a.transpose();
     let expected = m_v.matrix().as_si().determinant() * jmj.determinant();
+    let value = w.value().unwrap();
     assert!(
-        (w.value - expected).abs() < 1e-9 * expected.abs(),
-        "{} vs {expected}",
-        w.value
+        (value - expected).abs() < 1e-9 * expected.abs(),
+        "{value} vs {expected}"
     );
+    assert!((w.ln() - expected.ln()).abs() < 1e-9);
     // Its units: (kg · m² / (kg·m²))⁶ = 1 for these metrics.
     assert_eq!(w.exponents, [0; 7]);
     // In millimetres every number changes, the manipulability does not.
@@ -203,5 +204,5 @@ fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability()
         .weighted_svd(&mv_mm, &mq_mm)
         .unwrap()
         .manipulability_squared();
-    assert!((w_mm.value - w.value).abs() < 1e-9 * w.value);
+    assert!((w_mm.value().unwrap() - value).abs() < 1e-9 * value);
 }

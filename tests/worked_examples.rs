@@ -92,7 +92,7 @@ fn two_port_h_parameters_forward() {
 fn two_port_h_parameters_inverse_and_determinant() {
     let h = transistor();
     // Δh = h₁₁h₂₂ − h₁₂h₂₁ is dimensionless: 0.025 − 0.0125 = 0.0125.
-    let det: Quantity<Dimensionless> = h.determinant();
+    let det: Quantity<Dimensionless> = h.determinant().unwrap();
     assert!((det.value() - 0.0125).abs() < 1e-15);
     // Solve for the inputs that give V₁ = 11.25 mV, I₂ = 0.625 mA.
     let u = Coordinates::from_components((11.25e-3 * V, 0.625e-3 * A));

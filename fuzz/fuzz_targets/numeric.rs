@@ -57,7 +57,12 @@ fuzz_target!(|data: &[u8]| {
         if let Ok(svd) = j.weighted_svd(mv, mq) {
             let finite_values = svd.singular_values_squared.iter().all(|s| s.si().is_finite());
             assert!(finite_values || !finite);
-            let _ = svd.manipulability_squared();
+            // The product of the σ² is its value or an error; its logarithm a number.
+            let w = svd.manipulability_squared();
+            assert!(!w.ln().is_nan() || !finite);
+            if let Ok(v) = w.value() {
+                assert!(v.is_finite() && v >= 0.0);
+            }
             for i in 0..5 {
                 if let Ok((a, b)) = svd.principal_axis::<Dimensionless>(i, Quantity::from_si(x[5])) {
                     assert!(a.as_si().iter().chain(b.as_si().iter()).all(|v| v.is_finite()));
@@ -77,10 +82,33 @@ fuzz_target!(|data: &[u8]| {
     let _ = LengthPowers::of_det_jtj(&j);
     // A squarable matrix (rows and columns in the same units): eigen-decompositions.
     let a = Matrix::<Dimensionless, Joints<Rrr>, Joints<Rrr>>::from_si_rows(rows::<3, 3>(x, 3));
-    let _ = a.symmetric_eigen();
-    let _ = a.eigenvalues();
-    let _ = a.try_inverse();
-    let _ = a.transpose_mul_self().cholesky();
+    // Answers of finite input are finite, and a determinant is 0 or a normal number (never
+    // a quiet underflow): the scale-aware kernels of issue 27.
+    let normal = |v: f64| v == 0.0 || (v.is_finite() && v.abs() >= f64::MIN_POSITIVE);
+    if let Ok(eig) = a.symmetric_eigen() {
+        assert!(eig.values.as_si().iter().all(|v| v.is_finite()));
+    }
+    if let Ok(values) = a.eigenvalues() {
+        assert!(values.iter().all(|z| z.re.si().is_finite() && z.im.si().is_finite()));
+    }
+    if let Ok(inverse) = a.try_inverse() {
+        assert!(inverse.check_finite().is_ok());
+    }
+    if let Ok(det) = a.determinant() {
+        assert!(normal(det.si()));
+    }
+    if let Ok(cholesky) = a.transpose_mul_self().cholesky() {
+        if let Ok(det) = cholesky.determinant() {
+            assert!(normal(det.si()) && det.si() >= 0.0);
+        }
+    }
+    let v = kinestat::Vector::<kinestat::dimension::Length, kinestat::UniformShape<3>>::from_si_array([x[3], x[4], x[5]]);
+    if v.is_finite() {
+        // |v| ≤ √3 max|vᵢ| is always an f64: it must be one, and no smaller than max|vᵢ|.
+        let norm = v.norm().si();
+        let largest = x[3].abs().max(x[4].abs()).max(x[5].abs());
+        assert!(norm.is_finite() && norm >= largest * (1.0 - 1e-15));
+    }
     let square = Jacobian::<R6, Base<R6>>::from_si_rows(rows::<6, 6>(x, 7));
     let _ = square.try_inverse();
     let _ = square.unit_consistent_inverse();
@@ -163,6 +191,43 @@ fuzz_target!(|data: &[u8]| {
         }
         if let Ok(j) = panda.kinematics().jacobian_tool(&q) {
             let _ = panda.task_inertia(&q, &j);
+        }
+        // Without gravity the rates' time unit is rescaled where an answer leaves the range:
+        // an answer is finite and, if not 0, a normal number.
+        if let Ok(free) = panda.with_gravity(Gravity::none()) {
+            let fine = |v: &[f64]| {
+                let largest = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+                v.iter().all(|x| x.is_finite()) && (largest == 0.0 || largest >= f64::MIN_POSITIVE)
+            };
+            if let Ok(h) = free.coriolis_forces(&q, &q_dot) {
+                assert!(fine(h.as_si().as_slice()));
+            }
+            if let Ok(a) = free.forward_dynamics(&q, &q_dot, &tau) {
+                assert!(fine(a.as_si().as_slice()));
+            }
+            if let Ok(e) = free.kinetic_energy(&q, &q_dot) {
+                assert!(fine(&[e.si()]));
+            }
+        }
+    }
+    // Bodies from the numbers: out of the documented range they are refused, in it every
+    // answer is finite.
+    let body = |k: usize| {
+        kinestat::inertia::RigidBody::new(
+            Quantity::from_si(x[(48 + k) % 64].abs()),
+            [Quantity::from_si(x[(50 + k) % 64]), Quantity::from_si(x[(51 + k) % 64]), Quantity::from_si(0.0)],
+            [Quantity::from_si(x[(53 + k) % 64].abs()); 3],
+        )
+    };
+    let bodies: [kinestat::inertia::RigidBody; 7] = core::array::from_fn(body);
+    if let Ok(arm) = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()) {
+        let q = JointPositions::<Panda>::from_si_array(core::array::from_fn(|i| x[20 + i]));
+        let q_dot = JointRates::<Panda>::from_si_array(core::array::from_fn(|i| x[27 + i]));
+        if let Ok(t) = arm.bias_forces(&q, &q_dot) {
+            assert!(t.as_si().iter().all(|v| v.is_finite()));
+        }
+        if let Ok(e) = arm.potential_energy(&q) {
+            assert!(e.si().is_finite());
         }
     }
 });

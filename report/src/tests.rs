@@ -35,9 +35,9 @@ fn general_frame<R: Robot>() -> TwistTransform<Base<R>, General> {
 /// Units of det(JᵀJ) (or det(J Jᵀ)) and decoupling for one Jacobian.
 fn analyse<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> (String, bool) {
     let units = if redundant {
-        LengthPowers::of_det_jjt(j)
+        LengthPowers::of_det_jjt(j).unwrap()
     } else {
-        LengthPowers::of_det_jtj(j)
+        LengthPowers::of_det_jtj(j).unwrap()
     };
     (units.to_string(), pseudo_inverse_witness(j).is_ok())
 }
@@ -82,9 +82,9 @@ fn typed_rows<J: Robot>(
         let g = TwistTransform::<Base<J>, General>::new(Rotation3::identity(), -Vector3::from(p));
         let jt = j0.expressed_in(&g);
         if redundant {
-            LengthPowers::of_det_jjt(&jt)
+            LengthPowers::of_det_jjt(&jt).unwrap()
         } else {
-            LengthPowers::of_det_jtj(&jt)
+            LengthPowers::of_det_jtj(&jt).unwrap()
         }
     });
     decouple_rows(

@@ -86,6 +86,16 @@ fn an_arm_whose_numbers_overflow_is_an_analysis_error() {
     .unwrap();
     let message = fails(&["--dh", huge.to_str().unwrap()], 1);
     assert!(message.contains("not finite"), "{message}");
+    // One joint of a = 1e308 mm: det(JᵀJ) = a² + 1 has a term beyond f64. It printed units
+    // "0", "consistent" and exit status 0; now the analysis says why it has no answer.
+    let one = dir.join("one.csv");
+    std::fs::write(
+        &one,
+        "kind, d [mm], a [mm], theta [deg], alpha [deg]\nR, 0, 1e308, 0, 0\n",
+    )
+    .unwrap();
+    let message = fails(&["--dh", one.to_str().unwrap(), "--units", "mm"], 1);
+    assert!(message.contains("beyond the range of f64"), "{message}");
     // A file that does not exist, and one that is not a DH table: failures while running
     // (status 1), not usage errors.
     assert!(fails(&["--dh", dir.join("none.csv").to_str().unwrap()], 1).contains("none.csv"));

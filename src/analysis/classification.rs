@@ -139,16 +139,17 @@ pub struct Manipulability {
 
 /// `det(JᵀJ)` for at most six joints, `det(J Jᵀ)` for more, with its units — or, where it is
 /// inconsistent (its terms carry different powers of length, Tables 3.2–3.3), the powers it
-/// would mix, as the error. The ellipsoid forms (eigenvectors of `J Jᵀ`, ch. 5) stay compile
-/// errors.
+/// would mix, as the error; or an error where its terms are beyond the range of `f64`. The
+/// ellipsoid forms (eigenvectors of `J Jᵀ`, ch. 5) stay compile errors.
 pub fn manipulability<K: Dimension, F: crate::frame::Frame, C: Shape>(
     j: &Matrix<K, crate::screw::TwistShape<F>, C>,
-) -> Result<Manipulability, LengthPowers> {
+) -> Result<Manipulability, ManipulabilityError> {
     let powers = if C::LEN <= 6 {
         LengthPowers::of_det_jtj(j)
     } else {
         LengthPowers::of_det_jjt(j)
-    };
+    }
+    .map_err(ManipulabilityError::Linalg)?;
     match powers.terms.as_slice() {
         [] => Ok(Manipulability {
             value: 0.0,
@@ -158,6 +159,28 @@ pub fn manipulability<K: Dimension, F: crate::frame::Frame, C: Shape>(
             value: *c,
             length_power: *p,
         }),
-        _ => Err(powers),
+        _ => Err(ManipulabilityError::Inconsistent(powers)),
     }
 }
+
+/// Why [`manipulability`] has no answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ManipulabilityError {
+    /// `det` mixes powers of length: no physical quantity (the seed's Tables 3.2–3.3).
+    Inconsistent(LengthPowers),
+    /// Its terms are beyond the range of `f64`, or the Jacobian is not finite.
+    Linalg(crate::error::LinalgError),
+}
+
+impl core::fmt::Display for ManipulabilityError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ManipulabilityError::Inconsistent(powers) => {
+                write!(f, "det mixes powers of length ({powers}): it has no units")
+            }
+            ManipulabilityError::Linalg(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl core::error::Error for ManipulabilityError {}

@@ -2,6 +2,7 @@
 //! transform over a rescaled unit of length.
 
 use crate::dimension::Dimension;
+use crate::error::LinalgError;
 use crate::matrix::Matrix;
 use crate::space::Shape;
 use crate::typelevel::storage::MatrixStorage;
@@ -37,18 +38,36 @@ enum Gram {
 impl LengthPowers {
     /// The naive units of `det(AᵀA)`, the manipulability measure of a non-redundant arm
     /// (Table 3.2). `A` is any typed matrix; only the length exponents of its entries matter.
-    pub fn of_det_jtj<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
+    ///
+    /// The terms are found in the length unit (a power of two) that brings the entries
+    /// carrying length nearest 1, so which powers are present does not depend on the unit
+    /// the numbers came in; [`LinalgError::Overflow`] if a term's coefficient in SI is beyond
+    /// the range of `f64` (an arm of lengths 1e305 m), rather than a power dropped or a 0.
+    pub fn of_det_jtj<K: Dimension, R: Shape, C: Shape>(
+        a: &Matrix<K, R, C>,
+    ) -> Result<Self, LinalgError> {
         Self::of(a, Gram::TransposeFirst)
     }
 
-    /// The naive units of `det(A Aᵀ)` (Table 3.3, redundant arms).
-    pub fn of_det_jjt<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> Self {
+    /// The naive units of `det(A Aᵀ)` (Table 3.3, redundant arms), as
+    /// [`LengthPowers::of_det_jtj`].
+    pub fn of_det_jjt<K: Dimension, R: Shape, C: Shape>(
+        a: &Matrix<K, R, C>,
+    ) -> Result<Self, LinalgError> {
         Self::of(a, Gram::TransposeSecond)
     }
 
     /// Only the entries' length exponents and numbers depend on the types; the rest is
     /// `of_numbers`, compiled once rather than once per matrix type.
-    fn of<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>, gram: Gram) -> Self {
+    fn of<K: Dimension, R: Shape, C: Shape>(
+        a: &Matrix<K, R, C>,
+        gram: Gram,
+    ) -> Result<Self, LinalgError> {
+        a.check_finite()?;
+        // The length unit the analysis balances in (a power of two, or the metre where every
+        // entry carrying length is round-off: then balancing would blow the round-off up into
+        // terms of its own).
+        let s = super::witness::working_length(a).log2().round() as i32;
         let (m, n) = (R::LEN, C::LEN);
         let values = a.as_si();
         let mut exponents = Vec::with_capacity(m * n);
@@ -60,14 +79,35 @@ impl LengthPowers {
                 numbers.push(values.get(i, j).unwrap_or(0.0));
             }
         }
-        Self::of_numbers(m, n, &exponents, &numbers, gram)
+        // Where the numbers overflow in that unit (lengths of 1e305 m, whose balancing the
+        // metre passes for well conditioned), again in the unit of the largest entries.
+        Self::of_numbers(m, n, &exponents, &numbers, gram, s).or_else(|e| {
+            let largest = largest_entry_unit(&exponents, &numbers);
+            if largest == s {
+                Err(e)
+            } else {
+                Self::of_numbers(m, n, &exponents, &numbers, gram, largest)
+            }
+        })
     }
 
     /// The powers of length in `det` of the Gram matrix of the `m × n` matrix whose entry
     /// `(i, j)` (row-major in both slices) is `numbers` times length to `exponents`.
-    fn of_numbers(m: usize, n: usize, exponents: &[i32], numbers: &[f64], gram: Gram) -> Self {
+    fn of_numbers(
+        m: usize,
+        n: usize,
+        exponents: &[i32],
+        numbers: &[f64],
+        gram: Gram,
+        s: i32,
+    ) -> Result<Self, LinalgError> {
+        // In the working unit 2ˢ m an entry x of length power e reads x / 2^{s e}, exactly;
+        // the coefficients come back as c_p = c'_p 2^{s p}.
         let exponent = |i: usize, j: usize| exponents.get(i * n + j).copied().unwrap_or(0);
-        let number = |i: usize, j: usize| numbers.get(i * n + j).copied().unwrap_or(0.0);
+        let number = |i: usize, j: usize| {
+            let x = numbers.get(i * n + j).copied().unwrap_or(0.0);
+            crate::kernels::times_power_of_two(x, -s * exponent(i, j))
+        };
         let samples: Vec<Complex<f64>> = (0..POINTS)
             .map(|k| {
                 let lambda = unit_complex(core::f64::consts::TAU * k as f64 / POINTS as f64);
@@ -79,6 +119,14 @@ impl LengthPowers {
                 }
             })
             .collect();
+        if samples
+            .iter()
+            .any(|f| !(f.re.is_finite() && f.im.is_finite()))
+        {
+            return Err(LinalgError::Overflow {
+                algorithm: "determinant's terms",
+            });
+        }
         // c_p = (1/N) Σ_k f(ω^k) ω^{−kp}.
         let mut coefficients: Vec<(i32, f64)> = (0..POINTS)
             .map(|p| {
@@ -104,9 +152,17 @@ impl LengthPowers {
             .fold(0.0, f64::max);
         coefficients.retain(|(_, c)| c.abs() > NEGLIGIBLE * largest);
         coefficients.sort_by_key(|(p, _)| *p);
-        LengthPowers {
-            terms: coefficients,
+        let mut terms = Vec::with_capacity(coefficients.len());
+        for (p, c) in coefficients {
+            let si = crate::kernels::times_power_of_two(c, s * p);
+            if !si.is_finite() || si.abs() < f64::MIN_POSITIVE {
+                return Err(LinalgError::Overflow {
+                    algorithm: "determinant's terms",
+                });
+            }
+            terms.push((p, si));
         }
+        Ok(LengthPowers { terms })
     }
 
     /// The powers present.
@@ -152,6 +208,25 @@ impl fmt::Display for LengthPowers {
         }
         Ok(())
     }
+}
+
+/// The `s` of the length unit `2ˢ` m that brings, on average over the powers of length the
+/// entries carry, the largest entry of each power to 1.
+fn largest_entry_unit(exponents: &[i32], numbers: &[f64]) -> i32 {
+    let mut largest: Vec<(i32, f64)> = Vec::new();
+    for (e, x) in exponents.iter().zip(numbers) {
+        if *e != 0 && *x != 0.0 {
+            match largest.iter_mut().find(|(f, _)| f == e) {
+                Some((_, y)) => *y = y.max(x.abs()),
+                None => largest.push((*e, x.abs())),
+            }
+        }
+    }
+    if largest.is_empty() {
+        return 0;
+    }
+    let sum: f64 = largest.iter().map(|(e, x)| x.log2() / f64::from(*e)).sum();
+    (sum / largest.len() as f64).round() as i32
 }
 
 /// `e^{iθ}` (num-complex's `from_polar` needs `std`).

@@ -277,8 +277,11 @@ fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f6
     let (cov, var) = points.iter().fold((0.0, 0.0), |(c, v), (e, l)| {
         (c + (e - me) * (l - ml), v + (e - me) * (e - me))
     });
-    if var > 0.0 {
-        (cov / var).exp().clamp(1e-12, 1e12)
+    // No clamp: an arm of nanometres or of light-years balances in its own unit as well (the
+    // clamp at 1e±12 m made the decompositions of an arm scaled by 1e-76 differ from its own).
+    let ell = (cov / var).exp();
+    if var > 0.0 && ell.is_finite() && ell > 0.0 {
+        ell
     } else {
         1.0
     }
@@ -290,7 +293,8 @@ fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f6
 /// axis through the reference point): there the fit picks 1e-17 m and would blow the
 /// round-off up to the size of the true entries, and the SI numbers are the better ones.
 pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
-    let ell = balancing_length(a);
+    // A power of two, so that the change to it is exact ([`in_length`]) at every scale.
+    let ell = crate::kernels::times_power_of_two(1.0, balancing_length(a).log2().round() as i32);
     if ell == 1.0 {
         return 1.0;
     }
@@ -298,7 +302,7 @@ pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, 
         pseudo_inverse_si::<R, C>(m)
             .map_or(f64::INFINITY, |x| m.frobenius_norm() * x.frobenius_norm())
     };
-    let balanced = a.numbers_in(&lengths_in(ell));
+    let balanced = in_length(a, ell);
     if condition(&balanced) * 4.0 < condition(a.as_si()) {
         ell
     } else {
@@ -311,7 +315,22 @@ pub(crate) fn in_working_length<K: Dimension, R: Shape, C: Shape>(
     a: &Matrix<K, R, C>,
 ) -> (f64, Matrix<K, R, C>) {
     let ell = working_length(a);
-    (ell, Matrix::from_si(a.numbers_in(&lengths_in(ell))))
+    (ell, Matrix::from_si(in_length(a, ell)))
+}
+
+/// `a`'s numbers with lengths in the unit `ell = 2ˢ` metres: entry `x` of length power `e`
+/// reads `x 2^{−s e}`, exactly (a unit system's factor `ellᵉ` would itself leave `f64` for an
+/// arm of 1e-300 m).
+fn in_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>, ell: f64) -> MatrixSi<R, C> {
+    let s = ell.log2().round() as i32;
+    let mut out = *a.as_si();
+    // Column-major: entry k is (k mod rows, k div rows).
+    for (k, x) in out.as_mut_slice().iter_mut().enumerate() {
+        let (i, j) = (k % R::LEN.max(1), k / R::LEN.max(1));
+        let e = Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| i32::from(e[0]));
+        *x = crate::kernels::times_power_of_two(*x, -s * e);
+    }
+    out
 }
 
 /// A unit system of SI units but for the length unit `metres` (in metres).

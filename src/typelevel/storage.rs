@@ -71,8 +71,8 @@ pub trait Size: Copy + 'static + Send + Sync {
 
     /// Inverse by LU decomposition; `None` if exactly singular.
     fn try_inverse(m: &Self::Matrix<Self>) -> Option<Self::Matrix<Self>>;
-    /// Determinant by LU decomposition.
-    fn determinant(m: &Self::Matrix<Self>) -> f64;
+    /// Determinant by LU decomposition, as a product that cannot overflow.
+    fn determinant(m: &Self::Matrix<Self>) -> crate::kernels::ScaledProduct;
     /// Trace.
     fn trace(m: &Self::Matrix<Self>) -> f64;
     /// Lower Cholesky factor `L` with `m = L Lᵀ`; `None` if not positive definite.
@@ -228,11 +228,11 @@ impl<const N: usize> Size for Const<N> {
     }
     #[inline]
     #[allow(clippy::indexing_slicing)] // Indices run over 0..N of an N × N matrix.
-    fn determinant(m: &SMatrix<f64, N, N>) -> f64 {
+    fn determinant(m: &SMatrix<f64, N, N>) -> crate::kernels::ScaledProduct {
         // Gaussian elimination with partial pivoting (nalgebra's `determinant` needs
         // `DimMin` bounds that a generic `Const<N>` cannot satisfy).
         let mut a = *m;
-        let mut det = 1.0;
+        let mut det = crate::kernels::ScaledProduct::ONE;
         for k in 0..N {
             let (mut p, mut best) = (k, a[(k, k)].abs());
             for i in k + 1..N {
@@ -241,14 +241,14 @@ impl<const N: usize> Size for Const<N> {
                 }
             }
             if best == 0.0 {
-                return 0.0;
+                return det.times(0.0);
             }
             if p != k {
                 a.swap_rows(p, k);
-                det = -det;
+                det = det.negated();
             }
             let pivot = a[(k, k)];
-            det *= pivot;
+            det = det.times(pivot);
             for i in k + 1..N {
                 let f = a[(i, k)] / pivot;
                 for j in k + 1..N {

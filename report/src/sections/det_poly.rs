@@ -37,13 +37,14 @@ fn det_poly(
 }
 
 /// `Det[J Jᵀ]` (redundant) or `Det[JᵀJ]` in m-based numbers.
-fn det_of<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> f64 {
+fn det_of<J: Robot, F: Frame>(j: &Jacobian<J, F>, redundant: bool) -> Option<f64> {
     let p = if redundant {
         LengthPowers::of_det_jjt(j)
     } else {
         LengthPowers::of_det_jtj(j)
     };
-    p.value_in(m)
+    // Beyond f64 (no sampled arm is), the sample is missing and the fit fails.
+    p.ok().map(|p| p.value_in(m))
 }
 
 /// The joint values `q` of robot `R`.
@@ -65,7 +66,7 @@ pub fn add(report: &mut Report) {
                 .ok()?
                 .jacobian::<0>(&at(&q7))
                 .ok()?;
-            Some(det_of(&j, true))
+            det_of(&j, true)
         },
     );
     det_poly(report, "CESAR (7R)", "-", &["beta", "gamma"], 6, |x| {
@@ -77,14 +78,14 @@ pub fn add(report: &mut Report) {
             d7: 0.15 * m,
         };
         let j = catalogue::cesar(k).ok()?.jacobian::<0>(&at(&q7)).ok()?;
-        Some(det_of(&j, true))
+        det_of(&j, true)
     });
     det_poly(report, "K-1207 (7R)", "-", &["beta", "gamma"], 6, |x| {
         let j = catalogue::k1207([x[0] * m; 6], x[1] * m, x[1] * m)
             .ok()?
             .jacobian::<0>(&at(&q7))
             .ok()?;
-        Some(det_of(&j, true))
+        det_of(&j, true)
     });
     det_poly(
         report,
@@ -97,15 +98,12 @@ pub fn add(report: &mut Report) {
                 .ok()?
                 .jacobian::<0>(&at(&q7))
                 .ok()?;
-            Some(det_of(&j, true))
+            det_of(&j, true)
         },
     );
     det_poly(report, "GP66 +1 (2R-P-4R)", "-", &["a2", "d5"], 6, |x| {
         let chain = catalogue::gp66_plus_1(x[0] * m, x[1] * m).ok()?;
-        Some(det_of(
-            &chain.jacobian::<0>(&at::<Gp66Plus1>(&q7)).ok()?,
-            true,
-        ))
+        det_of(&chain.jacobian::<0>(&at::<Gp66Plus1>(&q7)).ok()?, true)
     });
     // Eq. A.49 in the seed's own variables: a₂ = d₅ = β, and the prismatic joint's d₃ (θ₃ = 3
     // in the seed's list) left as a variable.
@@ -119,10 +117,7 @@ pub fn add(report: &mut Report) {
             let chain = catalogue::gp66_plus_1(x[0] * m, x[0] * m).ok()?;
             let mut q = q7;
             q[2] = x[1];
-            Some(det_of(
-                &chain.jacobian::<0>(&at::<Gp66Plus1>(&q)).ok()?,
-                true,
-            ))
+            det_of(&chain.jacobian::<0>(&at::<Gp66Plus1>(&q)).ok()?, true)
         },
     );
     // Eq. A.7: α₁ = π/3, α₂ = π/4, θ₂ = π/5 (the print repeats α₁), in a₁, a₂, d₂.
@@ -138,9 +133,9 @@ pub fn add(report: &mut Report) {
         };
         let q =
             JointPositions::<GeneralRrr>::from_si_array([0.0, core::f64::consts::PI / 5.0, 0.0]);
-        Some(det_of(
+        det_of(
             &catalogue::general_rrr(k).ok()?.jacobian::<2>(&q).ok()?,
             false,
-        ))
+        )
     });
 }
