@@ -56,6 +56,8 @@ use core::fmt;
 use core::marker::PhantomData;
 
 use nalgebra::{Matrix3, Vector3};
+#[cfg(not(any(feature = "std", test)))]
+use num_traits::Float as _;
 
 use crate::chain::{ChainError, Jacobian, LinkState, SerialChain};
 use crate::dimension::{Acceleration, Energy, Mass, Quantity};

@@ -476,6 +476,16 @@ pub(crate) fn balance(
     d: &mut [f64],
     e: &mut [f64],
 ) -> Result<(), LinalgError> {
+    let entries = Entries::new(a, m, n)?;
+    // The kept entries refine the first balance: where they fall into groups that share no
+    // row or column, each group keeps the factor that balance gave it, which moves with a
+    // change of units as a start of 1 would not.
+    for (x, r) in d.iter_mut().zip(entries.row) {
+        *x = r;
+    }
+    for (x, c) in e.iter_mut().zip(entries.column) {
+        *x = c;
+    }
     let get = |i: usize, j: usize| {
         if i < m {
             a.get(j * m + i).copied()
@@ -483,82 +493,112 @@ pub(crate) fn balance(
             None
         }
     };
-    // The test compares products of two entries, which underflow for a matrix whose entries
-    // span more than 1e±154 (lengths of 1e165 m beside unit rotations); so it compares sums of
-    // logarithms.
-    const MOST: usize = 32;
-    if m > MOST || n > MOST {
-        return Err(LinalgError::InvalidParameter {
-            parameter: "matrix size for the unit-consistent scaling (at most 32)",
-            value: m.max(n) as f64,
-        });
-    }
-    let mut logs = [f64::NEG_INFINITY; MOST * MOST];
-    for j in 0..n {
-        for i in 0..m {
-            let x = get(i, j).map_or(0.0, f64::abs);
-            if let Some(l) = logs.get_mut(j * MOST + i) {
-                *l = if x > 0.0 { x.ln() } else { f64::NEG_INFINITY };
-            }
-        }
-    }
-    let ln = |i: usize, j: usize| logs.get(j * MOST + i).copied().unwrap_or(f64::NEG_INFINITY);
-    // First the largest entries: Ruiz's equilibration (every row's and column's largest entry
-    // brought to 1, in logarithms), which round-off does not move and a change of units moves
-    // with the matrix.
-    let mut row = [0.0_f64; MOST];
-    let mut column = [0.0_f64; MOST];
-    for _ in 0..RUIZ_SWEEPS {
-        for (i, r) in row.iter_mut().enumerate().take(m) {
-            let top = (0..n).fold(f64::NEG_INFINITY, |t, j| {
-                t.max(ln(i, j) + column.get(j).copied().unwrap_or(0.0))
+    balance_with(get, m, n, |i, j| entries.significant(i, j), d, e)
+}
+
+/// The largest matrix [`balance`] takes (rows and columns).
+const MOST: usize = 32;
+
+/// A matrix's entries as logarithms, balanced in their largest entries, for the round-off test
+/// of [`balance`].
+struct Entries {
+    logs: [f64; MOST * MOST],
+    row: [f64; MOST],
+    column: [f64; MOST],
+    m: usize,
+    n: usize,
+}
+
+impl Entries {
+    fn new(a: &[f64], m: usize, n: usize) -> Result<Entries, LinalgError> {
+        if m > MOST || n > MOST {
+            return Err(LinalgError::InvalidParameter {
+                parameter: "matrix size for the unit-consistent scaling (at most 32)",
+                value: m.max(n) as f64,
             });
-            if top > f64::NEG_INFINITY {
-                // ρᵢ ← ρᵢ − ½ max_j (L_ij + ρᵢ + γⱼ); `top` is the max without ρᵢ.
-                *r = 0.5 * (*r - top);
+        }
+        // The test compares products of two entries, which underflow for a matrix whose
+        // entries span more than 1e±154 (lengths of 1e165 m beside unit rotations); so it
+        // compares sums of logarithms.
+        let mut logs = [f64::NEG_INFINITY; MOST * MOST];
+        for j in 0..n {
+            for i in 0..m {
+                let x = a.get(j * m + i).map_or(0.0, |v| v.abs());
+                if let Some(l) = logs.get_mut(j * MOST + i) {
+                    *l = if x > 0.0 { x.ln() } else { f64::NEG_INFINITY };
+                }
             }
         }
-        for (j, c) in column.iter_mut().enumerate().take(n) {
-            let top = (0..m).fold(f64::NEG_INFINITY, |t, i| {
-                t.max(ln(i, j) + row.get(i).copied().unwrap_or(0.0))
-            });
-            if top > f64::NEG_INFINITY {
-                *c = 0.5 * (*c - top);
+        let mut entries = Entries {
+            logs,
+            row: [0.0; MOST],
+            column: [0.0; MOST],
+            m,
+            n,
+        };
+        // Ruiz's equilibration (every row's and column's largest entry brought to 1, in
+        // logarithms), which round-off does not move and a change of units moves with the
+        // matrix.
+        for _ in 0..RUIZ_SWEEPS {
+            for i in 0..m {
+                let top = (0..n).fold(f64::NEG_INFINITY, |t, j| {
+                    t.max(entries.ln(i, j) + entries.column.get(j).copied().unwrap_or(0.0))
+                });
+                if let Some(r) = entries.row.get_mut(i).filter(|_| top > f64::NEG_INFINITY) {
+                    // ρᵢ ← ρᵢ − ½ max_j (L_ij + ρᵢ + γⱼ); `top` is the max without ρᵢ.
+                    *r = 0.5 * (*r - top);
+                }
+            }
+            for j in 0..n {
+                let top = (0..m).fold(f64::NEG_INFINITY, |t, i| {
+                    t.max(entries.ln(i, j) + entries.row.get(i).copied().unwrap_or(0.0))
+                });
+                if let Some(c) = entries
+                    .column
+                    .get_mut(j)
+                    .filter(|_| top > f64::NEG_INFINITY)
+                {
+                    *c = 0.5 * (*c - top);
+                }
             }
         }
+        Ok(entries)
     }
-    // Then without the round-off: of a 2 × 2 minor whose diagonal product is round-off
-    // against the other one, the smaller entry of that diagonal in the fit above is the
-    // round-off (both were dropped once, and an exact zero at one scale that rounding made
-    // 1e-17 at another dropped true entries with it).
-    let balanced = |i: usize, j: usize| {
-        ln(i, j) + row.get(i).copied().unwrap_or(0.0) + column.get(j).copied().unwrap_or(0.0)
-    };
-    let threshold = (64.0 * f64::EPSILON).ln();
-    let significant = |i: usize, j: usize| {
-        let x = ln(i, j);
+
+    fn ln(&self, i: usize, j: usize) -> f64 {
+        self.logs
+            .get(j * MOST + i)
+            .copied()
+            .unwrap_or(f64::NEG_INFINITY)
+    }
+
+    /// `ln |b_ij|` of the balanced matrix.
+    fn balanced(&self, i: usize, j: usize) -> f64 {
+        self.ln(i, j)
+            + self.row.get(i).copied().unwrap_or(0.0)
+            + self.column.get(j).copied().unwrap_or(0.0)
+    }
+
+    /// Whether `a_ij` is a value: not the smaller entry (in the balanced matrix) of the
+    /// diagonal of a 2 × 2 minor whose product is round-off against the other diagonal's,
+    /// `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`. (Both entries of that diagonal were dropped once, and
+    /// an exact zero at one scale that rounding made 1e-17 at another dropped true entries
+    /// with it.)
+    fn significant(&self, i: usize, j: usize) -> bool {
+        let threshold = (64.0 * f64::EPSILON).ln();
+        let x = self.ln(i, j);
         x > f64::NEG_INFINITY
-            && !(0..m).any(|k| {
+            && !(0..self.m).any(|k| {
                 k != i
-                    && (0..n).any(|l| {
-                        let y = ln(k, l);
+                    && (0..self.n).any(|l| {
+                        let y = self.ln(k, l);
                         l != j
                             && y > f64::NEG_INFINITY
-                            && x + y <= threshold + ln(i, l) + ln(k, j)
-                            && balanced(i, j) <= balanced(k, l)
+                            && x + y <= threshold + self.ln(i, l) + self.ln(k, j)
+                            && self.balanced(i, j) <= self.balanced(k, l)
                     })
             })
-    };
-    // The kept entries refine the fit from there: where they fall into groups that share no
-    // row or column, each group keeps the factor the first balance gave it, which moves with
-    // a change of units as a start of 1 would not.
-    for (x, r) in d.iter_mut().zip(row) {
-        *x = r;
     }
-    for (x, c) in e.iter_mut().zip(column) {
-        *x = c;
-    }
-    balance_with(get, m, n, significant, d, e)
 }
 
 /// Sweeps of Ruiz's equilibration in [`balance`]: each halves the distance to its fixed point,

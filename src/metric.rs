@@ -2,8 +2,6 @@
 //! vectors of one units space (eq. 1.83) and move by congruence (eq. 1.84).
 
 use core::fmt;
-#[cfg(not(any(feature = "std", test)))]
-use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Inv, Prod, Quantity, Sqrt, SquareRoot};
 use crate::error::LinalgError;
@@ -175,7 +173,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// `|x|_M`, where `K · S²` has a square root. A kinetic-energy metric gives joules,
     /// which have none (√kg is no dimension): use [`Metric::norm_squared`] there. Right
-    /// wherever `|x|_M` is an `f64` (`|Lᵀx|` by [`Vector::norm`](crate::Vector::norm)'s
+    /// wherever `|x|_M` is an `f64` (`|Lᵀx|` by `Vector::norm`'s
     /// rescaling); `norm_squared` itself, a square, follows `f64` arithmetic.
     #[inline]
     pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Inner<K, X, X>>>

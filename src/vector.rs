@@ -61,8 +61,6 @@
 //! ```
 
 use core::marker::PhantomData;
-#[cfg(not(any(feature = "std", test)))]
-use num_traits::Float as _;
 
 use crate::dimension::{Dimension, Prod, Quantity};
 use crate::gates::{Pairing, SameTag, SameUnits, UnitsOf};
