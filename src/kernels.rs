@@ -579,11 +579,12 @@ impl Entries {
             + self.column.get(j).copied().unwrap_or(0.0)
     }
 
-    /// Whether `a_ij` is a value: not the smaller entry (in the balanced matrix) of the
-    /// diagonal of a 2 × 2 minor whose product is round-off against the other diagonal's,
-    /// `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`. (Both entries of that diagonal were dropped once, and
-    /// an exact zero at one scale that rounding made 1e-17 at another dropped true entries
-    /// with it.)
+    /// Whether `a_ij` is a value: not an entry of the diagonal of a 2 × 2 minor whose product
+    /// is round-off against the other diagonal's, `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`, that is
+    /// itself below the geometric mean of that bound in the balanced matrix,
+    /// `|b_ij|² ≤ 64 ε |b_il b_kj|` — at least one of the two is, and a true entry beside a
+    /// round-off one is not. (Both entries of the diagonal were dropped once, and an exact
+    /// zero at one scale that rounding made 1e-17 at another dropped true entries with it.)
     fn significant(&self, i: usize, j: usize) -> bool {
         let threshold = (64.0 * f64::EPSILON).ln();
         let x = self.ln(i, j);
@@ -595,7 +596,8 @@ impl Entries {
                         l != j
                             && y > f64::NEG_INFINITY
                             && x + y <= threshold + self.ln(i, l) + self.ln(k, j)
-                            && self.balanced(i, j) <= self.balanced(k, l)
+                            && 2.0 * self.balanced(i, j)
+                                <= threshold + self.balanced(i, l) + self.balanced(k, j)
                     })
             })
     }

@@ -337,3 +337,32 @@ fn decomposition_dimensions_do_not_depend_on_the_size_of_the_arm() {
         assert_eq!(counts(scale), reference, "lengths scaled by {scale}");
     }
 }
+
+/// The radical's dimension is a property of the arm, not of its unit of length (Theorem 2 and
+/// eq. 6.68 hold in any unit): the RRRP-2 at four configurations, in frames 0 and 3, with its
+/// lengths (and its prismatic joint) in eight units. With lengths doubled or tripled, frame 3
+/// found a third wrench of constraint and a radical of 1: the balancing had kept a round-off
+/// entry of 8e-17 as a value, beside a smaller one.
+#[test]
+fn the_radical_does_not_change_with_the_unit_of_length() {
+    use kinestat::catalogue::Rrrp2;
+    for c in [1.0, 2.0, 0.5, 3.0, 1e-3, 1e3, 7.0, 0.3] {
+        let chain = catalogue::rrrp2(0.7 * c * m, 0.45 * c * m).unwrap();
+        for seed in 0..4usize {
+            let q: Vec<f64> = (0..4)
+                .map(|k| ((k * 7 + seed * 3) as f64 * 0.61).sin() * 2.0)
+                .collect();
+            let q = JointPositions::<Rrrp2>::from_si_array([q[0], q[1], q[2], q[3] * c]);
+            let d0 = decompose(&chain.jacobian::<0>(&q).unwrap()).unwrap();
+            let d3 = decompose(&chain.jacobian::<3>(&q).unwrap()).unwrap();
+            for d in [d0.radical().len(), d3.radical().len()] {
+                assert_eq!(d, 2, "lengths × {c}, configuration {seed}");
+            }
+            assert_eq!(
+                d3.wrenches_of_constraint().len(),
+                2,
+                "lengths × {c}, {seed}"
+            );
+        }
+    }
+}
