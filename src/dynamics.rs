@@ -400,6 +400,22 @@ fn output_in_range(values: &[f64], output: &'static str) -> Result<(), DynamicsE
     }
 }
 
+/// [`output_in_range`] for `M(q)`: its largest entry is on the diagonal (`|Mᵢⱼ| ≤ √(Mᵢᵢ Mⱼⱼ)`
+/// for a positive semi-definite matrix), so only the diagonal is searched — the 49 entries of
+/// the Panda's cost the CRBA a tenth of its time.
+#[inline(always)]
+fn inertia_in_range<R: Robot>(m: &MatrixSi<Joints<R>, Joints<R>>) -> Result<(), DynamicsError> {
+    let output = "joint-space inertia";
+    finite_output(m.as_slice(), output)?;
+    let n = <JointCount<R> as Len>::N;
+    let largest = (0..n).fold(0.0_f64, |a, i| a.max(m.get(i, i).map_or(0.0, f64::abs)));
+    if largest == 0.0 || largest >= SMALLEST_OUTPUT {
+        Ok(())
+    } else {
+        Err(DynamicsError::Overflow { output })
+    }
+}
+
 /// 2⁻⁹⁶⁹: below it an answer no longer has all its digits ([`output_in_range`]).
 const SMALLEST_OUTPUT: f64 = f64::MIN_POSITIVE * (1u64 << 53) as f64;
 
@@ -691,7 +707,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     pub fn joint_inertia(&self, q: &JointPositions<R>) -> Result<JointInertia<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
         let m = self.composite(q);
-        output_in_range(m.as_slice(), "joint-space inertia")?;
+        inertia_in_range::<R>(&m)?;
         JointInertia::<R>::from_si(m).map_err(|e| match e {
             LinalgError::NotPositiveDefinite { .. } => DynamicsError::SingularInertia,
             e => DynamicsError::Linalg(e),
@@ -706,7 +722,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     ) -> Result<JointInertiaMatrix<R>, DynamicsError> {
         check(q.as_si().as_slice(), "joint value")?;
         let m = self.composite(q);
-        output_in_range(m.as_slice(), "joint-space inertia")?;
+        inertia_in_range::<R>(&m)?;
         Ok(crate::Matrix::from_si(m))
     }
 
