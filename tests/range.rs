@@ -1158,3 +1158,118 @@ fn runtime_analysis_of_a_scaled_table() {
     .right_over_and_open_outside(-9..=5);
     let _ = kg;
 }
+
+/// The dynamics' range (`Dynamics::new`): every parameter out of it is named, and the edges
+/// inside it are accepted.
+#[test]
+fn the_dynamics_refuse_what_is_out_of_their_range_and_say_which() {
+    use kinestat::dynamics::DynamicsError;
+    let body = |mass: f64, com: f64, inertia: f64| {
+        RigidBody::new(
+            Quantity::from_si(mass),
+            [
+                Quantity::from_si(com),
+                Quantity::from_si(0.0),
+                Quantity::from_si(0.0),
+            ],
+            [Quantity::from_si(inertia); 3],
+        )
+    };
+    let refused = |bodies: [RigidBody; 7], chain: SerialChain<Panda>, g: f64| match Dynamics::new(
+        chain,
+        &bodies,
+        Gravity::down(Quantity::from_si(g)),
+    ) {
+        Err(DynamicsError::OutOfRange {
+            parameter, link, ..
+        }) => Some((parameter, link)),
+        Ok(_) => None,
+        Err(e) => panic!("{e}"),
+    };
+    let fine = catalogue::panda_bodies();
+    let with = |k: usize, b: RigidBody| {
+        let mut bodies = fine;
+        bodies[k] = b;
+        bodies
+    };
+    let panda = catalogue::panda;
+    assert_eq!(refused(fine, panda(), 9.81), None);
+    // Masses: 1e-100 … 1e100 kg, zero allowed.
+    assert_eq!(
+        refused(with(2, body(1e-101, 0.1, 1e-103)), panda(), 9.81),
+        Some(("mass", 3))
+    );
+    assert_eq!(
+        refused(with(2, body(2e100, 0.1, 1e98)), panda(), 9.81),
+        Some(("mass", 3))
+    );
+    assert_eq!(
+        refused(with(2, body(1e-99, 0.1, 1e-101)), panda(), 9.81),
+        None
+    );
+    assert_eq!(refused(with(2, body(0.0, 0.0, 0.0)), panda(), 9.81), None);
+    // Lengths: a centre of mass, a radius of gyration √(tr I / m), the link offsets, gravity.
+    assert_eq!(
+        refused(with(0, body(1.0, 2e50, 1.0)), panda(), 9.81),
+        Some(("centre of mass", 1))
+    );
+    assert_eq!(
+        refused(with(0, body(1.0, 1e-51, 1.0)), panda(), 9.81),
+        Some(("centre of mass", 1))
+    );
+    // tr I / m = 3e-120 m²: a radius of 1.7e-60 m (the product of the moments would be 0).
+    assert_eq!(
+        refused(with(4, body(1.0, 0.1, 1e-120)), panda(), 9.81),
+        Some(("radius of gyration", 5))
+    );
+    assert_eq!(refused(with(4, body(1.0, 0.1, 1e-98)), panda(), 9.81), None);
+    assert_eq!(
+        refused(fine, panda_scaled(1e51), 9.81),
+        Some(("link offset", 1))
+    );
+    assert_eq!(refused(fine, panda(), 2e50), Some(("gravity", 0)));
+    assert_eq!(refused(fine, panda(), 1e-51), Some(("gravity", 0)));
+    assert_eq!(refused(fine, panda(), 0.0), None);
+    // And `with_gravity` checks the same range.
+    let arm = Dynamics::new(panda(), &fine, Gravity::standard()).unwrap();
+    assert!(matches!(
+        arm.with_gravity(Gravity::down(Quantity::from_si(1e60))),
+        Err(DynamicsError::OutOfRange {
+            parameter: "gravity",
+            ..
+        })
+    ));
+    let message = DynamicsError::OutOfRange {
+        parameter: "mass",
+        link: 3,
+        value: 1e-101,
+    }
+    .to_string();
+    assert!(
+        message.starts_with("link 3: mass 1e-101 (SI) is outside the range"),
+        "{message}"
+    );
+}
+
+/// An exact zero is an answer, not an underflow: a massless arm needs no force and has no
+/// kinetic energy at any rates, also where the rescaling of the time unit is tried (the rates
+/// are not near 1, and a zero answer is below the normal range).
+#[test]
+fn a_massless_arm_needs_exactly_zero_force_at_any_rate() {
+    let arm = Dynamics::new(
+        catalogue::panda(),
+        &[RigidBody::MASSLESS; 7],
+        Gravity::none(),
+    )
+    .unwrap();
+    let q = panda_q();
+    for rate in [0.3, 1e-200, 1e200] {
+        let q_dot = JointRates::<Panda>::from_si_array([rate; 7]);
+        let q_ddot = JointAccelerations::<Panda>::from_si_array([rate; 7]);
+        let tau = arm.inverse_dynamics(&q, &q_dot, &q_ddot).unwrap();
+        assert!(tau.as_si_slice().iter().all(|t| *t == 0.0), "{rate}");
+        let h = arm.coriolis_forces(&q, &q_dot).unwrap();
+        assert!(h.as_si_slice().iter().all(|t| *t == 0.0), "{rate}");
+        assert_eq!(arm.kinetic_energy(&q, &q_dot).unwrap().si(), 0.0, "{rate}");
+    }
+}
