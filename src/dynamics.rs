@@ -392,7 +392,12 @@ fn finite_output(values: &[f64], output: &'static str) -> Result<(), DynamicsErr
 #[inline(always)]
 fn output_in_range(values: &[f64], output: &'static str) -> Result<(), DynamicsError> {
     finite_output(values, output)?;
-    let largest = crate::kernels::largest_magnitude(values);
+    of_full_size(crate::kernels::largest_magnitude(values), output)
+}
+
+/// The size test of [`output_in_range`] on an answer's largest entry.
+#[inline(always)]
+fn of_full_size(largest: f64, output: &'static str) -> Result<(), DynamicsError> {
     if largest == 0.0 || largest >= SMALLEST_OUTPUT {
         Ok(())
     } else {
@@ -409,11 +414,7 @@ fn inertia_in_range<R: Robot>(m: &MatrixSi<Joints<R>, Joints<R>>) -> Result<(), 
     finite_output(m.as_slice(), output)?;
     let n = <JointCount<R> as Len>::N;
     let largest = (0..n).fold(0.0_f64, |a, i| a.max(m.get(i, i).map_or(0.0, f64::abs)));
-    if largest == 0.0 || largest >= SMALLEST_OUTPUT {
-        Ok(())
-    } else {
-        Err(DynamicsError::Overflow { output })
-    }
+    of_full_size(largest, output)
 }
 
 /// 2⁻⁹⁶⁹: below it an answer no longer has all its digits ([`output_in_range`]).

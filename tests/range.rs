@@ -24,7 +24,7 @@ use kinestat::dynamics::{Dynamics, Gravity};
 use kinestat::inertia::RigidBody;
 use kinestat::robot::{Base, JointAccelerations, JointForces, JointPositions, JointRates, Joints};
 use kinestat::screw::TwistShape;
-use kinestat::units::{kg, m, rad};
+use kinestat::units::{m, rad};
 use kinestat::{Matrix, Metric, Quantity, UniformShape};
 
 /// The exponents swept: 10ᵏ for k from −300 to 300.
@@ -290,6 +290,9 @@ fn decompositions_eigen_svd_cholesky() {
         .iter()
         .map(|s| s.si())
         .collect();
+    // An oracle apart from the SVD: Σσᵢ² = ‖A‖²_F = 21.
+    let sum: f64 = sigma.iter().map(|s| s * s).sum();
+    assert!((sum - 21.0).abs() < 1e-12, "{sum}");
     Sweep::run("Matrix::svd", |_, c| {
         judged(
             Uniform3::from_si_rows(scaled(A, c)).svd(),
@@ -408,39 +411,35 @@ fn pseudo_inverses_rank_and_subspaces() {
         [2.0, 1.0, -1.0],
         [0.5, 1.0, -0.5],
     ];
-    let right = si!(&Wide::from_si_rows(wide).pseudo_inverse().unwrap());
-    Sweep::run("Matrix::pseudo_inverse (wide)", |_, c| {
-        judged(
-            Wide::from_si_rows(scaled(wide, c)).pseudo_inverse(),
-            |x| si!(&x),
-            &right,
-            |x| x * c,
-            ACCURACY,
-        )
-    })
-    .right_over(EXPONENTS);
-    let left = si!(&Tall::from_si_rows(tall).pseudo_inverse_left().unwrap());
-    Sweep::run("Matrix::pseudo_inverse_left", |_, c| {
-        judged(
-            Tall::from_si_rows(scaled(tall, c)).pseudo_inverse_left(),
-            |x| si!(&x),
-            &left,
-            |x| x * c,
-            ACCURACY,
-        )
-    })
-    .right_over(EXPONENTS);
-    let right = si!(&Wide::from_si_rows(wide).pseudo_inverse_right().unwrap());
-    Sweep::run("Matrix::pseudo_inverse_right", |_, c| {
-        judged(
-            Wide::from_si_rows(scaled(wide, c)).pseudo_inverse_right(),
-            |x| si!(&x),
-            &right,
-            |x| x * c,
-            ACCURACY,
-        )
-    })
-    .right_over(EXPONENTS);
+    // (cA)⁺ = A⁺/c for each form of the pseudo-inverse.
+    macro_rules! sweep {
+        ($call:literal, $matrix:ident, $rows:expr, $method:ident) => {{
+            let reference = si!(&$matrix::from_si_rows($rows).$method().unwrap());
+            Sweep::run($call, |_, c| {
+                judged(
+                    $matrix::from_si_rows(scaled($rows, c)).$method(),
+                    |x| si!(&x),
+                    &reference,
+                    |x| x * c,
+                    ACCURACY,
+                )
+            })
+            .right_over(EXPONENTS);
+        }};
+    }
+    sweep!("Matrix::pseudo_inverse (wide)", Wide, wide, pseudo_inverse);
+    sweep!(
+        "Matrix::pseudo_inverse_left",
+        Tall,
+        tall,
+        pseudo_inverse_left
+    );
+    sweep!(
+        "Matrix::pseudo_inverse_right",
+        Wide,
+        wide,
+        pseudo_inverse_right
+    );
 
     // A rank-2 matrix: rank and the null space's projector do not change with the scale.
     let deficient = [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [1.0, 0.0, -1.0]];
@@ -1156,7 +1155,6 @@ fn runtime_analysis_of_a_scaled_table() {
     // determinant's terms pick up round-off powers. Open (issue 27); the issue's own case, an
     // arm of 1e308 mm, is an error now (`report/tests/cli.rs`).
     .right_over_and_open_outside(-9..=5);
-    let _ = kg;
 }
 
 /// The dynamics' range (`Dynamics::new`): every parameter out of it is named, and the edges

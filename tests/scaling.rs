@@ -1,47 +1,15 @@
-//! Scale-aware kernels: the SVD and the weighted SVD of a matrix scaled by 10^k, k from −300 to
-//! 300, either obey the scaling law of the unscaled answer — σᵢ(10ᵏ A) = 10ᵏ σᵢ(A), and for the
-//! weighted SVD σᵢ²(10ᵏ A) = 10²ᵏ σᵢ²(A), σᵢ²(A; 10ᵏ M_u) = 10ᵏ σᵢ²(A; M_u) (eq. 1.80: the
-//! σᵢ² are those of L_uᵀ A L_x⁻ᵀ) — or are an error. Never `Ok` with a wrong, infinite or zero
+//! Scale-aware kernels (the plain SVD is swept in `tests/range.rs`): the weighted SVD of a
+//! matrix scaled by 10^k, k from −300 to 300, either obeys the scaling law of the unscaled
+//! answer — σᵢ²(10ᵏ A) = 10²ᵏ σᵢ²(A), σᵢ²(A; 10ᵏ M_u) = 10ᵏ σᵢ²(A; M_u) (eq. 1.80: the
+//! σᵢ² are those of L_uᵀ A L_x⁻ᵀ) — or is an error. Never `Ok` with a wrong, infinite or zero
 //! value. Before the power-of-two equilibration inside the Jacobi sweeps, the weighted SVD
 //! returned the unrotated column norms for k ≥ 78 and did not converge for k ≤ −90.
 
 use kinestat::catalogue::{self, Panda};
-use kinestat::dimension::{Length, Mass, MomentOfInertia};
+use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::robot::{Base, JointPositions, Joints};
 use kinestat::screw::TwistShape;
-use kinestat::{LinalgError, Matrix, Metric, UniformShape};
-
-/// σᵢ of the 3 × 3 integer matrix of `tests/linalg.rs` (Σσ² = ‖A‖²_F = 21) times 10ᵏ.
-#[test]
-fn svd_obeys_its_scaling_law_from_1e_minus_300_to_1e300() {
-    let rows = [[1.0, 2.0, 2.0], [2.0, -1.0, -1.0], [2.0, 1.0, -1.0]];
-    let a = Matrix::<Length, UniformShape<3>, UniformShape<3>>::from_si_rows(rows);
-    let reference: Vec<f64> = a
-        .svd()
-        .unwrap()
-        .singular_values
-        .iter()
-        .map(|s| s.si())
-        .collect();
-    let sum: f64 = reference.iter().map(|s| s * s).sum();
-    assert!((sum - 21.0).abs() < 1e-12);
-    for k in -300..=300 {
-        let scale = 10f64.powi(k);
-        let scaled = Matrix::<Length, UniformShape<3>, UniformShape<3>>::from_si_rows(
-            rows.map(|row| row.map(|x| x * scale)),
-        );
-        // Every σ fits an f64 here (at most √21 · 10³⁰⁰): the answer must be Ok and right.
-        let svd = scaled.svd().unwrap_or_else(|e| panic!("k = {k}: {e}"));
-        for (s, r) in svd.singular_values.iter().zip(&reference) {
-            let back = s.si() / scale;
-            assert!(
-                (back - r).abs() <= 1e-13 * reference[0],
-                "k = {k}: σ = {} ≠ {r} · 10^{k}",
-                s.si()
-            );
-        }
-    }
-}
+use kinestat::{LinalgError, Metric};
 
 fn panda_jacobian() -> kinestat::chain::Jacobian<Panda, Base<Panda>> {
     let q = JointPositions::<Panda>::from_si_array([0.3, -0.7, 0.5, -1.9, 0.4, 1.6, -0.8]);

@@ -80,13 +80,13 @@ impl LengthPowers {
             }
         }
         // Where the numbers overflow in that unit (lengths of 1e305 m, whose balancing the
-        // metre passes for well conditioned), again in the unit of the largest entries.
+        // metre passes for well conditioned), again in the balancing unit itself.
         Self::of_numbers(m, n, &exponents, &numbers, gram, s).or_else(|e| {
-            let largest = largest_entry_unit(&exponents, &numbers);
-            if largest == s {
+            let fitted = super::witness::balancing_exponent(a);
+            if fitted == s {
                 Err(e)
             } else {
-                Self::of_numbers(m, n, &exponents, &numbers, gram, largest)
+                Self::of_numbers(m, n, &exponents, &numbers, gram, fitted)
             }
         })
     }
@@ -208,25 +208,6 @@ impl fmt::Display for LengthPowers {
         }
         Ok(())
     }
-}
-
-/// The `s` of the length unit `2ˢ` m that brings, on average over the powers of length the
-/// entries carry, the largest entry of each power to 1.
-fn largest_entry_unit(exponents: &[i32], numbers: &[f64]) -> i32 {
-    let mut largest: Vec<(i32, f64)> = Vec::new();
-    for (e, x) in exponents.iter().zip(numbers) {
-        if *e != 0 && *x != 0.0 {
-            match largest.iter_mut().find(|(f, _)| f == e) {
-                Some((_, y)) => *y = y.max(x.abs()),
-                None => largest.push((*e, x.abs())),
-            }
-        }
-    }
-    if largest.is_empty() {
-        return 0;
-    }
-    let sum: f64 = largest.iter().map(|(e, x)| x.log2() / f64::from(*e)).sum();
-    (sum / largest.len() as f64).round() as i32
 }
 
 /// `e^{iθ}` (num-complex's `from_polar` needs `std`).

@@ -287,6 +287,12 @@ fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f6
     }
 }
 
+/// [`balancing_length`] as the exponent `s` of the power of two `2ˢ` m nearest it: the unit
+/// the analysis changes to exactly.
+pub(crate) fn balancing_exponent<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> i32 {
+    balancing_length(a).log2().round() as i32
+}
+
 /// The length unit to compute in: the balancing one if its numbers are much better
 /// conditioned (`‖A‖_F ‖A†‖_F` four times smaller) than the SI ones, else the metre. The
 /// comparison guards the case where every entry carrying a length is round-off (a revolute
@@ -294,7 +300,7 @@ fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f6
 /// round-off up to the size of the true entries, and the SI numbers are the better ones.
 pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
     // A power of two, so that the change to it is exact ([`in_length`]) at every scale.
-    let ell = crate::kernels::times_power_of_two(1.0, balancing_length(a).log2().round() as i32);
+    let ell = crate::kernels::times_power_of_two(1.0, balancing_exponent(a));
     if ell == 1.0 {
         return 1.0;
     }
