@@ -59,7 +59,10 @@ use crate::typelevel::storage::{MatrixStorage, VectorStorage};
 pub enum FrameName {
     /// Link frame `i` of the table (0 is the base).
     LinkFrame(usize),
-    /// A frame translated and turned from the base (the "general" rows of Tables 3.2–3.3).
+    /// A frame translated and turned from the base (the "general" rows of Tables 3.2–3.3):
+    /// turned by the Euler angles (0.3, −0.2, 0.5) rad and translated by (0.31, −0.47, 0.23)
+    /// times the arm's size, the power of two `2ˢ` m nearest its largest length — so that it
+    /// is the same frame of the arm in whatever unit the arm is given.
     General,
 }
 
@@ -206,6 +209,8 @@ impl crate::space::Tag for General {
 }
 impl Frame for General {}
 
+/// Its translation is in the arm's working unit (see [`FrameName::General`]), so that it sits
+/// at the same place relative to the arm whatever unit the arm came in.
 fn general() -> TwistTransform<Expressing, General> {
     TwistTransform::new(
         nalgebra::Rotation3::from_euler_angles(0.3, -0.2, 0.5),
@@ -307,18 +312,21 @@ pub fn analyse_table(table: &DhTable, q: &[f64]) -> Result<ArmAnalysis, RuntimeE
     let kinds: Vec<JointKind> = table.rows().iter().map(|r| r.kind).collect();
     let n = kinds.len();
     check_counts(n, q.len())?;
+    // The analysis runs in the length unit 2ˢ m nearest the arm's own largest length, so that
+    // its decisions see the same numbers whatever unit the table came in (an arm of 1e-40 m
+    // or of 1e60 m is analysed as the arm of about 1 m it is); the change is exact.
+    let s = table_exponent(table, q);
+    let length = |x: f64| Quantity::<crate::dimension::Length>::from_si(working(x, s));
     let equivalent: Vec<DhRow> = table
         .rows()
         .iter()
         .zip(q)
-        .map(|(row, qk)| match row.kind {
-            JointKind::Revolute => *row,
-            JointKind::Prismatic => DhRow::revolute(
-                row.d + Quantity::<crate::dimension::Length>::from_si(*qk),
-                row.a,
-                row.theta,
-                row.alpha,
-            ),
+        .map(|(row, qk)| {
+            let (d, a) = (length(row.d.si()), length(row.a.si()));
+            match row.kind {
+                JointKind::Revolute => DhRow { d, a, ..*row },
+                JointKind::Prismatic => DhRow::revolute(d + length(*qk), a, row.theta, row.alpha),
+            }
         })
         .collect();
     let angles: Vec<f64> = kinds
@@ -344,18 +352,79 @@ pub fn analyse_table(table: &DhTable, q: &[f64]) -> Result<ArmAnalysis, RuntimeE
             (frame, columns)
         })
         .collect();
-    analyse_frames(&kinds, frames)
+    analyse_frames(&kinds, frames, s)
 }
 
 /// The analysis of an arm from the columns of its base-frame Jacobian (SI, `[v; ω]`,
 /// referenced to the base origin — `UrdfArm::jacobian_columns`): the base frame and a general
 /// frame, the decouple set and the decompositions.
+///
+/// As [`analyse_table`], it runs in the length unit 2ˢ m nearest the arm's size, here the
+/// largest distance of a revolute axis from the base origin, `|v|/|ω|`.
 pub fn analyse_base_columns(
     kinds: &[JointKind],
     columns: &[[f64; 6]],
 ) -> Result<ArmAnalysis, RuntimeError> {
     check_counts(kinds.len(), columns.len())?;
-    analyse_frames(kinds, vec![(FrameName::LinkFrame(0), columns.to_vec())])
+    let norm = |x: &[f64]| x.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let arm = kinds
+        .iter()
+        .zip(columns)
+        .filter(|(kind, _)| **kind == JointKind::Revolute)
+        .map(|(_, c)| norm(&c[..3]) / norm(&c[3..]))
+        .fold(0.0, f64::max);
+    let s = exponent_of(arm);
+    let columns = kinds
+        .iter()
+        .zip(columns)
+        .map(|(kind, c)| {
+            // Entry of length power e reads x 2^{−s e}: the linear rows of a revolute column
+            // are m/s per rad/s, the angular rows of a prismatic one rad/s per m/s.
+            let e: [i32; 6] = match kind {
+                JointKind::Revolute => [1, 1, 1, 0, 0, 0],
+                JointKind::Prismatic => [0, 0, 0, -1, -1, -1],
+            };
+            let mut column = *c;
+            for (x, e) in column.iter_mut().zip(e) {
+                *x = crate::kernels::times_power_of_two(*x, -s * e);
+            }
+            column
+        })
+        .collect();
+    analyse_frames(kinds, vec![(FrameName::LinkFrame(0), columns)], s)
+}
+
+/// `x` metres in the unit `2ˢ` m, exactly.
+fn working(x: f64, s: i32) -> f64 {
+    crate::kernels::times_power_of_two(x, -s)
+}
+
+/// The exponent of the power of two nearest `length` (0 for 0 or a length that is not
+/// finite).
+fn exponent_of(length: f64) -> i32 {
+    if length > 0.0 && length.is_finite() {
+        length.log2().round() as i32
+    } else {
+        0
+    }
+}
+
+/// The working unit of a table: the power of two nearest its largest length (`d`, `a`, or a
+/// prismatic joint's `d + q`).
+fn table_exponent(table: &DhTable, q: &[f64]) -> i32 {
+    let largest = table
+        .rows()
+        .iter()
+        .zip(q)
+        .flat_map(|(row, qk)| {
+            let travel = match row.kind {
+                JointKind::Prismatic => row.d.si() + qk,
+                JointKind::Revolute => 0.0,
+            };
+            [row.d.si(), row.a.si(), travel]
+        })
+        .fold(0.0, |m: f64, x| m.max(x.abs()));
+    exponent_of(largest)
 }
 
 /// The link-frame columns of an all-revolute chain (the revolute equivalent), and the
@@ -382,9 +451,11 @@ fn revolute_frames<R: Robot>(
 
 /// The analysis of columns given per frame (the first is the base frame's), in the order of
 /// `kinds`.
+/// `frames` are in the length unit `2ˢ` m; the results come back in metres.
 fn analyse_frames(
     kinds: &[JointKind],
     frames: Vec<FrameColumns>,
+    s: i32,
 ) -> Result<ArmAnalysis, RuntimeError> {
     if frames
         .iter()
@@ -405,6 +476,33 @@ fn analyse_frames(
         .collect();
     let mut analysis = sorted!(revolute, prismatic, analyse_sorted(&sorted))?;
     analysis.kinds = kinds.to_vec();
+    in_metres(analysis, s)
+}
+
+/// An analysis done in the length unit `2ˢ` m, in metres: the decouple set's points times
+/// `2ˢ`, a determinant's term of length power `p` times `2^{s p}`, exactly — or
+/// [`LinalgError::Overflow`] if such a term leaves the range of `f64` in metres.
+fn in_metres(mut analysis: ArmAnalysis, s: i32) -> Result<ArmAnalysis, RuntimeError> {
+    let metres = |p: [f64; 3]| p.map(|x| crate::kernels::times_power_of_two(x, s));
+    analysis.decouple_set = match analysis.decouple_set {
+        DecoupleSet::Plane { point, normal } => DecoupleSet::Plane {
+            point: metres(point),
+            normal,
+        },
+        DecoupleSet::Line { point, direction } => DecoupleSet::Line {
+            point: metres(point),
+            direction,
+        },
+        DecoupleSet::Point(point) => DecoupleSet::Point(metres(point)),
+        set => set,
+    };
+    for frame in &mut analysis.frames {
+        frame.det_units = frame.det_units.in_metres_from(s)?;
+    }
+    analysis.det_at_decouple_point = analysis
+        .det_at_decouple_point
+        .map(|d| d.in_metres_from(s))
+        .transpose()?;
     Ok(analysis)
 }
 

@@ -212,6 +212,42 @@ fn unit_consistent_inverse_equals_inverse_for_regular_matrices() {
     assert!((uc.as_si() - inv.as_si()).norm() < 1e-12);
 }
 
+/// Uhlmann (2018), `(D A E)⁻ᵁ = E⁻¹ A⁻ᵁ D⁻¹`, for a singular matrix with an entry of 1e-10
+/// beside entries of 1 and 10: small, but a value, not round-off (no 2 × 2 minor makes it
+/// one), so the balancing that gives `A⁻ᵁ` keeps it whatever the scale of the rows and
+/// columns — the test of round-off compares logarithms of the minors' products, which no
+/// change of units moves.
+#[test]
+fn unit_consistent_inverse_keeps_a_small_true_entry_at_every_scale() {
+    type Uniform3 = Matrix<Length, UniformShape<3>, UniformShape<3>>;
+    // Rank 2: the last row is twice the second.
+    let a = nalgebra::Matrix3::new(1e-10, 1.0, 2.0, 1.0, 10.0, 3.0, 2.0, 20.0, 6.0);
+    let uc = |x: nalgebra::Matrix3<f64>| {
+        *Uniform3::from_si(x)
+            .unit_consistent_inverse()
+            .unwrap()
+            .as_si()
+    };
+    let reference = uc(a);
+    for (d, e) in [
+        ([1.0, 1.0, 1.0], [1e3, 1e3, 1e3]),
+        ([1e-6, 1e-6, 1e-6], [1.0, 1.0, 1.0]),
+        ([1e5, 1.0, 1e-3], [1e-4, 7.0, 1e2]),
+        ([1e-8, 1e2, 3.0], [1e6, 1e-2, 0.5]),
+    ] {
+        let dd = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(d));
+        let ee = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(e));
+        let scaled = uc(dd * a * ee);
+        let expected = ee.try_inverse().unwrap() * reference * dd.try_inverse().unwrap();
+        for (x, y) in scaled.iter().zip(expected.iter()) {
+            assert!(
+                (x - y).abs() <= 1e-8 * y.abs().max(1e-300),
+                "{scaled} vs {expected} (D = {d:?}, E = {e:?})"
+            );
+        }
+    }
+}
+
 #[test]
 fn metric_inverse_is_the_dual_metric() {
     let mv = Metric::<Mass, Planar>::from_diagonal_si([2.0, 0.5]).unwrap();

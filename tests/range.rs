@@ -104,31 +104,6 @@ impl Sweep {
     }
 }
 
-impl Sweep {
-    /// For the two calls whose wrong answers far out are not fixed yet (issue 27 stays open
-    /// for them): right over `range`, nothing wrong inside it; what is wrong outside is
-    /// printed in the table, not hidden.
-    fn right_over_and_open_outside(self, range: std::ops::RangeInclusive<i32>) {
-        let inside: Vec<_> = self
-            .wrong
-            .iter()
-            .filter(|(k, _)| range.contains(k))
-            .collect();
-        assert!(
-            inside.is_empty(),
-            "{}: wrong answers: {inside:?}",
-            self.call
-        );
-        let missing: Vec<i32> = range.filter(|k| !self.right.contains(k)).collect();
-        assert!(
-            missing.is_empty(),
-            "{}: not right at {}",
-            self.call,
-            spans(&missing)
-        );
-    }
-}
-
 /// `−300…155, 160` for a sorted list of exponents.
 fn spans(ks: &[i32]) -> String {
     if ks.is_empty() {
@@ -1120,41 +1095,97 @@ fn runtime_analysis_of_a_scaled_table() {
             .collect();
         DhTable::new(chain.convention(), rows).unwrap()
     };
-    let summary = |a: kinestat::runtime::ArmAnalysis| -> Vec<f64> {
-        let mut v = Vec::new();
-        // The link frames only: the general frame sits at a fixed place in metres, which a
-        // scaled arm does not carry with it (so it is no change of units).
-        for f in a
-            .frames
-            .iter()
-            .filter(|f| f.frame != kinestat::runtime::FrameName::General)
-        {
-            v.extend(f.det_units.powers().iter().map(|p| f64::from(*p)));
-            v.push(f64::from(u8::from(f.pseudo_inverse_consistent)));
-            v.push(-1.0);
-        }
-        v.push(a.decouple_set.class().len() as f64);
-        v.push(f64::from(u8::from(a.decompositions.inaccessible_twists)));
-        v.push(f64::from(u8::from(a.decompositions.driving_wrenches)));
-        v.push(a.decompositions.radical_dimension as f64);
-        v
-    };
-    let reference = summary(analyse_table(&table(1.0), &q).unwrap());
+    let reference = analysis_numbers(analyse_table(&table(1.0), &q).unwrap(), 1.0);
+    // The unscaled arm's decouple set is a plane (Table 3.2's RRRP-2): the sweep compares it.
+    assert_eq!(
+        analyse_table(&table(1.0), &q).unwrap().decouple_set.class(),
+        "plane"
+    );
     Sweep::run("runtime::analyse_table (lengths × c)", |_, c| {
         let qc = [q[0], q[1], q[2], q[3] * c];
         judged(
             analyse_table(&table(c), &qc),
-            summary,
+            |a| analysis_numbers(a, c),
             &reference,
             |x| x,
-            0.0,
+            ACCURACY,
         )
     })
-    // Wrong from 10⁻³⁰⁰ to 10⁻¹⁰ and from 10⁶ to 10⁷⁷ where it is not an error: a decision
-    // of the witness, decouple or decomposition analysis changes with the scale, and the
-    // determinant's terms pick up round-off powers. Open (issue 27); the issue's own case, an
-    // arm of 1e308 mm, is an error now (`report/tests/cli.rs`).
-    .right_over_and_open_outside(-9..=5);
+    // Where a term of det(JᵀJ) (c⁴ times that of the metre arm) leaves the normal range of
+    // f64, an error: the general frame's L⁴ term, 3.8e-5 m⁴ at c = 1, first (k = −76).
+    .right_over(-75..=77);
+}
+
+/// A run-time analysis as numbers: its discrete results (a change is off by 1 or more), and
+/// with them the determinants' coefficients of the link frames, c_p / cᵖ (a term of power p
+/// is cᵖ times the unscaled one), and the decouple set's point / c and direction.
+fn analysis_numbers(a: kinestat::runtime::ArmAnalysis, c: f64) -> Vec<f64> {
+    use kinestat::analysis::DecoupleSet;
+    use kinestat::runtime::FrameName;
+    let mut v = Vec::new();
+    for f in &a.frames {
+        v.extend(f.det_units.powers().iter().map(|p| f64::from(*p)));
+        // The general frame sits at the same place of the arm only to within the power of two
+        // its size is rounded to (`FrameName::General`), so its coefficients move with c.
+        if f.frame != FrameName::General {
+            v.extend(f.det_units.terms.iter().map(|&(p, x)| divided(x, c, p)));
+        }
+        v.push(f64::from(u8::from(f.pseudo_inverse_consistent)));
+        v.push(-1.0);
+    }
+    v.push(a.decouple_set.class().len() as f64);
+    match a.decouple_set {
+        DecoupleSet::Plane {
+            point,
+            normal: axis,
+        }
+        | DecoupleSet::Line {
+            point,
+            direction: axis,
+        } => {
+            v.extend(point.map(|x| x / c));
+            v.extend(axis);
+        }
+        DecoupleSet::Point(point) => v.extend(point.map(|x| x / c)),
+        DecoupleSet::Everywhere | DecoupleSet::Nowhere => {}
+    }
+    if let Some(det) = a.det_at_decouple_point {
+        v.extend(det.terms.iter().map(|&(p, x)| divided(x, c, p)));
+    }
+    v.push(f64::from(u8::from(a.decompositions.inaccessible_twists)));
+    v.push(f64::from(u8::from(a.decompositions.driving_wrenches)));
+    v.push(a.decompositions.radical_dimension as f64);
+    v
+}
+
+/// The analysis of an arm from its base-frame columns (the URDF path), the Panda's with its
+/// lengths scaled: a revolute column's linear rows times c.
+#[test]
+fn runtime_analysis_of_scaled_base_columns() {
+    use kinestat::joint::JointKind;
+    use kinestat::runtime::analyse_base_columns;
+    let j = catalogue::panda().jacobian::<0>(&panda_q()).unwrap();
+    let columns = |c: f64| -> Vec<[f64; 6]> {
+        (0..7)
+            .map(|k| std::array::from_fn(|r| j.get_si(r, k).unwrap() * if r < 3 { c } else { 1.0 }))
+            .collect()
+    };
+    let kinds = [JointKind::Revolute; 7];
+    let unscaled = analyse_base_columns(&kinds, &columns(1.0)).unwrap();
+    let reference = analysis_numbers(unscaled, 1.0);
+    Sweep::run(
+        "runtime::analyse_base_columns (Panda, lengths × c)",
+        |_, c| {
+            judged(
+                analyse_base_columns(&kinds, &columns(c)),
+                |a| analysis_numbers(a, c),
+                &reference,
+                |x| x,
+                ACCURACY,
+            )
+        },
+    )
+    .right_over(-50..=50);
 }
 
 /// The dynamics' range (`Dynamics::new`): every parameter out of it is named, and the edges

@@ -84,8 +84,10 @@ fn an_arm_whose_numbers_overflow_is_an_analysis_error() {
         "kind, d [m], a [m], theta [rad], alpha [rad]\nR, 0, 1e308, 0, 0\nR, 0, 1e308, 0, 0\n",
     )
     .unwrap();
+    // The Jacobian of links of 1e308 m is computed in the arm's own unit (2¹⁰²³ m), but
+    // det(JᵀJ) ~ a⁴ is not an f64 in metres.
     let message = fails(&["--dh", huge.to_str().unwrap()], 1);
-    assert!(message.contains("not finite"), "{message}");
+    assert!(message.contains("beyond the range of f64"), "{message}");
     // One joint of a = 1e308 mm: det(JᵀJ) = a² + 1 has a term beyond f64. It printed units
     // "0", "consistent" and exit status 0; now the analysis says why it has no answer.
     let one = dir.join("one.csv");

@@ -57,6 +57,26 @@ impl LengthPowers {
         Self::of(a, Gram::TransposeSecond)
     }
 
+    /// The terms of a scalar found in the length unit `2ˢ` m, in metres: `c_p 2^{s p}`,
+    /// exactly, or [`LinalgError::Overflow`] where one leaves the range of `f64`.
+    pub(crate) fn in_metres_from(&self, s: i32) -> Result<Self, LinalgError> {
+        let terms = self
+            .terms
+            .iter()
+            .map(|&(p, c)| {
+                let metres = crate::kernels::times_power_of_two(c, s * p);
+                if metres.is_finite() && metres.abs() >= f64::MIN_POSITIVE {
+                    Ok((p, metres))
+                } else {
+                    Err(LinalgError::Overflow {
+                        algorithm: "determinant's terms",
+                    })
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(LengthPowers { terms })
+    }
+
     /// Only the entries' length exponents and numbers depend on the types; the rest is
     /// `of_numbers`, compiled once rather than once per matrix type.
     fn of<K: Dimension, R: Shape, C: Shape>(
