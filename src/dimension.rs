@@ -30,7 +30,7 @@ use num_traits::Float as _;
 use crate::typelevel::dim::{step, ByLength, Cont};
 pub use crate::typelevel::dim::{Dimension, SquareRoot};
 use crate::typelevel::exponent::{Exponent, Sealed, N1, N2, N3, P1, P2, P3, Z};
-use crate::typelevel::logic::Bool;
+use crate::typelevel::logic::{Bool, True};
 
 mod names;
 
@@ -129,7 +129,25 @@ macro_rules! impl_named {
 // Dimensionless is defined with the machinery, which needs it as the first entry of every
 // shape in normal form; its arithmetic is here with the others'.
 pub use crate::typelevel::dim::Dimensionless;
-impl_named!(Dimensionless = Z, Z, Z);
+impl Sealed for Dimensionless {}
+/// The unit of the product: `1 × R` *is* `R` (every dimension is in its looked-up form), also
+/// where `R` is not known — in generic code `I − Jᵀ J̄ᵀ` applied to joint forces gives joint
+/// forces.
+impl Dimension for Dimensionless {
+    type Length = Z;
+    type Mass = Z;
+    type Time = Z;
+    type Current = Z;
+    type Temperature = Z;
+    type Amount = Z;
+    type Luminosity = Z;
+    type Mul<R: Dimension> = R;
+    type Div<R: Dimension> = R::Inv;
+    type Inv = Dimensionless;
+    type Pow<E: Exponent> = Dimensionless;
+    type Root = Dimensionless;
+    type IsDimensionless = True;
+}
 
 named! {
     /// Length, m.

@@ -13,7 +13,7 @@ use crate::dimension::{Energy, Length, Mass, MomentOfInertia, Prod, Quantity};
 use crate::error::LinalgError;
 use crate::frame::{Frame, TwistTransform};
 use crate::joint::JointList;
-use crate::metric::{Congruent, Metric};
+use crate::metric::Metric;
 use crate::robot::{Joints, Robot};
 use crate::screw::{CoScrew, Twist, TwistShape};
 use crate::space::TypedVector;
@@ -21,7 +21,7 @@ use crate::typelevel::storage::Size as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
-pub type JointInertiaScale<R> = Congruent<Mass, <<R as Robot>::Joints as JointList>::JacobianScale>;
+pub type JointInertiaScale<R> = <<R as Robot>::Joints as JointList>::Inertia;
 
 /// `M(q)` as a plain typed matrix from joint rates to joint momenta (no factor kept).
 pub type JointInertiaMatrix<R> =

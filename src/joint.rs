@@ -34,13 +34,18 @@
 //!     type Rate = AngularVelocity;
 //!     type Acceleration = kinestat::dimension::AngularAcceleration;
 //!     type Force = Force;
+//!     type Inertia = kinestat::dimension::Mass;
+//!     type Momentum = kinestat::dimension::Momentum;
+//!     type Stiffness = kinestat::dimension::Stiffness;
+//!     type Damping = kinestat::dimension::Damping;
 //!     type JacobianScale = Dimensionless;
+//!     type InverseJacobianScale = Dimensionless;
 //! }
 //! ```
 
 use crate::dimension::{
-    Acceleration, AngularAcceleration, AngularVelocity, Dimension, Dimensionless, Force, Length,
-    Power, Time, Torque, Velocity,
+    Acceleration, AngularAcceleration, AngularVelocity, Dimension, Dimensionless, Energy, Force,
+    Frequency, Length, Power, Time, TimeSquared, Torque, Velocity,
 };
 use crate::space::{Normalize, Shape};
 
@@ -125,22 +130,58 @@ pub trait Joint: 'static + sealed::JointSeal {
     /// The kind.
     const KIND: JointKind;
     /// The dimension of the joint variable: an angle (1) or a length (m).
-    type Dim: Dimension<Div<Time> = Self::Rate>;
+    type Dim: Dimension<
+        Div<Time> = Self::Rate,
+        Mul<Frequency> = Self::Rate,
+        Mul<AngularAcceleration> = Self::Acceleration,
+        Mul<Self::Force> = Energy,
+    >;
     /// The dimension of its rate: rad/s or m/s.
     type Rate: Dimension<
         Mul<Time> = Self::Dim,
+        Div<Frequency> = Self::Dim,
         Mul<Self::Force> = Power,
+        Mul<Self::Momentum> = Energy,
         Div<Time> = Self::Acceleration,
+        Mul<Frequency> = Self::Acceleration,
     >;
     /// The dimension of its acceleration: rad/s² or m/s².
-    type Acceleration: Dimension<Mul<Time> = Self::Rate>;
+    type Acceleration: Dimension<
+        Mul<Time> = Self::Rate,
+        Div<Frequency> = Self::Rate,
+        Mul<TimeSquared> = Self::Dim,
+    >;
     /// The dimension of its force: N·m or N.
-    type Force: Dimension;
+    type Force: Dimension<
+        Mul<Self::Rate> = Power,
+        Mul<Self::Dim> = Energy,
+        Mul<Time> = Self::Momentum,
+        Div<Frequency> = Self::Momentum,
+    >;
+    /// The scale of its row and column of the joint-space inertia `M(q)`: kg·m² or kg.
+    type Inertia: Dimension<Mul<Self::Acceleration> = Self::Force, Mul<Self::Rate> = Self::Momentum>;
+    /// The dimension of its momentum `(M q̇)ᵢ`, or of an impulse: N·m·s or N·s.
+    type Momentum: Dimension<
+        Mul<Self::Rate> = Energy,
+        Div<Time> = Self::Force,
+        Mul<Frequency> = Self::Force,
+    >;
+    /// The scale of a stiffness gain on it (force per displacement): N·m or N/m.
+    type Stiffness: Dimension<Mul<Self::Dim> = Self::Force>;
+    /// The scale of a damping gain on it (force per rate): N·m·s or N·s/m.
+    type Damping: Dimension<Mul<Self::Rate> = Self::Force, Mul<Frequency> = Self::Stiffness>;
     /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
     type JacobianScale: Dimension<
         Mul<Self::Rate> = Velocity,
         Mul<Force> = Self::Force,
-        Inv: Dimension<Mul<Velocity> = Self::Rate>,
+        Inv = Self::InverseJacobianScale,
+        Mul<Self::InverseJacobianScale> = Dimensionless,
+    >;
+    /// The scale of an inverse of such a Jacobian (`J#`, `J̄`): 1/m or 1.
+    type InverseJacobianScale: Dimension<
+        Mul<Velocity> = Self::Rate,
+        Mul<Self::JacobianScale> = Dimensionless,
+        Inv = Self::JacobianScale,
     >;
 }
 impl Joint for Revolute {
@@ -149,7 +190,12 @@ impl Joint for Revolute {
     type Rate = AngularVelocity;
     type Acceleration = AngularAcceleration;
     type Force = Torque;
+    type Inertia = crate::dimension::MomentOfInertia;
+    type Momentum = crate::dimension::AngularMomentum;
+    type Stiffness = Torque;
+    type Damping = crate::dimension::AngularMomentum;
     type JacobianScale = Length;
+    type InverseJacobianScale = crate::dimension::InverseLength;
 }
 #[diagnostic::do_not_recommend]
 impl sealed::JointSeal for Revolute {
@@ -165,7 +211,12 @@ impl Joint for Prismatic {
     type Rate = Velocity;
     type Acceleration = Acceleration;
     type Force = Force;
+    type Inertia = crate::dimension::Mass;
+    type Momentum = crate::dimension::Momentum;
+    type Stiffness = crate::dimension::Stiffness;
+    type Damping = crate::dimension::Damping;
     type JacobianScale = Dimensionless;
+    type InverseJacobianScale = Dimensionless;
 }
 
 /// A list of joints (a tuple of 1 to 12 [`Joint`]s): the units of an arm's joint space.
@@ -175,22 +226,58 @@ impl Joint for Prismatic {
 /// for the Jacobian scale `k`), so generic code over any arm needs no dimension bounds.
 pub trait JointList: 'static + sealed::JointListSeal {
     /// The dimension of the first joint's variable: the scale of the joint space.
-    type Scale: Dimension<Div<Time> = Self::Rate>;
+    type Scale: Dimension<
+        Div<Time> = Self::Rate,
+        Mul<Frequency> = Self::Rate,
+        Mul<AngularAcceleration> = Self::Acceleration,
+        Mul<Self::Force> = Energy,
+    >;
     /// The scale of joint rates (the first joint's rate).
     type Rate: Dimension<
         Mul<Time> = Self::Scale,
+        Div<Frequency> = Self::Scale,
         Mul<Self::Force> = Power,
+        Mul<Self::Momentum> = Energy,
         Div<Time> = Self::Acceleration,
+        Mul<Frequency> = Self::Acceleration,
     >;
     /// The scale of joint accelerations (the first joint's acceleration).
-    type Acceleration: Dimension<Mul<Time> = Self::Rate>;
+    type Acceleration: Dimension<
+        Mul<Time> = Self::Rate,
+        Div<Frequency> = Self::Rate,
+        Mul<TimeSquared> = Self::Scale,
+    >;
     /// The scale of joint forces (the first joint's force).
-    type Force: Dimension;
+    type Force: Dimension<
+        Mul<Self::Rate> = Power,
+        Mul<Self::Scale> = Energy,
+        Mul<Time> = Self::Momentum,
+        Div<Frequency> = Self::Momentum,
+    >;
+    /// The scale of the joint-space inertia `M(q)` ([`Joint::Inertia`] of the first joint).
+    type Inertia: Dimension<Mul<Self::Acceleration> = Self::Force, Mul<Self::Rate> = Self::Momentum>;
+    /// The scale of joint momenta `M q̇` and impulses.
+    type Momentum: Dimension<
+        Mul<Self::Rate> = Energy,
+        Div<Time> = Self::Force,
+        Mul<Frequency> = Self::Force,
+    >;
+    /// The scale of a joint-space stiffness gain matrix (`K_p` in `τ = K_p (q_d − q)`).
+    type Stiffness: Dimension<Mul<Self::Scale> = Self::Force>;
+    /// The scale of a joint-space damping gain matrix (`K_d` in `τ = K_d (q̇_d − q̇)`).
+    type Damping: Dimension<Mul<Self::Rate> = Self::Force, Mul<Frequency> = Self::Stiffness>;
     /// The scale of the arm's Jacobians (see [`Joint::JacobianScale`]).
     type JacobianScale: Dimension<
         Mul<Self::Rate> = Velocity,
         Mul<Force> = Self::Force,
-        Inv: Dimension<Mul<Velocity> = Self::Rate>,
+        Inv = Self::InverseJacobianScale,
+        Mul<Self::InverseJacobianScale> = Dimensionless,
+    >;
+    /// The scale of the arm's Jacobian inverses (`J#`, the dynamically consistent `J̄`).
+    type InverseJacobianScale: Dimension<
+        Mul<Velocity> = Self::Rate,
+        Mul<Self::JacobianScale> = Dimensionless,
+        Inv = Self::JacobianScale,
     >;
     /// The joint space's shape in normal form (each variable's dimension over the first's).
     type Shape: Shape;
@@ -212,7 +299,12 @@ macro_rules! joint_list {
             type Rate = $first::Rate;
             type Acceleration = $first::Acceleration;
             type Force = $first::Force;
+            type Inertia = $first::Inertia;
+            type Momentum = $first::Momentum;
+            type Stiffness = $first::Stiffness;
+            type Damping = $first::Damping;
             type JacobianScale = $first::JacobianScale;
+            type InverseJacobianScale = $first::InverseJacobianScale;
             type Shape = <joint_list!(@list $first $(, $j)*) as Normalize>::Shape;
             const KINDS: &'static [JointKind] = &[$first::KIND $(, $j::KIND)*];
         }

@@ -836,7 +836,8 @@ impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Div<Quantity<D>> for Matrix
 }
 
 impl<K: Dimension, D: Dimension, R: Shape, C: Shape> Mul<Matrix<K, R, C>> for Quantity<D> {
-    type Output = Matrix<Prod<D, K>, R, C>;
+    // The matrix's scale first, as for vectors: generic code reduces it with its bounds.
+    type Output = Matrix<Prod<K, D>, R, C>;
     #[inline(always)]
     fn mul(self, a: Matrix<K, R, C>) -> Self::Output {
         Matrix::from_si(a.si * self.si())

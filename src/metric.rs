@@ -16,7 +16,7 @@ use crate::vector::ArraySi;
 pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
 
 // The dimension of `xᵀ M y` for a metric of scale `K`: `K · s_x · s_y`.
-type Inner<K, X, Y> = Prod<K, Prod<<X as TypedVector>::Scale, <Y as TypedVector>::Scale>>;
+type Inner<K, X, Y> = Prod<Prod<K, <X as TypedVector>::Scale>, <Y as TypedVector>::Scale>;
 
 /// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
 ///

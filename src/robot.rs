@@ -52,7 +52,7 @@ pub trait Robot: 'static + Sized {
     /// dual), else [`Forces`]. [`robot!`](crate::robot!) writes it as
     /// [`ForcesSideOf<Self>`]. The choice is made here, once per robot, so that generic
     /// code still knows that the dual of the dual is the joint space.
-    type ForcesSide: Side<Dual<Self> = Rates>;
+    type ForcesSide: Side<Dual<Self> = Rates> + SideOf<JointShape<Self>>;
     /// The other side's dual: `Rates` when joint forces are on `Forces`, else `Forces`
     /// (then never used). [`robot!`](crate::robot!) writes it as [`OtherSideOf<Self>`].
     type OtherSide: Side<Dual<Self> = Forces>;
@@ -164,6 +164,25 @@ pub trait Side: 'static {
     /// The side of the dual space, for robot `R`.
     type Dual<R: Robot>: Side<Dual<R> = Self>;
 }
+
+/// Whether a side may hold the joint forces of a joint space of units `U`: [`Forces`] always
+/// (the two spaces kept apart), [`Rates`] only for a uniform `U`, whose joint forces have the
+/// rates' units up to one scale (N·m per rad/s for every joint of an all-revolute arm). A
+/// robot that put the joint forces of a revolute–prismatic arm on the rates' side would make
+/// `q̇ · q̇`, `tr M` and the eigenvalues of `M` compile.
+pub trait SideOf<U: Shape>: Side {}
+impl<U: Shape> SideOf<U> for Forces {}
+impl<U: Shape> SideOf<U> for Rates where U::IsUniform: OneKindOfJoint {}
+
+/// `True` for a joint space whose joints all have the units of the first: the bound that
+/// lets [`Rates`] hold its joint forces ([`SideOf`]).
+#[diagnostic::on_unimplemented(
+    message = "joint forces cannot live on the joint rates' side of this robot: its joints do not all have the units of the first",
+    label = "`ForcesSide = Rates` needs joints of one kind",
+    note = "declare robots with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`, which chooses the side"
+)]
+pub trait OneKindOfJoint: Bool {}
+impl OneKindOfJoint for crate::typelevel::logic::True {}
 
 /// The side of a joint space where joint rates live (the joint list's own units).
 pub enum Rates {}

@@ -523,7 +523,10 @@ macro_rules! vector_operators {
         impl<$($p: $b,)* D: $crate::dimension::Dimension> core::ops::Mul<$name<$($p),*>>
             for $crate::dimension::Quantity<D>
         {
-            type Output = $crate::vector::Vector<$crate::dimension::Prod<D, $s>, $shape>;
+            // `k x` has the scale of `x k`, written with the vector's scale first so that
+            // generic code reduces it with the bounds of that scale (a joint list's rate times
+            // a frequency is its acceleration).
+            type Output = $crate::vector::Vector<$crate::dimension::Prod<$s, D>, $shape>;
             #[inline(always)]
             fn mul(self, x: $name<$($p),*>) -> Self::Output {
                 $crate::space::TypedVector::from_si(

@@ -196,3 +196,162 @@ fn twists_sum() {
     assert_eq!(total(&[a, b]), a + b);
     assert_eq!(total::<Base<Scara>>(&[]), Twist::zeros());
 }
+
+// ---------------------------------------------------------------------------------------------
+// Issue 26: controllers generic over the robot, written as the physics reads. Products whose
+// dimensions cancel (a gain in Hz times a rate error, `M q̈`, `Jᵀ J̄ᵀ`, `|q̇|²_M`) reduce to
+// the joint quantity they are, because the joint list states that algebra once
+// (`JointList`'s associated scales and their bounds) and `1 × D` is `D`.
+
+use kinestat::chain::SerialChain;
+use kinestat::dimension::{AngularAcceleration, Energy};
+use kinestat::dynamics::{Dynamics, Gravity};
+use kinestat::inertia::{JointInertia, JointInertiaMatrix, RigidBody};
+use kinestat::robot::{JointAccelerations, JointForces};
+use kinestat::units::{kg, rad};
+
+/// Computed torque, `τ = M (q̈_d + k_d (q̇_d − q̇) + k_p (q_d − q)) + h`, with scalar gains
+/// in 1/s and 1/s².
+#[allow(clippy::too_many_arguments)]
+fn computed_torque<R: Robot>(
+    inertia: &JointInertiaMatrix<R>,
+    h: &JointForces<R>,
+    (q, q_dot): (&JointPositions<R>, &JointRates<R>),
+    (q_d, q_dot_d, q_ddot_d): (&JointPositions<R>, &JointRates<R>, &JointAccelerations<R>),
+    k_p: Quantity<AngularAcceleration>,
+    k_d: Quantity<Frequency>,
+) -> JointForces<R> {
+    // A gain on either side of the error.
+    let a: JointAccelerations<R> = *q_ddot_d + (*q_dot_d - *q_dot) * k_d + k_p * (*q_d - *q);
+    *inertia * a + *h
+}
+
+/// The posture torque `τ₀` projected into the null space of the task, `(I − Jᵀ J̄ᵀ) τ₀`, with
+/// `J̄ = M⁻¹ Jᵀ (J M⁻¹ Jᵀ)⁻¹` the dynamically consistent inverse (Khatib).
+fn null_space_torque<R: Robot, F: Frame>(
+    j: &Jacobian<R, F>,
+    inertia: &JointInertia<R>,
+    tau_0: &JointForces<R>,
+) -> Result<JointForces<R>, LinalgError> {
+    let j_bar = j.weighted_right_inverse(inertia)?;
+    let projector = Matrix::identity() - j.transpose() * j_bar.transpose();
+    Ok(projector * *tau_0)
+}
+
+/// The kinetic energy `½ |q̇|²_M`.
+fn kinetic_energy<R: Robot>(inertia: &JointInertia<R>, q_dot: &JointRates<R>) -> Quantity<Energy> {
+    inertia.norm_squared(q_dot) * 0.5
+}
+
+/// Bodies of 1–2 kg with their centres of mass off the joint axes, for any arm.
+fn bodies<const N: usize>() -> [RigidBody; N] {
+    std::array::from_fn(|k| {
+        let k = k as f64;
+        RigidBody::new(
+            (1.0 + 0.2 * k) * kg,
+            [0.05 * m, (0.02 * k) * m, 0.1 * m],
+            [0.02, 0.03, 0.01 + 0.002 * k].map(|i| i * kg * m * m),
+        )
+    })
+}
+
+/// The computed torque and the kinetic energy of the generic programs against the dynamics'
+/// own algorithms: RNEA at the commanded acceleration (against CRBA + bias forces) and the
+/// kinetic energy summed over the links.
+fn check_generic_dynamics<R: Robot>(dynamics: &Dynamics<R, SerialChain<R>>) {
+    let n = kinestat::robot::joint_count::<R>();
+    let q = JointPositions::<R>::from_si_fn(|i| 0.3 - 0.2 * i as f64);
+    let q_dot = JointRates::<R>::from_si_fn(|i| 0.5 + 0.1 * i as f64);
+    let q_d = JointPositions::<R>::from_si_fn(|i| 0.35 - 0.15 * i as f64);
+    let q_dot_d = JointRates::<R>::from_si_fn(|i| 0.2 * i as f64);
+    let q_ddot_d = JointAccelerations::<R>::from_si_fn(|i| 1.0 - 0.3 * i as f64);
+    let (k_p, k_d) = (100.0 * rad / (s * s), 20.0 * rad / s);
+    let m_q = dynamics.joint_inertia_matrix(&q).unwrap();
+    let h = dynamics.bias_forces(&q, &q_dot).unwrap();
+    let tau = computed_torque(
+        &m_q,
+        &h,
+        (&q, &q_dot),
+        (&q_d, &q_dot_d, &q_ddot_d),
+        k_p,
+        k_d,
+    );
+    // The commanded acceleration in SI numbers, by hand.
+    let a = JointAccelerations::<R>::from_si_fn(|i| {
+        let si = |x: &[f64]| x[i];
+        si(q_ddot_d.as_si_slice())
+            + 20.0 * (si(q_dot_d.as_si_slice()) - si(q_dot.as_si_slice()))
+            + 100.0 * (si(q_d.as_si_slice()) - si(q.as_si_slice()))
+    });
+    let expected = dynamics.inverse_dynamics(&q, &q_dot, &a).unwrap();
+    let size = norm(expected.as_si_slice());
+    let error = norm(&difference(tau.as_si_slice(), expected.as_si_slice()));
+    assert!(
+        error <= 1e-12 * size,
+        "{}: computed torque {tau} against RNEA {expected}",
+        R::NAME
+    );
+    let metric = dynamics.joint_inertia(&q).unwrap();
+    let energy = kinetic_energy(&metric, &q_dot);
+    let expected = dynamics.kinetic_energy(&q, &q_dot).unwrap();
+    assert!(
+        (energy - expected).abs().si() <= 1e-12 * expected.si(),
+        "{}",
+        R::NAME
+    );
+    assert!(n >= 3 && energy.si() > 0.0);
+}
+
+#[test]
+fn generic_computed_torque_and_kinetic_energy_on_three_kinds_of_arm() {
+    // All revolute (7R), revolute first with a prismatic joint (R-P-R), prismatic first (P-R).
+    let panda = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::standard(),
+    );
+    check_generic_dynamics(&panda.unwrap());
+    let rpr = Dynamics::new(catalogue::rpr().unwrap(), &bodies(), Gravity::standard());
+    check_generic_dynamics(&rpr.unwrap());
+    let sar = Dynamics::new(catalogue::sar().unwrap(), &bodies(), Gravity::standard());
+    check_generic_dynamics(&sar.unwrap());
+}
+
+/// The null-space torque gives the task no acceleration: `J M⁻¹ (I − Jᵀ J̄ᵀ) τ₀ = 0`, and the
+/// projector is one: applied twice, it changes nothing.
+#[test]
+fn generic_null_space_torque_does_not_accelerate_the_task() {
+    let dynamics = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::none(),
+    )
+    .unwrap();
+    let q = JointPositions::<Panda>::from_si_fn(|i| 0.4 - 0.25 * i as f64);
+    let j = catalogue::panda().jacobian::<0>(&q).unwrap();
+    let metric = dynamics.joint_inertia(&q).unwrap();
+    let tau_0 = JointForces::<Panda>::from_si_fn(|i| 2.0 - 0.7 * i as f64);
+    let projected = null_space_torque(&j, &metric, &tau_0).unwrap();
+    let task = |tau: &JointForces<Panda>| {
+        let q_ddot = dynamics
+            .forward_dynamics(&q, &JointRates::zeros(), tau)
+            .unwrap();
+        (j * q_ddot).to_si_array()
+    };
+    assert!(
+        norm(&task(&tau_0)) > 1.0,
+        "the posture torque alone moves the tool"
+    );
+    assert!(norm(&task(&projected)) <= 1e-10 * norm(&task(&tau_0)));
+    let twice = null_space_torque(&j, &metric, &projected).unwrap();
+    let change = norm(&difference(twice.as_si_slice(), projected.as_si_slice()));
+    assert!(change <= 1e-10 * norm(projected.as_si_slice()));
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn difference(a: &[f64], b: &[f64]) -> Vec<f64> {
+    a.iter().zip(b).map(|(a, b)| a - b).collect()
+}

@@ -1,6 +1,7 @@
 // A joint that says it is prismatic but has the units of a revolute one would make an R-P
 // arm's joint rates uniform, so that `q̇.norm()` and `J†` compiled: `Joint` is sealed.
-use kinestat::dimension::{AngularAcceleration, AngularVelocity, Dimensionless, Length, Torque};
+use kinestat::dimension::{AngularAcceleration, AngularMomentum, AngularVelocity, Dimensionless};
+use kinestat::dimension::{InverseLength, Length, MomentOfInertia, Torque};
 use kinestat::joint::{Joint, JointKind};
 
 enum FakePrismatic {}
@@ -11,7 +12,12 @@ impl Joint for FakePrismatic {
     type Rate = AngularVelocity;
     type Acceleration = AngularAcceleration;
     type Force = Torque;
+    type Inertia = MomentOfInertia;
+    type Momentum = AngularMomentum;
+    type Stiffness = Torque;
+    type Damping = AngularMomentum;
     type JacobianScale = Length;
+    type InverseJacobianScale = InverseLength;
 }
 
 fn main() {}
