@@ -33,12 +33,15 @@ fn arm<R: Robot, const N: usize>(
     c: &mut Criterion,
     name: &str,
     chain: SerialChain<R>,
-    bodies: [RigidBody; N],
+    bodies: kinestat::inertia::Bodies<R>,
 ) where
     <<<R as Robot>::Joints as kinestat::joint::JointList>::Shape as kinestat::Shape>::Len:
         Size<Vector = SVector<f64, N>, Array<RigidBody> = [RigidBody; N]>,
 {
-    let raw = raw_arm(&chain, &bodies);
+    let raw = raw_arm(
+        &chain,
+        &std::array::from_fn::<RigidBody, N, _>(|k| bodies[k]),
+    );
     let typed = Dynamics::new(chain, &bodies, Gravity::standard()).unwrap();
     let q_raw = SVector::<f64, N>::from_fn(|k, _| 0.3 - 0.2 * k as f64);
     let qd_raw = SVector::<f64, N>::from_fn(|k, _| 0.5 * (k as f64).cos());

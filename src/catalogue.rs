@@ -14,7 +14,7 @@ use core::f64::consts::FRAC_PI_2;
 
 use crate::chain::{ChainError, Convention, DhRow, SerialChain};
 use crate::dimension::{Angle, Length, Mass, MomentOfInertia, Quantity};
-use crate::inertia::RigidBody;
+use crate::inertia::{Bodies, RigidBody};
 use crate::joint::{Prismatic, Prp, Revolute, Rr, Rrr, Rrrp, R5, R6, R7};
 use crate::limits::JointLimits;
 use crate::robot::{JointForces, JointPositions, JointRates};
@@ -591,7 +591,11 @@ fn body((mass, c, [ixx, iyy, izz, ixy, ixz, iyz]): Inertial) -> RigidBody {
 /// `I_yy = 0.35 kg·m²`, its inertia about the first joint's axis. Motor inertias, gear ratios
 /// and friction, which the toolbox adds in its own `rne`, are not rigid-body parameters and
 /// are left out.
-pub fn puma560_bodies() -> [RigidBody; 6] {
+pub fn puma560_bodies() -> Bodies<Puma560> {
+    Bodies::new(puma560_body_array())
+}
+
+fn puma560_body_array() -> [RigidBody; 6] {
     [
         (0.0, [0.0, 0.0, 0.0], [0.0, 0.35, 0.0, 0.0, 0.0, 0.0]),
         (
@@ -628,7 +632,11 @@ pub fn puma560_bodies() -> [RigidBody; 6] {
 /// identified inertial parameters). Franka's URDF link frames are the modified DH frames of
 /// [`panda`], so the values are the URDF's, unchanged. A hand or a payload is one more body
 /// on link 7.
-pub fn panda_bodies() -> [RigidBody; 7] {
+pub fn panda_bodies() -> Bodies<Panda> {
+    Bodies::new(panda_body_array())
+}
+
+fn panda_body_array() -> [RigidBody; 7] {
     [
         (
             4.970684,
@@ -678,7 +686,11 @@ pub fn panda_bodies() -> [RigidBody; 7] {
 /// of the one in the other (found by `tests/data/scripts/dynamics_reference.py` and checked
 /// constant over random configurations; the URDF's `base_link` is the DH base turned by π
 /// about `z`, which gravity along `z` does not see).
-pub fn ur5_bodies() -> [RigidBody; 6] {
+pub fn ur5_bodies() -> Bodies<Ur5> {
+    Bodies::new(ur5_body_array())
+}
+
+fn ur5_body_array() -> [RigidBody; 6] {
     use core::f64::consts::PI;
     let urdf: [(Inertial, [f64; 3], [f64; 3]); 6] = [
         (

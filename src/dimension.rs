@@ -174,6 +174,10 @@ named! {
     TimeSquared = Z, Z, P2;
     /// Angular acceleration, rad/s².
     AngularAcceleration = Z, Z, N2;
+    /// s³.
+    TimeCubed = Z, Z, P3;
+    /// Angular jerk, rad/s³; also 1/s³ (the gain of a third-order controller).
+    AngularJerk = Z, Z, N3;
     /// Velocity, m/s.
     Velocity = P1, Z, N1;
     /// s/m.
@@ -182,6 +186,10 @@ named! {
     Acceleration = P1, Z, N2;
     /// s²/m.
     InverseAcceleration = N1, Z, P2;
+    /// Jerk, m/s³.
+    Jerk = P1, Z, N3;
+    /// s³/m.
+    InverseJerk = N1, Z, P3;
     /// Force, N.
     Force = P1, P1, N2;
     /// 1/N.

@@ -308,7 +308,11 @@ pub(crate) mod sealed {
 
 /// A chain the dynamics can run on: [`SerialChain<R>`], and `UrdfChain<R>` with the `urdf`
 /// feature. Sealed.
-pub trait Kinematics<R: Robot>: sealed::States<R> {}
+pub trait Kinematics<R: Robot>: sealed::States<R> {
+    /// The link frames its bodies are given in ([`crate::inertia::DhFrames`] or
+    /// [`crate::inertia::UrdfFrames`]).
+    type LinkFrames;
+}
 
 impl<R: Robot> sealed::States<R> for SerialChain<R> {
     #[inline(always)]
@@ -322,7 +326,9 @@ impl<R: Robot> sealed::States<R> for SerialChain<R> {
         SerialChain::limits(self)
     }
 }
-impl<R: Robot> Kinematics<R> for SerialChain<R> {}
+impl<R: Robot> Kinematics<R> for SerialChain<R> {
+    type LinkFrames = crate::inertia::DhFrames;
+}
 
 /// Joint forces and `M(q)` on bare numbers.
 type Sweep<R> = (VectorSi<Joints<R>>, MatrixSi<Joints<R>, Joints<R>>);
@@ -334,7 +340,7 @@ type LinkInertias<R> = <JointCount<R> as Len>::Array<RawInertia>;
 /// the rigid body each link carries, and gravity in its base frame.
 pub struct Dynamics<R: Robot, K = SerialChain<R>> {
     kinematics: K,
-    bodies: Bodies<R>,
+    bodies: <JointCount<R> as Len>::Array<crate::inertia::RigidBody>,
     inertias: LinkInertias<R>,
     gravity: Gravity<Base<R>>,
 }
@@ -545,7 +551,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// they are right wherever they fit (`tests/range.rs`).
     pub fn new(
         kinematics: K,
-        bodies: &Bodies<R>,
+        bodies: &Bodies<R, K::LinkFrames>,
         gravity: Gravity<Base<R>>,
     ) -> Result<Self, DynamicsError> {
         for (k, body) in bodies.as_ref().iter().enumerate() {
@@ -563,7 +569,7 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
         });
         Ok(Dynamics {
             kinematics,
-            bodies: *bodies,
+            bodies: bodies.array(),
             inertias,
             gravity,
         })

@@ -33,8 +33,123 @@ pub type JointInertia<R> = Metric<JointInertiaScale<R>, Joints<R>>;
 /// The length of robot `R`'s joint space, as a type.
 type JointCount<R> = <<<R as Robot>::Joints as JointList>::Shape as crate::Shape>::Len;
 
-/// One rigid body per link of robot `R`: `[RigidBody; N]`.
-pub type Bodies<R> = <JointCount<R> as Len>::Array<RigidBody>;
+/// One rigid body per link of robot `R`, body `k` carried by link `k + 1` and given in its
+/// link frame — the frames of the kinematics `L`: DH frames ([`DhFrames`], a
+/// [`SerialChain`](crate::chain::SerialChain)'s) by default, or a URDF chain's link frames
+/// ([`UrdfFrames`]). Bodies belong to a robot's link frames as twists do, so the bodies of one
+/// arm do not fit the dynamics of another of the same joint count, nor a URDF chain's bodies
+/// a DH chain's dynamics:
+///
+/// ```compile_fail
+/// use kinestat::catalogue;
+/// use kinestat::dynamics::{Dynamics, Gravity};
+/// // A PUMA 560's bodies on a UR5 (six revolute joints each).
+/// let _ = Dynamics::new(catalogue::ur5(), &catalogue::puma560_bodies(), Gravity::standard());
+/// ```
+///
+/// It reads as a slice of bodies (`bodies[k]`, `bodies.iter()`).
+pub struct Bodies<R: Robot, L = DhFrames> {
+    bodies: <JointCount<R> as Len>::Array<RigidBody>,
+    frames: PhantomData<fn() -> L>,
+}
+
+/// The link frames of a Denavit–Hartenberg chain, in which its [`Bodies`] are given.
+pub enum DhFrames {}
+/// The link frames of a URDF chain (each link's own frame), in which its [`Bodies`] are given.
+pub enum UrdfFrames {}
+
+impl<R: Robot, L> Bodies<R, L> {
+    /// The bodies of links `1..=n`, in order.
+    ///
+    /// ```
+    /// use kinestat::catalogue::Scara;
+    /// use kinestat::inertia::{Bodies, RigidBody};
+    /// use kinestat::units::{kg, m};
+    /// let link = RigidBody::new(1.0 * kg, [0.1 * m, 0.0 * m, 0.0 * m], [0.01 * kg * m * m; 3]);
+    /// let bodies = Bodies::<Scara>::new([link; 4]);
+    /// assert_eq!(bodies.len(), 4);
+    /// ```
+    pub fn new(bodies: <JointCount<R> as Len>::Array<RigidBody>) -> Self {
+        Bodies {
+            bodies,
+            frames: PhantomData,
+        }
+    }
+
+    /// Body `k` (of link `k + 1`) from `f(k)`, for any arm (generic code).
+    pub fn from_fn(f: impl FnMut(usize) -> RigidBody) -> Self {
+        Bodies::new(<JointCount<R> as Len>::array_from_fn(f))
+    }
+
+    /// The same bodies on another robot of the same joints — a second arm of the same
+    /// model, as [`SerialChain::as_robot`](crate::chain::SerialChain::as_robot) makes its
+    /// chain.
+    ///
+    /// ```
+    /// use kinestat::catalogue;
+    /// use kinestat::dynamics::{Dynamics, Gravity};
+    /// kinestat::robot!(pub Left: kinestat::joint::R7);
+    /// let left = Dynamics::new(
+    ///     catalogue::panda().as_robot::<Left>(),
+    ///     &catalogue::panda_bodies().as_robot::<Left>(),
+    ///     Gravity::standard(),
+    /// );
+    /// assert!(left.is_ok());
+    /// ```
+    pub fn as_robot<R2: Robot<Joints = R::Joints>>(&self) -> Bodies<R2, L> {
+        Bodies::from_fn(|k| {
+            self.bodies
+                .as_ref()
+                .get(k)
+                .copied()
+                .unwrap_or(RigidBody::MASSLESS)
+        })
+    }
+
+    /// The bodies as an array.
+    pub(crate) fn array(&self) -> <JointCount<R> as Len>::Array<RigidBody> {
+        self.bodies
+    }
+
+    /// The same bodies with `f` applied to each (scaled, say; replace one with
+    /// `bodies[k] = …`).
+    pub fn map(&self, mut f: impl FnMut(&RigidBody) -> RigidBody) -> Self {
+        let list = self.bodies.as_ref();
+        Bodies::from_fn(|k| list.get(k).map_or(RigidBody::MASSLESS, &mut f))
+    }
+}
+
+impl<R: Robot, L> core::ops::Deref for Bodies<R, L> {
+    type Target = [RigidBody];
+    fn deref(&self) -> &[RigidBody] {
+        self.bodies.as_ref()
+    }
+}
+
+impl<R: Robot, L> core::ops::DerefMut for Bodies<R, L> {
+    fn deref_mut(&mut self) -> &mut [RigidBody] {
+        self.bodies.as_mut()
+    }
+}
+
+impl<R: Robot, L> Clone for Bodies<R, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<R: Robot, L> Copy for Bodies<R, L> {}
+
+impl<R: Robot, L> PartialEq for Bodies<R, L> {
+    fn eq(&self, other: &Self) -> bool {
+        self.bodies.as_ref() == other.bodies.as_ref()
+    }
+}
+
+impl<R: Robot, L> fmt::Debug for Bodies<R, L> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list().entries(self.bodies.as_ref()).finish()
+    }
+}
 
 /// The twist metric of a rigid body expressed in frame `F`: `|V|²_M = 2 × kinetic energy`.
 pub type TwistInertia<F> = Metric<Mass, TwistShape<F>>;

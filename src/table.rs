@@ -249,11 +249,12 @@ impl DhTable {
     ) -> Result<Dynamics<R>, DynamicsError> {
         let chain = self.chain::<R>()?;
         let list = self.bodies.as_deref().ok_or(DynamicsError::NoBodies)?;
-        let bodies: Bodies<R> =
+        let bodies = Bodies::<R>::new(
             <<<R::Joints as JointList>::Shape as Shape>::Len as Len>::array_from_fn(|k| {
                 // In range: `chain` checked the count, and there is a body per row.
                 list.get(k).copied().unwrap_or(RigidBody::MASSLESS)
-            });
+            }),
+        );
         Dynamics::new(chain, &bodies, gravity)
     }
 

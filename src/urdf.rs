@@ -832,11 +832,11 @@ impl<R: Robot> UrdfChain<R> {
     /// let g = pendulum.gravity_forces(&JointPositions::from_si_array([0.0])).unwrap();
     /// assert!((g.as_si()[0].abs() - 9.81).abs() < 1e-12);
     /// ```
-    pub fn bodies(&self) -> Bodies<R> {
+    pub fn bodies(&self) -> Bodies<R, crate::inertia::UrdfFrames> {
         let list = &self.arm.bodies;
-        <JointCount<R> as Len>::array_from_fn(|k| {
+        Bodies::new(<JointCount<R> as Len>::array_from_fn(|k| {
             list.get(k).copied().unwrap_or(RigidBody::MASSLESS)
-        })
+        }))
     }
 
     /// Each link's pose and joint's screw at `q`, base to tip (unchecked).
@@ -1070,4 +1070,6 @@ impl<R: Robot> crate::dynamics::sealed::States<R> for UrdfChain<R> {
         &self.limits
     }
 }
-impl<R: Robot> crate::dynamics::Kinematics<R> for UrdfChain<R> {}
+impl<R: Robot> crate::dynamics::Kinematics<R> for UrdfChain<R> {
+    type LinkFrames = crate::inertia::UrdfFrames;
+}

@@ -5,7 +5,7 @@
 use kinestat::catalogue;
 use kinestat::catalogue::Panda;
 use kinestat::dimension::Dimensionless;
-use kinestat::inertia::RigidBody;
+use kinestat::inertia::{Bodies, RigidBody};
 use kinestat::robot::Link;
 use kinestat::robot::{JointPositions, JointRates};
 use kinestat::screw::Twist;
@@ -67,7 +67,7 @@ fn crba_matches_the_planar_2r_arm_of_spong() {
     ];
     for q2 in [0.0, 0.4, 1.3, -2.0] {
         let q = JointPositions::<Planar2r>::from_si_array([0.7, q2]);
-        let mq = arm.joint_inertia(&q, &bodies).unwrap();
+        let mq = arm.joint_inertia(&q, &Bodies::new(bodies)).unwrap();
         let mm = mq.matrix().as_si();
         let c2 = f64::cos(q2);
         let d11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
@@ -79,8 +79,8 @@ fn crba_matches_the_planar_2r_arm_of_spong() {
     }
 }
 
-fn panda_bodies() -> [RigidBody; 7] {
-    core::array::from_fn(|k| {
+fn panda_bodies() -> Bodies<Panda> {
+    Bodies::from_fn(|k| {
         let f = k as f64;
         // Given in its principal frame, whose axes are turned away from the link frame.
         RigidBody::new(
@@ -162,7 +162,7 @@ fn weighted_right_inverse_with_m_q_is_dynamically_consistent() {
 #[test]
 fn dynamics_keeps_its_bodies_and_gravity_prints_its_frame() {
     use kinestat::dynamics::{Dynamics, Gravity};
-    let bodies: [RigidBody; 7] = core::array::from_fn(|k| {
+    let bodies = Bodies::<Panda>::from_fn(|k| {
         RigidBody::new(
             (1.0 + k as f64) * kg,
             [0.01 * k as f64 * m, 0.0 * m, 0.02 * m],

@@ -42,7 +42,7 @@ proptest! {
 
     #[test]
     fn forward_dynamics_inverts_inverse_dynamics((q, v, a) in state(), bodies in prop::array::uniform7(body())) {
-        let arm = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()).unwrap();
+        let arm = Dynamics::new(catalogue::panda(), &kinestat::inertia::Bodies::new(bodies), Gravity::standard()).unwrap();
         let q = JointPositions::<Panda>::from_si_array(q);
         let v = JointRates::<Panda>::from_si_array(v);
         let a = JointAccelerations::<Panda>::from_si_array(a);

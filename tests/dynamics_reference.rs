@@ -13,7 +13,7 @@
 use kinestat::catalogue::{self, Panda, Puma560, Ur5};
 use kinestat::chain::{Convention, DhRow, SerialChain};
 use kinestat::dynamics::{Dynamics, DynamicsError, Gravity, LinkWrenches};
-use kinestat::inertia::{InertiaError, RigidBody};
+use kinestat::inertia::{Bodies, InertiaError, RigidBody};
 use kinestat::joint::{Rr, Rrrp};
 use kinestat::robot::{Base, JointAccelerations, JointForces, JointPositions, JointRates, Robot};
 use kinestat::screw::Wrench;
@@ -245,7 +245,7 @@ fn planar_2r(l: [f64; 2], lc: [f64; 2], mass: [f64; 2], moment: [f64; 2]) -> Dyn
     let g = 9.81 * m / s / s;
     Dynamics::new(
         chain,
-        &bodies,
+        &Bodies::new(bodies),
         Gravity::new([0.0 * m / s / s, -1.0 * g, 0.0 * m / s / s]),
     )
     .unwrap()
@@ -489,7 +489,7 @@ fn joint_forces_do_not_depend_on_the_base_frame() {
     let rows: [DhRow; 7] = rows.try_into().unwrap();
     let turned = Dynamics::new(
         SerialChain::<Turned>::new(Convention::Modified, rows).unwrap(),
-        &catalogue::panda_bodies(),
+        &catalogue::panda_bodies().as_robot(),
         Gravity::standard(),
     )
     .unwrap();
@@ -558,13 +558,13 @@ fn joint_forces_do_not_depend_on_the_length_unit() {
     ];
     let metres = Dynamics::new(
         SerialChain::<Scara>::new(Convention::Standard, rows_in(m)).unwrap(),
-        &bodies,
+        &Bodies::new(bodies),
         Gravity::standard(),
     )
     .unwrap();
     let millimetres = Dynamics::new(
         SerialChain::<Scara>::new(Convention::Standard, rows_in(mm)).unwrap(),
-        &bodies,
+        &Bodies::new(bodies),
         Gravity::standard(),
     )
     .unwrap();

@@ -206,7 +206,7 @@ fn twists_sum() {
 use kinestat::chain::SerialChain;
 use kinestat::dimension::{AngularAcceleration, Energy};
 use kinestat::dynamics::{Dynamics, Gravity};
-use kinestat::inertia::{JointInertia, JointInertiaMatrix, RigidBody};
+use kinestat::inertia::{Bodies, JointInertia, JointInertiaMatrix, RigidBody};
 use kinestat::robot::{JointAccelerations, JointForces};
 use kinestat::units::{kg, rad};
 
@@ -244,8 +244,8 @@ fn kinetic_energy<R: Robot>(inertia: &JointInertia<R>, q_dot: &JointRates<R>) ->
 }
 
 /// Bodies of 1–2 kg with their centres of mass off the joint axes, for any arm.
-fn bodies<const N: usize>() -> [RigidBody; N] {
-    std::array::from_fn(|k| {
+fn bodies<R: Robot>() -> Bodies<R> {
+    Bodies::from_fn(|k| {
         let k = k as f64;
         RigidBody::new(
             (1.0 + 0.2 * k) * kg,

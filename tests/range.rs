@@ -818,7 +818,7 @@ fn body_scaled(body: &RigidBody, mass: f64, length: f64) -> RigidBody {
 }
 
 fn panda_dynamics(mass: f64, length: f64) -> Result<Dynamics<Panda, SerialChain<Panda>>, String> {
-    let bodies = catalogue::panda_bodies().map(|b| body_scaled(&b, mass, length));
+    let bodies = catalogue::panda_bodies().map(|b| body_scaled(b, mass, length));
     let g = 9.81 * length;
     Dynamics::new(
         panda_scaled(length),
@@ -1204,16 +1204,14 @@ fn the_dynamics_refuse_what_is_out_of_their_range_and_say_which() {
             [Quantity::from_si(inertia); 3],
         )
     };
-    let refused = |bodies: [RigidBody; 7], chain: SerialChain<Panda>, g: f64| match Dynamics::new(
-        chain,
-        &bodies,
-        Gravity::down(Quantity::from_si(g)),
-    ) {
-        Err(DynamicsError::OutOfRange {
-            parameter, link, ..
-        }) => Some((parameter, link)),
-        Ok(_) => None,
-        Err(e) => panic!("{e}"),
+    let refused = |bodies: kinestat::inertia::Bodies<Panda>, chain: SerialChain<Panda>, g: f64| {
+        match Dynamics::new(chain, &bodies, Gravity::down(Quantity::from_si(g))) {
+            Err(DynamicsError::OutOfRange {
+                parameter, link, ..
+            }) => Some((parameter, link)),
+            Ok(_) => None,
+            Err(e) => panic!("{e}"),
+        }
     };
     let fine = catalogue::panda_bodies();
     let with = |k: usize, b: RigidBody| {
@@ -1287,7 +1285,7 @@ fn the_dynamics_refuse_what_is_out_of_their_range_and_say_which() {
 fn a_massless_arm_needs_exactly_zero_force_at_any_rate() {
     let arm = Dynamics::new(
         catalogue::panda(),
-        &[RigidBody::MASSLESS; 7],
+        &kinestat::inertia::Bodies::new([RigidBody::MASSLESS; 7]),
         Gravity::none(),
     )
     .unwrap();

@@ -220,7 +220,7 @@ fuzz_target!(|data: &[u8]| {
         )
     };
     let bodies: [kinestat::inertia::RigidBody; 7] = core::array::from_fn(body);
-    if let Ok(arm) = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()) {
+    if let Ok(arm) = Dynamics::new(catalogue::panda(), &kinestat::inertia::Bodies::new(bodies), Gravity::standard()) {
         let q = JointPositions::<Panda>::from_si_array(core::array::from_fn(|i| x[20 + i]));
         let q_dot = JointRates::<Panda>::from_si_array(core::array::from_fn(|i| x[27 + i]));
         if let Ok(t) = arm.bias_forces(&q, &q_dot) {

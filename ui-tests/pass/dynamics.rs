@@ -21,6 +21,14 @@ fn main() {
     let tau: JointForces<Panda> = panda.gravity_forces(&q).unwrap();
     let q_ddot = panda.forward_dynamics_with(&q, &q_dot, &tau, &external).unwrap();
     q_dot += q_ddot * (1.0 * ms);
+    // Each arm with its own bodies; another arm of the same model takes them by `as_robot`.
+    kinestat::robot!(Second: kinestat::joint::R7);
+    let second = Dynamics::new(
+        catalogue::panda().as_robot::<Second>(),
+        &catalogue::panda_bodies().as_robot::<Second>(),
+        Gravity::standard(),
+    );
+    assert!(second.is_ok());
     let body = catalogue::panda_bodies()[6].spatial_inertia::<Link<Panda, 7>>();
     let twist = Twist::<Link<Panda, 7>>::zeros();
     let _momentum = body * twist;
