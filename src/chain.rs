@@ -649,8 +649,14 @@ impl<R: Robot> SerialChain<R> {
     }
 
     /// The Jacobian `ⁱJ` expressed in link frame `I` (`Link<R, 0>` is the base, `Link<R, n>`
-    /// the last link), referenced to that frame's origin; an error if there is no frame `I` or a
-    /// joint value is NaN or infinite.
+    /// the last link), referenced to that frame's origin; an error if a joint value is NaN or
+    /// infinite. A frame beyond the arm does not compile:
+    ///
+    /// ```compile_fail
+    /// use kinestat::{catalogue, robot::JointPositions, units::m};
+    /// let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
+    /// let _ = scara.jacobian::<5>(&JointPositions::zeros()); // four joints: frames 0 to 4
+    /// ```
     ///
     /// The table's parameters are finite (checked by [`SerialChain::new`]); lengths beyond
     /// about 1e150 m overflow the cross products and give infinite entries, which every
@@ -658,13 +664,47 @@ impl<R: Robot> SerialChain<R> {
     pub fn jacobian<const I: usize>(
         &self,
         q: &JointPositions<R>,
-    ) -> Result<Jacobian<R, Link<R, I>>, ChainError> {
-        let n = self.joints();
-        if I > n {
-            return Err(ChainError::FrameOutOfRange { frame: I, links: n });
-        }
+    ) -> Result<Jacobian<R, Link<R, I>>, ChainError>
+    where
+        R::Joints: crate::joint::HasLinkFrame<I>,
+    {
         check_joint_values(q)?;
         Ok(self.jacobian_at_frame(I, q))
+    }
+
+    /// The Jacobian in link frame `i` chosen at run time (a loop over an arm's frames), typed
+    /// in [`AnyLink<R>`](crate::robot::AnyLink): its twists meet no typed link frame's.
+    /// [`ChainError::FrameOutOfRange`] beyond the arm; otherwise as
+    /// [`SerialChain::jacobian`].
+    ///
+    /// ```
+    /// use kinestat::catalogue;
+    /// use kinestat::robot::JointPositions;
+    /// let scara = catalogue::scara(kinestat::units::m * 0.4, kinestat::units::m * 0.3).unwrap();
+    /// let q = JointPositions::from_si_array([0.1, 0.2, 0.3, 0.05]);
+    /// assert_eq!((0..=4).filter(|&i| scara.link_jacobian(i, &q).is_ok()).count(), 5);
+    /// assert!(scara.link_jacobian(5, &q).is_err());
+    /// ```
+    pub fn link_jacobian(
+        &self,
+        i: usize,
+        q: &JointPositions<R>,
+    ) -> Result<Jacobian<R, crate::robot::AnyLink<R>>, ChainError> {
+        self.jacobian_in_link(i, q)
+    }
+
+    /// The Jacobian in link frame `i`, typed in the frame `F` the caller names for it.
+    pub(crate) fn jacobian_in_link<F: Frame>(
+        &self,
+        i: usize,
+        q: &JointPositions<R>,
+    ) -> Result<Jacobian<R, F>, ChainError> {
+        let n = self.joints();
+        if i > n {
+            return Err(ChainError::FrameOutOfRange { frame: i, links: n });
+        }
+        check_joint_values(q)?;
+        Ok(self.jacobian_at_frame(i, q))
     }
 
     /// The Jacobian expressed and referenced at link frame `i`, for any frame type `F` that

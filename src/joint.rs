@@ -324,6 +324,40 @@ joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10);
 joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11);
 joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12);
 
+/// An arm of this joint list has link frame `I`: frames 0 (the base) to `n`, one per joint.
+/// [`SerialChain::jacobian::<I>`](crate::chain::SerialChain::jacobian) asks for it, so a frame
+/// beyond the arm is a compile error. Every arm has frames 0 and 1 (it has a joint), so these
+/// hold for any type and generic code needs no bound for them.
+#[diagnostic::on_unimplemented(
+    message = "this arm has no link frame {I}: its link frames are 0 (the base) to its number of joints",
+    label = "no link frame {I} on an arm of these joints",
+    note = "for a frame chosen at run time, use `SerialChain::link_jacobian(i, q)`"
+)]
+pub trait HasLinkFrame<const I: usize> {}
+impl<T: ?Sized> HasLinkFrame<0> for T {}
+impl<T: ?Sized> HasLinkFrame<1> for T {}
+
+macro_rules! link_frames {
+    ($joints:tt: $($i:literal)*) => {
+        $(link_frames!(@one $joints $i);)*
+    };
+    (@one ($($j:ident),*) $i:literal) => {
+        #[diagnostic::do_not_recommend]
+        impl<$($j: Joint),*> HasLinkFrame<$i> for ($($j,)*) {}
+    };
+}
+link_frames!((J1, J2): 2);
+link_frames!((J1, J2, J3): 2 3);
+link_frames!((J1, J2, J3, J4): 2 3 4);
+link_frames!((J1, J2, J3, J4, J5): 2 3 4 5);
+link_frames!((J1, J2, J3, J4, J5, J6): 2 3 4 5 6);
+link_frames!((J1, J2, J3, J4, J5, J6, J7): 2 3 4 5 6 7);
+link_frames!((J1, J2, J3, J4, J5, J6, J7, J8): 2 3 4 5 6 7 8);
+link_frames!((J1, J2, J3, J4, J5, J6, J7, J8, J9): 2 3 4 5 6 7 8 9);
+link_frames!((J1, J2, J3, J4, J5, J6, J7, J8, J9, J10): 2 3 4 5 6 7 8 9 10);
+link_frames!((J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11): 2 3 4 5 6 7 8 9 10 11);
+link_frames!((J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12): 2 3 4 5 6 7 8 9 10 11 12);
+
 /// Two revolute joints.
 pub type Rr = (Revolute, Revolute);
 /// Three revolute joints.

@@ -140,6 +140,14 @@ robot_frame!(
 );
 
 robot_frame!(
+    /// A link frame of robot `R` chosen by its number at run time
+    /// ([`SerialChain::link_jacobian`](crate::chain::SerialChain::link_jacobian)): which one
+    /// is a value, so its twists and Jacobians meet those of no [`Link<R, I>`].
+    AnyLink,
+    "link chosen at run time"
+);
+
+robot_frame!(
     /// The frame at robot `R`'s tool point with the base's axes — the reference of most
     /// Cartesian controllers (Pinocchio's `LOCAL_WORLD_ALIGNED`): a twist in it is the tool
     /// point's velocity and the angular velocity, both in base coordinates.

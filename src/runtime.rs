@@ -435,18 +435,12 @@ fn revolute_frames<R: Robot>(
 ) -> Result<Vec<FrameColumns>, RuntimeError> {
     let chain = table.chain::<R>()?;
     let q = JointPositions::<R>::from_si(VectorStorage::from_slice(angles));
-    let mut out = Vec::new();
-    macro_rules! frames {
-        ($($i:literal),*) => {
-            $(match chain.jacobian::<$i>(&q) {
-                Ok(j) => out.push((FrameName::LinkFrame($i), columns_of(&j))),
-                Err(ChainError::FrameOutOfRange { .. }) => {}
-                Err(e) => return Err(e.into()),
-            })*
-        };
-    }
-    frames!(0, 1, 2, 3, 4, 5, 6, 7);
-    Ok(out)
+    (0..=chain.joints())
+        .map(|i| {
+            let j = chain.jacobian_in_link::<Expressing>(i, &q)?;
+            Ok((FrameName::LinkFrame(i), columns_of(&j)))
+        })
+        .collect()
 }
 
 /// The analysis of columns given per frame (the first is the base frame's), in the order of

@@ -163,7 +163,7 @@ fn radical_is_self_reciprocal_and_frame_invariant() {
             let j0: Jacobian<J, Base<J>> = chain.jacobian::<0>(&q).unwrap();
             let d0 = decompose(&j0).unwrap();
             let dg = decompose(&j0.expressed_in(&general())).unwrap();
-            let dn = decompose(&chain.jacobian::<3>(&q).unwrap()).unwrap();
+            let dn = decompose(&chain.link_jacobian(3, &q).unwrap()).unwrap();
             let (r0, rg, rn) = (check(name, &d0), check(name, &dg), check(name, &dn));
             assert_eq!(
                 (r0, rg),

@@ -15,7 +15,10 @@ use kinestat::Quantity;
 use nalgebra::DMatrix;
 
 /// The Jacobian in frame `I` as a dynamic matrix of SI numbers.
-fn jac<J: Robot, const I: usize>(chain: &SerialChain<J>, q: &[f64]) -> DMatrix<f64> {
+fn jac<J: Robot, const I: usize>(chain: &SerialChain<J>, q: &[f64]) -> DMatrix<f64>
+where
+    J::Joints: kinestat::joint::HasLinkFrame<I>,
+{
     let q = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
     let j = chain.jacobian::<I>(&q).unwrap();
     DMatrix::from_column_slice(6, kinestat::robot::joint_count::<J>(), j.as_si().as_slice())
@@ -440,23 +443,29 @@ fn mismatched_tables_are_typed_errors() {
     ));
     let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).unwrap();
     let q = JointPositions::<PlanarRrr>::zeros();
+    // Frame 4 of a three-joint arm: `jacobian::<4>` does not compile
+    // (`ui-tests/jacobian_frame_beyond_the_arm.rs`); chosen at run time, it is an error.
     assert_eq!(
-        chain.jacobian::<4>(&q).unwrap_err(),
+        chain.link_jacobian(4, &q).unwrap_err(),
         ChainError::FrameOutOfRange { frame: 4, links: 3 }
     );
+    let (typed, any) = (
+        chain.jacobian::<3>(&q).unwrap(),
+        chain.link_jacobian(3, &q).unwrap(),
+    );
+    assert_eq!(typed.as_si(), any.as_si());
 }
 
 /// `det(ⁱJ ⁱJᵀ)` for every link frame `i` of a 7-joint arm.
 fn det_jjt_all_frames<J: Robot>(chain: &SerialChain<J>, q: &[f64]) -> Vec<f64> {
-    macro_rules! frames {
-        ($($i:literal),*) => {
-            vec![$({
-                let j = jac::<_, $i>(chain, q);
-                (&j * j.transpose()).determinant()
-            }),*]
-        };
-    }
-    frames!(0, 1, 2, 3, 4, 5, 6, 7)
+    let q = JointPositions::<J>::from_si(kinestat::typelevel::VectorStorage::from_slice(q));
+    (0..=7)
+        .map(|i| {
+            let j = chain.link_jacobian(i, &q).unwrap();
+            let j = DMatrix::from_column_slice(6, 7, j.as_si().as_slice());
+            (&j * j.transpose()).determinant()
+        })
+        .collect()
 }
 
 #[test]

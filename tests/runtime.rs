@@ -26,17 +26,18 @@ fn same_as_typed<R: Robot>(name: &str, chain: &SerialChain<R>) {
     let analysis = analyse_table(&DhTable::from(chain), &Q[..n]).unwrap();
     assert_eq!(analysis.kinds, <R::Joints as JointList>::KINDS, "{name}");
     let redundant = n > 6;
-    macro_rules! frames {
-        ($($i:literal),*) => {
-            $(if let Ok(j) = chain.jacobian::<$i>(&q) {
-                let f = analysis.frame(FrameName::LinkFrame($i)).unwrap();
-                let det = if redundant { LengthPowers::of_det_jjt(&j).unwrap() } else { LengthPowers::of_det_jtj(&j).unwrap() };
-                assert_eq!(f.det_units.to_string(), det.to_string(), "{name} frame {}", $i);
-                assert_eq!(f.pseudo_inverse_consistent, pseudo_inverse_witness(&j).is_ok(), "{name} frame {}", $i);
-            })*
+    for i in 0..=n {
+        let j = chain.link_jacobian(i, &q).unwrap();
+        let f = analysis.frame(FrameName::LinkFrame(i)).unwrap();
+        let det = if redundant {
+            LengthPowers::of_det_jjt(&j).unwrap()
+        } else {
+            LengthPowers::of_det_jtj(&j).unwrap()
         };
+        assert_eq!(f.det_units.to_string(), det.to_string(), "{name} frame {i}");
+        let consistent = pseudo_inverse_witness(&j).is_ok();
+        assert_eq!(f.pseudo_inverse_consistent, consistent, "{name} frame {i}");
     }
-    frames!(0, 1, 2, 3, 4, 5, 6, 7);
     let j0 = chain.jacobian::<0>(&q).unwrap();
     assert_eq!(
         analysis.decouple_set.class(),

@@ -25,14 +25,9 @@ const CONFIGS: [[f64; 7]; 3] = [
 /// general position, as strings.
 fn units<J: Robot>(chain: &SerialChain<J>, q: &[f64], redundant: bool) -> (Vec<String>, String) {
     let q = JointPositions::<J>::from_si(VectorStorage::from_slice(q));
-    macro_rules! frames {
-        ($($i:literal),*) => {{
-            let mut out = Vec::new();
-            $(if let Ok(j) = chain.jacobian::<$i>(&q) { out.push(det_units(&j, redundant)); })*
-            out
-        }};
-    }
-    let per_frame = frames!(0, 1, 2, 3, 4, 5, 6, 7);
+    let per_frame = (0..=chain.joints())
+        .map(|i| det_units(&chain.link_jacobian(i, &q).unwrap(), redundant))
+        .collect();
     // A frame translated from the base and turned: "general" in the tables.
     let g = TwistTransform::<Link<J, 0>, General>::new(
         Rotation3::from_euler_angles(0.3, -0.2, 0.5),

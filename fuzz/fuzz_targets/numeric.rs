@@ -138,7 +138,7 @@ fuzz_target!(|data: &[u8]| {
             let _ = chain.forward_kinematics(&q);
             let _ = chain.jacobian::<0>(&q);
             let _ = chain.jacobian::<2>(&q);
-            let _ = chain.jacobian::<9>(&q);
+            let _ = chain.link_jacobian(9, &q);
             let _ = chain.screw_system_class(&q);
             // The run-time analysis of the same table.
             let dh = kinestat::table::DhTable::from(&chain);

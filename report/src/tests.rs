@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use kinestat::analysis::{decouple_set, pseudo_inverse_witness, LengthPowers};
 use kinestat::catalogue;
-use kinestat::chain::{ChainError, Jacobian, SerialChain};
+use kinestat::chain::{Jacobian, SerialChain};
 use kinestat::decomposition::decompose;
 use kinestat::frame::{Frame, TwistTransform};
 use kinestat::joint::JointList;
@@ -56,20 +56,16 @@ fn typed_rows<J: Robot>(
     let values = joint_values(options, kinds);
     let q = JointPositions::<J>::from_si_fn(|i| values[i]);
     let mut results: Vec<(String, String, bool)> = Vec::new();
-    macro_rules! frames {
-        ($($i:literal),*) => {
-            $(match chain.jacobian::<$i>(&q) {
-                Ok(j) if j.check_finite().is_ok() => {
-                    let (u, d) = analyse(&j, redundant);
-                    results.push(($i.to_string(), u, d));
-                }
-                Ok(_) => report.problem(name, format!("{name}: frame {} is not finite", $i)),
-                Err(ChainError::FrameOutOfRange { .. }) => {}
-                Err(e) => report.problem(name, format!("{name}: {e}")),
-            })*
-        };
+    for i in 0..=chain.joints() {
+        match chain.link_jacobian(i, &q) {
+            Ok(j) if j.check_finite().is_ok() => {
+                let (u, d) = analyse(&j, redundant);
+                results.push((i.to_string(), u, d));
+            }
+            Ok(_) => report.problem(name, format!("{name}: frame {i} is not finite")),
+            Err(e) => report.problem(name, format!("{name}: {e}")),
+        }
     }
-    frames!(0, 1, 2, 3, 4, 5, 6, 7);
     let j0 = match chain.jacobian::<0>(&q) {
         Ok(j0) if j0.check_finite().is_ok() => j0,
         _ => return,
