@@ -107,6 +107,9 @@ impl<R: Robot, const I: usize> Tag for Link<R, I> {
     fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(out, "{} link {I}", R::NAME)
     }
+    fn write_identity(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(out, "{} link {I}", core::any::type_name::<R>())
+    }
 }
 impl<R: Robot, const I: usize> Frame for Link<R, I> {}
 
@@ -125,6 +128,9 @@ macro_rules! robot_frame {
         impl<R: Robot> Tag for $name<R> {
             fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
                 write!(out, concat!("{} ", $suffix), R::NAME)
+            }
+            fn write_identity(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                write!(out, concat!("{} ", $suffix), core::any::type_name::<R>())
             }
         }
         impl<R: Robot> Frame for $name<R> {}

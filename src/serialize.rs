@@ -5,10 +5,12 @@
 //! A quantity is `{"value": 0.25, "unit": "m/s"}` (the value in the unit written, SI by
 //! default; a revolute joint's position in `rad`); a vector is the list of its components in
 //! that form, a matrix the list of its rows. Data also says where it lives: a twist or a
-//! wrench names its frame (`{"frame": "Scara link 2", "components": […]}`), joint vectors their
-//! robot (`{"joints": "Scara", …}`), a Jacobian both (`"row_frame"`, `"column_joints"`), and a
-//! chain its robot; reading into another frame or robot is an error ([`SpaceMismatch`]),
-//! so a twist of one arm never comes back as another's. Reading accepts any unit expression of
+//! wrench names its frame (`{"frame": "kinestat::catalogue::Scara link 2", "components": […]}`),
+//! joint vectors their robot (`{"joints": "kinestat::catalogue::Scara", …}`), a Jacobian both
+//! (`"row_frame"`, `"column_joints"`), and a chain its robot; reading into another frame or
+//! robot is an error ([`SpaceMismatch`]), so a twist of one arm never comes back as another's.
+//! The names written are the types' paths ([`crate::space::Tag::write_identity`]), so a robot
+//! of one's own called `Scara` does not read the catalogue's SCARA's data. Reading accepts any unit expression of
 //! the right dimension
 //! (`{"value": 250, "unit": "mm/s"}`) and rejects a wrong one with the message of
 //! [`crate::parse::ParseError`], naming the component or entry. A [`Metric`] is its matrix,
@@ -203,9 +205,9 @@ impl core::error::Error for SpaceMismatch {}
 fn check_tag<U: Shape>(prefix: &str, found: Option<&String>) -> Result<(), SpaceMismatch> {
     match U::tag() {
         None => Ok(()),
-        Some(tag) if found != Some(&tag.to_string()) => Err(SpaceMismatch {
+        Some(tag) if found != Some(&tag.identity().to_string()) => Err(SpaceMismatch {
             what: format!("{prefix}{}", tag.kind()),
-            expected: tag.to_string(),
+            expected: tag.identity().to_string(),
             found: found.cloned(),
         }),
         Some(_) => Ok(()),
@@ -222,7 +224,9 @@ struct TaggedVector {
 }
 
 /// A vector is the list of its components; a vector of a frame or a robot's joint space is
-/// `{"frame": "Scara link 2", "components": [...]}` or `{"joints": "Scara", "components": [...]}`.
+/// `{"frame": "kinestat::catalogue::Scara link 2", "components": [...]}` or
+/// `{"joints": "kinestat::catalogue::Scara", "components": [...]}`: the tag's written
+/// identity, its type's path, so that two robots of one name do not read each other's data.
 fn serialize_vector<V: TypedVector, Se: Serializer>(
     v: &V,
     serializer: Se,
@@ -244,7 +248,7 @@ fn serialize_vector<V: TypedVector, Se: Serializer>(
         None => components.serialize(serializer),
         Some(tag) => {
             let mut s = serializer.serialize_struct("Vector", 2)?;
-            let name = tag.to_string();
+            let name = tag.identity().to_string();
             match tag.kind() {
                 "joints" => s.serialize_field("joints", &name)?,
                 _ => s.serialize_field("frame", &name)?,
@@ -320,7 +324,8 @@ struct TaggedMatrix {
 
 /// A matrix is the list of its rows, each entry written with its units; a matrix between
 /// tagged spaces names them: a Jacobian is
-/// `{"row_frame": "Scara link 0", "column_joints": "Scara", "rows": [...]}`.
+/// `{"row_frame": "kinestat::catalogue::Scara link 0", "column_joints":
+/// "kinestat::catalogue::Scara", "rows": [...]}`.
 impl<K: Dimension, R: Shape, C: Shape> Serialize for Matrix<K, R, C> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
         let si = self.as_si();
@@ -342,14 +347,14 @@ impl<K: Dimension, R: Shape, C: Shape> Serialize for Matrix<K, R, C> {
         }
         let mut s = serializer.serialize_struct("Matrix", 3)?;
         if let Some(tag) = R::tag() {
-            let name = tag.to_string();
+            let name = tag.identity().to_string();
             match tag.kind() {
                 "joints" => s.serialize_field("row_joints", &name)?,
                 _ => s.serialize_field("row_frame", &name)?,
             }
         }
         if let Some(tag) = C::tag() {
-            let name = tag.to_string();
+            let name = tag.identity().to_string();
             match tag.kind() {
                 "joints" => s.serialize_field("column_joints", &name)?,
                 _ => s.serialize_field("column_frame", &name)?,
@@ -452,16 +457,17 @@ fn written(values: &[f64]) -> Vec<Option<f64>> {
     values.iter().map(|v| v.is_finite().then_some(*v)).collect()
 }
 
-/// A chain is `{"robot": "Scara", "convention": …, "rows": […]}`, with `"tool"` and `"limits"`
-/// when it has them. On reading, `"robot"` may be left out (a description of an arm, not yet
-/// of one robot); if it is given, it must be the name of the robot read into.
+/// A chain is `{"robot": "kinestat::catalogue::Scara", "convention": …, "rows": […]}` (the
+/// robot's written identity, [`crate::space::Tag::write_identity`]), with `"tool"` and
+/// `"limits"` when it has them. On reading, `"robot"` may be left out (a description of an
+/// arm, not yet of one robot); if it is given, it must be the identity of the robot read into.
 impl<R: Robot> Serialize for SerialChain<R> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
         let tool = self.tool_transform();
         let q = tool.rotation.quaternion();
         let limits = self.limits();
         let table = Table {
-            robot: Some(R::NAME.into()),
+            robot: Some(crate::space::TagName::of::<R>().identity().to_string()),
             convention: self.convention(),
             rows: self.rows().to_vec(),
             tool: (tool != nalgebra::Isometry3::identity()).then(|| ToolPose {
@@ -486,10 +492,13 @@ impl<R: Robot> Serialize for SerialChain<R> {
 impl<'de, R: Robot> Deserialize<'de> for SerialChain<R> {
     fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
         let table = Table::deserialize(deserializer)?;
-        if let Some(found) = table.robot.filter(|name| name != R::NAME) {
+        if let Some(found) = table
+            .robot
+            .filter(|name| *name != crate::space::TagName::of::<R>().identity().to_string())
+        {
             return Err(de::Error::custom(SpaceMismatch {
                 what: "robot".into(),
-                expected: R::NAME.into(),
+                expected: crate::space::TagName::of::<R>().identity().to_string(),
                 found: Some(found),
             }));
         }

@@ -193,6 +193,14 @@ pub trait Tag: 'static {
     /// Writes the name that serialized data carries and that is checked on reading
     /// (`"Scara link 2"`); [`TagName::of`] makes it a value that prints it.
     fn write_name(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result;
+    /// Writes the identity that serialized data carries and that is checked on reading: unique
+    /// per type, so that two robots or frames of one name (a user's `Scara` and the
+    /// catalogue's, a hand-written tag named "Scara link 2") do not read each other's data.
+    /// The type's path (`"kinestat::catalogue::Scara"`); a robot's link frames add their
+    /// number (`"kinestat::catalogue::Scara link 2"`).
+    fn write_identity(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        out.write_str(core::any::type_name::<Self>())
+    }
     /// Whether dimensionless component `i` of a space with this tag is an angle.
     fn is_angle(_i: usize) -> bool {
         false
@@ -213,6 +221,7 @@ pub trait Tag: 'static {
 pub struct TagName {
     kind: &'static str,
     write: fn(&mut core::fmt::Formatter<'_>) -> core::fmt::Result,
+    identity: fn(&mut core::fmt::Formatter<'_>) -> core::fmt::Result,
 }
 
 impl TagName {
@@ -221,11 +230,30 @@ impl TagName {
         TagName {
             kind: T::kind(),
             write: T::write_name,
+            identity: T::write_identity,
         }
     }
     /// What the tag names: `"frame"` or `"joints"`.
     pub fn kind(&self) -> &'static str {
         self.kind
+    }
+    /// The written identity ([`Tag::write_identity`]), as serialized data carries it.
+    ///
+    /// ```
+    /// use kinestat::catalogue::Scara;
+    /// use kinestat::robot::Link;
+    /// use kinestat::space::TagName;
+    /// let tag = TagName::of::<Link<Scara, 2>>();
+    /// assert_eq!(tag.identity().to_string(), "kinestat::catalogue::Scara link 2");
+    /// ```
+    pub fn identity(&self) -> impl core::fmt::Display {
+        struct Identity(fn(&mut core::fmt::Formatter<'_>) -> core::fmt::Result);
+        impl core::fmt::Display for Identity {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                (self.0)(f)
+            }
+        }
+        Identity(self.identity)
     }
 }
 

@@ -29,7 +29,7 @@ fn vectors_write_each_component_with_its_units() {
     let v = Twist::<Base<Scara>>::from_si_array([0.1, 0.0, 0.0, 0.0, 0.0, 1.5]);
     let text = serde_json::to_string(&v).unwrap();
     assert!(
-        text.starts_with(r#"{"frame":"Scara link 0","components":[{"value":0.1,"unit":"m/s"}"#),
+        text.starts_with(r#"{"frame":"kinestat::catalogue::Scara link 0","components":[{"value":0.1,"unit":"m/s"}"#),
         "{text}"
     );
     assert!(
@@ -40,17 +40,17 @@ fn vectors_write_each_component_with_its_units() {
     assert_eq!(back, v);
     // Joint rates of an R-P arm in other units; a swapped pair of units is refused.
     let rates: JointRates<Rp> = serde_json::from_str(
-        r#"{"joints": "Rp", "components": [{"value": 90, "unit": "deg/s"}, {"value": 5, "unit": "cm/s"}]}"#,
+        r#"{"joints": "serde::Rp", "components": [{"value": 90, "unit": "deg/s"}, {"value": 5, "unit": "cm/s"}]}"#,
     )
     .unwrap();
     assert!((rates.get::<1>().si() - 0.05).abs() < 1e-15);
     let err = serde_json::from_str::<JointRates<Rp>>(
-        r#"{"joints": "Rp", "components": [{"value": 5, "unit": "cm/s"}, {"value": 90, "unit": "deg/s"}]}"#,
+        r#"{"joints": "serde::Rp", "components": [{"value": 5, "unit": "cm/s"}, {"value": 90, "unit": "deg/s"}]}"#,
     )
     .unwrap_err();
     assert!(err.to_string().contains("component 0"), "{err}");
     assert!(serde_json::from_str::<JointRates<Rp>>(
-        r#"{"joints": "Rp", "components": [{"value": 1, "unit": "rad/s"}]}"#
+        r#"{"joints": "serde::Rp", "components": [{"value": 1, "unit": "rad/s"}]}"#
     )
     .is_err());
     let _: Quantity<Velocity> = rates.get::<1>();
@@ -64,8 +64,8 @@ fn jacobians_round_trip_entry_by_entry() {
     let text = serde_json::to_string(&j).unwrap();
     // The Jacobian says where it lives: twists of the SCARA's base, its joint space.
     let value: serde_json::Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(value["row_frame"], "Scara link 0");
-    assert_eq!(value["column_joints"], "Scara");
+    assert_eq!(value["row_frame"], "kinestat::catalogue::Scara link 0");
+    assert_eq!(value["column_joints"], "kinestat::catalogue::Scara");
     // Linear rows: m/s per rad/s (m) for the revolute joints, m/s per m/s (1) for the
     // slider; angular rows: rad/s per rad/s (1), rad/s per m/s (1/m).
     let units = |r: usize| -> Vec<String> {
@@ -96,7 +96,7 @@ fn metrics_are_checked_positive_definite_on_reading() {
     // 0.1 kg·m² may be written as 1000 kg·cm².
     assert!(
         text.starts_with(
-            r#"{"row_frame":"Scara link 2","column_frame":"Scara link 2","rows":[[{"value":2.0,"unit":"kg"}"#
+            r#"{"row_frame":"kinestat::catalogue::Scara link 2","column_frame":"kinestat::catalogue::Scara link 2","rows":[[{"value":2.0,"unit":"kg"}"#
         ),
         "{text}"
     );
@@ -146,7 +146,7 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
     let ur5 = catalogue::ur5();
     let text = serde_json::to_string(&ur5).unwrap();
     assert!(
-        text.starts_with(r#"{"robot":"Ur5","convention":"standard","rows":[{"kind":"revolute""#),
+        text.starts_with(r#"{"robot":"kinestat::catalogue::Ur5","convention":"standard","rows":[{"kind":"revolute""#),
         "{text}"
     );
     let back: SerialChain<Ur5> = serde_json::from_str(&text).unwrap();
@@ -157,7 +157,7 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
     kinestat::robot!(R4: (Revolute, Revolute, Revolute, Revolute));
     kinestat::robot!(ThreeR: Rrr);
     let scara = serde_json::to_string(&catalogue::scara(0.7 * m, 0.45 * m).unwrap()).unwrap();
-    let rrrp = scara.replacen(r#""robot":"Scara","#, "", 1);
+    let rrrp = scara.replacen(r#""robot":"kinestat::catalogue::Scara","#, "", 1);
     assert_ne!(rrrp, scara);
     let err = serde_json::from_str::<SerialChain<R4>>(&rrrp)
         .map(|_| ())
@@ -176,7 +176,7 @@ fn dh_tables_read_in_any_units_and_are_checked_against_the_joint_list() {
         .unwrap_err();
     assert!(
         err.to_string()
-            .contains(r#"written in robot "Scara", read as robot "Rrrp2""#),
+            .contains(r#"written in robot "kinestat::catalogue::Scara", read as robot "kinestat::catalogue::Rrrp2""#),
         "{err}"
     );
     // A length where an angle belongs.
@@ -199,13 +199,14 @@ fn data_read_into_another_frame_or_robot_is_refused() {
     let err = serde_json::from_str::<Twist<Link<Scara, 2>>>(&text).unwrap_err();
     assert!(
         err.to_string()
-            .contains(r#"written in frame "Scara link 0", read as frame "Scara link 2""#),
+            .contains(r#"written in frame "kinestat::catalogue::Scara link 0", read as frame "kinestat::catalogue::Scara link 2""#),
         "{err}"
     );
     // The same link of another robot with the same joints.
     let err = serde_json::from_str::<Twist<Base<Rrrp2>>>(&text).unwrap_err();
     assert!(
-        err.to_string().contains(r#"read as frame "Rrrp2 link 0""#),
+        err.to_string()
+            .contains(r#"read as frame "kinestat::catalogue::Rrrp2 link 0""#),
         "{err}"
     );
     // A user frame.
@@ -225,7 +226,7 @@ fn data_read_into_another_frame_or_robot_is_refused() {
     let rates = JointRates::<Scara>::from_si_array([0.1, 0.2, 0.3, 0.4]);
     let text = serde_json::to_string(&rates).unwrap();
     assert!(
-        text.starts_with(r#"{"joints":"Scara","components":"#),
+        text.starts_with(r#"{"joints":"kinestat::catalogue::Scara","components":"#),
         "{text}"
     );
     assert_eq!(
@@ -235,7 +236,7 @@ fn data_read_into_another_frame_or_robot_is_refused() {
     let err = serde_json::from_str::<JointRates<Rrrp2>>(&text).unwrap_err();
     assert!(
         err.to_string()
-            .contains(r#"written in joints "Scara", read as joints "Rrrp2""#),
+            .contains(r#"written in joints "kinestat::catalogue::Scara", read as joints "kinestat::catalogue::Rrrp2""#),
         "{err}"
     );
 
@@ -265,7 +266,7 @@ fn joint_angles_are_written_in_radians() {
         .map(|i| value["components"][i]["unit"].as_str().unwrap())
         .collect();
     assert_eq!(units, ["rad", "rad", "rad", "m"]);
-    let in_degrees = r#"{"joints": "Scara", "components": [
+    let in_degrees = r#"{"joints": "kinestat::catalogue::Scara", "components": [
         {"value": 90, "unit": "deg"}, {"value": 0, "unit": "rad"},
         {"value": 0, "unit": "rad"}, {"value": 200, "unit": "mm"}]}"#;
     let back: JointPositions<Scara> = serde_json::from_str(in_degrees).unwrap();
@@ -344,7 +345,7 @@ fn bare_numbers_where_quantities_are_expected_say_what_was_expected() {
     );
     assert!(!text.contains("Written"), "{text}");
     let err = serde_json::from_str::<Twist<Base<Scara>>>(
-        r#"{"frame": "Scara link 0", "components": [0.1, 0, 0, 0, 0, 1.5]}"#,
+        r#"{"frame": "kinestat::catalogue::Scara link 0", "components": [0.1, 0, 0, 0, 0, 1.5]}"#,
     )
     .unwrap_err();
     assert!(
@@ -404,4 +405,44 @@ fn a_chain_keeps_its_tool_and_limits_through_serde() {
     value["limits"]["upper"][1] = serde_json::json!(-10.0);
     let err = serde_json::from_value::<SerialChain<Ur5>>(value).unwrap_err();
     assert!(err.to_string().contains("joint 2"), "{err}");
+}
+
+/// Issue 26: two robots of one name (a user's `Scara` and the catalogue's) and a hand-written
+/// tag that calls itself "Scara link 2" do not read each other's data: the written identity is
+/// the type's path, not its name.
+#[test]
+fn robots_and_frames_of_one_name_do_not_read_each_others_data() {
+    mod mine {
+        kinestat::robot!(pub Scara: kinestat::joint::Rrrp);
+    }
+    let theirs = JointRates::<Scara>::from_si_array([0.1, 0.2, 0.3, 0.4]);
+    let text = serde_json::to_string(&theirs).unwrap();
+    let err = serde_json::from_str::<JointRates<mine::Scara>>(&text).unwrap_err();
+    assert!(
+        err.to_string().contains(
+            "serde::robots_and_frames_of_one_name_do_not_read_each_others_data::mine::Scara"
+        ),
+        "{err}"
+    );
+    // Their names are equal, and print so.
+    assert_eq!(
+        <mine::Scara as kinestat::robot::Robot>::NAME,
+        <Scara as kinestat::robot::Robot>::NAME
+    );
+    let twist = Twist::<Link<Scara, 2>>::from_si_array([0.1, 0.0, 0.0, 0.0, 0.0, 1.5]);
+    let text = serde_json::to_string(&twist).unwrap();
+    assert!(serde_json::from_str::<Twist<Link<mine::Scara, 2>>>(&text).is_err());
+    // A tag of one's own named as the catalogue's link frame.
+    enum Impostor {}
+    impl kinestat::space::Tag for Impostor {
+        fn write_name(out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            out.write_str("Scara link 2")
+        }
+    }
+    impl kinestat::frame::Frame for Impostor {}
+    let forged = serde_json::to_string(&Twist::<Impostor>::from_si_array([1.0; 6])).unwrap();
+    let err = serde_json::from_str::<Twist<Link<Scara, 2>>>(&forged).unwrap_err();
+    assert!(err.to_string().contains("Impostor"), "{err}");
+    // Its own data it reads.
+    assert!(serde_json::from_str::<Twist<Impostor>>(&forged).is_ok());
 }
