@@ -128,11 +128,34 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
     /// [`LinalgError::RankDeficient`] past the rank found (`σᵢ > 0`),
     /// [`LinalgError::InvalidParameter`] for a size that is not positive and finite, and
     /// [`LinalgError::Overflow`] where the axis does not fit an `f64`.
-    pub fn principal_axis<S: Dimension>(
+    ///
+    /// The axis' scale follows from the size's units: `√(size / K_x)` (rad/s for a size in J
+    /// and a joint metric in kg·m²), so a call needs no annotation:
+    ///
+    /// ```
+    /// use kinestat::catalogue::{self, Panda};
+    /// use kinestat::dimension::{Mass, MomentOfInertia};
+    /// use kinestat::robot::{Base, JointPositions, Joints};
+    /// use kinestat::screw::TwistShape;
+    /// use kinestat::units::J;
+    /// use kinestat::Metric;
+    /// let q = JointPositions::<Panda>::from_si_array([0.1, -0.4, 0.2, -1.8, 0.1, 1.5, 0.7]);
+    /// let jacobian = catalogue::panda().jacobian::<0>(&q).unwrap();
+    /// let m_v = Metric::<Mass, TwistShape<Base<Panda>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.2, 0.2, 0.2]).unwrap();
+    /// let m_q = Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si([1.0; 7]).unwrap();
+    /// let svd = jacobian.weighted_svd(&m_v, &m_q).unwrap();
+    /// let (rates, twist) = svd.principal_axis(0, 2.0 * J).unwrap(); // q̇ with ½|q̇|²_M = 1 J
+    /// assert!((m_q.norm_squared(&rates) - 2.0 * J).abs().si() < 1e-12);
+    /// assert!(m_v.norm_squared(&(jacobian * rates - twist)).si() < 1e-20);
+    /// ```
+    pub fn principal_axis<D: Dimension>(
         &self,
         i: usize,
-        size: Quantity<Prod<Kx, Prod<S, S>>>,
-    ) -> Result<PrincipalAxis<K, S, R, C>, LinalgError> {
+        size: Quantity<D>,
+    ) -> Result<PrincipalAxis<K, AxisScale<D, Kx>, R, C>, LinalgError>
+    where
+        Quot<D, Kx>: SquareRoot,
+    {
         if !(size.si() > 0.0 && size.si().is_finite()) {
             return Err(LinalgError::InvalidParameter {
                 parameter: "size of a principal axis",
@@ -183,6 +206,10 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
         }
     }
 }
+
+/// The scale of a principal axis of `M_x`-size of dimension `D` ([`WeightedSvd::principal_axis`]):
+/// `√(D / K_x)`.
+pub type AxisScale<D, Kx> = Sqrt<Quot<D, Kx>>;
 
 /// A principal axis of a weighted SVD: a direction `x` of the column space (scale `S`) and
 /// the `A x` it gives (scale `K S`), [`WeightedSvd::principal_axis`].

@@ -616,12 +616,11 @@ fn weighted_inverse_svd_filters_of_a_scaled_jacobian() {
     let size = Quantity::<MomentOfInertia>::from_si(2.0);
     macro_rules! axis {
         ($s:expr) => {
-            $s.principal_axis::<kinestat::dimension::Dimensionless>(0, size)
-                .map(|(x, y)| {
-                    let mut v: Vec<f64> = x.as_si_slice().to_vec();
-                    v.extend(y.as_si_slice().iter().copied());
-                    v
-                })
+            $s.principal_axis(0, size).map(|(x, y)| {
+                let mut v: Vec<f64> = x.as_si_slice().to_vec();
+                v.extend(y.as_si_slice().iter().copied());
+                v
+            })
         };
     }
     let reference = axis!(svd).unwrap();

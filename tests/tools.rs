@@ -124,7 +124,7 @@ fn a_tool_pose_that_is_not_finite_is_refused() {
 /// `det(M_v) det(J M_q⁻¹ Jᵀ)` (an independent formula) and does not change with the units.
 #[test]
 fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability() {
-    use kinestat::dimension::{Mass, MomentOfInertia, Prod, Quantity};
+    use kinestat::dimension::{Mass, MomentOfInertia};
     use kinestat::robot::{Base, Joints};
     use kinestat::screw::TwistShape;
     use kinestat::units::{mm, UnitSystem, J as joule};
@@ -142,23 +142,21 @@ fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability()
     let svd = j.weighted_svd(&m_v, &m_q).unwrap();
     assert_eq!(svd.singular_values_squared.len(), 6);
     // Joint rates of kinetic energy 1 J (|q̇|²_M = 2 J) along each principal direction.
-    use kinestat::dimension::AngularVelocity;
-    let size: Quantity<Prod<MomentOfInertia, Prod<AngularVelocity, AngularVelocity>>> = 2.0 * joule;
+    // The axes' scale, rad/s, follows from the size's units (J over the metric's kg·m²).
+    let size = 2.0 * joule;
     let axes: Vec<_> = (0..6)
-        .map(|i| svd.principal_axis::<AngularVelocity>(i, size).unwrap())
+        .map(|i| svd.principal_axis(i, size).unwrap())
         .collect();
     // Past the rank, and sizes that are no size: typed errors, not axes of NaN.
     assert_eq!(
-        svd.principal_axis::<AngularVelocity>(6, size).unwrap_err(),
+        svd.principal_axis(6, size).unwrap_err(),
         kinestat::LinalgError::RankDeficient {
             rank: 6,
             required: 7
         }
     );
     for bad in [-1.0, 0.0, f64::NAN, f64::INFINITY] {
-        let err = svd
-            .principal_axis::<AngularVelocity>(0, Quantity::from_si(bad))
-            .unwrap_err();
+        let err = svd.principal_axis(0, size * bad).unwrap_err();
         assert!(
             matches!(err, kinestat::LinalgError::InvalidParameter { .. }),
             "{bad}: {err}"
@@ -166,7 +164,7 @@ fn the_weighted_svd_gives_typed_principal_axes_and_a_consistent_manipulability()
     }
     // The largest size there is: finite axes (√1e308 = 1e154 times unit ones), or an overflow
     // error, never infinite entries.
-    match svd.principal_axis::<AngularVelocity>(0, Quantity::from_si(f64::MAX)) {
+    match svd.principal_axis(0, size * (f64::MAX / 2.0)) {
         Ok((x, y)) => assert!(x.as_si().amax().is_finite() && y.as_si().amax().is_finite()),
         Err(e) => assert!(matches!(e, kinestat::LinalgError::Overflow { .. }), "{e}"),
     }

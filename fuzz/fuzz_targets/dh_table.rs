@@ -2,7 +2,6 @@
 //! the same table, and a chain made from it gives finite Jacobians or an error.
 #![no_main]
 
-
 use kinestat::robot::JointPositions;
 use kinestat::table::DhTable;
 use libfuzzer_sys::fuzz_target;

@@ -7,8 +7,8 @@
 use kinestat::analysis::{decouple_set, manipulability, pseudo_inverse_witness, LengthPowers};
 use kinestat::chain::{Convention, DhRow, Jacobian, SerialChain};
 use kinestat::dimension::{Dimensionless, Mass};
+use kinestat::joint::JointKind;
 use kinestat::robot::Base;
-use kinestat::joint::{JointKind};
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::TwistShape;
 use kinestat::units::{m, rad};
@@ -55,7 +55,10 @@ fuzz_target!(|data: &[u8]| {
         }
         let _ = j.kinestatic_filters(mv, mq);
         if let Ok(svd) = j.weighted_svd(mv, mq) {
-            let finite_values = svd.singular_values_squared.iter().all(|s| s.si().is_finite());
+            let finite_values = svd
+                .singular_values_squared
+                .iter()
+                .all(|s| s.si().is_finite());
             assert!(finite_values || !finite);
             // The product of the σ² is its value or an error; its logarithm a number.
             let w = svd.manipulability_squared();
@@ -64,8 +67,13 @@ fuzz_target!(|data: &[u8]| {
                 assert!(v.is_finite() && v >= 0.0);
             }
             for i in 0..5 {
-                if let Ok((a, b)) = svd.principal_axis::<Dimensionless>(i, Quantity::from_si(x[5])) {
-                    assert!(a.as_si().iter().chain(b.as_si().iter()).all(|v| v.is_finite()));
+                if let Ok((a, b)) = svd.principal_axis(i, Quantity::<Dimensionless>::from_si(x[5]))
+                {
+                    assert!(a
+                        .as_si()
+                        .iter()
+                        .chain(b.as_si().iter())
+                        .all(|v| v.is_finite()));
                 }
             }
         }
@@ -89,7 +97,9 @@ fuzz_target!(|data: &[u8]| {
         assert!(eig.values.as_si().iter().all(|v| v.is_finite()));
     }
     if let Ok(values) = a.eigenvalues() {
-        assert!(values.iter().all(|z| z.re.si().is_finite() && z.im.si().is_finite()));
+        assert!(values
+            .iter()
+            .all(|z| z.re.si().is_finite() && z.im.si().is_finite()));
     }
     if let Ok(inverse) = a.try_inverse() {
         assert!(inverse.check_finite().is_ok());
@@ -102,7 +112,10 @@ fuzz_target!(|data: &[u8]| {
             assert!(normal(det.si()) && det.si() >= 0.0);
         }
     }
-    let v = kinestat::Vector::<kinestat::dimension::Length, kinestat::UniformShape<3>>::from_si_array([x[3], x[4], x[5]]);
+    let v =
+        kinestat::Vector::<kinestat::dimension::Length, kinestat::UniformShape<3>>::from_si_array(
+            [x[3], x[4], x[5]],
+        );
     if v.is_finite() {
         // |v| ≤ √3 max|vᵢ| is always an f64: it must be one, and no smaller than max|vᵢ|.
         let norm = v.norm().si();
@@ -152,7 +165,11 @@ fuzz_target!(|data: &[u8]| {
                 UnitQuaternion::from_scaled_axis(Vector3::new(x[23], x[24], x[25])),
             );
             let options = IkOptions::<Rrrp>::default().budget(None).attempts(3);
-            match chain.inverse_kinematics(&Target::<kinestat::robot::Tool<Rrrp>>::pose(&goal), &q, &options) {
+            match chain.inverse_kinematics(
+                &Target::<kinestat::robot::Tool<Rrrp>>::pose(&goal),
+                &q,
+                &options,
+            ) {
                 Ok(s) => {
                     assert!(s.joints.as_si_slice().iter().all(|v| v.is_finite()));
                     assert!(chain.limits().contains(&s.joints));
@@ -171,10 +188,15 @@ fuzz_target!(|data: &[u8]| {
     use kinestat::catalogue::{self, Panda};
     use kinestat::dynamics::{Dynamics, Gravity};
     use kinestat::robot::{JointAccelerations, JointForces, JointRates};
-    if let Ok(panda) = Dynamics::new(catalogue::panda(), &catalogue::panda_bodies(), Gravity::standard()) {
+    if let Ok(panda) = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::standard(),
+    ) {
         let q = JointPositions::<Panda>::from_si_array(core::array::from_fn(|i| x[20 + i]));
         let q_dot = JointRates::<Panda>::from_si_array(core::array::from_fn(|i| x[27 + i]));
-        let q_ddot = JointAccelerations::<Panda>::from_si_array(core::array::from_fn(|i| x[34 + i]));
+        let q_ddot =
+            JointAccelerations::<Panda>::from_si_array(core::array::from_fn(|i| x[34 + i]));
         let tau = JointForces::<Panda>::from_si_array(core::array::from_fn(|i| x[41 + i]));
         let finite_vector = |v: &[f64]| v.iter().all(|v| v.is_finite());
         if let Ok(t) = panda.inverse_dynamics(&q, &q_dot, &q_ddot) {
@@ -215,12 +237,20 @@ fuzz_target!(|data: &[u8]| {
     let body = |k: usize| {
         kinestat::inertia::RigidBody::new(
             Quantity::from_si(x[(48 + k) % 64].abs()),
-            [Quantity::from_si(x[(50 + k) % 64]), Quantity::from_si(x[(51 + k) % 64]), Quantity::from_si(0.0)],
+            [
+                Quantity::from_si(x[(50 + k) % 64]),
+                Quantity::from_si(x[(51 + k) % 64]),
+                Quantity::from_si(0.0),
+            ],
             [Quantity::from_si(x[(53 + k) % 64].abs()); 3],
         )
     };
     let bodies: [kinestat::inertia::RigidBody; 7] = core::array::from_fn(body);
-    if let Ok(arm) = Dynamics::new(catalogue::panda(), &kinestat::inertia::Bodies::new(bodies), Gravity::standard()) {
+    if let Ok(arm) = Dynamics::new(
+        catalogue::panda(),
+        &kinestat::inertia::Bodies::new(bodies),
+        Gravity::standard(),
+    ) {
         let q = JointPositions::<Panda>::from_si_array(core::array::from_fn(|i| x[20 + i]));
         let q_dot = JointRates::<Panda>::from_si_array(core::array::from_fn(|i| x[27 + i]));
         if let Ok(t) = arm.bias_forces(&q, &q_dot) {

@@ -20,7 +20,8 @@ fn close(a: f64, b: f64) -> bool {
 fuzz_target!(|data: &[u8]| {
     if let Ok(v) = serde_json::from_slice::<Twist<Base<Rrrp>>>(data) {
         assert!(v.is_finite());
-        let again: Twist<Base<Rrrp>> = serde_json::from_str(&serde_json::to_string(&v).unwrap()).unwrap();
+        let again: Twist<Base<Rrrp>> =
+            serde_json::from_str(&serde_json::to_string(&v).unwrap()).unwrap();
         for (a, b) in v.to_si_array().iter().zip(again.to_si_array()) {
             assert!(close(*a, b));
         }

@@ -2,7 +2,6 @@
 //! joint values. The first line names the base and tip links, the rest is the document.
 #![no_main]
 
-
 use kinestat::robot::JointPositions;
 use kinestat::urdf::UrdfChain;
 use libfuzzer_sys::fuzz_target;
@@ -41,7 +40,9 @@ fuzz_target!(|data: &[u8]| {
     // 0.01: whole models of the same text.
     let _ = kinestat::urdf::chain_ends(document);
     if let Some(locked) = names.next() {
-        if let Ok(arm) = kinestat::urdf::UrdfArm::from_urdf_str_locked(document, base, tip, &[(locked, 0.01)]) {
+        if let Ok(arm) =
+            kinestat::urdf::UrdfArm::from_urdf_str_locked(document, base, tip, &[(locked, 0.01)])
+        {
             // (Bodies are checked where they are used: `Dynamics::new` refuses non-finite ones.)
             assert_eq!(arm.bodies().len(), arm.joints());
             let q = vec![0.1; arm.joints()];
