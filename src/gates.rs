@@ -128,9 +128,10 @@ impl<U: Shape> MetricOn<U> for U {}
 /// in every system of units (Theorem 3 makes only the eigenvalues invariant when `R = C` is
 /// mixed). Asked as `R: SymmetricEigenUnits<C>`.
 #[diagnostic::on_unimplemented(
-    message = "`symmetric_eigen` needs rows and columns all in one unit; with mixed units, symmetry and unit eigenvectors depend on the units",
-    label = "mixed row or column units",
-    note = "a squarable matrix (R = C) has consistent eigenvalues in any units (Theorem 3): use `eigenvalues()`"
+    message = "`symmetric_eigen` needs a matrix from a space to itself whose rows and columns are all in one unit",
+    label = "other row and column units, or mixed ones",
+    note = "mixed units make symmetry and unit eigenvectors depend on the units; with R = C, `eigenvalues()` is consistent (Theorem 3)",
+    note = "between two spaces (J Jᵀ: wrenches to twists, Λ: twists to wrenches) none is consistent; use `weighted_svd` or a `Metric`"
 )]
 pub trait SymmetricEigenUnits<C: Shape>: Shape<Len = C::Len> {}
 #[diagnostic::do_not_recommend]

@@ -450,7 +450,8 @@ impl<K: Dimension, R: Shape, C: Shape> Matrix<K, R, C> {
     /// ```
     pub fn symmetric_eigen(&self) -> Result<SymmetricEigen<K, R>, LinalgError>
     where
-        R: Squarable<C> + crate::gates::SymmetricEigenUnits<C>,
+        // One bound (it implies `R = C`), so that a mistake gets one error.
+        R: crate::gates::SymmetricEigenUnits<C>,
     {
         self.check_finite()?;
         check_symmetric(self.si.as_slice(), R::LEN)?;
