@@ -16,7 +16,7 @@ use kinestat::dynamics::{Dynamics, Gravity};
 use kinestat::inertia::RigidBody;
 use kinestat::robot::{JointAccelerations, JointForces, JointPositions, JointRates, Tool};
 use kinestat::screw::{SpatialAcceleration, Wrench};
-use kinestat::units::{kg, m, ms, rad, s, Hz, N};
+use kinestat::units as u;
 use kinestat::Quantity;
 
 /// The reference: each joint swings about a home pose, `qₖ(t) = q₀ₖ + Aₖ sin(ω t + φₖ)`.
@@ -28,10 +28,10 @@ fn reference(
     JointAccelerations<Panda>,
 ) {
     let home = [0.0, -0.4, 0.0, -2.0, 0.0, 1.8, 0.8];
-    let omega = 2.0 * rad / s;
-    let amplitude = 0.3 * rad;
-    let phase = |k: usize| 0.7 * k as f64 * rad;
-    let angle = |k: usize| (omega * t + phase(k)).value_in(rad);
+    let omega = 2.0 * u::rad / u::s;
+    let amplitude = 0.3 * u::rad;
+    let phase = |k: usize| 0.7 * k as f64 * u::rad;
+    let angle = |k: usize| (omega * t + phase(k)).value_in(u::rad);
     let q = JointPositions::from_si_fn(|k| home[k] + (amplitude * angle(k).sin()).si());
     let q_dot = JointRates::from_si_fn(|k| (amplitude * omega * angle(k).cos()).si());
     let q_ddot =
@@ -50,9 +50,9 @@ fn main() {
     // inertial, 0.73 kg, 0.107 m beyond frame 7 along z) on link 7.
     let mut bodies = catalogue::panda_bodies();
     let hand = RigidBody::new(
-        0.73 * kg,
-        [-0.01 * m, 0.0 * m, (0.107 + 0.03) * m],
-        [0.001, 0.0025, 0.0017].map(|i| i * kg * m * m),
+        0.73 * u::kg,
+        [-0.01 * u::m, 0.0 * u::m, (0.107 + 0.03) * u::m],
+        [0.001, 0.0025, 0.0017].map(|i| i * u::kg * u::m * u::m),
     );
     bodies[6] = bodies[6].combined(&hand);
     let plant = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()).expect("a body");
@@ -61,12 +61,19 @@ fn main() {
     let (with_hand, peak_torque, q) = track(&model, &plant);
     println!(
         "tracking error after 0.5 s: {:.2e} rad with the exact model, {:.2e} rad with an unmodelled 0.73 kg hand (peak torque {:.1} N·m)",
-        exact.0.value_in(rad),
-        with_hand.value_in(rad),
-        peak_torque.value_in(N * m)
+        exact.0.value_in(u::rad),
+        with_hand.value_in(u::rad),
+        peak_torque.value_in(u::N * u::m)
     );
-    assert!(exact.0.value_in(rad) < 1e-3, "tracking error {}", exact.0);
-    assert!(with_hand.value_in(rad) < 2e-2, "tracking error {with_hand}");
+    assert!(
+        exact.0.value_in(u::rad) < 1e-3,
+        "tracking error {}",
+        exact.0
+    );
+    assert!(
+        with_hand.value_in(u::rad) < 2e-2,
+        "tracking error {with_hand}"
+    );
     assert!(with_hand > exact.0 * 2.0, "the unmodelled hand must show");
 
     // Operational space: the tool wrench that gives the tool a commanded acceleration, and
@@ -80,7 +87,7 @@ fn main() {
     let tau_task: JointForces<Panda> = j.transpose() * wrench;
     println!(
         "1 m/s² of the tool along its z takes {:.3} N there, and joint torques {}",
-        wrench.get::<2>().value_in(N),
+        wrench.get::<2>().value_in(u::N),
         tau_task
     );
 }
@@ -92,12 +99,12 @@ fn track(
     plant: &Dynamics<Panda>,
 ) -> (Quantity<Angle>, Quantity<Torque>, JointPositions<Panda>) {
     // Critically damped error dynamics with a 10 Hz natural frequency.
-    let natural: Quantity<Frequency> = 10.0 * Hz * (2.0 * core::f64::consts::PI);
+    let natural: Quantity<Frequency> = 10.0 * u::Hz * (2.0 * core::f64::consts::PI);
     let k_p: Quantity<Prod<Frequency, Frequency>> = natural * natural;
     let k_d: Quantity<Frequency> = 2.0 * natural;
 
-    let dt = 1.0 * ms;
-    let (mut q, mut q_dot, _) = reference(0.0 * s);
+    let dt = 1.0 * u::ms;
+    let (mut q, mut q_dot, _) = reference(0.0 * u::s);
     let mut worst = Quantity::<Angle>::from_si(0.0);
     let mut peak_torque = Quantity::<Torque>::from_si(0.0);
     for step in 0..2000 {

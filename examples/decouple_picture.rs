@@ -9,7 +9,7 @@ use kinestat::catalogue;
 use kinestat::chain::SerialChain;
 use kinestat::robot::JointPositions;
 use kinestat::robot::Robot;
-use kinestat::units::m;
+use kinestat::units as u;
 use nalgebra::Vector3;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -161,7 +161,7 @@ fn main() -> Fallible<()> {
         .nth(1)
         .unwrap_or_else(|| "docs/decouple_sets.svg".into());
     // The report's link lengths and configuration (`report/src/main.rs`).
-    let (a1, a2) = (0.7 * m, 0.45 * m);
+    let (a1, a2) = (0.7 * u::m, 0.45 * u::m);
 
     let rrrp2 = catalogue::rrrp2(a1, a2)?;
     let (rrrp2_frames, rrrp2_set) = arm(

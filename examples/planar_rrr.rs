@@ -14,7 +14,7 @@ use kinestat::frame::TwistTransform;
 use kinestat::robot::Link;
 use kinestat::robot::{JointPositions, Joints};
 use kinestat::screw::{Twist, TwistShape};
-use kinestat::units::m;
+use kinestat::units as u;
 use kinestat::Metric;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 use plotters::prelude::*;
@@ -35,7 +35,7 @@ fn pseudo_inverse_solve(j: &SMatrix<f64, 6, 3>, v: &SVector<f64, 6>) -> SVector<
 /// The joint rates `(J† ᵗV, ᵗJ# ᵗV)` with the twist expressed in frame 2 translated by
 /// `(0.3, −0.2, p_z)` m.
 fn joint_rates(pz: f64) -> ([f64; 3], [f64; 3]) {
-    let chain = catalogue::planar_rrr(1.0 * m, 1.0 * m).expect("finite table");
+    let chain = catalogue::planar_rrr(1.0 * u::m, 1.0 * u::m).expect("finite table");
     let q = JointPositions::<PlanarRrr>::from_si_array([PI / 4.0, PI / 6.0, PI / 7.0]);
     let j2 = chain.jacobian::<2>(&q).expect("frame 2 exists");
     let v2 = Twist::<Link<PlanarRrr, 2>>::from_si_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);

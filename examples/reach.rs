@@ -10,7 +10,7 @@ use kinestat::catalogue::{self, Panda};
 use kinestat::ik::{IkOptions, Target};
 use kinestat::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use kinestat::robot::{JointPositions, Tool};
-use kinestat::units::{deg, m, mm, rad};
+use kinestat::units as u;
 
 fn main() {
     // The flange is 0.107 m beyond link frame 7.
@@ -28,11 +28,11 @@ fn main() {
         (0.55, 0.0, 0.15, 45.0),
     ]
     .map(|(x, y, z, turn)| {
-        let about_z = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), (turn * deg).si());
+        let about_z = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), (turn * u::deg).si());
         Isometry3::from_parts(Translation3::new(x, y, z), about_z * down)
     });
     // Tighter than the default 10 µm and 10 µrad, in the units the task is thought in.
-    let options = IkOptions::<Panda>::default().tolerances(1.0 * (1e-3 * mm), 1e-6 * rad);
+    let options = IkOptions::<Panda>::default().tolerances(1.0 * (1e-3 * u::mm), 1e-6 * u::rad);
     let mut q: JointPositions<Panda> = panda.limits().middle();
     println!("pose  position error  orientation error  largest joint step  iterations");
     for (k, goal) in poses.iter().enumerate() {
@@ -43,9 +43,9 @@ fn main() {
         };
         // Checked apart from the solver: the flange's pose at the answer.
         let reached = panda.tool_pose(&solution.joints).expect("finite joints");
-        let distance = (reached.translation.vector - goal.translation.vector).norm() * m;
-        let angle = reached.rotation.angle_to(&goal.rotation) * rad;
-        assert!(distance <= 1e-3 * mm && angle <= 1e-6 * rad);
+        let distance = (reached.translation.vector - goal.translation.vector).norm() * u::m;
+        let angle = reached.rotation.angle_to(&goal.rotation) * u::rad;
+        assert!(distance <= 1e-3 * u::mm && angle <= 1e-6 * u::rad);
         assert!(panda.limits().contains(&solution.joints));
         // Angles are dimensionless quantities: printed with their unit by hand.
         let motion = (solution.joints.into_si() - q.into_si()).amax();

@@ -11,7 +11,8 @@ use kinestat::frame::TwistTransform;
 use kinestat::robot::{Base, Link};
 use kinestat::robot::{JointPositions, JointRates, Joints};
 use kinestat::screw::{Twist, TwistShape};
-use kinestat::units::{cm, m, UnitSystem};
+use kinestat::units as u;
+use kinestat::units::UnitSystem;
 use kinestat::Metric;
 use nalgebra::{Matrix4, SMatrix, SVector};
 
@@ -33,7 +34,7 @@ fn row(label: &str, q: &[f64]) {
 
 fn main() {
     // Eq. 4.42–4.43.
-    let chain = catalogue::rrrp2(0.3 * m, 1.0 * m).expect("finite table");
+    let chain = catalogue::rrrp2(0.3 * u::m, 1.0 * u::m).expect("finite table");
     let q = JointPositions::<Rrrp2>::from_si_array([0.1, 0.2, 0.3, 4.0]);
     let j0 = chain.jacobian::<0>(&q).expect("frame 0 exists");
     let j2 = chain.jacobian::<2>(&q).expect("frame 2 exists");
@@ -54,7 +55,7 @@ fn main() {
         "frame 2, metres (eq. 4.49)",
         pseudo_inverse_solve(j2.as_si(), v2.as_si()).as_slice(),
     );
-    let units = UnitSystem::si().with_length(cm);
+    let units = UnitSystem::si().with_length(u::cm);
     let q_cm = pseudo_inverse_solve(
         &j2.numbers_in(&units),
         &SVector::from(v2.numbers_in(&units)),

@@ -13,7 +13,7 @@ use kinestat::dimension::{Mass, MomentOfInertia};
 use kinestat::frame::TwistTransform;
 use kinestat::robot::{Base, JointPositions, JointRates, Joints, Robot};
 use kinestat::screw::{Twist, TwistShape, Wrench};
-use kinestat::units::{deg, kg, m, mm, rad, s, N, W};
+use kinestat::units as u;
 use kinestat::{LinalgError, Metric};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
@@ -55,10 +55,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // The bar turns at 10 deg/s about the vertical through (0.6, 0, 0.4) m and rises at
     // 50 mm/s: its twist in World, referenced at World's origin (v = p × ω + v_rise).
-    let (p, omega) = ([0.6, 0.0, 0.4], (10.0 * deg / s).value_in(rad / s));
+    let (p, omega) = (
+        [0.6, 0.0, 0.4],
+        (10.0 * u::deg / u::s).value_in(u::rad / u::s),
+    );
     let bar = Twist::<World>::new(
-        [p[1] * omega * m / s, -p[0] * omega * m / s, 50.0 * mm / s],
-        [0.0 * rad / s, 0.0 * rad / s, 10.0 * deg / s],
+        [
+            p[1] * omega * u::m / u::s,
+            -p[0] * omega * u::m / u::s,
+            50.0 * u::mm / u::s,
+        ],
+        [
+            0.0 * u::rad / u::s,
+            0.0 * u::rad / u::s,
+            10.0 * u::deg / u::s,
+        ],
     );
 
     // Each arm: the bar's twist in its own base, J# there, and the twist its joints produce.
@@ -93,11 +104,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The bar's weight (2 kg at the turning axis, 0.4 m up) does the same work in every frame:
     // the power of the bar's twist against it, in World and in each base (A = G⁻ᵀ, eq. 1.17).
     let weight = Wrench::<World>::new(
-        [0.0 * N, 0.0 * N, -2.0 * kg * 9.81 * m / s / s],
         [
-            p[1] * (-19.62) * N * m,
-            -p[0] * (-19.62) * N * m,
-            0.0 * N * m,
+            0.0 * u::N,
+            0.0 * u::N,
+            -2.0 * u::kg * 9.81 * u::m / u::s / u::s,
+        ],
+        [
+            p[1] * (-19.62) * u::N * u::m,
+            -p[0] * (-19.62) * u::N * u::m,
+            0.0 * u::N * u::m,
         ],
     );
     let in_world = bar.pair(&weight);
@@ -105,13 +120,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let in_ur5 = v_ur5.pair(&(ur5_to_world.inverse().wrench_transform() * weight));
     println!(
         "power of the weight: {:.6} W in World, {:.6} W in the Panda's base, {:.6} W in the UR5's",
-        in_world.value_in(W),
-        in_panda.value_in(W),
-        in_ur5.value_in(W)
+        in_world.value_in(u::W),
+        in_panda.value_in(u::W),
+        in_ur5.value_in(u::W)
     );
     // Rising at 50 mm/s against 19.62 N: −0.981 W.
-    assert!((in_world.value_in(W) + 0.981).abs() < 1e-12);
-    assert!((in_panda - in_world).abs().value_in(W) < 1e-12);
-    assert!((in_ur5 - in_world).abs().value_in(W) < 1e-12);
+    assert!((in_world.value_in(u::W) + 0.981).abs() < 1e-12);
+    assert!((in_panda - in_world).abs().value_in(u::W) < 1e-12);
+    assert!((in_ur5 - in_world).abs().value_in(u::W) < 1e-12);
     Ok(())
 }

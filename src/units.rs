@@ -13,10 +13,18 @@
 //! assert!((torque.value_in(N * m) - 27.1163).abs() < 1e-4);
 //! ```
 //!
-//! The constants are named by their SI symbols, so once imported they are *patterns* too:
-//! with `m` in scope, `let m = 2.0;` or a closure `|m| …` does not bind a new name but tries
-//! to match the constant. Import only the units you use, or write them qualified
-//! (`units::m`).
+//! The constants are named by their SI symbols, so once imported bare they are *patterns*
+//! too: with `m` in scope, `let m = dynamics.joint_inertia(&q)?` or a closure `|s| …` does not
+//! bind a new name but tries to match the constant, and rustc's error ("expected `Metric<…>`,
+//! found `Quantity<Length>`") does not say so. So import the module under a short name, as
+//! the README and the examples do, and `m` and `s` stay free for your variables:
+//!
+//! ```
+//! use kinestat::units as u;
+//! let m = 2.0 * u::kg;                 // a mass named m, beside the metre u::m
+//! let speed = 0.5 * u::m / u::s;
+//! assert_eq!((m * speed).value_in(u::N * u::s), 1.0);
+//! ```
 #![allow(non_upper_case_globals)]
 
 use core::fmt;
