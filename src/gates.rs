@@ -16,7 +16,9 @@ use crate::space::Shape;
 /// The scales of two vectors or matrices are equal, for `+` and `-` (their shapes are asked
 /// [`SameSpace`] or [`SameMatrixSpace`]).
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract vectors or matrices of different scales: `{Self}` and `{S}`",
+    // The two scales are named by rustc's help line below the message; in generic code they
+    // are long projections, so the message itself does not repeat them.
+    message = "cannot add or subtract vectors or matrices of different scales",
     label = "this one has another scale",
     note = "a scale is the units of the first component (m/s for a twist, N for a wrench, N·m for torques)"
 )]

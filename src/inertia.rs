@@ -21,7 +21,7 @@ use crate::typelevel::storage::Size as Len;
 
 /// The scale of the kinetic-energy joint metric of robot `R`: kg·m² for a revolute-first
 /// arm, kg for a prismatic-first one, so that `|q̇|²_M` is twice a kinetic energy (eq. 5.6–5.7).
-pub type JointInertiaScale<R> = <<R as Robot>::Joints as JointList>::Inertia;
+pub type JointInertiaScale<R> = <R as Robot>::Inertia;
 
 /// `M(q)` as a plain typed matrix from joint rates to joint momenta (no factor kept).
 pub type JointInertiaMatrix<R> =

@@ -209,6 +209,7 @@ impl<K: Dimension, Ku: Dimension, Kx: Dimension, R: Shape, C: Shape> WeightedSvd
 
 /// The scale of a principal axis of `M_x`-size of dimension `D` ([`WeightedSvd::principal_axis`]):
 /// `√(D / K_x)`.
+#[cfg(feature = "alloc")]
 pub type AxisScale<D, Kx> = Sqrt<Quot<D, Kx>>;
 
 /// A principal axis of a weighted SVD: a direction `x` of the column space (scale `S`) and

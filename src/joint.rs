@@ -44,8 +44,8 @@
 //! ```
 
 use crate::dimension::{
-    Acceleration, AngularAcceleration, AngularVelocity, Dimension, Dimensionless, Energy, Force,
-    Frequency, Length, Power, Time, TimeSquared, Torque, Velocity,
+    Acceleration, AngularAcceleration, AngularVelocity, Dimensionless, Force, Length, Torque,
+    Velocity,
 };
 use crate::space::{Normalize, Shape};
 
@@ -119,6 +119,79 @@ pub enum Revolute {}
 /// A prismatic joint.
 pub enum Prismatic {}
 
+/// The dimensions of a joint space, declared alike by [`Joint`] (with `Dim` for the
+/// variable's), [`JointList`] (the first joint's, `Scale`) and [`crate::robot::Robot`]: the
+/// variable, its rate and acceleration, the force, `M(q)`'s inertia, momentum, stiffness and
+/// damping gains, and the Jacobian's scale and its inverse's. The bounds state their algebra
+/// once — against time, frequency and each other — so that generic code over any arm reduces a
+/// product whose dimensions cancel (`k_d · q̇`, `M q̈`, `Jᵀ J̄ᵀ`, `|q̇|²_M`) to what it is,
+/// without bounds of its own.
+macro_rules! scales {
+    ($position:ident) => {
+        /// The joint variable: an angle (1) or a length (m).
+        type $position: $crate::Dimension<
+            Div<$crate::dimension::Time> = Self::Rate,
+            Mul<$crate::dimension::Frequency> = Self::Rate,
+            Mul<$crate::dimension::AngularAcceleration> = Self::Acceleration,
+            Mul<Self::Force> = $crate::dimension::Energy,
+        >;
+        /// Its rate: rad/s or m/s.
+        type Rate: $crate::Dimension<
+            Mul<$crate::dimension::Time> = Self::$position,
+            Div<$crate::dimension::Frequency> = Self::$position,
+            Mul<Self::Force> = $crate::dimension::Power,
+            Mul<Self::Momentum> = $crate::dimension::Energy,
+            Div<$crate::dimension::Time> = Self::Acceleration,
+            Mul<$crate::dimension::Frequency> = Self::Acceleration,
+        >;
+        /// Its acceleration: rad/s² or m/s².
+        type Acceleration: $crate::Dimension<
+            Mul<$crate::dimension::Time> = Self::Rate,
+            Div<$crate::dimension::Frequency> = Self::Rate,
+            Mul<$crate::dimension::TimeSquared> = Self::$position,
+        >;
+        /// Its force: N·m or N.
+        type Force: $crate::Dimension<
+            Mul<Self::Rate> = $crate::dimension::Power,
+            Mul<Self::$position> = $crate::dimension::Energy,
+            Mul<$crate::dimension::Time> = Self::Momentum,
+            Div<$crate::dimension::Frequency> = Self::Momentum,
+        >;
+        /// The scale of the joint-space inertia `M(q)`: kg·m² or kg.
+        type Inertia: $crate::Dimension<
+            Mul<Self::Acceleration> = Self::Force,
+            Mul<Self::Rate> = Self::Momentum,
+        >;
+        /// Its momentum `(M q̇)ᵢ`, or an impulse: N·m·s or N·s.
+        type Momentum: $crate::Dimension<
+            Mul<Self::Rate> = $crate::dimension::Energy,
+            Div<$crate::dimension::Time> = Self::Force,
+            Mul<$crate::dimension::Frequency> = Self::Force,
+        >;
+        /// The scale of a stiffness gain (`K_p` in `τ = K_p (q_d − q)`): N·m or N/m.
+        type Stiffness: $crate::Dimension<Mul<Self::$position> = Self::Force>;
+        /// The scale of a damping gain (`K_d` in `τ = K_d (q̇_d − q̇)`): N·m·s or N·s/m.
+        type Damping: $crate::Dimension<
+            Mul<Self::Rate> = Self::Force,
+            Mul<$crate::dimension::Frequency> = Self::Stiffness,
+        >;
+        /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
+        type JacobianScale: $crate::Dimension<
+            Mul<Self::Rate> = $crate::dimension::Velocity,
+            Mul<$crate::dimension::Force> = Self::Force,
+            Inv = Self::InverseJacobianScale,
+            Mul<Self::InverseJacobianScale> = $crate::dimension::Dimensionless,
+        >;
+        /// The scale of an inverse of such a Jacobian (`J#`, `J̄`): 1/m or 1.
+        type InverseJacobianScale: $crate::Dimension<
+            Mul<$crate::dimension::Velocity> = Self::Rate,
+            Mul<Self::JacobianScale> = $crate::dimension::Dimensionless,
+            Inv = Self::JacobianScale,
+        >;
+    };
+}
+pub(crate) use scales;
+
 /// A joint type: its kind, the dimension of its variable, and the scales that follow.
 ///
 /// The bounds on [`Joint::JacobianScale`] state, once, the dimension algebra of a Jacobian
@@ -129,60 +202,7 @@ pub enum Prismatic {}
 pub trait Joint: 'static + sealed::JointSeal {
     /// The kind.
     const KIND: JointKind;
-    /// The dimension of the joint variable: an angle (1) or a length (m).
-    type Dim: Dimension<
-        Div<Time> = Self::Rate,
-        Mul<Frequency> = Self::Rate,
-        Mul<AngularAcceleration> = Self::Acceleration,
-        Mul<Self::Force> = Energy,
-    >;
-    /// The dimension of its rate: rad/s or m/s.
-    type Rate: Dimension<
-        Mul<Time> = Self::Dim,
-        Div<Frequency> = Self::Dim,
-        Mul<Self::Force> = Power,
-        Mul<Self::Momentum> = Energy,
-        Div<Time> = Self::Acceleration,
-        Mul<Frequency> = Self::Acceleration,
-    >;
-    /// The dimension of its acceleration: rad/s² or m/s².
-    type Acceleration: Dimension<
-        Mul<Time> = Self::Rate,
-        Div<Frequency> = Self::Rate,
-        Mul<TimeSquared> = Self::Dim,
-    >;
-    /// The dimension of its force: N·m or N.
-    type Force: Dimension<
-        Mul<Self::Rate> = Power,
-        Mul<Self::Dim> = Energy,
-        Mul<Time> = Self::Momentum,
-        Div<Frequency> = Self::Momentum,
-    >;
-    /// The scale of its row and column of the joint-space inertia `M(q)`: kg·m² or kg.
-    type Inertia: Dimension<Mul<Self::Acceleration> = Self::Force, Mul<Self::Rate> = Self::Momentum>;
-    /// The dimension of its momentum `(M q̇)ᵢ`, or of an impulse: N·m·s or N·s.
-    type Momentum: Dimension<
-        Mul<Self::Rate> = Energy,
-        Div<Time> = Self::Force,
-        Mul<Frequency> = Self::Force,
-    >;
-    /// The scale of a stiffness gain on it (force per displacement): N·m or N/m.
-    type Stiffness: Dimension<Mul<Self::Dim> = Self::Force>;
-    /// The scale of a damping gain on it (force per rate): N·m·s or N·s/m.
-    type Damping: Dimension<Mul<Self::Rate> = Self::Force, Mul<Frequency> = Self::Stiffness>;
-    /// The scale of a Jacobian whose first joint is this one: m (per rad) or 1.
-    type JacobianScale: Dimension<
-        Mul<Self::Rate> = Velocity,
-        Mul<Force> = Self::Force,
-        Inv = Self::InverseJacobianScale,
-        Mul<Self::InverseJacobianScale> = Dimensionless,
-    >;
-    /// The scale of an inverse of such a Jacobian (`J#`, `J̄`): 1/m or 1.
-    type InverseJacobianScale: Dimension<
-        Mul<Velocity> = Self::Rate,
-        Mul<Self::JacobianScale> = Dimensionless,
-        Inv = Self::JacobianScale,
-    >;
+    scales!(Dim);
 }
 impl Joint for Revolute {
     const KIND: JointKind = JointKind::Revolute;
@@ -225,60 +245,7 @@ impl Joint for Prismatic {
 /// joint vectors once (`q̇ · Δt = Δq`, `Δq / Δt = q̇`, `q̇ · τ` is power, `k · q̇` is a velocity
 /// for the Jacobian scale `k`), so generic code over any arm needs no dimension bounds.
 pub trait JointList: 'static + sealed::JointListSeal {
-    /// The dimension of the first joint's variable: the scale of the joint space.
-    type Scale: Dimension<
-        Div<Time> = Self::Rate,
-        Mul<Frequency> = Self::Rate,
-        Mul<AngularAcceleration> = Self::Acceleration,
-        Mul<Self::Force> = Energy,
-    >;
-    /// The scale of joint rates (the first joint's rate).
-    type Rate: Dimension<
-        Mul<Time> = Self::Scale,
-        Div<Frequency> = Self::Scale,
-        Mul<Self::Force> = Power,
-        Mul<Self::Momentum> = Energy,
-        Div<Time> = Self::Acceleration,
-        Mul<Frequency> = Self::Acceleration,
-    >;
-    /// The scale of joint accelerations (the first joint's acceleration).
-    type Acceleration: Dimension<
-        Mul<Time> = Self::Rate,
-        Div<Frequency> = Self::Rate,
-        Mul<TimeSquared> = Self::Scale,
-    >;
-    /// The scale of joint forces (the first joint's force).
-    type Force: Dimension<
-        Mul<Self::Rate> = Power,
-        Mul<Self::Scale> = Energy,
-        Mul<Time> = Self::Momentum,
-        Div<Frequency> = Self::Momentum,
-    >;
-    /// The scale of the joint-space inertia `M(q)` ([`Joint::Inertia`] of the first joint).
-    type Inertia: Dimension<Mul<Self::Acceleration> = Self::Force, Mul<Self::Rate> = Self::Momentum>;
-    /// The scale of joint momenta `M q̇` and impulses.
-    type Momentum: Dimension<
-        Mul<Self::Rate> = Energy,
-        Div<Time> = Self::Force,
-        Mul<Frequency> = Self::Force,
-    >;
-    /// The scale of a joint-space stiffness gain matrix (`K_p` in `τ = K_p (q_d − q)`).
-    type Stiffness: Dimension<Mul<Self::Scale> = Self::Force>;
-    /// The scale of a joint-space damping gain matrix (`K_d` in `τ = K_d (q̇_d − q̇)`).
-    type Damping: Dimension<Mul<Self::Rate> = Self::Force, Mul<Frequency> = Self::Stiffness>;
-    /// The scale of the arm's Jacobians (see [`Joint::JacobianScale`]).
-    type JacobianScale: Dimension<
-        Mul<Self::Rate> = Velocity,
-        Mul<Force> = Self::Force,
-        Inv = Self::InverseJacobianScale,
-        Mul<Self::InverseJacobianScale> = Dimensionless,
-    >;
-    /// The scale of the arm's Jacobian inverses (`J#`, the dynamically consistent `J̄`).
-    type InverseJacobianScale: Dimension<
-        Mul<Velocity> = Self::Rate,
-        Mul<Self::JacobianScale> = Dimensionless,
-        Inv = Self::JacobianScale,
-    >;
+    scales!(Scale);
     /// The joint space's shape in normal form (each variable's dimension over the first's).
     type Shape: Shape;
     /// The kinds, in order.

@@ -43,8 +43,21 @@ use crate::typelevel::logic::Bool;
 /// A robot: the identity of a set of link frames and of a joint space, with the joint list
 /// that gives the units. Declare one with [`robot!`](crate::robot!).
 pub trait Robot: 'static + Sized {
-    /// The joints, in order from the base.
-    type Joints: JointList;
+    /// The joints, in order from the base. Its dimensions are the robot's own below, so that
+    /// generic code and its errors name them short (`<R as Robot>::Rate`).
+    type Joints: JointList<
+        Scale = Self::Scale,
+        Rate = Self::Rate,
+        Acceleration = Self::Acceleration,
+        Force = Self::Force,
+        Inertia = Self::Inertia,
+        Momentum = Self::Momentum,
+        Stiffness = Self::Stiffness,
+        Damping = Self::Damping,
+        JacobianScale = Self::JacobianScale,
+        InverseJacobianScale = Self::InverseJacobianScale,
+    >;
+    crate::joint::scales!(Scale);
     /// The robot's name, written with serialized data (`"Scara"`).
     const NAME: &'static str;
     /// Which side of [`Joints<Self, _>`](Joints) joint forces live on: [`Rates`] when every
@@ -67,6 +80,37 @@ pub type ForcesSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<R
 /// [`Robot::OtherSide`] as [`robot!`](crate::robot!) writes it.
 pub type OtherSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<Forces, Rates>;
 
+/// The dimensions of a robot with joint list `$joints` (its joint list's), as
+/// [`robot!`](crate::robot!) writes them — for a `Robot` implemented by hand:
+///
+/// ```
+/// use kinestat::joint::{Prismatic, Revolute};
+/// use kinestat::robot::{Forces, Robot};
+/// enum Arm {}
+/// impl Robot for Arm {
+///     type Joints = (Revolute, Prismatic);
+///     kinestat::robot_scales!((Revolute, Prismatic));
+///     const NAME: &'static str = "Arm";
+///     type ForcesSide = Forces; // joints of two kinds: forces on their own side
+///     type OtherSide = kinestat::robot::Rates;
+/// }
+/// ```
+#[macro_export]
+macro_rules! robot_scales {
+    ($joints:ty) => {
+        type Scale = <$joints as $crate::joint::JointList>::Scale;
+        type Rate = <$joints as $crate::joint::JointList>::Rate;
+        type Acceleration = <$joints as $crate::joint::JointList>::Acceleration;
+        type Force = <$joints as $crate::joint::JointList>::Force;
+        type Inertia = <$joints as $crate::joint::JointList>::Inertia;
+        type Momentum = <$joints as $crate::joint::JointList>::Momentum;
+        type Stiffness = <$joints as $crate::joint::JointList>::Stiffness;
+        type Damping = <$joints as $crate::joint::JointList>::Damping;
+        type JacobianScale = <$joints as $crate::joint::JointList>::JacobianScale;
+        type InverseJacobianScale = <$joints as $crate::joint::JointList>::InverseJacobianScale;
+    };
+}
+
 /// Declares a robot type with its joint list: `kinestat::robot!(pub Scara: Rrrp);`.
 #[macro_export]
 macro_rules! robot {
@@ -76,6 +120,7 @@ macro_rules! robot {
         $vis enum $name {}
         impl $crate::robot::Robot for $name {
             type Joints = $joints;
+            $crate::robot_scales!($joints);
             const NAME: &'static str = stringify!($name);
             type ForcesSide = $crate::robot::ForcesSideOf<$name>;
             type OtherSide = $crate::robot::OtherSideOf<$name>;
@@ -264,19 +309,18 @@ pub struct JointVector<R: Robot, S: Dimension, J: Side = Rates>(
 crate::vector::vector_kind!(JointVector<R: Robot, S: Dimension, J: Side>, scale S, shape Joints<R, J>);
 
 /// Joint positions: rad for revolute joints, m for prismatic ones.
-pub type JointPositions<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Scale>;
+pub type JointPositions<R> = JointVector<R, <R as Robot>::Scale>;
 /// Joint rates: rad/s and m/s.
-pub type JointRates<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Rate>;
+pub type JointRates<R> = JointVector<R, <R as Robot>::Rate>;
 /// Joint accelerations: rad/s² and m/s².
-pub type JointAccelerations<R> = JointVector<R, <<R as Robot>::Joints as JointList>::Acceleration>;
+pub type JointAccelerations<R> = JointVector<R, <R as Robot>::Acceleration>;
 /// Joint forces: N·m for revolute joints, N for prismatic ones — the dual of the rates, so
 /// `q̇ᵀ τ` is a power.
-pub type JointForces<R> =
-    JointVector<R, <<R as Robot>::Joints as JointList>::Force, <R as Robot>::ForcesSide>;
+pub type JointForces<R> = JointVector<R, <R as Robot>::Force, <R as Robot>::ForcesSide>;
 
 /// The scale of robot `R`'s Jacobians: m (per rad) for a revolute-first arm, 1 for a
 /// prismatic-first one ([`Joint::JacobianScale`](crate::joint::Joint::JacobianScale)).
-pub type JacobianScale<R> = <<R as Robot>::Joints as JointList>::JacobianScale;
+pub type JacobianScale<R> = <R as Robot>::JacobianScale;
 
 /// The change-of-units matrix of joint rates `S_q` (eq. 4.27): `α_ω` for a revolute joint,
 /// `α_v` for a prismatic one, as the diagonal of a matrix on the joint space.

@@ -184,6 +184,7 @@ impl From<LinalgError> for RuntimeError {
 struct AtRunTime<J>(PhantomData<J>);
 impl<J: JointList> Robot for AtRunTime<J> {
     type Joints = J;
+    crate::robot_scales!(J);
     const NAME: &'static str = "arm read at run time";
     // Generic over the joint list, so the two joint spaces are kept apart even when they
     // have equal units: nothing run-time takes a Euclidean norm of joint rates.

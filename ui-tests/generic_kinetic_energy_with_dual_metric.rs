@@ -4,7 +4,10 @@ use kinestat::dimension::{Energy, Quantity};
 use kinestat::inertia::JointInertia;
 use kinestat::robot::{JointRates, Robot};
 
-fn kinetic_energy<R: Robot>(inertia: &JointInertia<R>, q_dot: &JointRates<R>) -> Quantity<Energy> {
+fn kinetic_energy<R: Robot>(
+    inertia: &JointInertia<R>,
+    q_dot: &JointRates<R>,
+) -> Quantity<Energy> {
     inertia.inverse().norm_squared(q_dot) * 0.5
 }
 

@@ -7,6 +7,7 @@ enum Arm {}
 
 impl Robot for Arm {
     type Joints = (Revolute, Prismatic);
+    kinestat::robot_scales!((Revolute, Prismatic));
     const NAME: &'static str = "Arm";
     type ForcesSide = Rates;
     type OtherSide = Forces;

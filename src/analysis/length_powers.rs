@@ -59,6 +59,7 @@ impl LengthPowers {
 
     /// The terms of a scalar found in the length unit `2ˢ` m, in metres: `c_p 2^{s p}`,
     /// exactly, or [`LinalgError::Overflow`] where one leaves the range of `f64`.
+    #[cfg(feature = "runtime")]
     pub(crate) fn in_metres_from(&self, s: i32) -> Result<Self, LinalgError> {
         let terms = self
             .terms
