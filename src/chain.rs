@@ -666,7 +666,7 @@ impl<R: Robot> SerialChain<R> {
         q: &JointPositions<R>,
     ) -> Result<Jacobian<R, Link<R, I>>, ChainError>
     where
-        R::Joints: crate::joint::HasLinkFrame<I>,
+        R: crate::robot::HasLink<I>,
     {
         check_joint_values(q)?;
         Ok(self.jacobian_at_frame(I, q))

@@ -11,6 +11,7 @@
 //! shapes and scales rather than of whole vectors, so that the line naming the two types
 //! stays short; and their names are unique in the build, so rustc prints them without a path.
 
+use crate::dimension::Dimension;
 use crate::space::Shape;
 
 /// The scales of two vectors or matrices are equal, for `+` and `-` (their shapes are asked
@@ -122,8 +123,15 @@ impl<C: Shape> Composable<C> for C {}
     label = "metric of another space",
     note = "a metric measures vectors of its own space only; move it by congruence (M' = GᵀMG, eq. 1.84) first"
 )]
-pub trait MetricOn<U: Shape>: Shape<Len = U::Len> {}
-impl<U: Shape> MetricOn<U> for U {}
+pub trait MetricOn<U: Shape>: Shape<Len = U::Len> {
+    /// The dimension `D` of what the metric measures: `D` itself. The return types of the
+    /// metric's products go through it, so that where the gate fails the result has no type
+    /// and rustc reports the gate alone, not also a mismatch of an unreduced product.
+    type Measured<D: Dimension>: Dimension;
+}
+impl<U: Shape> MetricOn<U> for U {
+    type Measured<D: Dimension> = D;
+}
 
 /// Rows and columns in one and the same unit, for `symmetric_eigen`: only then are the
 /// symmetry of a squarable matrix's numbers and the unit length of its eigenvectors the same

@@ -291,12 +291,11 @@ joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10);
 joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11);
 joint_list!(J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12);
 
-/// An arm of this joint list has link frame `I`: frames 0 (the base) to `n`, one per joint.
-/// [`SerialChain::jacobian::<I>`](crate::chain::SerialChain::jacobian) asks for it, so a frame
-/// beyond the arm is a compile error. Every arm has frames 0 and 1 (it has a joint), so these
-/// hold for any type and generic code needs no bound for them.
+/// An arm of this joint list has link frame `I`: frames 0 (the base) to `n`, one per joint
+/// (asked of a robot as [`HasLink<I>`](crate::robot::HasLink)). Every arm has frames 0 and 1
+/// (it has a joint), so these hold for any type and generic code needs no bound for them.
 #[diagnostic::on_unimplemented(
-    message = "this arm has no link frame {I}: its link frames are 0 (the base) to its number of joints",
+    message = "an arm of these joints has no link frame {I}: its link frames are 0 (the base) to its number of joints",
     label = "no link frame {I} on an arm of these joints",
     note = "for a frame chosen at run time, use `SerialChain::link_jacobian(i, q)`"
 )]

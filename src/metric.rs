@@ -17,6 +17,10 @@ pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
 
 // The dimension of `xᵀ M y` for a metric of scale `K`: `K · s_x · s_y`.
 type Inner<K, X, Y> = Prod<Prod<K, <X as TypedVector>::Scale>, <Y as TypedVector>::Scale>;
+// The same, through the gate `X::Shape: MetricOn<U>` (see `MetricOn::Measured`).
+type Measured<K, X, Y, U> = <<X as TypedVector>::Shape as MetricOn<U>>::Measured<Inner<K, X, Y>>;
+type MeasuredPair<K, X, Y, U> =
+    <<Y as TypedVector>::Shape as MetricOn<U>>::Measured<Measured<K, X, Y, U>>;
 
 /// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
 ///
@@ -150,7 +154,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
     #[inline]
-    pub fn norm_squared<X: TypedVector>(&self, x: &X) -> Quantity<Inner<K, X, X>>
+    pub fn norm_squared<X: TypedVector>(&self, x: &X) -> Quantity<Measured<K, X, X, U>>
     where
         X::Shape: MetricOn<U>,
     {
@@ -176,10 +180,10 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     /// wherever `|x|_M` is an `f64` (`|Lᵀx|` by `Vector::norm`'s
     /// rescaling); `norm_squared` itself, a square, follows `f64` arithmetic.
     #[inline]
-    pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Inner<K, X, X>>>
+    pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Measured<K, X, X, U>>>
     where
         X::Shape: MetricOn<U>,
-        Inner<K, X, X>: SquareRoot,
+        Measured<K, X, X, U>: SquareRoot,
     {
         // Lᵀ x, column j of L against x from the diagonal down (as in `norm_squared`).
         let n = U::LEN;
@@ -199,7 +203,11 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// The inner product `xᵀ M y`.
     #[inline]
-    pub fn inner<X: TypedVector, Y: TypedVector>(&self, x: &X, y: &Y) -> Quantity<Inner<K, X, Y>>
+    pub fn inner<X: TypedVector, Y: TypedVector>(
+        &self,
+        x: &X,
+        y: &Y,
+    ) -> Quantity<MeasuredPair<K, X, Y, U>>
     where
         X::Shape: MetricOn<U>,
         Y::Shape: MetricOn<U>,

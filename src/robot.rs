@@ -80,6 +80,19 @@ pub type ForcesSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<R
 /// [`Robot::OtherSide`] as [`robot!`](crate::robot!) writes it.
 pub type OtherSideOf<R> = <<JointShape<R> as Shape>::IsUniform as Bool>::Pick<Forces, Rates>;
 
+/// Robot `R` has link frame `I`: frames 0 (the base) to `n`, one per joint.
+/// [`SerialChain::jacobian::<I>`](crate::chain::SerialChain::jacobian) asks for it, so a frame
+/// beyond the arm is a compile error. Every robot has frames 0 and 1, so generic code needs
+/// no bound for them; for another frame, bound `R: HasLink<I>`.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` has no link frame {I}: its link frames are 0 (the base) to its number of joints",
+    label = "no link frame {I} on this arm",
+    note = "for a frame chosen at run time, use `SerialChain::link_jacobian(i, q)`"
+)]
+pub trait HasLink<const I: usize>: Robot {}
+#[diagnostic::do_not_recommend]
+impl<R: Robot, const I: usize> HasLink<I> for R where R::Joints: crate::joint::HasLinkFrame<I> {}
+
 /// The dimensions of a robot with joint list `$joints` (its joint list's), as
 /// [`robot!`](crate::robot!) writes them — for a `Robot` implemented by hand:
 ///

@@ -35,6 +35,17 @@ fn same_as_typed<R: Robot>(name: &str, chain: &SerialChain<R>) {
             LengthPowers::of_det_jtj(&j).unwrap()
         };
         assert_eq!(f.det_units.to_string(), det.to_string(), "{name} frame {i}");
+        // The coefficients too, not only the powers: they carry the geometry (a prismatic
+        // joint's offset d + q among it).
+        let largest = det.terms.iter().fold(0.0_f64, |m, t| m.max(t.1.abs()));
+        assert_eq!(f.det_units.terms.len(), det.terms.len(), "{name} frame {i}");
+        for (&(p, c), &(p_typed, c_typed)) in f.det_units.terms.iter().zip(&det.terms) {
+            assert_eq!(p, p_typed, "{name} frame {i}");
+            assert!(
+                (c - c_typed).abs() <= 1e-9 * largest,
+                "{name} frame {i}: c_{p} = {c} vs {c_typed}"
+            );
+        }
         let consistent = pseudo_inverse_witness(&j).is_ok();
         assert_eq!(f.pseudo_inverse_consistent, consistent, "{name} frame {i}");
     }

@@ -53,6 +53,17 @@ fn main() {
     let g02 = TwistTransform::<Link<Rrrp2, 0>, Link<Rrrp2, 2>>::new(Rotation3::identity(), Vector3::zeros());
     let _ = first_column_speed(&arm.jacobian::<2>(&q).unwrap());
     let _ = first_column_speed(&(g02 * arm.jacobian::<0>(&q).unwrap()));
+    // Generic code asks `HasLink<I>` for a frame beyond the first link; a frame chosen at
+    // run time goes through link_jacobian.
+    let _ = third_link_jacobian(&arm, &q);
+    let _ = arm.link_jacobian(4, &q).unwrap();
+}
+
+fn third_link_jacobian<R: kinestat::robot::HasLink<3>>(
+    chain: &kinestat::chain::SerialChain<R>,
+    q: &JointPositions<R>,
+) -> Jacobian<R, Link<R, 3>> {
+    chain.jacobian::<3>(q).unwrap()
 }
 
 fn first_column_speed(j: &Jacobian<Rrrp2, Link<Rrrp2, 2>>) -> f64 {
