@@ -31,8 +31,12 @@ fn main() {
         let about_z = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), (turn * u::deg).si());
         Isometry3::from_parts(Translation3::new(x, y, z), about_z * down)
     });
-    // Tighter than the default 10 µm and 10 µrad, in the units the task is thought in.
-    let options = IkOptions::<Panda>::default().tolerances(1.0 * (1e-3 * u::mm), 1e-6 * u::rad);
+    // Tighter than the default 10 µm and 10 µrad, in the units the task is thought in; restarts
+    // counted, not timed, so a debug build or a busy machine gives the same answers.
+    let options = IkOptions::<Panda>::default()
+        .tolerances(1.0 * (1e-3 * u::mm), 1e-6 * u::rad)
+        .budget(None)
+        .attempts(200);
     let mut q: JointPositions<Panda> = panda.limits().middle();
     println!("pose  position error  orientation error  largest joint step  iterations");
     for (k, goal) in poses.iter().enumerate() {

@@ -47,8 +47,10 @@
 //! use kinestat::units::{m, rad};
 //! let panda = catalogue::panda();
 //! let goal = panda.tool_pose(&JointPositions::from_si_array([0.3, -0.4, 0.2, -2.0, 0.1, 1.9, 0.5])).unwrap();
+//! // Restarts counted, not timed (the default is a 5 ms budget), as in a test.
+//! let options = IkOptions::default().budget(None).attempts(100);
 //! let solution = panda
-//!     .inverse_kinematics(&Target::<Tool<Panda>>::pose(&goal), &panda.limits().middle(), &IkOptions::default())
+//!     .inverse_kinematics(&Target::<Tool<Panda>>::pose(&goal), &panda.limits().middle(), &options)
 //!     .unwrap();
 //! let reached = panda.tool_pose(&solution.joints).unwrap();
 //! assert!((reached.translation.vector - goal.translation.vector).norm() < 1e-5);
@@ -130,7 +132,8 @@ impl<R: Robot> Target<Tool<R>> {
     /// use kinestat::{catalogue, ik::{IkOptions, Target}, robot::JointPositions};
     /// let ur5 = catalogue::ur5();
     /// let goal = ur5.tool_pose(&JointPositions::from_si_array([0.4, -1.1, 1.3, -0.5, 1.2, 0.2])).unwrap();
-    /// let solution = ur5.inverse_kinematics(&Target::tool(&goal), &ur5.limits().middle(), &IkOptions::default());
+    /// let options = IkOptions::default().budget(None).attempts(100); // counted, not timed
+    /// let solution = ur5.inverse_kinematics(&Target::tool(&goal), &ur5.limits().middle(), &options);
     /// assert!(solution.is_ok());
     /// ```
     pub fn tool(pose_in_base: &Isometry3<f64>) -> Self {

@@ -181,12 +181,21 @@ macro_rules! scales {
             Mul<$crate::dimension::Force> = Self::Force,
             Inv = Self::InverseJacobianScale,
             Mul<Self::InverseJacobianScale> = $crate::dimension::Dimensionless,
+            // Congruence (eq. 1.84): Jᵀ Λ J is a joint inertia, J M⁻¹ Jᵀ a task mobility.
+            Mul<Self::JacobianScale>: $crate::Dimension<
+                Mul<$crate::dimension::Mass> = Self::Inertia,
+                Mul<$crate::Inv<Self::Inertia>> = $crate::Inv<$crate::dimension::Mass>,
+            >,
         >;
         /// The scale of an inverse of such a Jacobian (`J#`, `J̄`): 1/m or 1.
         type InverseJacobianScale: $crate::Dimension<
             Mul<$crate::dimension::Velocity> = Self::Rate,
             Mul<Self::JacobianScale> = $crate::dimension::Dimensionless,
             Inv = Self::JacobianScale,
+            // Congruence: J̄ᵀ M J̄ (Khatib's task inertia) is a mass.
+            Mul<Self::InverseJacobianScale>: $crate::Dimension<
+                Mul<Self::Inertia> = $crate::dimension::Mass,
+            >,
         >;
     };
 }

@@ -12,8 +12,10 @@ use crate::space::{DimensionallySymmetric, Dual, Shape, Uniform};
 use crate::typelevel::storage::{MatrixStorage, Size, VectorStorage};
 use crate::vector::ArraySi;
 
-/// The scale `K · Kg²` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`.
-pub type Congruent<K, Kg> = Prod<Prod<K, Kg>, Kg>;
+/// The scale `Kg² · K` of the metric `Gᵀ M G` moved by a change of basis of scale `Kg`
+/// (`Kg` first, so that a robot's Jacobian scale, squared, meets a concrete `K`: `Jᵀ Λ J`
+/// is the robot's joint inertia in generic code).
+pub type Congruent<K, Kg> = Prod<Prod<Kg, Kg>, K>;
 
 // The dimension of `xᵀ M y` for a metric of scale `K`: `K · s_x · s_y`.
 type Inner<K, X, Y> = Prod<Prod<K, <X as TypedVector>::Scale>, <Y as TypedVector>::Scale>;

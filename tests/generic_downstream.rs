@@ -348,6 +348,162 @@ fn generic_null_space_torque_does_not_accelerate_the_task() {
     assert!(change <= 1e-10 * norm(projected.as_si_slice()));
 }
 
+// Task-space control generic over the robot: the congruences `Jᵀ Λ J`, `J̄ᵀ M J̄` and
+// `J M⁻¹ Jᵀ` (eq. 1.84) are the joint inertia, the task inertia and its inverse, because the
+// joint list states `k² · kg` = the joint inertia's scale for its Jacobian scale `k`.
+
+use kinestat::screw::{Wrench, WrenchShape};
+
+/// Khatib's task inertia `Λ = J̄ᵀ M J̄`, with `J̄` the dynamically consistent inverse.
+fn task_inertia<R: Robot, F: Frame>(
+    j: &Jacobian<R, F>,
+    inertia: &JointInertia<R>,
+) -> Result<Metric<Mass, TwistShape<F>>, LinalgError> {
+    inertia.congruence(&j.weighted_right_inverse(inertia)?)
+}
+
+/// The task mobility `Λ⁻¹ = J M⁻¹ Jᵀ`, a metric on wrenches.
+fn task_mobility<R: Robot, F: Frame>(
+    j: &Jacobian<R, F>,
+    inertia: &JointInertia<R>,
+) -> Result<Metric<Inv<Mass>, WrenchShape<F>>, LinalgError> {
+    inertia.inverse().congruence(&j.transpose())
+}
+
+/// The joint inertia the task sees, `Jᵀ Λ J`.
+fn reflected_inertia<R: Robot, F: Frame>(
+    j: &Jacobian<R, F>,
+    lambda: &Metric<Mass, TwistShape<F>>,
+) -> Result<JointInertia<R>, LinalgError> {
+    lambda.congruence(j)
+}
+
+/// Operational-space torques `τ = Jᵀ Λ a` for a task acceleration `a`, and the task's
+/// kinetic energy `½ |J q̇|²_Λ`.
+fn operational_space<R: Robot, F: Frame>(
+    j: &Jacobian<R, F>,
+    lambda: &Metric<Mass, TwistShape<F>>,
+    a: &Twist<F, kinestat::dimension::Acceleration>,
+    q_dot: &JointRates<R>,
+) -> (JointForces<R>, Quantity<Energy>) {
+    let force: Wrench<F> = *lambda.matrix() * *a;
+    (
+        j.transpose() * force,
+        lambda.norm_squared(&(*j * *q_dot)) * 0.5,
+    )
+}
+
+/// Checks the generic task-space programs against `Dynamics::task_inertia` and the laws they
+/// obey: `Λ Λ⁻¹ = I`; `Jᵀ Λ J = M` for a square Jacobian; for any arm, the task's energy is
+/// at most the arm's (`Λ` is the least energy that moves the task, Khatib 1987), with
+/// equality when the arm is not redundant; `τ = Jᵀ Λ a` gives the task acceleration `a` from
+/// rest without gravity.
+fn check_task_space<R: Robot>(dynamics: &Dynamics<R, SerialChain<R>>) {
+    let n = kinestat::robot::joint_count::<R>();
+    let q = JointPositions::<R>::from_si_fn(|i| 0.5 - 0.3 * i as f64);
+    let q_dot = JointRates::<R>::from_si_fn(|i| 0.4 + 0.1 * i as f64);
+    let j = dynamics.kinematics().jacobian::<0>(&q).unwrap();
+    let inertia = dynamics.joint_inertia(&q).unwrap();
+    let lambda = task_inertia(&j, &inertia).unwrap();
+    let expected = dynamics.task_inertia(&q, &j).unwrap();
+    let entries = |metric: &Metric<Mass, TwistShape<Base<R>>>| -> Vec<f64> {
+        (0..36)
+            .map(|k| metric.matrix().get_si(k / 6, k % 6).unwrap())
+            .collect()
+    };
+    let size = norm(&entries(&expected));
+    let error = norm(&difference(&entries(&lambda), &entries(&expected)));
+    assert!(
+        error <= 1e-9 * size,
+        "{}: Λ off by {error:e} of {size:e}",
+        R::NAME
+    );
+    let mobility = task_mobility(&j, &inertia).unwrap();
+    let product = *mobility.matrix() * *lambda.matrix();
+    for r in 0..6 {
+        for c in 0..6 {
+            let want = if r == c { 1.0 } else { 0.0 };
+            let got = product.get_si(r, c).unwrap();
+            assert!(
+                (got - want).abs() <= 1e-8,
+                "{}: (Λ⁻¹Λ)[{r}][{c}] = {got}",
+                R::NAME
+            );
+        }
+    }
+    let reflected = reflected_inertia(&j, &lambda);
+    if n > 6 {
+        // A redundant arm's task sees no inertia in its null space: `Jᵀ Λ J` has rank 6.
+        assert!(
+            matches!(reflected, Err(LinalgError::NotPositiveDefinite { .. })),
+            "{}",
+            R::NAME
+        );
+    } else {
+        let reflected = reflected.unwrap();
+        for r in 0..n {
+            for c in 0..n {
+                let (a, b) = (
+                    reflected.matrix().get_si(r, c).unwrap(),
+                    inertia.matrix().get_si(r, c).unwrap(),
+                );
+                assert!(
+                    (a - b).abs() <= 1e-9 * size.max(1.0),
+                    "{}: JᵀΛJ ≠ M",
+                    R::NAME
+                );
+            }
+        }
+    }
+    let a = Twist::<Base<R>, kinestat::dimension::Acceleration>::from_si_array([
+        0.3, -0.2, 0.1, 0.5, 0.4, -0.6,
+    ]);
+    let (tau, task_energy) = operational_space(&j, &lambda, &a, &q_dot);
+    let arm_energy = kinetic_energy(&inertia, &q_dot);
+    if n == 6 {
+        assert!(
+            (task_energy - arm_energy).abs().si() <= 1e-9 * arm_energy.si(),
+            "{}",
+            R::NAME
+        );
+    } else {
+        assert!(
+            task_energy.si() < arm_energy.si() * (1.0 - 1e-6),
+            "{}: redundant",
+            R::NAME
+        );
+    }
+    let q_ddot = dynamics
+        .forward_dynamics(&q, &JointRates::zeros(), &tau)
+        .unwrap();
+    let reached = (j * q_ddot).to_si_array();
+    let error = norm(&difference(&reached, &a.to_si_array()));
+    assert!(
+        error <= 1e-8 * norm(&a.to_si_array()),
+        "{}: J q̈ = {reached:?}",
+        R::NAME
+    );
+}
+
+#[test]
+fn generic_task_space_inertia_and_torques_on_three_kinds_of_arm() {
+    // 7R (redundant), 6R, and a redundant arm with a prismatic joint.
+    let panda = Dynamics::new(
+        catalogue::panda(),
+        &catalogue::panda_bodies(),
+        Gravity::none(),
+    );
+    check_task_space(&panda.unwrap());
+    let puma = Dynamics::new(
+        catalogue::puma560(),
+        &catalogue::puma560_bodies(),
+        Gravity::none(),
+    );
+    check_task_space(&puma.unwrap());
+    let gp = catalogue::gp66_plus_1(0.7 * m, 0.45 * m).unwrap();
+    check_task_space(&Dynamics::new(gp, &bodies(), Gravity::none()).unwrap());
+}
+
 fn norm(x: &[f64]) -> f64 {
     x.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
