@@ -478,19 +478,9 @@ fn analyse_frames(
 /// `2ˢ`, a determinant's term of length power `p` times `2^{s p}`, exactly — or
 /// [`LinalgError::Overflow`] if such a term leaves the range of `f64` in metres.
 fn in_metres(mut analysis: ArmAnalysis, s: i32) -> Result<ArmAnalysis, RuntimeError> {
-    let metres = |p: [f64; 3]| p.map(|x| crate::kernels::times_power_of_two(x, s));
-    analysis.decouple_set = match analysis.decouple_set {
-        DecoupleSet::Plane { point, normal } => DecoupleSet::Plane {
-            point: metres(point),
-            normal,
-        },
-        DecoupleSet::Line { point, direction } => DecoupleSet::Line {
-            point: metres(point),
-            direction,
-        },
-        DecoupleSet::Point(point) => DecoupleSet::Point(metres(point)),
-        set => set,
-    };
+    analysis.decouple_set = analysis
+        .decouple_set
+        .map_points(|p| p.map(|x| crate::kernels::times_power_of_two(x, s)));
     for frame in &mut analysis.frames {
         frame.det_units = frame.det_units.in_metres_from(s)?;
     }

@@ -167,15 +167,20 @@ pub fn decouple_set<K: Dimension, F: crate::frame::Frame, C: Shape>(
 impl DecoupleSet {
     /// The set with its points multiplied by `factor`.
     fn scaled(self, factor: f64) -> Self {
-        let s = |p: [f64; 3]| p.map(|x| x * factor);
+        self.map_points(|p| p.map(|x| x * factor))
+    }
+
+    /// The set with each of its points (not its directions) moved by `f`: a change of the
+    /// unit of length.
+    pub(crate) fn map_points(self, f: impl Fn([f64; 3]) -> [f64; 3]) -> Self {
         match self {
-            DecoupleSet::Point(p) => DecoupleSet::Point(s(p)),
+            DecoupleSet::Point(p) => DecoupleSet::Point(f(p)),
             DecoupleSet::Line { point, direction } => DecoupleSet::Line {
-                point: s(point),
+                point: f(point),
                 direction,
             },
             DecoupleSet::Plane { point, normal } => DecoupleSet::Plane {
-                point: s(point),
+                point: f(point),
                 normal,
             },
             other => other,
