@@ -198,6 +198,12 @@ pub trait Tag: 'static {
     /// catalogue's, a hand-written tag named "Scara link 2") do not read each other's data.
     /// The type's path (`"kinestat::catalogue::Scara"`); a robot's link frames add their
     /// number (`"kinestat::catalogue::Scara link 2"`).
+    ///
+    /// The path is `core::any::type_name`'s, whose exact text Rust does not promise to keep
+    /// from one compiler release to the next: data written by a build of one release and read
+    /// by a build of another whose text differs is refused (a mismatch of identity), never read
+    /// as another space's. For files kept across toolchains, a hand-written tag can write an
+    /// identity of its own here.
     fn write_identity(out: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         out.write_str(core::any::type_name::<Self>())
     }

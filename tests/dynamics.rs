@@ -171,6 +171,12 @@ fn dynamics_keeps_its_bodies_and_gravity_prints_its_frame() {
     });
     let arm = Dynamics::new(catalogue::panda(), &bodies, Gravity::standard()).unwrap();
     assert_eq!(arm.bodies(), &bodies[..]);
+    // Bodies compare by their links: a copy is equal, other links make them differ.
+    let copy = bodies;
+    assert_eq!(copy, bodies);
+    let heavier =
+        bodies.map(|b| RigidBody::new(b.mass() * 2.0, [0.0 * m; 3], [0.01 * kg * m * m; 3]));
+    assert_ne!(heavier, bodies);
     kinestat::frame!(Ground);
     let g = Gravity::<Ground>::down(9.5 * m / kinestat::units::s / kinestat::units::s);
     let shown = format!("{g:?}");
