@@ -188,3 +188,37 @@ proptest! {
         prop_assert_eq!(number.contains('e'), !plain, "{}", text);
     }
 }
+
+/// A manipulability beyond `f64` prints the decimal form of its logarithm: the unscaled arm's
+/// digits, and its exponent moved by the scaling law (Π σᵢ²(cJ) = c¹² Π σᵢ²(J), six σ).
+#[test]
+fn a_manipulability_beyond_f64_prints_its_digits_and_exponent() {
+    use kinestat::catalogue::{self, Panda};
+    use kinestat::dimension::{Mass, MomentOfInertia};
+    use kinestat::robot::{Base, JointPositions, Joints};
+    use kinestat::screw::TwistShape;
+    use kinestat::Metric;
+    let panda = catalogue::panda();
+    let q = JointPositions::<Panda>::from_si_array([0.3, -0.4, 0.2, -2.0, 0.1, 1.9, 0.5]);
+    let j = panda.jacobian::<0>(&q).unwrap();
+    let mv =
+        Metric::<Mass, TwistShape<Base<Panda>>>::from_diagonal_si([2.0, 2.0, 2.0, 0.2, 0.2, 0.2])
+            .unwrap();
+    let mq =
+        Metric::<MomentOfInertia, Joints<Panda>>::from_diagonal_si_fn(|k| 1.0 + 0.1 * k as f64)
+            .unwrap();
+    let plain = j.weighted_svd(&mv, &mq).unwrap().manipulability_squared();
+    let value = plain.value().unwrap();
+    // 3.217e-3 → "3.217" and -3, by Rust's own formatting of the f64.
+    let scientific = format!("{value:.3e}");
+    let (digits, exponent) = scientific.split_once('e').unwrap();
+    let exponent: i32 = exponent.parse().unwrap();
+    let tiny = (j * 1e-100)
+        .weighted_svd(&mv, &mq)
+        .unwrap()
+        .manipulability_squared();
+    assert!(tiny.value().is_err(), "1e-1200 is beyond f64");
+    let shown = tiny.to_string();
+    let number = shown.split(' ').next().unwrap();
+    assert_eq!(number, format!("{digits}e{}", exponent - 1200), "{shown}");
+}

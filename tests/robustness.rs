@@ -393,3 +393,35 @@ fn weighted_inverse_over_the_whole_range_of_f64() {
         assert!((back - one_huge.as_si()).amax() <= 1e-8 * one_huge.as_si().amax());
     }
 }
+
+/// A damping `λ` that is negative (it would undo the regularization: `JᵀMJ + λM_x` can lose
+/// definiteness), infinite or NaN is a typed error naming `λ`, not a solve; `λ = 0` is the
+/// weighted inverse.
+#[test]
+fn a_damping_that_is_negative_or_not_finite_is_refused() {
+    use kinestat::dimension::MomentOfInertia;
+    use kinestat::Quantity;
+    let scara = catalogue::scara(0.4 * m, 0.3 * m).unwrap();
+    let q = JointPositions::<Scara>::from_si_array([0.3, 0.8, 0.0, 0.1]);
+    let j = scara.jacobian::<0>(&q).unwrap();
+    let mv =
+        Metric::<Mass, TwistShape<Base<Scara>>>::from_diagonal_si([1.0, 1.0, 1.0, 0.1, 0.1, 0.1])
+            .unwrap();
+    let mq = Metric::<MomentOfInertia, Joints<Scara>>::from_diagonal_si_fn(|_| 1.0).unwrap();
+    assert!(j.damped_inverse(&mv, &mq, Quantity::from_si(0.0)).is_ok());
+    for bad in [-0.1, -f64::MIN_POSITIVE, f64::INFINITY, f64::NAN] {
+        let err = j
+            .damped_inverse(&mv, &mq, Quantity::from_si(bad))
+            .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                LinalgError::InvalidParameter {
+                    parameter: "the damping λ",
+                    ..
+                }
+            ),
+            "λ = {bad}: {err}"
+        );
+    }
+}
