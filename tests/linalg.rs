@@ -228,13 +228,17 @@ fn unit_consistent_inverse_keeps_a_small_true_entry_at_every_scale() {
             .unwrap()
             .as_si()
     };
-    let reference = uc(a);
-    for (d, e) in [
-        ([1.0, 1.0, 1.0], [1e3, 1e3, 1e3]),
-        ([1e-6, 1e-6, 1e-6], [1.0, 1.0, 1.0]),
-        ([1e5, 1.0, 1e-3], [1e-4, 7.0, 1e2]),
-        ([1e-8, 1e2, 3.0], [1e6, 1e-2, 0.5]),
-    ] {
+    // The matrix and its transpose, so that rows and columns each carry the dependence.
+    for (a, (d, e)) in [a, a.transpose()].into_iter().flat_map(|a| {
+        [
+            ([1.0, 1.0, 1.0], [1e3, 1e3, 1e3]),
+            ([1e-6, 1e-6, 1e-6], [1.0, 1.0, 1.0]),
+            ([1e5, 1.0, 1e-3], [1e-4, 7.0, 1e2]),
+            ([1e-8, 1e2, 3.0], [1e6, 1e-2, 0.5]),
+        ]
+        .map(|scales| (a, scales))
+    }) {
+        let reference = uc(a);
         let dd = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(d));
         let ee = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(e));
         let scaled = uc(dd * a * ee);
