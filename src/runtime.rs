@@ -140,6 +140,12 @@ pub enum RuntimeError {
     NotFinite,
     /// The linear algebra failed (a metric not positive definite, no convergence).
     Linalg(LinalgError),
+    /// The column of a prismatic joint turns (`ω ≠ 0`): a prismatic joint's screw is
+    /// `[axis; 0]`, so the columns and the joint kinds do not describe one arm.
+    TurningPrismaticColumn {
+        /// The joint, from 0.
+        joint: usize,
+    },
 }
 
 impl fmt::Display for RuntimeError {
@@ -162,6 +168,10 @@ impl fmt::Display for RuntimeError {
                 )
             }
             RuntimeError::Linalg(e) => write!(f, "{e}"),
+            RuntimeError::TurningPrismaticColumn { joint } => write!(
+                f,
+                "joint {joint} is prismatic but its column turns (ω ≠ 0): a prismatic joint's column is [axis; 0]"
+            ),
         }
     }
 }
@@ -367,6 +377,13 @@ pub fn analyse_base_columns(
     columns: &[[f64; 6]],
 ) -> Result<ArmAnalysis, RuntimeError> {
     check_counts(kinds.len(), columns.len())?;
+    if let Some(joint) = kinds
+        .iter()
+        .zip(columns)
+        .position(|(kind, c)| *kind == JointKind::Prismatic && c[3..].iter().any(|x| *x != 0.0))
+    {
+        return Err(RuntimeError::TurningPrismaticColumn { joint });
+    }
     let norm = |x: &[f64]| x.iter().map(|x| x * x).sum::<f64>().sqrt();
     let arm = kinds
         .iter()

@@ -135,6 +135,14 @@ fn the_run_time_path_refuses_what_it_cannot_analyse() {
     );
     let kinds = [JointKind::Revolute; 2];
     assert!(analyse_base_columns(&kinds, &[[f64::INFINITY; 6]; 2]).is_err());
+    // Columns and kinds of two arms: a prismatic joint's column that turns.
+    let kinds = [JointKind::Revolute, JointKind::Prismatic];
+    let revolute = [0.0, 0.3, 0.0, 0.0, 0.0, 1.0];
+    assert!(analyse_base_columns(&kinds, &[revolute, [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]).is_ok());
+    assert_eq!(
+        analyse_base_columns(&kinds, &[revolute, [0.0, 0.0, 1.0, 0.0, 0.5, 0.0]]).unwrap_err(),
+        RuntimeError::TurningPrismaticColumn { joint: 1 }
+    );
 }
 
 /// A URDF arm read at run time is analysed from its base-frame columns: the Panda of
