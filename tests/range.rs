@@ -1075,6 +1075,25 @@ fn dynamics_with_lengths_scaled() {
 // ---------------------------------------------------------------------------------------------
 // The analysis of a DH table whose lengths are scaled.
 
+/// The powers of length of `det(J Jᵀ)` (Table 3.3) of the Panda with its lengths scaled by c:
+/// the same powers, each coefficient `c_p cᵖ`, or an overflow error where a term leaves `f64`.
+#[test]
+fn length_powers_of_a_scaled_arm() {
+    use kinestat::analysis::LengthPowers;
+    let numbers = |powers: LengthPowers, c: f64| -> Vec<f64> {
+        let mut v: Vec<f64> = powers.powers().iter().map(|p| f64::from(*p)).collect();
+        v.extend(powers.terms.iter().map(|&(p, x)| divided(x, c, p)));
+        v
+    };
+    let panda =
+        |c: f64| LengthPowers::of_det_jjt(&panda_scaled(c).jacobian::<0>(&panda_q()).unwrap());
+    let reference = numbers(panda(1.0).unwrap(), 1.0);
+    Sweep::run("LengthPowers::of_det_jjt (Panda, lengths × c)", |_, c| {
+        judged(panda(c), |p| numbers(p, c), &reference, |x| x, ACCURACY)
+    })
+    .right_over(-50..=50);
+}
+
 #[test]
 fn runtime_analysis_of_a_scaled_table() {
     use kinestat::runtime::analyse_table;

@@ -425,3 +425,25 @@ fn a_damping_that_is_negative_or_not_finite_is_refused() {
         );
     }
 }
+
+/// The powers of length of `det(JᵀJ)` (Table 3.2) for an arm whose terms leave `f64` in SI —
+/// a SCARA of links 1e200 m (terms up to L⁴ = 1e800 m⁴) or 1e-200 m — are an overflow
+/// error, never an infinite or a dropped coefficient; at 1 m they are an answer.
+#[test]
+fn length_powers_beyond_f64_are_an_overflow_error() {
+    use kinestat::analysis::LengthPowers;
+    let q = JointPositions::<Scara>::from_si_array([0.3, 0.8, 0.0, 0.1]);
+    let powers = |l: f64| {
+        let scara = catalogue::scara(0.4 * l * m, 0.3 * l * m).unwrap();
+        LengthPowers::of_det_jtj(&scara.jacobian::<0>(&q).unwrap())
+    };
+    let plain = powers(1.0).unwrap();
+    assert!(plain.terms.iter().all(|(_, c)| c.is_finite() && *c != 0.0));
+    for l in [1e200, 1e-200] {
+        assert!(
+            matches!(powers(l), Err(LinalgError::Overflow { .. })),
+            "lengths × {l:e}: {:?}",
+            powers(l)
+        );
+    }
+}
