@@ -1075,8 +1075,9 @@ fn dynamics_with_lengths_scaled() {
 // ---------------------------------------------------------------------------------------------
 // The analysis of a DH table whose lengths are scaled.
 
-/// The powers of length of `det(J Jᵀ)` (Table 3.3) of the Panda with its lengths scaled by c:
-/// the same powers, each coefficient `c_p cᵖ`, or an overflow error where a term leaves `f64`.
+/// The powers of length of `det(J Jᵀ)` (Table 3.3) and `det(JᵀJ)` (Table 3.2) of arms with
+/// their lengths scaled by c: the same powers, each coefficient `c_p cᵖ`, or an overflow error
+/// where a term leaves `f64`.
 #[test]
 fn length_powers_of_a_scaled_arm() {
     use kinestat::analysis::LengthPowers;
@@ -1092,6 +1093,18 @@ fn length_powers_of_a_scaled_arm() {
         judged(panda(c), |p| numbers(p, c), &reference, |x| x, ACCURACY)
     })
     .right_over(-50..=50);
+    // The RRRP-2 of Table 3.2 (prismatic last, its joint value a length too): det(JᵀJ) ∝ L².
+    let rrrp = |c: f64| {
+        let chain = catalogue::rrrp2(0.5 * c * m, 0.3 * c * m).unwrap();
+        let q = JointPositions::from_si_array([0.3, -0.6, 0.9, 0.4 * c]);
+        LengthPowers::of_det_jtj(&chain.jacobian::<0>(&q).unwrap())
+    };
+    let reference = numbers(rrrp(1.0).unwrap(), 1.0);
+    assert_eq!(rrrp(1.0).unwrap().powers(), [2]);
+    Sweep::run("LengthPowers::of_det_jtj (RRRP-2, lengths × c)", |_, c| {
+        judged(rrrp(c), |p| numbers(p, c), &reference, |x| x, ACCURACY)
+    })
+    .right_over(-150..=150);
 }
 
 #[test]

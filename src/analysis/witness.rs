@@ -246,55 +246,58 @@ pub fn pseudo_inverse_witness<K: Dimension, R: Shape, C: Shape>(
     }
 }
 
-/// The length unit `ℓ` (in metres) in which the entries of `a` are closest to one size: the
-/// least-squares slope of `ln max|a_ij|` against the length exponent, over the groups of
-/// entries of equal exponent (the largest of each group, so that round-off entries do not
-/// count); 1 m if all entries have one exponent. Any unit gives the same answers in exact
-/// arithmetic; this one keeps floating point from losing the small rows.
-fn balancing_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> f64 {
-    let mut groups: Vec<(i8, f64)> = Vec::new();
-    for i in 0..R::LEN {
-        for j in 0..C::LEN {
-            let value = a.get_si(i, j).unwrap_or(0.0).abs();
-            let e = Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| e[0]);
-            if !(value > 0.0 && value.is_finite()) {
-                continue;
-            }
-            match groups.iter_mut().find(|(g, _)| *g == e) {
-                Some((_, largest)) => *largest = largest.max(value),
-                None => groups.push((e, value)),
-            }
+/// The exponent `s` of the length unit `2ˢ` m in which the entries of `a` are closest to one
+/// size ([`fitted_exponent`] over all its entries); 0 (the metre) if all entries have one
+/// exponent. Any unit gives the same answers in exact arithmetic; this one keeps floating
+/// point from losing the small rows. No clamp: an arm of nanometres or of light-years
+/// balances in its own unit as well (a clamp at 1e±12 m made the decompositions of an arm
+/// scaled by 1e-76 differ from its own).
+pub(crate) fn balancing_exponent<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> i32 {
+    let (exponents, numbers): (Vec<i32>, Vec<f64>) = (0..R::LEN)
+        .flat_map(|i| (0..C::LEN).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let e = Matrix::<K, R, C>::entry_exponents(i, j).map_or(0, |e| i32::from(e[0]));
+            (e, a.get_si(i, j).unwrap_or(0.0))
+        })
+        .unzip();
+    // A unit beyond the range of f64 itself (entries spanning more than 1e±308 per power of
+    // length) is no unit to compute in.
+    fitted_exponent(&exponents, &numbers)
+        .filter(|s| s.abs() <= 1022)
+        .unwrap_or(0)
+}
+
+/// The exponent `s` of the unit `2ˢ` m in which the largest entries of each length exponent
+/// are nearest one size: the least-squares slope of `log₂ max|x|` against the exponent, over
+/// the groups of entries of equal exponent (the largest of each, so that round-off entries
+/// weigh little); `None` if the nonzero finite entries have one exponent only.
+pub(crate) fn fitted_exponent(exponents: &[i32], numbers: &[f64]) -> Option<i32> {
+    let mut groups: Vec<(i32, f64)> = Vec::new();
+    for (&e, &x) in exponents.iter().zip(numbers) {
+        let x = x.abs();
+        if !(x > 0.0 && x.is_finite()) {
+            continue;
+        }
+        match groups.iter_mut().find(|(g, _)| *g == e) {
+            Some((_, largest)) => *largest = largest.max(x),
+            None => groups.push((e, x)),
         }
     }
     let n = groups.len() as f64;
-    let points: Vec<(f64, f64)> = groups
-        .iter()
-        .map(|(e, v)| (f64::from(*e), v.ln()))
-        .collect();
-    let (me, ml) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (e, l)| (a + e / n, b + l / n));
-    let (cov, var) = points.iter().fold((0.0, 0.0), |(c, v), (e, l)| {
-        (c + (e - me) * (l - ml), v + (e - me) * (e - me))
+    let (me, ml) = groups.iter().fold((0.0, 0.0), |(a, b), (e, x)| {
+        (a + f64::from(*e) / n, b + x.log2() / n)
     });
-    // No clamp: an arm of nanometres or of light-years balances in its own unit as well (the
-    // clamp at 1e±12 m made the decompositions of an arm scaled by 1e-76 differ from its own).
-    let ell = (cov / var).exp();
-    if var > 0.0 && ell.is_finite() && ell > 0.0 {
-        ell
-    } else {
-        1.0
-    }
+    let (cov, var) = groups.iter().fold((0.0, 0.0), |(c, v), (e, x)| {
+        let de = f64::from(*e) - me;
+        (c + de * (x.log2() - ml), v + de * de)
+    });
+    let s = cov / var;
+    (var > 0.0 && s.is_finite()).then(|| s.round() as i32)
 }
 
-/// [`balancing_length`] as the exponent `s` of the power of two `2ˢ` m nearest it: the unit
-/// the analysis changes to exactly.
-pub(crate) fn balancing_exponent<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, C>) -> i32 {
-    balancing_length(a).log2().round() as i32
-}
-
-/// The length unit to compute in: the balancing one if its numbers are much better
-/// conditioned (`‖A‖_F ‖A†‖_F` four times smaller) than the SI ones, else the metre. The
+/// The length unit to compute in: the balancing one if its numbers keep more rank than the SI
+/// ones, or the same rank much better conditioned (`‖A‖_F ‖A†‖_F` four times smaller), else
+/// the metre. The
 /// comparison guards the case where every entry carrying a length is round-off (a revolute
 /// axis through the reference point): there the fit picks 1e-17 m and would blow the
 /// round-off up to the size of the true entries, and the SI numbers are the better ones.
@@ -304,12 +307,25 @@ pub(crate) fn working_length<K: Dimension, R: Shape, C: Shape>(a: &Matrix<K, R, 
     if ell == 1.0 {
         return 1.0;
     }
-    let condition = |m: &MatrixSi<R, C>| {
-        pseudo_inverse_si::<R, C>(m)
-            .map_or(f64::INFINITY, |x| m.frobenius_norm() * x.frobenius_norm())
+    // The rank A⁺A's trace counts, and the condition ‖A‖_F ‖A⁺‖_F of what that rank keeps.
+    let measured = |m: &MatrixSi<R, C>| {
+        pseudo_inverse_si::<R, C>(m).map_or((0, f64::INFINITY), |x| {
+            let trace: f64 = (0..C::LEN)
+                .flat_map(|i| (0..R::LEN).map(move |k| (i, k)))
+                .map(|(i, k)| x.get(i, k).unwrap_or(0.0) * m.get(k, i).unwrap_or(0.0))
+                .sum();
+            (
+                trace.round() as usize,
+                m.frobenius_norm() * x.frobenius_norm(),
+            )
+        })
     };
     let balanced = in_length(a, ell);
-    if condition(&balanced) * 4.0 < condition(a.as_si()) {
+    let ((rank, condition), (rank_si, condition_si)) = (measured(&balanced), measured(a.as_si()));
+    // The metre loses rank where lengths are far from a metre (an arm of 1e20 m: its
+    // rotations are round-off beside its lengths in SI), which the condition of what is left
+    // does not show; then the balancing unit is the one.
+    if rank > rank_si || (rank == rank_si && condition * 4.0 < condition_si) {
         ell
     } else {
         1.0
