@@ -17,12 +17,16 @@ use crate::vector::ArraySi;
 /// is the robot's joint inertia in generic code).
 pub type Congruent<K, Kg> = Prod<Prod<Kg, Kg>, K>;
 
-// The dimension of `xᵀ M y` for a metric of scale `K`: `K · s_x · s_y`.
+// `K · s_x · s_y`.
 type Inner<K, X, Y> = Prod<Prod<K, <X as TypedVector>::Scale>, <Y as TypedVector>::Scale>;
-// The same, through the gate `X::Shape: MetricOn<U>` (see `MetricOn::Measured`).
-type Measured<K, X, Y, U> = <<X as TypedVector>::Shape as MetricOn<U>>::Measured<Inner<K, X, Y>>;
-type MeasuredPair<K, X, Y, U> =
-    <<Y as TypedVector>::Shape as MetricOn<U>>::Measured<Measured<K, X, Y, U>>;
+
+/// The dimension of `xᵀ M y` for a metric of scale `K` on the space `U`: `K · s_x · s_y` (an
+/// energy, J, for the kinetic-energy metric on twists or joint rates). It is asked of the
+/// metric's space through [`MetricOn`], so where `x` or `y` is of another space the product
+/// has no dimension and the compiler reports that alone.
+pub type InnerProduct<K, X, Y, U> = <<Y as TypedVector>::Shape as MetricOn<U>>::Measured<
+    <<X as TypedVector>::Shape as MetricOn<U>>::Measured<Inner<K, X, Y>>,
+>;
 
 /// A metric on the units space of shape `U`: `|x|²_M = xᵀ M x` (eq. 1.83).
 ///
@@ -156,7 +160,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
 
     /// `|x|²_M = xᵀ M x`, of dimension `K · S²` (eq. 1.83).
     #[inline]
-    pub fn norm_squared<X: TypedVector>(&self, x: &X) -> Quantity<Measured<K, X, X, U>>
+    pub fn norm_squared<X: TypedVector>(&self, x: &X) -> Quantity<InnerProduct<K, X, X, U>>
     where
         X::Shape: MetricOn<U>,
     {
@@ -182,10 +186,10 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
     /// wherever `|x|_M` is an `f64` (`|Lᵀx|` by `Vector::norm`'s
     /// rescaling); `norm_squared` itself, a square, follows `f64` arithmetic.
     #[inline]
-    pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<Measured<K, X, X, U>>>
+    pub fn norm<X: TypedVector>(&self, x: &X) -> Quantity<Sqrt<InnerProduct<K, X, X, U>>>
     where
         X::Shape: MetricOn<U>,
-        Measured<K, X, X, U>: SquareRoot,
+        InnerProduct<K, X, X, U>: SquareRoot,
     {
         // Lᵀ x, column j of L against x from the diagonal down (as in `norm_squared`).
         let n = U::LEN;
@@ -209,7 +213,7 @@ impl<K: Dimension, U: Shape> Metric<K, U> {
         &self,
         x: &X,
         y: &Y,
-    ) -> Quantity<MeasuredPair<K, X, Y, U>>
+    ) -> Quantity<InnerProduct<K, X, Y, U>>
     where
         X::Shape: MetricOn<U>,
         Y::Shape: MetricOn<U>,

@@ -242,17 +242,19 @@ pub trait Side: 'static {
 /// rates' units up to one scale (N·m per rad/s for every joint of an all-revolute arm). A
 /// robot that put the joint forces of a revolute–prismatic arm on the rates' side would make
 /// `q̇ · q̇`, `tr M` and the eigenvalues of `M` compile.
-pub trait SideOf<U: Shape>: Side {}
-impl<U: Shape> SideOf<U> for Forces {}
-impl<U: Shape> SideOf<U> for Rates where U::IsUniform: OneKindOfJoint {}
-
-/// `True` for a joint space whose joints all have the units of the first: the bound that
-/// lets [`Rates`] hold its joint forces ([`SideOf`]).
 #[diagnostic::on_unimplemented(
     message = "joint forces cannot live on the joint rates' side of this robot: its joints do not all have the units of the first",
     label = "`ForcesSide = Rates` needs joints of one kind",
     note = "declare robots with `kinestat::robot!(pub Name: (Revolute, Prismatic, …))`, which chooses the side"
 )]
+pub trait SideOf<U: Shape>: Side {}
+impl<U: Shape> SideOf<U> for Forces {}
+// Not recommended, so that the error is the robot's side, not the type-level test behind it.
+#[diagnostic::do_not_recommend]
+impl<U: Shape> SideOf<U> for Rates where U::IsUniform: OneKindOfJoint {}
+
+/// `True` for a joint space whose joints all have the units of the first: the bound that
+/// lets [`Rates`] hold its joint forces ([`SideOf`]).
 pub trait OneKindOfJoint: Bool {}
 impl OneKindOfJoint for crate::typelevel::logic::True {}
 
