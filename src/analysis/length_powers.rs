@@ -101,24 +101,15 @@ impl LengthPowers {
             }
         }
         // Where the numbers overflow in that unit (lengths of 1e305 m, whose balancing the
-        // metre passes for well conditioned), or vanish in it (lengths of 1e-200 m read in
-        // metres: every term of L^p underflows to 0), again in the balancing unit itself. A
-        // determinant that is 0 in both units is 0 (a singular configuration).
-        let first = Self::of_numbers(m, n, &exponents, &numbers, gram, s);
-        if matches!(&first, Ok(p) if !p.terms.is_empty()) {
-            return first;
-        }
-        let fitted = super::witness::balancing_exponent(a);
-        if fitted == s {
-            return first;
-        }
-        match (
-            first,
-            Self::of_numbers(m, n, &exponents, &numbers, gram, fitted),
-        ) {
-            (Ok(zero), Ok(second)) if second.terms.is_empty() => Ok(zero),
-            (_, second) => second,
-        }
+        // metre passes for well conditioned), again in the balancing unit itself.
+        Self::of_numbers(m, n, &exponents, &numbers, gram, s).or_else(|e| {
+            let fitted = super::witness::balancing_exponent(a);
+            if fitted == s {
+                Err(e)
+            } else {
+                Self::of_numbers(m, n, &exponents, &numbers, gram, fitted)
+            }
+        })
     }
 
     /// The powers of length in `det` of the Gram matrix of the `m × n` matrix whose entry
