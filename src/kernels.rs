@@ -465,7 +465,9 @@ fn rotate(a: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
 /// zero) would dominate the logarithmic means and distort the scaling by orders of magnitude,
 /// so they are left out: `a_ij` counts as zero when some 2×2 minor through it is dominated
 /// by its other diagonal, `|a_ij a_kl| ≤ 64 ε |a_il a_kj|`. Both products have the same units
-/// in a consistent matrix, so this test does not depend on the units.
+/// in a consistent matrix, so this test does not depend on the units; which entry of that
+/// diagonal is the round-off is read off a balanced matrix that moves with the units (see
+/// `Entries::new`), so that choice does not depend on them either.
 ///
 /// `a` is column-major with `m` rows and `n` columns; the factors are written into `d`
 /// (length `m`) and `e` (length `n`).
@@ -493,7 +495,11 @@ pub(crate) fn balance(
             None
         }
     };
-    balance_with(get, m, n, |i, j| entries.significant(i, j), d, e)
+    balance_logarithms(get, m, n, |i, j| entries.significant(i, j), d, e)?;
+    for x in d.iter_mut().chain(e.iter_mut()) {
+        *x = x.exp();
+    }
+    Ok(())
 }
 
 /// The largest matrix [`balance`] takes (rows and columns).
@@ -537,8 +543,17 @@ impl Entries {
             n,
         };
         // Ruiz's equilibration (every row's and column's largest entry brought to 1, in
-        // logarithms), which round-off does not move and a change of units moves with the
-        // matrix.
+        // logarithms), which round-off does not move. Its fixed point is not unique where the
+        // zeros (or a wide spread) leave freedom, and the one it reaches depends on its start,
+        // so it starts from a balance that a change of units moves with the matrix: the
+        // product balance of every nonzero entry (unique in the balanced matrix). From 0 (the
+        // SI numbers) the round-off test kept an entry in one set of units and dropped it in
+        // another, and the inverse then broke `(D A E)⁻ᵁ = E⁻¹ A⁻ᵁ D⁻¹`.
+        let get = |i: usize, j: usize| (i < m).then(|| a.get(j * m + i).copied()).flatten();
+        let (r, c) = (entries.row.get_mut(..m), entries.column.get_mut(..n));
+        if let (Some(r), Some(c)) = (r, c) {
+            balance_logarithms(get, m, n, |_, _| true, r, c)?;
+        }
         for _ in 0..RUIZ_SWEEPS {
             for i in 0..m {
                 let top = (0..n).fold(f64::NEG_INFINITY, |t, j| {
@@ -607,7 +622,9 @@ impl Entries {
 /// so 64 bring any start within 2⁻⁶⁴ of the 1e±300 a matrix can span.
 const RUIZ_SWEEPS: usize = 64;
 
-fn balance_with(
+/// The product balance of the entries `keep` selects, by alternating exact row and column
+/// updates; `u`, `v` hold the logarithms of the factors, at the start and at the end.
+fn balance_logarithms(
     get: impl Fn(usize, usize) -> Option<f64>,
     m: usize,
     n: usize,
@@ -619,8 +636,13 @@ fn balance_with(
         let v = get(i, j)?.abs();
         (v > 0.0 && keep(i, j)).then(|| v.ln())
     };
-    // `u` and `v` hold the logarithms of the starting factors (the caller's).
     const SWEEPS: usize = 500;
+    // The updates are means of logarithms, which round at their own size: for a matrix of
+    // 1e-295 (logarithms near -680) a change below 1e-13 is below one ulp.
+    let size = (0..m)
+        .flat_map(|i| (0..n).filter_map(move |j| log(i, j)))
+        .fold(1.0f64, |s, l| s.max(l.abs()));
+    let tolerance = 1e-13 * size;
     for sweep in 0..SWEEPS {
         let mut change: f64 = 0.0;
         for i in 0..m {
@@ -655,13 +677,7 @@ fn balance_with(
                 }
             }
         }
-        if change < 1e-13 && sweep > 0 {
-            for x in u.iter_mut() {
-                *x = x.exp();
-            }
-            for x in v.iter_mut() {
-                *x = x.exp();
-            }
+        if change < tolerance && sweep > 0 {
             return Ok(());
         }
     }

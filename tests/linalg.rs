@@ -252,6 +252,52 @@ fn unit_consistent_inverse_keeps_a_small_true_entry_at_every_scale() {
     }
 }
 
+/// Uhlmann (2018), `(D A E)⁻ᵁ = E⁻¹ A⁻ᵁ D⁻¹` with `D`, `E` powers of two (so `D A E` is
+/// exact), for a rank-2 matrix whose entries span 1e-8…2e8: its minor through `a₁₀ = −53.9`
+/// and `a₀₁ = 5.25e-8` is 4e-15 of the other diagonal, below the round-off test's 64 ε, so
+/// the test must pick one of the two as round-off, and pick it the same way in every unit.
+/// It did not (the balancing it used started from the SI numbers): the two sides differed by
+/// 5 times the entries' size. Found by a random search over 60 000 such matrices (50 broke
+/// the law).
+#[test]
+fn unit_consistent_inverse_decides_round_off_alike_in_every_unit() {
+    type Uniform3 = Matrix<Length, UniformShape<3>, UniformShape<3>>;
+    let a = nalgebra::Matrix3::from_column_slice(&[
+        163968.38719824178,
+        -53.86221140443905,
+        181636601.93388417,
+        5.250264755656532e-8,
+        4543.088803422495,
+        235602.5437201007,
+        -0.6278325229600777,
+        2.4268671195316167,
+        -569.6383123816366,
+    ]);
+    let uc = |x: nalgebra::Matrix3<f64>| {
+        *Uniform3::from_si(x)
+            .unit_consistent_inverse()
+            .unwrap()
+            .as_si()
+    };
+    let p = |k: i32| 2f64.powi(k);
+    let dd = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(p(17), 1.0, p(-10)));
+    let ee = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(p(-13), 8.0, p(7)));
+    let scaled = uc(dd * a * ee);
+    let expected = ee.try_inverse().unwrap() * uc(a) * dd.try_inverse().unwrap();
+    for i in 0..3 {
+        for j in 0..3 {
+            // Against the smaller of the row's and the column's largest entry: the entries of
+            // a generalized inverse of so wide a spread are not each accurate to its own size.
+            let size = (0..3)
+                .map(|k| expected[(i, k)].abs())
+                .fold(0.0, f64::max)
+                .min((0..3).map(|k| expected[(k, j)].abs()).fold(0.0, f64::max));
+            let error = (scaled[(i, j)] - expected[(i, j)]).abs();
+            assert!(error <= 1e-8 * size, "({i}, {j}): {scaled} vs {expected}");
+        }
+    }
+}
+
 #[test]
 fn metric_inverse_is_the_dual_metric() {
     let mv = Metric::<Mass, Planar>::from_diagonal_si([2.0, 0.5]).unwrap();

@@ -272,3 +272,70 @@ fn penrose(
     );
     Ok(())
 }
+
+// One law over many more cases: the failures it guards against were 1 in 1 200.
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+    /// The same law where it is hard: rank-deficient 3 × 3 matrices (a row a combination of
+    /// the others, or a multiple of one) whose entries span 1e±10, with `D`, `E` powers of two
+    /// from 2⁻⁶⁰ to 2⁶⁰ of either sign, so that `D A E` is exact and only the inverse can break
+    /// the law. Such spreads make 2 × 2 minors that the round-off test must settle the same way
+    /// in every unit; it did not for 50 of 60 000 of these before it started its balance from
+    /// one that moves with the units (and 20 000 cases here find that often).
+    #[test]
+    fn unit_consistent_inverse_scaling_law_on_rank_deficient_spread_matrices(
+        mantissas in proptest::array::uniform6(-0.5f64..0.5),
+        exponents in proptest::array::uniform6(-4.0f64..4.0),
+        combination in (-0.5f64..0.5, -0.5f64..0.5, -3.0f64..3.0, 0usize..3),
+        spread in proptest::array::uniform6(-6.0f64..6.0),
+        transpose in proptest::bool::ANY,
+        powers in proptest::array::uniform6(-60i32..=60),
+        signs in proptest::array::uniform6(proptest::bool::ANY)
+    ) {
+        let (alpha, beta, beta_exponent, kind) = combination;
+        let mut a = nalgebra::Matrix3::<f64>::zeros();
+        for k in 0..6 {
+            a[(k / 3, k % 3)] = mantissas[k] * 10f64.powf(exponents[k]);
+        }
+        // Kind 0: α r₀ + β r₁; kind 1: α r₀; kind 2: the second row a multiple of the first
+        // and the third any (rank 2 with a rank-1 block).
+        for j in 0..3 {
+            a[(2, j)] = match kind {
+                0 => alpha * a[(0, j)] + beta * 10f64.powf(beta_exponent) * a[(1, j)],
+                1 => alpha * a[(0, j)],
+                _ => a[(2, j)] + mantissas[j] * 10f64.powf(exponents[5 - j]),
+            };
+            if kind == 2 {
+                a[(1, j)] = 0.37 * a[(0, j)];
+            }
+        }
+        let row = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(
+            10f64.powf(spread[0]), 10f64.powf(spread[1]), 10f64.powf(spread[2])));
+        let column = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(
+            10f64.powf(spread[3]), 10f64.powf(spread[4]), 10f64.powf(spread[5])));
+        let mut a = row * a * column;
+        if transpose {
+            a = a.transpose();
+        }
+        let factor = |k: usize| if signs[k] { -1.0 } else { 1.0 } * 2f64.powi(powers[k]);
+        let dd = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(factor(0), factor(1), factor(2)));
+        let ee = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(factor(3), factor(4), factor(5)));
+        type Uniform3 = Matrix<Length, kinestat::UniformShape<3>, kinestat::UniformShape<3>>;
+        let uc = |m: nalgebra::Matrix3<f64>| Uniform3::from_si(m).unit_consistent_inverse().map(|x| *x.as_si());
+        let (scaled, reference) = (uc(dd * a * ee), uc(a));
+        prop_assert_eq!(scaled.is_ok(), reference.is_ok());
+        if let (Ok(scaled), Ok(reference)) = (scaled, reference) {
+            let expected = ee.try_inverse().unwrap() * reference * dd.try_inverse().unwrap();
+            for i in 0..3 {
+                for j in 0..3 {
+                    // Against the smaller of the row's and the column's largest entry.
+                    let size = (0..3).map(|k| expected[(i, k)].abs()).fold(0.0, f64::max)
+                        .min((0..3).map(|k| expected[(k, j)].abs()).fold(0.0, f64::max));
+                    let error = (scaled[(i, j)] - expected[(i, j)]).abs();
+                    prop_assert!(error <= 1e-8 * size, "({}, {}): {} vs {}", i, j, scaled, expected);
+                }
+            }
+        }
+    }
+}
