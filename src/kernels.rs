@@ -643,7 +643,7 @@ fn balance_logarithms(
         .flat_map(|i| (0..n).filter_map(move |j| log(i, j)))
         .fold(1.0f64, |s, l| s.max(l.abs()));
     let tolerance = 1e-13 * size;
-    for sweep in 0..SWEEPS {
+    for _ in 0..SWEEPS {
         let mut change: f64 = 0.0;
         for i in 0..m {
             let (mut sum, mut count) = (0.0, 0usize);
@@ -677,7 +677,7 @@ fn balance_logarithms(
                 }
             }
         }
-        if change < tolerance && sweep > 0 {
+        if change < tolerance {
             return Ok(());
         }
     }
