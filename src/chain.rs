@@ -118,40 +118,6 @@ impl DhRow {
             alpha,
         }
     }
-
-    /// The link transform for joint value `q` (rad or m), in closed form, given `sin α`
-    /// and `cos α`.
-    #[inline(always)]
-    /// `kind` is the row's kind, passed in so that a caller who knows it from the joint list
-    /// (a constant of the robot's type) lets the compiler drop the other branch.
-    fn transform(
-        &self,
-        kind: JointKind,
-        convention: Convention,
-        q: f64,
-        (sa, ca): (f64, f64),
-    ) -> Pose {
-        let (mut theta, mut d) = (self.theta.si(), self.d.si());
-        match kind {
-            JointKind::Revolute => theta += q,
-            JointKind::Prismatic => d += q,
-        }
-        let (st, ct) = theta.sin_cos();
-        let (st, ct) = (snap(st), snap(ct));
-        let a = self.a.si();
-        match convention {
-            // Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α).
-            Convention::Standard => Pose {
-                r: Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca),
-                p: Vector3::new(a * ct, a * st, d),
-            },
-            // Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d).
-            Convention::Modified => Pose {
-                r: Matrix3::new(ct, -st, 0.0, st * ca, ct * ca, -sa, st * sa, ct * sa, ca),
-                p: Vector3::new(a, -sa * d, ca * d),
-            },
-        }
-    }
 }
 
 /// `sin` and `cos` of design angles such as π/2 come out as 6e-17 instead of 0; such
@@ -179,6 +145,55 @@ impl Pose {
         r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
         p: Vector3::new(0.0, 0.0, 0.0),
     };
+
+    /// `self · T(q)` for DH row `row`'s link transform `T(q)`, given `(sin α, cos α)` and
+    /// `(sin θ, cos θ)` ([`SerialChain::joint_trig`]), without forming `T`: the
+    /// rotation's columns are combinations of this pose's columns two at a time (48
+    /// operations against the 69 of the product with the closed-form `T`, in four
+    /// independent pairs rather than a chain through the matrix).
+    #[inline(always)]
+    fn then_dh(
+        &self,
+        row: &DhRow,
+        kind: JointKind,
+        convention: Convention,
+        q: f64,
+        (sa, ca): (f64, f64),
+        (st, ct): (f64, f64),
+    ) -> Pose {
+        let d = match kind {
+            JointKind::Revolute => row.d.si(),
+            JointKind::Prismatic => row.d.si() + q,
+        };
+        let a = row.a.si();
+        let (c0, c1, c2) = (
+            self.r.column(0).into_owned(),
+            self.r.column(1).into_owned(),
+            self.r.column(2).into_owned(),
+        );
+        let (x, y, z, p) = match convention {
+            // Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α): x = R Rz e_x, the x-y plane turned by
+            // θ, then y and z turned about the new x by α.
+            Convention::Standard => {
+                let x = c0 * ct + c1 * st;
+                let y_turned = c1 * ct - c0 * st;
+                let p = self.p + c2 * d + x * a;
+                (x, y_turned * ca + c2 * sa, c2 * ca - y_turned * sa, p)
+            }
+            // Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d): y and z turned by α first, then x
+            // and y by θ.
+            Convention::Modified => {
+                let y_twisted = c1 * ca + c2 * sa;
+                let z = c2 * ca - c1 * sa;
+                let p = self.p + c0 * a + z * d;
+                (c0 * ct + y_twisted * st, y_twisted * ct - c0 * st, z, p)
+            }
+        };
+        Pose {
+            r: Matrix3::from_columns(&[x, y, z]),
+            p,
+        }
+    }
 
     #[inline(always)]
     fn then(&self, next: &Pose) -> Pose {
@@ -271,7 +286,12 @@ impl fmt::Display for ChainError {
 impl core::error::Error for ChainError {}
 
 /// An error naming the first joint value that is NaN or infinite.
+#[inline(always)]
 fn check_joint_values<R: Robot>(q: &JointPositions<R>) -> Result<(), ChainError> {
+    // The common case in one branch-free pass; the culprit is looked for only on failure.
+    if crate::kernels::all_finite(q.as_si().as_slice()) {
+        return Ok(());
+    }
     match q
         .as_si()
         .as_slice()
@@ -343,7 +363,16 @@ impl<R: Robot> Iterator for Walk<'_, R> {
         let qk = self.values.get(k).copied().unwrap_or(0.0);
         let before = self.pose;
         let kind = SerialChain::<R>::kind(k, row);
-        self.pose = before.then(&row.transform(kind, self.chain.convention, qk, *trig));
+        // One joint at a time here: the dynamics' pass reads the states as it goes, and an
+        // array of every joint's sines made at the start measured slower there (the Panda's
+        // RNEA 400 → 540 ns).
+        let angle = match kind {
+            JointKind::Revolute => row.theta.si() + qk,
+            JointKind::Prismatic => row.theta.si(),
+        };
+        let (st, ct) = crate::trig::sin_cos(angle);
+        let joint = (snap(st), snap(ct));
+        self.pose = before.then_dh(row, kind, self.chain.convention, qk, *trig, joint);
         self.k += 1;
         // Standard DH: joint k turns about z of frame k − 1; modified: about its own z.
         let axis = match self.chain.convention {
@@ -365,6 +394,23 @@ impl<R: Robot> Iterator for Walk<'_, R> {
 
 /// `[(sin α, cos α); N]`.
 type Trig<R> = <JointCount<R> as Len>::Array<(f64, f64)>;
+
+/// Each joint's `sin θ` and `cos θ` at a configuration ([`SerialChain::joint_trig`]).
+pub(crate) struct JointTrig<R: Robot> {
+    sines: <JointCount<R> as Len>::Array<f64>,
+    cosines: <JointCount<R> as Len>::Array<f64>,
+}
+
+impl<R: Robot> JointTrig<R> {
+    /// Joint `k`'s `(sin θ, cos θ)`.
+    #[inline(always)]
+    fn get(&self, k: usize) -> (f64, f64) {
+        (
+            self.sines.as_ref().get(k).copied().unwrap_or(0.0),
+            self.cosines.as_ref().get(k).copied().unwrap_or(1.0),
+        )
+    }
+}
 /// The poses of link frames `1..=N`.
 type Frames<R> = <JointCount<R> as Len>::Array<Pose>;
 
@@ -565,6 +611,11 @@ impl<R: Robot> SerialChain<R> {
         self.rows.as_ref()
     }
 
+    /// Each row's `(sin α, cos α)`.
+    pub(crate) fn twist_trig(&self) -> &[(f64, f64)] {
+        self.twist_trig.as_ref()
+    }
+
     /// Joint `k`'s kind from the joint list, a constant of the robot's type, so that the
     /// compiler drops the other kind's branch (the table agrees: checked by
     /// [`SerialChain::new`]).
@@ -576,16 +627,52 @@ impl<R: Robot> SerialChain<R> {
             .unwrap_or(row.kind)
     }
 
+    /// Each joint's `sin θ` and `cos θ` at joint values `q`, all at once (one pass the
+    /// compiler can run in vector lanes, [`crate::trig::sin_cos_all`]), snapped as [`snap`]
+    /// says.
+    #[inline(always)]
+    pub(crate) fn joint_trig(&self, q: &[f64]) -> JointTrig<R> {
+        let mut angles = <JointCount<R> as Len>::array_filled(0.0);
+        for (k, (angle, row)) in angles
+            .as_mut()
+            .iter_mut()
+            .zip(self.rows.as_ref())
+            .enumerate()
+        {
+            *angle = match Self::kind(k, row) {
+                JointKind::Revolute => row.theta.si() + q.get(k).copied().unwrap_or(0.0),
+                JointKind::Prismatic => row.theta.si(),
+            };
+        }
+        let mut trig = JointTrig::<R> {
+            sines: <JointCount<R> as Len>::array_filled(0.0),
+            cosines: <JointCount<R> as Len>::array_filled(1.0),
+        };
+        crate::trig::sin_cos_all(angles.as_ref(), trig.sines.as_mut(), trig.cosines.as_mut());
+        for x in trig.sines.as_mut().iter_mut().chain(trig.cosines.as_mut()) {
+            *x = snap(*x);
+        }
+        trig
+    }
+
     /// The poses `⁰Tₖ` of the link frames `k = 1..=n` (no allocation).
     #[inline]
     fn frames(&self, q: &JointPositions<R>) -> Frames<R> {
         let values = q.as_si().as_slice();
         let (rows, trig) = (self.rows.as_ref(), self.twist_trig.as_ref());
+        let joints = self.joint_trig(values);
         let mut pose = Pose::IDENTITY;
         <JointCount<R> as Len>::array_from_fn(|k| {
             if let (Some(row), Some(t)) = (rows.get(k), trig.get(k)) {
                 let qk = values.get(k).copied().unwrap_or(0.0);
-                pose = pose.then(&row.transform(Self::kind(k, row), self.convention, qk, *t));
+                pose = pose.then_dh(
+                    row,
+                    Self::kind(k, row),
+                    self.convention,
+                    qk,
+                    *t,
+                    joints.get(k),
+                );
             }
             pose
         })
@@ -634,6 +721,7 @@ impl<R: Robot> SerialChain<R> {
     #[inline]
     pub fn forward_kinematics_matrix(&self, q: &JointPositions<R>) -> (Matrix3<f64>, Vector3<f64>) {
         let values = q.as_si().as_slice();
+        let joints = self.joint_trig(values);
         let mut pose = Pose::IDENTITY;
         for (k, ((row, t), qk)) in self
             .rows
@@ -643,7 +731,14 @@ impl<R: Robot> SerialChain<R> {
             .zip(values)
             .enumerate()
         {
-            pose = pose.then(&row.transform(Self::kind(k, row), self.convention, *qk, *t));
+            pose = pose.then_dh(
+                row,
+                Self::kind(k, row),
+                self.convention,
+                *qk,
+                *t,
+                joints.get(k),
+            );
         }
         (pose.r, pose.p)
     }
@@ -661,6 +756,7 @@ impl<R: Robot> SerialChain<R> {
     /// The table's parameters are finite (checked by [`SerialChain::new`]); lengths beyond
     /// about 1e150 m overflow the cross products and give infinite entries, which every
     /// inverse and analysis then refuses with [`crate::LinalgError::NotFinite`].
+    #[inline]
     pub fn jacobian<const I: usize>(
         &self,
         q: &JointPositions<R>,
@@ -709,7 +805,7 @@ impl<R: Robot> SerialChain<R> {
 
     /// The Jacobian expressed and referenced at link frame `i`, for any frame type `F` that
     /// the caller identifies with it.
-    #[inline]
+    #[inline(always)]
     fn jacobian_at_frame<F: Frame>(&self, i: usize, q: &JointPositions<R>) -> Jacobian<R, F> {
         let mut storage =
             <crate::matrix::MatrixSi<TwistShape<F>, Joints<R>> as MatrixStorage<_, _>>::zeros();
@@ -718,9 +814,27 @@ impl<R: Robot> SerialChain<R> {
         // stores read back by wide loads).
         let columns = storage.as_mut_slice().chunks_exact_mut(6);
         if i == 0 {
-            // In the base frame the columns are the screws of one outward walk.
-            for (column, link) in columns.zip(self.walk(q)) {
-                let (v, w) = link.screw;
+            // In the base frame the columns are the screws of one outward walk, its pose a
+            // local (through the `Walk` iterator it lived in memory, and each step's wide
+            // loads of the last one's scalar stores stalled: a fifth of the call).
+            let values = q.as_si().as_slice();
+            let joints = self.joint_trig(values);
+            let mut pose = Pose::IDENTITY;
+            let rows = self.rows.as_ref().iter().zip(self.twist_trig.as_ref());
+            for (k, (column, (row, trig))) in columns.zip(rows).enumerate() {
+                let before = pose;
+                let kind = Self::kind(k, row);
+                let qk = values.get(k).copied().unwrap_or(0.0);
+                pose = before.then_dh(row, kind, self.convention, qk, *trig, joints.get(k));
+                let axis = match self.convention {
+                    Convention::Standard => before,
+                    Convention::Modified => pose,
+                };
+                let z = axis.r.column(2).into_owned();
+                let (v, w) = match kind {
+                    JointKind::Revolute => (axis.p.cross(&z), z),
+                    JointKind::Prismatic => (z, Vector3::zeros()),
+                };
                 column.copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
             }
             return Jacobian::<R, F>::from_si(storage);

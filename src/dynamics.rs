@@ -66,7 +66,8 @@ use crate::frame::{Frame, TwistTransform};
 use crate::inertia::{
     Bodies, InertiaError, JointInertia, JointInertiaMatrix, RawInertia, SpatialInertia,
 };
-use crate::joint::JointList;
+use crate::joint::{JointKind, JointList};
+use crate::joint_frames::{self, Body};
 use crate::matrix::MatrixSi;
 use crate::metric::Metric;
 use crate::robot::{
@@ -303,7 +304,19 @@ pub(crate) mod sealed {
         fn tool(&self) -> (nalgebra::Matrix3<f64>, nalgebra::Vector3<f64>);
         /// The joint limits.
         fn limits(&self) -> &crate::limits::JointLimits<R>;
+        /// The DH table — convention, rows and each row's `(sin α, cos α)` — when the chain
+        /// has one: `M(q)` then runs in its joint frames ([`crate::joint_frames`]).
+        fn table(&self) -> Option<Table<'_>> {
+            None
+        }
     }
+
+    /// A DH chain's convention, rows and each row's `(sin α, cos α)`.
+    pub type Table<'a> = (
+        crate::chain::Convention,
+        &'a [crate::chain::DhRow],
+        &'a [(f64, f64)],
+    );
 }
 
 /// A chain the dynamics can run on: [`SerialChain<R>`], and `UrdfChain<R>` with the `urdf`
@@ -325,6 +338,10 @@ impl<R: Robot> sealed::States<R> for SerialChain<R> {
     fn limits(&self) -> &crate::limits::JointLimits<R> {
         SerialChain::limits(self)
     }
+    #[inline(always)]
+    fn table(&self) -> Option<sealed::Table<'_>> {
+        Some((self.convention(), self.rows(), self.twist_trig()))
+    }
 }
 impl<R: Robot> Kinematics<R> for SerialChain<R> {
     type LinkFrames = crate::inertia::DhFrames;
@@ -342,6 +359,8 @@ pub struct Dynamics<R: Robot, K = SerialChain<R>> {
     kinematics: K,
     bodies: <JointCount<R> as Len>::Array<crate::inertia::RigidBody>,
     inertias: LinkInertias<R>,
+    /// Each link's body in its joint frame, for a chain with a DH table.
+    joint_bodies: <JointCount<R> as Len>::Array<Body>,
     gravity: Gravity<Base<R>>,
 }
 
@@ -351,6 +370,7 @@ impl<R: Robot, K: Clone> Clone for Dynamics<R, K> {
             kinematics: self.kinematics.clone(),
             bodies: self.bodies,
             inertias: self.inertias,
+            joint_bodies: self.joint_bodies,
             gravity: self.gravity,
         }
     }
@@ -567,10 +587,26 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
             list.get(k)
                 .map_or(RawInertia::ZERO, |b| *b.spatial_inertia::<Base<R>>().raw())
         });
+        let joint_bodies = <JointCount<R> as Len>::array_from_fn(|k| {
+            let raw = inertias
+                .as_ref()
+                .get(k)
+                .copied()
+                .unwrap_or(RawInertia::ZERO);
+            let body = Body::new(raw.mass, raw.first_moment.into(), &raw.rotational);
+            match kinematics.table() {
+                Some((convention, rows, trig)) => match (rows.get(k), trig.get(k)) {
+                    (Some(row), Some(t)) => body.in_joint_frame(convention, row, *t),
+                    _ => body,
+                },
+                None => body,
+            }
+        });
         Ok(Dynamics {
             kinematics,
             bodies: bodies.array(),
             inertias,
+            joint_bodies,
             gravity,
         })
     }
@@ -879,7 +915,37 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     /// `M(q)` on bare numbers by the composite-rigid-body algorithm.
     #[inline(always)]
     fn composite(&self, q: &JointPositions<R>) -> MatrixSi<Joints<R>, Joints<R>> {
-        self.sweep(q, &[], None, false, None, true).1
+        let Some((convention, rows, trig)) = self.kinematics.table() else {
+            return self.sweep(q, &[], None, false, None, true).1;
+        };
+        let kinds = <R::Joints as JointList>::KINDS;
+        let values = q.as_si().as_slice();
+        // Step 0 (to the base) is never taken: M(q) does not depend on the first joint.
+        // One joint at a time: the lanes of `trig::sin_cos_all` measured slower here (the
+        // Panda's 290 → 330 ns), the recursion overlapping the scalar ones better.
+        let mut steps = <JointCount<R> as Len>::array_filled(joint_frames::Step::default());
+        for (k, (step, (kind, value))) in steps
+            .as_mut()
+            .iter_mut()
+            .zip(kinds.iter().zip(values))
+            .enumerate()
+            .skip(1)
+        {
+            let angle = rows.get(k).map_or(0.0, |row| match kind {
+                JointKind::Prismatic => row.theta.si(),
+                JointKind::Revolute => row.theta.si() + value,
+            });
+            let joint = crate::trig::sin_cos(angle);
+            *step = joint_frames::step(convention, rows, trig, k, *kind, *value, joint);
+        }
+        let mut m = <MatrixSi<Joints<R>, Joints<R>> as MatrixStorage<_, _>>::zeros();
+        joint_frames::joint_space_inertia(
+            steps.as_ref(),
+            self.joint_bodies.as_ref(),
+            kinds,
+            m.as_mut_slice(),
+        );
+        m
     }
 
     /// One pass outward and one inward over the links, for the joint forces of a motion
@@ -997,7 +1063,13 @@ impl<R: Robot, K: Kinematics<R>> Dynamics<R, K> {
     ) -> Result<JointAccelerations<R>, DynamicsError> {
         self.check_inputs(q, q_dot)?;
         check(tau.as_si().as_slice(), "joint force")?;
-        let (bias, m) = self.sweep(q, q_dot.as_si().as_slice(), None, true, external, true);
+        // With a DH table M(q) is cheaper in the joint frames than in the fused base-frame pass.
+        let (bias, m) = if self.kinematics.table().is_some() {
+            let bias = self.sweep(q, q_dot.as_si().as_slice(), None, true, external, false);
+            (bias.0, self.composite(q))
+        } else {
+            self.sweep(q, q_dot.as_si().as_slice(), None, true, external, true)
+        };
         finite_output(m.as_slice(), "joint-space inertia")?;
         // Without gravity or external wrenches q̈(q, 2ᵉq̇, 2²ᵉτ) = 2²ᵉ q̈(q, q̇, τ): where the
         // bias forces or the answer leave the range from the rates and forces alone, solved

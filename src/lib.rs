@@ -248,6 +248,7 @@ pub mod inertia;
 pub mod interop_uom;
 pub mod inverse;
 pub mod joint;
+mod joint_frames;
 mod kernels;
 pub mod limits;
 pub mod matrix;
@@ -268,6 +269,7 @@ pub mod subspace;
 #[cfg(feature = "alloc")]
 #[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod table;
+mod trig;
 pub mod typelevel;
 pub mod units;
 #[cfg(feature = "urdf")]

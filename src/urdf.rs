@@ -196,7 +196,7 @@ impl Screw {
     fn exp_matrix(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
         match self.kind {
             JointKind::Revolute => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = crate::trig::sin_cos(q);
                 let k = self.axis.cross_matrix();
                 let r = Matrix3::identity() + k * s + k * k * (1.0 - c);
                 (r, self.point - r * self.point)

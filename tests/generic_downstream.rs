@@ -434,11 +434,15 @@ fn check_task_space<R: Robot>(dynamics: &Dynamics<R, SerialChain<R>>) {
     let reflected = reflected_inertia(&j, &lambda);
     if n > 6 {
         // A redundant arm's task sees no inertia in its null space: `Jᵀ Λ J` has rank 6.
-        assert!(
-            matches!(reflected, Err(LinalgError::NotPositiveDefinite { .. })),
-            "{}",
-            R::NAME
-        );
+        // Whether the Cholesky test of a matrix singular in exact arithmetic fails is
+        // round-off's call (for the GP66+1 its last pivot is 2.4e-14 of its diagonal entry,
+        // above the n ε the test allows), so either it is refused or its rank, decided
+        // unit-invariantly, is 6.
+        match reflected {
+            Err(LinalgError::NotPositiveDefinite { .. }) => {}
+            Ok(metric) => assert_eq!(metric.matrix().rank().unwrap(), 6, "{}", R::NAME),
+            Err(e) => panic!("{}: {e}", R::NAME),
+        }
     } else {
         let reflected = reflected.unwrap();
         for r in 0..n {

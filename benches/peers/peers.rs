@@ -147,7 +147,12 @@ fn agree(what: &str, ours: &[f64], theirs: &[f64], tolerance: f64) {
 }
 
 /// The rows of one arm; returns kinestat's `J#` time (for [`nalgebra_rows`]).
-fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String) -> f64 {
+fn compare<R: Robot>(
+    c: &Case<R>,
+    theirs: &serde_json::Value,
+    table: &mut String,
+    times: &mut serde_json::Map<String, serde_json::Value>,
+) -> f64 {
     let d = &c.dynamics;
     let chain = d.kinematics();
     let n = kinestat::robot::joint_count::<R>();
@@ -186,7 +191,9 @@ fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String
         1e-8,
     );
     let kc = k_chain(chain);
-    kc.set_joint_positions_clamped(c.q.as_si().as_slice());
+    // Unchecked: the benchmark configuration is beyond some catalogue arms' joint limits
+    // (the Panda's joint 6 from -0.0175 rad), which clamping would move.
+    kc.set_joint_positions_unchecked(c.q.as_si().as_slice());
     let k_end = kc.end_transform();
     assert!(
         (k_end.translation.vector[0] - p[0]).abs() < 1e-12,
@@ -232,6 +239,15 @@ fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String
             ours / pin(key)
         );
     };
+    for (call, t) in [
+        ("forward_kinematics", fk),
+        ("jacobian", jt),
+        ("rnea", rn),
+        ("crba", cr),
+        ("aba", ab),
+    ] {
+        times.insert(format!("{}/{call}", c.name), t.into());
+    }
     row(table, "forward kinematics", fk, "forward_kinematics");
     row(table, "Jacobian (base frame)", jt, "jacobian");
     row(table, "inverse dynamics (RNEA)", rn, "rnea");
@@ -269,6 +285,7 @@ fn compare<R: Robot>(c: &Case<R>, theirs: &serde_json::Value, table: &mut String
         js,
         "jsharp",
     );
+    times.insert(format!("{}/jsharp", c.name), js.into());
     js
 }
 
@@ -341,17 +358,105 @@ fn main() {
         let mut table = String::from(
             "| arm | what | kinestat | Pinocchio | kinestat / Pinocchio |\n|---|---|---|---|---|\n",
         );
-        let js_puma = compare(&puma, &theirs["arms"]["puma560"], &mut table);
-        compare(&ur5, &theirs["arms"]["ur5"], &mut table);
-        let js_panda = compare(&panda, &theirs["arms"]["panda"], &mut table);
+        let mut times = serde_json::Map::new();
+        let js_puma = compare(&puma, &theirs["arms"]["puma560"], &mut table, &mut times);
+        compare(&ur5, &theirs["arms"]["ur5"], &mut table, &mut times);
+        let js_panda = compare(&panda, &theirs["arms"]["panda"], &mut table, &mut times);
+        if let Some(out) = flag("--times") {
+            let text = serde_json::Value::Object(times).to_string();
+            std::fs::write(out, text).expect("writable times path");
+        }
         nalgebra_rows("puma560", &jacobian_si(&puma), js_puma, &mut table);
         nalgebra_rows("panda", &jacobian_si(&panda), js_panda, &mut table);
         println!("Pinocchio {}; results agree (pose and Jacobian to 1e-12, rnea and crba to 1e-10, aba to 1e-8).\n", theirs["pinocchio"]);
         print!("{table}");
         return;
     }
+    if let Some(dir) = flag("--summarise") {
+        print!("{}", summary(std::path::Path::new(dir)));
+        return;
+    }
     // As a test target: the export has every arm and its bodies.
     assert_eq!(text.matches("arm ").count(), 3);
     assert_eq!(text.matches("body ").count(), 6 + 6 + 7);
     let _: Vec<RigidBody> = catalogue::panda_bodies().to_vec();
+}
+
+/// The table over every round in `dir` (`pinocchio_R.json` and `kinestat_R.json` for rounds
+/// `R = 1, 2, …`): per arm and call, each side's best round and its median round, and the
+/// ratios of the bests and of the medians. Pinocchio's time in a round is its faster
+/// convention there (WORLD or LOCAL for the Jacobian, `crba` and `aba`).
+fn summary(dir: &std::path::Path) -> String {
+    let read = |name: String| -> Option<serde_json::Value> {
+        let text = std::fs::read_to_string(dir.join(name)).ok()?;
+        serde_json::from_str(&text).ok()
+    };
+    let mut rounds = Vec::new();
+    for r in 1.. {
+        match (
+            read(format!("pinocchio_{r}.json")),
+            read(format!("kinestat_{r}.json")),
+        ) {
+            (Some(p), Some(k)) => rounds.push((p, k)),
+            _ => break,
+        }
+    }
+    let best_and_median = |mut t: Vec<f64>| -> (f64, f64) {
+        t.sort_by(f64::total_cmp);
+        let median = if t.is_empty() {
+            f64::NAN
+        } else if t.len() % 2 == 1 {
+            t[t.len() / 2]
+        } else {
+            0.5 * (t[t.len() / 2 - 1] + t[t.len() / 2])
+        };
+        (t.first().copied().unwrap_or(f64::NAN), median)
+    };
+    let mut out = format!(
+        "{} rounds; best round (median round) of each side, Pinocchio's faster convention per round\n\n\
+         | arm | call | Pinocchio | kinestat | kinestat / Pinocchio, best (medians) |\n|---|---|---|---|---|\n",
+        rounds.len()
+    );
+    let calls = [
+        ("forward_kinematics", "forward kinematics", None),
+        ("jacobian", "Jacobian (base frame)", Some("jacobian_local")),
+        ("rnea", "inverse dynamics (RNEA)", None),
+        ("crba", "M(q) (CRBA)", Some("crba_local")),
+        (
+            "aba",
+            "forward dynamics (CRBA + Cholesky; Pinocchio ABA)",
+            Some("aba_local"),
+        ),
+        (
+            "jsharp",
+            "J# (identity metrics; Eigen LLT + Newton step)",
+            None,
+        ),
+    ];
+    for arm in ["puma560", "ur5", "panda"] {
+        for (key, what, other) in calls {
+            let pin: Vec<f64> = rounds
+                .iter()
+                .map(|(p, _)| {
+                    let ns = &p["arms"][arm]["ns"];
+                    let world = ns[key].as_f64().unwrap_or(f64::NAN);
+                    other
+                        .and_then(|o| ns[o].as_f64())
+                        .map_or(world, |local| world.min(local))
+                })
+                .collect();
+            let ours: Vec<f64> = rounds
+                .iter()
+                .map(|(_, k)| k[format!("{arm}/{key}")].as_f64().unwrap_or(f64::NAN))
+                .collect();
+            let ((pb, pm), (kb, km)) = (best_and_median(pin), best_and_median(ours));
+            let _ = writeln!(
+                out,
+                "| {arm} | {what} | {pb:.1} ({pm:.1}) ns | {kb:.1} ({km:.1}) ns | **{:.2}** ({:.2}) |",
+                kb / pb,
+                km / pm
+            );
+        }
+    }
+    out
 }

@@ -1,6 +1,7 @@
 // Pinocchio's side of benches/peers/run.sh: reads the arms kinestat wrote (DH rows and link
 // inertias in the DH link frames), builds the same models joint by joint, times forward
-// kinematics, the WORLD Jacobian, rnea, crba and aba, and prints the results at the
+// kinematics, the Jacobian (WORLD, and LOCAL by computeJointJacobian), rnea, crba and aba (in
+// both conventions), and prints the results at the
 // benchmark configuration (for the comparison with kinestat) and the median time per call.
 //
 // Built by run.sh against the PyPI wheel `pin` (headers and libpinocchio_default) and
@@ -152,6 +153,24 @@ int main(int argc, char **argv) {
     double rn = median_ns([&] { sink = rnea(model, data, arm.q, arm.v, arm.a)[0]; });
     double cr = median_ns([&] { sink = crba(model, data, arm.q, Convention::WORLD)(0, 0); });
     double ab = median_ns([&] { sink = aba(model, data, arm.q, arm.v, arm.tau, Convention::WORLD)[0]; });
+    // The other convention of each (Pinocchio's faster one is the comparison), each checked
+    // against the WORLD result: the last joint's Jacobian in its own frame by
+    // computeJointJacobian (its action by oMi is the WORLD one), crba and aba in LOCAL.
+    Data::Matrix6x local(6, n);
+    local.setZero();
+    computeJointJacobian(model, data, arm.q, last, local);
+    Data::Matrix6x moved = data.oMi[last].toActionMatrix() * local;
+    Eigen::MatrixXd m_local = crba(model, data, arm.q, Convention::LOCAL);
+    m_local.triangularView<Eigen::StrictlyLower>() = m_local.transpose();
+    Eigen::VectorXd ddq_local = aba(model, data, arm.q, arm.v, arm.tau, Convention::LOCAL);
+    if ((moved - jac).cwiseAbs().maxCoeff() > 1e-12 || (m_local - m).cwiseAbs().maxCoeff() > 1e-10 * (1 + m.cwiseAbs().maxCoeff())
+        || (ddq_local - ddq).cwiseAbs().maxCoeff() > 1e-8 * (1 + ddq.cwiseAbs().maxCoeff())) {
+      std::fprintf(stderr, "%s: Pinocchio's LOCAL results differ from its WORLD ones\n", arm.name.c_str());
+      return 1;
+    }
+    double jt_local = median_ns([&] { computeJointJacobian(model, data, arm.q, last, local); sink = local(0, 0); });
+    double cr_local = median_ns([&] { sink = crba(model, data, arm.q, Convention::LOCAL)(0, 0); });
+    double ab_local = median_ns([&] { sink = aba(model, data, arm.q, arm.v, arm.tau, Convention::LOCAL)[0]; });
     // J# of the WORLD Jacobian with identity metrics, eq. 4.7 by Eigen's LLT with one
     // Newton step (what kinestat's fast path computes), X = Jᵀ (J Jᵀ)⁻¹, X += X (I − J X),
     // on fixed-size matrices as a careful user writes it (6 × 6 and 6 × 7 here).
@@ -168,7 +187,8 @@ int main(int argc, char **argv) {
     }
     (void)sink;
     print_vector("jsharp", jsharp); std::printf(", ");
-    std::printf("\"ns\": {\"forward_kinematics\": %.1f, \"jacobian\": %.1f, \"rnea\": %.1f, \"crba\": %.1f, \"aba\": %.1f, \"jsharp\": %.1f}}", fk, jt, rn, cr, ab, js);
+    std::printf("\"ns\": {\"forward_kinematics\": %.1f, \"jacobian\": %.1f, \"rnea\": %.1f, \"crba\": %.1f, \"aba\": %.1f, \"jsharp\": %.1f, "
+                "\"jacobian_local\": %.1f, \"crba_local\": %.1f, \"aba_local\": %.1f}}", fk, jt, rn, cr, ab, js, jt_local, cr_local, ab_local);
   }
   std::printf("}}\n");
   return 0;

@@ -24,9 +24,22 @@ cargo bench --quiet -p kinestat-peers --bench peers --no-run
 cargo bench --quiet -p kinestat-peers --bench peers -- --export "$work/arms.txt"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "kinestat build: ${cpu:-default}; Pinocchio: g++ $(g++ -dumpversion) -O3 -march=native, Eigen 3.4"
+rm -f "$work"/pinocchio_*.json "$work"/kinestat_*.json
 for round in $(seq "$rounds"); do
-    "$work/pinocchio_bench" "$work/arms.txt" > "$work/pinocchio.json"
-    echo
-    echo "round $round"
-    cargo bench --quiet -p kinestat-peers --bench peers -- --compare "$work/pinocchio.json"
+    # Alternated: Pinocchio first in odd rounds, kinestat first in even ones (kinestat's side
+    # needs Pinocchio's results of a round to check its own, so an even round checks against
+    # the previous round's Pinocchio run and then times Pinocchio again).
+    if [ $((round % 2)) -eq 1 ] || [ ! -f "$work/pinocchio.json" ]; then
+        "$work/pinocchio_bench" "$work/arms.txt" > "$work/pinocchio.json"
+        cp "$work/pinocchio.json" "$work/pinocchio_$round.json"
+        echo; echo "round $round"
+        cargo bench --quiet -p kinestat-peers --bench peers -- --compare "$work/pinocchio.json" --times "$work/kinestat_$round.json"
+    else
+        echo; echo "round $round"
+        cargo bench --quiet -p kinestat-peers --bench peers -- --compare "$work/pinocchio.json" --times "$work/kinestat_$round.json"
+        "$work/pinocchio_bench" "$work/arms.txt" > "$work/pinocchio.json"
+        cp "$work/pinocchio.json" "$work/pinocchio_$round.json"
+    fi
 done
+echo
+cargo bench --quiet -p kinestat-peers --bench peers -- --summarise "$work"
