@@ -99,13 +99,24 @@ fn main() {
             black_box(black_box(a7) * black_box(rates_raw));
         },
     );
+    // Jᵀ W both ways a user writes it, each against the same arithmetic: without forming
+    // Jᵀ (`transpose_mul`, nalgebra's `tr_mul`), and through the transposed copy.
     compare(
-        "`Jᵀ W`, 7×6",
+        "`Jᵀ W`, 7×6 (`transpose_mul` / `tr_mul`)",
+        || {
+            black_box(black_box(j7).transpose_mul(&black_box(w)));
+        },
+        || {
+            black_box(black_box(a7).tr_mul(&black_box(w_raw)));
+        },
+    );
+    compare(
+        "`Jᵀ W`, 7×6 (`transpose() *` on both sides)",
         || {
             black_box(black_box(j7).transpose() * black_box(w));
         },
         || {
-            black_box(black_box(a7).tr_mul(&black_box(w_raw)));
+            black_box(black_box(a7).transpose() * black_box(w_raw));
         },
     );
     compare(

@@ -210,6 +210,32 @@ impl<K, R: Shape, C: Shape> Matrix<K, R, C> {
     pub fn transpose(&self) -> Matrix<K, Dual<C>, Dual<R>> {
         Matrix::from_si(self.si.transpose())
     }
+
+    /// `Aᵀ x` for a vector or a matrix `x`: the value of `self.transpose() * x`, under the
+    /// same rule, without forming `Aᵀ` (nalgebra's `tr_mul`; the transpose is a copy of the
+    /// whole matrix first). The joint forces that hold a wrench, `τ = Jᵀ w`:
+    ///
+    /// ```
+    /// use kinestat::{catalogue, robot::{Base, JointPositions}, screw::Wrench};
+    /// let scara = catalogue::scara(0.4 * kinestat::units::m, 0.3 * kinestat::units::m).unwrap();
+    /// let j = scara.jacobian::<0>(&JointPositions::from_si_array([0.1, 0.2, 0.3, 0.05])).unwrap();
+    /// let w = Wrench::<Base<_>>::from_si_array([1.0, -2.0, 0.5, 0.3, 0.2, -0.1]);
+    /// let tau = j.transpose_mul(&w);
+    /// assert_eq!(tau, j.transpose() * w);
+    /// ```
+    #[inline(always)]
+    pub fn transpose_mul<X: Operand + RightFactor<Dual<R>>>(
+        &self,
+        x: &X,
+    ) -> <X::Columns as Columns>::Product<Prod<K, X::Scale>, Dual<C>>
+    where
+        K: Dimension,
+    {
+        <X::Columns as Columns>::tr_premultiply::<Prod<K, X::Scale>, Dual<C>, R::Len>(
+            &self.si,
+            x.storage(),
+        )
+    }
 }
 
 impl<U: Shape> Matrix<Dimensionless, U, U> {
@@ -880,6 +906,13 @@ impl<C2: Shape> Columns for MatrixColumns<C2> {
         x: &L::Matrix<C2::Len>,
     ) -> Matrix<K, R, C2> {
         Matrix::from_si(a.mul_matrix::<C2::Len>(x))
+    }
+    #[inline(always)]
+    fn tr_premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &L::Matrix<R::Len>,
+        x: &L::Matrix<C2::Len>,
+    ) -> Matrix<K, R, C2> {
+        Matrix::from_si(a.tr_mul_matrix::<C2::Len>(x))
     }
 }
 

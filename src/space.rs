@@ -160,6 +160,11 @@ pub trait Columns: 'static {
         a: &<R::Len as Size>::Matrix<L>,
         x: &Self::Storage<L>,
     ) -> Self::Product<K, R>;
+    /// `Aᵀ x` on the SI values for `A` with `L` rows and `R` columns, `Aᵀ` not formed.
+    fn tr_premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &L::Matrix<R::Len>,
+        x: &Self::Storage<L>,
+    ) -> Self::Product<K, R>;
 }
 
 /// The columns of a vector: none.
@@ -174,6 +179,15 @@ impl Columns for NoColumns {
         x: &L::Vector,
     ) -> R::Vector<K> {
         TypedVector::from_si(crate::typelevel::storage::MatrixStorage::mul_vector(a, x))
+    }
+    #[inline(always)]
+    fn tr_premultiply<K: Dimension, R: Shape, L: Size>(
+        a: &L::Matrix<R::Len>,
+        x: &L::Vector,
+    ) -> R::Vector<K> {
+        TypedVector::from_si(crate::typelevel::storage::MatrixStorage::tr_mul_vector(
+            a, x,
+        ))
     }
 }
 

@@ -573,3 +573,20 @@ fn rank_of_the_zero_matrix_and_of_an_outer_product() {
     );
     assert_eq!(outer.rank().unwrap(), 1);
 }
+
+/// `Aᵀ x` without forming `Aᵀ` is `Aᵀ x` with it, to the bit (the same sums), for a vector
+/// and for a matrix right factor, and it keeps the product's type.
+#[test]
+fn transpose_mul_is_the_product_with_the_transpose() {
+    type Uniform3 = Matrix<Length, UniformShape<3>, UniformShape<3>>;
+    let a = Matrix::<Length, Planar, Rp>::from_si_rows([[0.5, 1.0], [-2.0, 0.25]]);
+    let w = Coordinates::from_components((2.0 * N, 1.0 * N * m));
+    let (fused, formed) = (a.transpose_mul(&w), a.transpose() * w);
+    assert_eq!(fused, formed);
+    let b = Uniform3::from_si_rows([[1.0, 2.0, 3.0], [0.5, -1.0, 4.0], [2.0, 0.0, -3.0]]);
+    let c = Uniform3::from_si_rows([[0.1, 0.2, 0.3], [1.5, -0.5, 2.0], [-1.0, 3.0, 0.7]]);
+    let fused = b.transpose_mul(&c);
+    assert_eq!(fused, b.transpose() * c);
+    // Entry (0, 1) of Bᵀ C by hand: 1·0.2 + 0.5·(−0.5) + 2·3.
+    assert_eq!(fused.get_si(0, 1), Some(0.2 - 0.25 + 6.0));
+}
