@@ -256,7 +256,6 @@ mod tests {
         for k in (1..=40_000).step_by(3) {
             all(k as f64 * core::f64::consts::FRAC_PI_4);
         }
-        let _ = &mut all;
         for x in [
             1e5,
             123_456.789,
@@ -268,8 +267,9 @@ mod tests {
             1e-300,
             2.0f64.powi(-28),
         ] {
-            check(x);
-            check(-x);
+            // Both paths far out too: the lanes hand these to the large reduction.
+            all(x);
+            all(-x);
         }
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
         assert!(sin_cos(-0.0).0.is_sign_negative());

@@ -241,3 +241,58 @@ fn rates_whose_results_overflow_are_errors_not_infinities() {
     );
     assert!((e.si() / 1e300 - e1.si()).abs() <= 1e-12 * e1.si());
 }
+
+/// `M(q)` of arms with general link twists — not the 0 and ±π/2 of the catalogue arms, where
+/// the joint-frame steps' turns about `x` have `sin 2α = 0` — in both conventions and with a
+/// prismatic joint among revolute ones: every column against inverse dynamics at `q̇ = 0`,
+/// `q̈ = eₖ` and no gravity (`M eₖ`, by the RNEA in base coordinates: another algorithm).
+#[test]
+fn joint_inertia_is_the_inverse_dynamics_of_unit_accelerations_for_any_twist() {
+    use kinestat::chain::{Convention, DhRow, SerialChain};
+    use kinestat::dynamics::{Dynamics, Gravity};
+    use kinestat::joint::{Prismatic, Revolute};
+    use kinestat::robot::JointAccelerations;
+    use kinestat::units::rad;
+    kinestat::robot!(Twisted: (Revolute, Prismatic, Revolute, Revolute, Revolute));
+    let rows = [
+        DhRow::revolute(0.3 * m, 0.1 * m, 0.2 * rad, 0.4 * rad),
+        DhRow::prismatic(0.2 * m, -0.15 * m, 0.5 * rad, -1.1 * rad),
+        DhRow::revolute(-0.1 * m, 0.25 * m, -0.3 * rad, 2.0 * rad),
+        DhRow::revolute(0.05 * m, 0.0 * m, 0.0 * rad, 0.7 * rad),
+        DhRow::revolute(0.12 * m, 0.08 * m, 1.0 * rad, -0.3 * rad),
+    ];
+    let bodies = Bodies::<Twisted>::from_fn(|k| {
+        let f = k as f64;
+        RigidBody::new(
+            (2.0 - 0.2 * f) * kg,
+            [0.0 * m; 3],
+            [0.02 + 0.004 * f, 0.03, 0.012 + 0.003 * f].map(|v| v * kg * m * m),
+        )
+        .moved(&Isometry3::new(
+            Vector3::new(0.02 * f, -0.03, 0.04 * (f - 2.0)),
+            Vector3::new(0.2 * f, -0.3, 0.5),
+        ))
+    });
+    for convention in [Convention::Standard, Convention::Modified] {
+        let chain = SerialChain::<Twisted>::new(convention, rows).unwrap();
+        let arm = Dynamics::new(chain, &bodies, Gravity::none()).unwrap();
+        for q in [[0.3, 0.1, -0.7, 1.2, 0.4], [-1.4, -0.05, 2.1, -0.6, 2.8]] {
+            let q = JointPositions::<Twisted>::from_si_array(q);
+            let mq = arm.joint_inertia_matrix(&q).unwrap();
+            let rest = JointRates::<Twisted>::from_si_fn(|_| 0.0);
+            let size = (0..5).fold(0.0_f64, |s, i| s.max(mq.get_si(i, i).unwrap()));
+            for k in 0..5 {
+                let unit =
+                    JointAccelerations::<Twisted>::from_si_fn(|i| if i == k { 1.0 } else { 0.0 });
+                let column = arm.inverse_dynamics(&q, &rest, &unit).unwrap();
+                for i in 0..5 {
+                    let (a, b) = (mq.get_si(i, k).unwrap(), column.as_si()[i]);
+                    assert!(
+                        (a - b).abs() <= 1e-12 * size,
+                        "{convention:?}: M[{i}][{k}] = {a:e}, RNEA {b:e}"
+                    );
+                }
+            }
+        }
+    }
+}
