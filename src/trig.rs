@@ -52,18 +52,17 @@ fn reduce_one(x: f64) -> (u64, f64, f64) {
     let mut w = f * PIO2_1T;
     let mut y0 = r - w;
     let ex = exponent(x);
+    // The next piece of π/2 and its tail, with the subtraction's rounding error carried.
+    let refine = |r: f64, piece: f64, tail: f64| {
+        let p = f * piece;
+        let next = r - p;
+        let w = f * tail - ((r - next) - p);
+        (next, w, next - w)
+    };
     if ex - exponent(y0) > 16 {
-        let t = r;
-        w = f * PIO2_2;
-        r = t - w;
-        w = f * PIO2_2T - ((t - r) - w);
-        y0 = r - w;
+        (r, w, y0) = refine(r, PIO2_2, PIO2_2T);
         if ex - exponent(y0) > 49 {
-            let t = r;
-            w = f * PIO2_3;
-            r = t - w;
-            w = f * PIO2_3T - ((t - r) - w);
-            y0 = r - w;
+            (r, w, y0) = refine(r, PIO2_3, PIO2_3T);
         }
     }
     (n, y0, (r - y0) - w)
